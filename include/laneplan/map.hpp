@@ -1,0 +1,148 @@
+// Map: the immutable, queryable map built once from MapData.
+// Semantic areas (polygons + spatial index), the road network (lanes,
+// connections, reverse lanes, lane graph, AABB tree) and the static layer.
+// All queries are const and safe to call from many threads at once.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "laneplan/map_data.hpp"
+#include "laneplan/map_options.hpp"
+#include "laneplan/types.hpp"
+
+namespace laneplan {
+
+/// One two-node lane (a piece of a lane polyline).
+struct Lane {
+  LaneIndex index = kNoLane;
+  std::size_t source = 0;     ///< index into MapData::lanes
+  int piece = 0;              ///< which piece of the polyline (0-based)
+  Point2 start;
+  Point2 end;
+  double length = 0.0;        ///< metres
+  double heading = 0.0;       ///< radians, direction start -> end
+  bool closed = false;        ///< properties.closed of its feature
+  bool blocked = false;       ///< crosses a lethal cell of the static layer
+  std::string name;           ///< "<feature id or #index>:<piece>", for output
+
+  /// Closed or blocked lanes are not travelled.
+  bool usable() const { return !closed && !blocked; }
+};
+
+/// A semantic area as the map holds it.
+struct AreaRef {
+  std::size_t index = 0;      ///< index into MapData::areas
+  AreaKind kind = AreaKind::kPassage;
+};
+
+/// Result of a closest-lane query.
+struct LaneDistance {
+  LaneIndex lane = kNoLane;
+  double distance = 0.0;      ///< metres, exact to the segment
+  Point2 foot;                ///< closest point on the segment
+  double t = 0.0;             ///< foot = start + t (end - start), t in [0, 1]
+};
+
+/// A read-only view of a grid layer.
+struct GridView {
+  int width = 0;
+  int height = 0;
+  double resolution = 0.0;    ///< metres per cell
+  Point2 origin;              ///< lower-left corner of cell (0, 0)
+  const std::uint8_t* cells = nullptr;  ///< row-major, bottom row first
+
+  bool in_bounds(int col, int row) const {
+    return col >= 0 && row >= 0 && col < width && row < height;
+  }
+  std::uint8_t at(int col, int row) const {
+    return cells[static_cast<std::size_t>(row) * width + col];
+  }
+};
+
+/// Static layer cell values.
+enum StaticCell : std::uint8_t {
+  kFree = 0,
+  kInflated = 1,   ///< within robot_radius of an obstacle
+  kObstacle = 2,   ///< occupied, unknown, semantic obstacle, or outside all areas
+};
+
+/// Counts and timings of a built map (laneplan info).
+struct MapStats {
+  std::size_t passages = 0, intersections = 0, parkings = 0, obstacles = 0;
+  std::size_t lane_features = 0;
+  std::size_t lanes = 0;              ///< two-node lanes
+  std::size_t connections = 0;        ///< successor links (Eq. 2 + consecutive pieces)
+  std::size_t reverse_pairs = 0;      ///< unordered pairs of reverse lanes
+  std::size_t closed_lanes = 0;
+  std::size_t blocked_lanes = 0;
+  double build_ms = 0.0;
+  Bounds2 bounds;                     ///< of areas, lanes and the static layer
+  int grid_width = 0, grid_height = 0;
+  double grid_resolution = 0.0;
+};
+
+class Map {
+ public:
+  /// Builds with data.parameters. Throws MapError for geometry that cannot be used
+  /// (a polygon that is not simple, a lane with fewer than 2 distinct vertices, ...).
+  static std::shared_ptr<const Map> build(MapData data);
+  /// Builds with the given options instead of data.parameters.
+  static std::shared_ptr<const Map> build(MapData data, const MapOptions& options);
+
+  ~Map();
+  Map(const Map&) = delete;
+  Map& operator=(const Map&) = delete;
+
+  const MapData& data() const;
+  const MapOptions& options() const;
+  const MapStats& stats() const;
+  Bounds2 bounds() const;
+
+  // --- semantic areas -------------------------------------------------------
+  /// The passable area (passage, intersection, parking) containing p, boundary
+  /// included. Where areas overlap or touch, intersection wins over parking over
+  /// passage, then the lower index. Uses a spatial index.
+  std::optional<AreaRef> locate(Point2 p) const;
+  /// Every passable area containing p (boundary included), in index order.
+  std::vector<AreaRef> locate_all(Point2 p) const;
+  /// True when p is inside (or on) a semantic obstacle polygon.
+  bool in_semantic_obstacle(Point2 p) const;
+
+  // --- road network ---------------------------------------------------------
+  std::size_t lane_count() const;
+  const Lane& lane(LaneIndex i) const;
+  const std::vector<Lane>& lanes() const;
+  const std::vector<LaneIndex>& successors(LaneIndex i) const;
+  const std::vector<LaneIndex>& predecessors(LaneIndex i) const;
+  const std::vector<LaneIndex>& reverse_lanes(LaneIndex i) const;
+  /// Every lane within tie_tolerance of the minimal distance to p (all lanes, usable
+  /// or not), sorted by lane index. Empty when the map has no lane.
+  std::vector<LaneDistance> closest_lanes(Point2 p, double tie_tolerance = 1e-6) const;
+  /// The k nearest lanes to p (ties at the k-th kept), sorted by distance then index.
+  std::vector<LaneDistance> nearest_lanes(Point2 p, std::size_t k) const;
+  /// Distance from p to the nearest lane; +inf when there is none.
+  double distance_to_network(Point2 p) const;
+
+  // --- static layer ---------------------------------------------------------
+  GridView static_layer() const;
+  /// True when p lies on the static layer grid.
+  bool in_map(Point2 p) const;
+  /// Cell value at p; kObstacle outside the grid.
+  StaticCell static_cell(Point2 p) const;
+  /// True when no point of segment ab lies in a lethal (inflated or obstacle) cell.
+  bool segment_free(Point2 a, Point2 b) const;
+
+  /// Internal: the implementation (src/map_impl.hpp).
+  struct Impl;
+  const Impl& impl() const { return *impl_; }
+
+ private:
+  explicit Map(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace laneplan

@@ -1,0 +1,28 @@
+// Path metrics of Sec. IV (DESIGN.md §4): the same code scores every planner.
+#pragma once
+
+#include <vector>
+
+#include "laneplan/map.hpp"
+#include "laneplan/planner.hpp"
+
+namespace laneplan {
+
+struct PathMetrics {
+  double length = 0.0;   ///< l: sum of segment lengths, metres
+  double d_e = 0.0;      ///< mean distance of the points to their closest lane, metres
+  double theta_e = 0.0;  ///< mean |heading - closest lane heading| in [0, pi], radians
+  std::size_t points = 0;
+};
+
+/// Metrics of a path of poses. For each point the closest lane is every lane within
+/// 1e-6 m of the minimum; theta_e takes the smallest angle among them, so the
+/// result does not depend on feature order. Empty path: all zero. No lane: d_e and
+/// theta_e are 0.
+PathMetrics compute_metrics(const Map& map, const std::vector<Pose2>& path);
+PathMetrics compute_metrics(const Map& map, const Path& path);
+
+/// |a - b| wrapped to [0, pi].
+double angle_difference(double a, double b);
+
+}  // namespace laneplan

@@ -1,0 +1,114 @@
+// Planner: global paths on a Map (Case 1 of the paper and its extensions).
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "laneplan/map.hpp"
+#include "laneplan/types.hpp"
+
+namespace laneplan {
+
+/// How the lane graph is searched. All three are exact and give the same length.
+enum class SearchMode {
+  kMultiSource,     ///< one Dijkstra seeded with every start cut cost (default)
+  kBranchAndBound,  ///< the paper's pair loop, with the exact bound
+  kBruteForce,      ///< every start/goal pair, full search, no bound (tests)
+};
+
+struct PlannerOptions {
+  /// Search mode. DEFAULT: kMultiSource
+  SearchMode mode = SearchMode::kMultiSource;
+  /// Distance between output path points. Unit: metres. Range: (0, 100]. DEFAULT: 0.1
+  double spacing = 0.1;
+  /// Lanes within this distance of the closest one count as tied. Unit: metres.
+  /// DEFAULT: 1e-6
+  double tie_tolerance = 1e-6;
+  /// When no cut from the closest lanes is obstacle-free, try this many nearest
+  /// lanes (and their reverse lanes). Range: [1, 1000]. DEFAULT: 4
+  int widen_lanes = 4;
+};
+
+enum class PlanStatus {
+  kOk,
+  kStartOutsideMap,
+  kGoalOutsideMap,
+  kStartInObstacle,
+  kGoalInObstacle,
+  kStartNotMappable,  ///< no obstacle-free cut from the start to a usable lane
+  kGoalNotMappable,
+  kNoPath,            ///< start and goal are not connected on the road network
+};
+
+/// "ok", "start_outside_map", ..., "no_path".
+const char* to_string(PlanStatus status);
+
+/// Where start and goal lie, as the planner classified the query.
+enum class PlanCase {
+  kCase1,                   ///< both in passages or parking areas
+  kCase2,                   ///< both in intersections (different ones)
+  kPassageToIntersection,
+  kIntersectionToPassage,
+  kSameIntersection,
+  kFallback,                ///< planned on the grid, not the road network
+};
+
+/// "case1", "case2", "passage_to_intersection", ... "fallback".
+const char* to_string(PlanCase plan_case);
+
+/// One output point: position, heading of travel, and the lane it runs along.
+struct PathPoint {
+  double x = 0.0;
+  double y = 0.0;
+  double theta = 0.0;           ///< radians, direction of travel
+  LaneIndex lane = kNoLane;     ///< kNoLane on a cut or a connection gap
+};
+
+using Path = std::vector<PathPoint>;
+
+struct PlanTiming {
+  double total_us = 0.0;
+  double mapping_us = 0.0;      ///< classify + map start/goal onto lanes
+  double search_us = 0.0;       ///< graph search
+  double path_us = 0.0;         ///< building the output points
+};
+
+struct PlanResult {
+  PlanStatus status = PlanStatus::kNoPath;
+  std::string message;          ///< why, for a status other than kOk
+  Path path;                    ///< empty unless kOk
+  double length = 0.0;          ///< metres, of the planned geometry
+  PlanCase plan_case = PlanCase::kCase1;
+  PlanTiming timing;
+  /// Start cut (p_s -> match) and goal cut (match -> p_g); empty on failure.
+  std::vector<Point2> start_cut;
+  std::vector<Point2> goal_cut;
+  /// The lanes travelled, in order.
+  std::vector<LaneIndex> lanes;
+
+  bool ok() const { return status == PlanStatus::kOk; }
+};
+
+class Planner {
+ public:
+  /// Throws UsageError for a null map or options out of range.
+  explicit Planner(std::shared_ptr<const Map> map, PlannerOptions options = {});
+
+  /// Plans from start to goal (their headings are not constrained).
+  /// Never throws for a query: failures are statuses.
+  PlanResult plan(const Pose2& start, const Pose2& goal) const;
+
+  const PlannerOptions& options() const { return options_; }
+  const Map& map() const { return *map_; }
+
+ private:
+  std::shared_ptr<const Map> map_;
+  PlannerOptions options_;
+};
+
+/// Throws UsageError naming the first option out of range.
+void validate(const PlannerOptions& options);
+
+}  // namespace laneplan

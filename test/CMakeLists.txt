@@ -1,0 +1,13 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+# One executable for all unit tests keeps link time low on 2 cores.
+file(GLOB LANEPLAN_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+add_executable(laneplan_tests ${LANEPLAN_TEST_SOURCES})
+target_link_libraries(laneplan_tests PRIVATE laneplan::laneplan GTest::gtest GTest::gtest_main
+                                             nlohmann_json::nlohmann_json)
+target_include_directories(laneplan_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(laneplan_tests PRIVATE
+  LANEPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  LANEPLAN_CLI="$<TARGET_FILE:laneplan_cli>")
+add_dependencies(laneplan_tests laneplan_cli)
+gtest_discover_tests(laneplan_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
