@@ -1,1 +1,463 @@
-// (empty until written)
+// Case 1 planning (paper Sec. III-B, Alg. 2) with the exact searches of
+// DESIGN.md §3. A start is joined to the network at (lane, t) through a straight
+// cut; the goal is left at (lane, t) through a cut. The graph search runs from
+// the end nodes of the start lanes to the start nodes of the goal lanes.
+#include "laneplan/planner.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include <boost/graph/dijkstra_shortest_paths.hpp>
+
+#include "laneplan/error.hpp"
+#include "map_impl.hpp"
+
+namespace laneplan {
+
+const char* to_string(PlanStatus status) {
+  switch (status) {
+    case PlanStatus::kOk: return "ok";
+    case PlanStatus::kStartOutsideMap: return "start_outside_map";
+    case PlanStatus::kGoalOutsideMap: return "goal_outside_map";
+    case PlanStatus::kStartInObstacle: return "start_in_obstacle";
+    case PlanStatus::kGoalInObstacle: return "goal_in_obstacle";
+    case PlanStatus::kStartNotMappable: return "start_not_mappable";
+    case PlanStatus::kGoalNotMappable: return "goal_not_mappable";
+    case PlanStatus::kNoPath: return "no_path";
+  }
+  return "unknown";
+}
+
+const char* to_string(PlanCase plan_case) {
+  switch (plan_case) {
+    case PlanCase::kCase1: return "case1";
+    case PlanCase::kCase2: return "case2";
+    case PlanCase::kPassageToIntersection: return "passage_to_intersection";
+    case PlanCase::kIntersectionToPassage: return "intersection_to_passage";
+    case PlanCase::kSameIntersection: return "same_intersection";
+    case PlanCase::kFallback: return "fallback";
+  }
+  return "unknown";
+}
+
+void validate(const PlannerOptions& o) {
+  if (!(o.spacing > 0 && o.spacing <= 100))
+    throw UsageError("planner option spacing = " + std::to_string(o.spacing) +
+                     " is out of range (0, 100] m");
+  if (!(o.tie_tolerance >= 0 && o.tie_tolerance <= 1))
+    throw UsageError("planner option tie_tolerance = " + std::to_string(o.tie_tolerance) +
+                     " is out of range [0, 1] m");
+  if (o.widen_lanes < 1 || o.widen_lanes > 1000)
+    throw UsageError("planner option widen_lanes = " + std::to_string(o.widen_lanes) +
+                     " is out of range [1, 1000]");
+}
+
+Planner::Planner(std::shared_ptr<const Map> map, PlannerOptions options)
+    : map_(std::move(map)), options_(options) {
+  if (!map_) throw UsageError("Planner needs a map (got a null pointer)");
+  validate(options_);
+}
+
+namespace {
+
+using detail::end_vertex;
+using detail::GraphVertex;
+using detail::LaneGraph;
+using detail::start_vertex;
+using Clock = std::chrono::steady_clock;
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+double dist(Point2 a, Point2 b) { return std::hypot(a.x - b.x, a.y - b.y); }
+double us_since(Clock::time_point t0) {
+  return std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
+}
+
+Point2 at(const Lane& l, double t) {
+  if (t <= 0) return l.start;
+  if (t >= 1) return l.end;
+  return {l.start.x + t * (l.end.x - l.start.x), l.start.y + t * (l.end.y - l.start.y)};
+}
+
+/// Where a cut meets the network: lane `lane` at parameter t (0 start, 1 end).
+struct Candidate {
+  LaneIndex lane = kNoLane;
+  double t = 0.0;
+  Point2 match;
+  double cut = 0.0;   ///< length of the straight cut
+  double cost = 0.0;  ///< start: seed at end(lane); goal: tail from start(lane)
+};
+
+enum class End { kStart, kGoal };
+
+/// Psi: the closest lanes (all tied ones) and their reverse lanes, sorted.
+std::vector<LaneIndex> psi_of(const Map& map, const std::vector<LaneDistance>& near) {
+  std::vector<LaneIndex> psi;
+  for (const LaneDistance& d : near) {
+    psi.push_back(d.lane);
+    for (LaneIndex r : map.reverse_lanes(d.lane)) psi.push_back(r);
+  }
+  std::sort(psi.begin(), psi.end());
+  psi.erase(std::unique(psi.begin(), psi.end()), psi.end());
+  return psi;
+}
+
+/// The mapping rules of Sec. III-B 1) and 2), with the goal's "before the start"
+/// rule taken as the predecessors' end nodes (DESIGN.md §3).
+void add_candidates(const Map& map, Point2 p, LaneIndex k, End end, std::vector<Candidate>& out) {
+  const Lane& lane = map.lane(k);
+  const double dx = lane.end.x - lane.start.x, dy = lane.end.y - lane.start.y;
+  const double len2 = dx * dx + dy * dy;
+  const double t = len2 > 0 ? ((p.x - lane.start.x) * dx + (p.y - lane.start.y) * dy) / len2 : 0;
+  auto add = [&](LaneIndex i, double ti) {
+    const Lane& l = map.lane(i);
+    if (!l.usable()) return;
+    Candidate c;
+    c.lane = i;
+    c.t = ti;
+    c.match = at(l, ti);
+    c.cut = dist(p, c.match);
+    const bool clear = end == End::kStart ? map.segment_free(p, c.match) : map.segment_free(c.match, p);
+    if (!clear) return;
+    c.cost = end == End::kStart ? c.cut + (1 - ti) * l.length : ti * l.length + c.cut;
+    out.push_back(c);
+  };
+  if (t > 0 && t < 1) {
+    add(k, t);
+  } else if (end == End::kStart) {
+    if (t <= 0) {
+      add(k, 0);
+    } else {
+      for (LaneIndex u : map.successors(k)) add(u, 0);
+    }
+  } else {
+    if (t >= 1) {
+      add(k, 1);
+    } else {
+      for (LaneIndex v : map.predecessors(k)) add(v, 1);
+    }
+  }
+}
+
+std::vector<Candidate> map_point(const Map& map, const PlannerOptions& o, Point2 p, End end) {
+  std::vector<Candidate> out;
+  for (LaneIndex k : psi_of(map, map.closest_lanes(p, o.tie_tolerance)))
+    add_candidates(map, p, k, end, out);
+  if (out.empty()) {
+    // Every cut from the closest lanes crosses an obstacle: widen Psi.
+    for (LaneIndex k : psi_of(map, map.nearest_lanes(p, static_cast<std::size_t>(o.widen_lanes))))
+      add_candidates(map, p, k, end, out);
+  }
+  std::sort(out.begin(), out.end(), [](const Candidate& a, const Candidate& b) {
+    return a.lane != b.lane ? a.lane < b.lane : (a.t != b.t ? a.t < b.t : a.cost < b.cost);
+  });
+  out.erase(std::unique(out.begin(), out.end(),
+                        [](const Candidate& a, const Candidate& b) {
+                          return a.lane == b.lane && a.t == b.t;
+                        }),
+            out.end());
+  return out;
+}
+
+/// Per-thread search buffers, so a query does not allocate them.
+struct Workspace {
+  std::vector<double> dist;
+  std::vector<GraphVertex> pred;
+  std::vector<boost::default_color_type> color;
+  std::vector<double> tail;
+  std::vector<int> tail_of;  ///< goal candidate index per vertex, -1 none
+  std::vector<int> seed_of;  ///< start candidate index per vertex, -1 none
+  std::vector<GraphVertex> sources;
+
+  void reset(std::size_t n) {
+    dist.assign(n, kInf);
+    pred.resize(n);
+    for (std::size_t v = 0; v < n; ++v) pred[v] = v;
+    color.assign(n, boost::white_color);
+    tail.assign(n, kInf);
+    tail_of.assign(n, -1);
+    seed_of.assign(n, -1);
+    sources.clear();
+  }
+};
+
+/// Relaxations that cannot beat the bound become +inf, so the queue drains
+/// without growing: a bounded Dijkstra without exceptions.
+struct BoundedPlus {
+  const double* bound;
+  double operator()(double d, double w) const {
+    const double s = d + w;
+    return s >= *bound ? kInf : s;
+  }
+};
+
+/// One Dijkstra from the given seeds. For every settled vertex with a finite tail,
+/// total = dist + tail; the search stops growing once dist reaches best - min_tail.
+void run_dijkstra(const LaneGraph& g, Workspace& ws, double& best, GraphVertex& best_vertex,
+                  double min_tail, bool bounded) {
+  double bound = bounded ? best - min_tail : kInf;
+  struct Vis : boost::default_dijkstra_visitor {
+    Workspace* ws;
+    double* best;
+    GraphVertex* best_vertex;
+    double* bound;
+    double min_tail;
+    bool bounded;
+    void examine_vertex(GraphVertex u, const LaneGraph&) const {
+      const double total = ws->dist[u] + ws->tail[u];
+      if (total < *best) {
+        *best = total;
+        *best_vertex = u;
+        if (bounded) *bound = *best - min_tail;
+      }
+    }
+  } vis;
+  vis.ws = &ws;
+  vis.best = &best;
+  vis.best_vertex = &best_vertex;
+  vis.bound = &bound;
+  vis.min_tail = min_tail;
+  vis.bounded = bounded;
+  boost::dijkstra_shortest_paths_no_init(
+      g, ws.sources.begin(), ws.sources.end(),
+      boost::make_iterator_property_map(ws.pred.begin(), boost::get(boost::vertex_index, g)),
+      boost::make_iterator_property_map(ws.dist.begin(), boost::get(boost::vertex_index, g)),
+      boost::get(boost::edge_weight, g), boost::get(boost::vertex_index, g), std::less<double>(),
+      BoundedPlus{&bound}, 0.0, vis,
+      boost::make_iterator_property_map(ws.color.begin(), boost::get(boost::vertex_index, g)));
+}
+
+struct Route {
+  bool found = false;
+  double cost = kInf;
+  int start = -1, goal = -1;            ///< candidate indices
+  std::vector<GraphVertex> vertices;    ///< end(start lane) ... start(goal lane); empty if direct
+};
+
+Route search(const Map& map, const PlannerOptions& o, const std::vector<Candidate>& S,
+             const std::vector<Candidate>& G) {
+  Route route;
+  // Direct: the goal lies ahead on the same lane.
+  for (std::size_t i = 0; i < S.size(); ++i) {
+    for (std::size_t j = 0; j < G.size(); ++j) {
+      if (S[i].lane != G[j].lane || S[i].t > G[j].t) continue;
+      const double c = S[i].cut + (G[j].t - S[i].t) * map.lane(S[i].lane).length + G[j].cut;
+      if (c < route.cost) {
+        route = Route{true, c, static_cast<int>(i), static_cast<int>(j), {}};
+      }
+    }
+  }
+  const LaneGraph& g = map.impl().network->graph();
+  const std::size_t n = boost::num_vertices(g);
+  static thread_local Workspace ws;
+
+  auto extract = [&](GraphVertex target, double cost) {
+    route.found = true;
+    route.cost = cost;
+    route.goal = ws.tail_of[target];
+    route.vertices.clear();
+    GraphVertex v = target;
+    while (ws.pred[v] != v) {
+      route.vertices.push_back(v);
+      v = ws.pred[v];
+    }
+    route.vertices.push_back(v);
+    std::reverse(route.vertices.begin(), route.vertices.end());
+    route.start = ws.seed_of[v];
+  };
+  auto seed = [&](int i) {
+    const GraphVertex v = end_vertex(S[i].lane);
+    if (S[i].cost < ws.dist[v]) {
+      if (ws.dist[v] == kInf) ws.sources.push_back(v);
+      ws.dist[v] = S[i].cost;
+      ws.seed_of[v] = i;
+    }
+  };
+  auto target = [&](int j) {
+    const GraphVertex v = start_vertex(G[j].lane);
+    if (G[j].cost < ws.tail[v]) {
+      ws.tail[v] = G[j].cost;
+      ws.tail_of[v] = j;
+    }
+  };
+
+  if (o.mode == SearchMode::kMultiSource) {
+    ws.reset(n);
+    for (int i = 0; i < static_cast<int>(S.size()); ++i) seed(i);
+    double min_tail = kInf;
+    for (int j = 0; j < static_cast<int>(G.size()); ++j) {
+      target(j);
+      min_tail = std::min(min_tail, G[j].cost);
+    }
+    double best = route.cost;
+    GraphVertex best_vertex = 0;
+    run_dijkstra(g, ws, best, best_vertex, min_tail, true);
+    if (best < route.cost) extract(best_vertex, best);
+    return route;
+  }
+  // Pair loops: branch and bound (bound = best so far) or brute force (no bound).
+  const bool bounded = o.mode == SearchMode::kBranchAndBound;
+  for (int i = 0; i < static_cast<int>(S.size()); ++i) {
+    for (int j = 0; j < static_cast<int>(G.size()); ++j) {
+      ws.reset(n);
+      seed(i);
+      target(j);
+      double best = bounded ? route.cost : kInf;
+      GraphVertex best_vertex = 0;
+      run_dijkstra(g, ws, best, best_vertex, G[j].cost, bounded);
+      if (best < route.cost) extract(best_vertex, best);
+    }
+  }
+  return route;
+}
+
+/// Polyline pieces with the lane they run along.
+struct Piece {
+  Point2 a, b;
+  LaneIndex lane;
+};
+
+void densify(const std::vector<Piece>& pieces, double spacing, double start_theta, Path& out) {
+  out.clear();
+  for (const Piece& pc : pieces) {
+    const double len = dist(pc.a, pc.b);
+    if (len <= 0) continue;
+    const double theta = std::atan2(pc.b.y - pc.a.y, pc.b.x - pc.a.x);
+    const int steps = std::max(1, static_cast<int>(std::ceil(len / spacing - 1e-9)));
+    for (int s = 0; s < steps; ++s) {
+      const double f = static_cast<double>(s) / steps;
+      out.push_back({pc.a.x + f * (pc.b.x - pc.a.x), pc.a.y + f * (pc.b.y - pc.a.y), theta, pc.lane});
+    }
+  }
+  if (pieces.empty()) return;
+  const Piece& last = pieces.back();
+  if (out.empty()) {
+    out.push_back({pieces.front().a.x, pieces.front().a.y, start_theta, kNoLane});
+    return;
+  }
+  out.push_back({last.b.x, last.b.y, out.back().theta, last.lane});
+}
+
+PlanResult fail(PlanResult r, PlanStatus s, std::string message, Clock::time_point t0) {
+  r.status = s;
+  r.message = std::move(message);
+  r.path.clear();
+  r.timing.total_us = us_since(t0);
+  return r;
+}
+
+std::string fmt_point(const char* what, const Pose2& p) {
+  char buf[128];
+  std::snprintf(buf, sizeof buf, "%s (%.3f, %.3f)", what, p.x, p.y);
+  return buf;
+}
+
+/// Checks start or goal; returns a failure status or kOk.
+PlanStatus check_point(const Map& map, const Pose2& p, bool is_start, std::string& message) {
+  const char* what = is_start ? "start" : "goal";
+  if (!std::isfinite(p.x) || !std::isfinite(p.y)) {
+    message = std::string(what) + " is not a finite point";
+    return is_start ? PlanStatus::kStartOutsideMap : PlanStatus::kGoalOutsideMap;
+  }
+  if (!map.in_map({p.x, p.y})) {
+    message = fmt_point(what, p) + " is outside the map";
+    return is_start ? PlanStatus::kStartOutsideMap : PlanStatus::kGoalOutsideMap;
+  }
+  const StaticCell cell = map.static_cell({p.x, p.y});
+  if (cell != kFree) {
+    message = fmt_point(what, p) + (cell == kObstacle ? " is in an obstacle"
+                                                      : " is within robot_radius of an obstacle");
+    return is_start ? PlanStatus::kStartInObstacle : PlanStatus::kGoalInObstacle;
+  }
+  return PlanStatus::kOk;
+}
+
+PlanCase classify(const Map& map, Point2 s, Point2 g) {
+  const auto as = map.locate(s), ag = map.locate(g);
+  const bool si = as && as->kind == AreaKind::kIntersection;
+  const bool gi = ag && ag->kind == AreaKind::kIntersection;
+  if (si && gi) return as->index == ag->index ? PlanCase::kSameIntersection : PlanCase::kCase2;
+  if (si) return PlanCase::kIntersectionToPassage;
+  if (gi) return PlanCase::kPassageToIntersection;
+  return PlanCase::kCase1;
+}
+
+}  // namespace
+
+PlanResult Planner::plan(const Pose2& start, const Pose2& goal) const {
+  const auto t0 = Clock::now();
+  PlanResult r;
+  const Map& map = *map_;
+  std::string message;
+  PlanStatus s = check_point(map, start, true, message);
+  if (s != PlanStatus::kOk) return fail(std::move(r), s, message, t0);
+  s = check_point(map, goal, false, message);
+  if (s != PlanStatus::kOk) return fail(std::move(r), s, message, t0);
+
+  const Point2 ps{start.x, start.y}, pg{goal.x, goal.y};
+  // Intersections are mapped like passages until the potential-map search exists.
+  r.plan_case = classify(map, ps, pg);
+  if (dist(ps, pg) == 0) {
+    r.status = PlanStatus::kOk;
+    r.path.push_back({ps.x, ps.y, start.theta, kNoLane});
+    r.timing.total_us = us_since(t0);
+    return r;
+  }
+  const std::vector<Candidate> S = map_point(map, options_, ps, End::kStart);
+  const std::vector<Candidate> G = map_point(map, options_, pg, End::kGoal);
+  r.timing.mapping_us = us_since(t0);
+  if (S.empty())
+    return fail(std::move(r), PlanStatus::kStartNotMappable,
+                fmt_point("start", start) + ": no obstacle-free cut to a usable lane", t0);
+  if (G.empty())
+    return fail(std::move(r), PlanStatus::kGoalNotMappable,
+                fmt_point("goal", goal) + ": no obstacle-free cut from a usable lane", t0);
+
+  const auto t1 = Clock::now();
+  const Route route = search(map, options_, S, G);
+  r.timing.search_us = us_since(t1);
+  if (!route.found)
+    return fail(std::move(r), PlanStatus::kNoPath,
+                "goal is not reachable from start on the road network", t0);
+
+  const auto t2 = Clock::now();
+  const Candidate& cs = S[route.start];
+  const Candidate& cg = G[route.goal];
+  std::vector<Piece> pieces;
+  pieces.push_back({ps, cs.match, kNoLane});
+  r.start_cut = {ps, cs.match};
+  r.goal_cut = {cg.match, pg};
+  if (route.vertices.empty()) {
+    pieces.push_back({cs.match, cg.match, cs.lane});
+    r.lanes.push_back(cs.lane);
+  } else {
+    // Vertices alternate end(a) -> start(b) (gap) -> end(b) (lane b) ... -> start(goal lane).
+    pieces.push_back({cs.match, map.lane(cs.lane).end, cs.lane});
+    r.lanes.push_back(cs.lane);
+    for (std::size_t k = 1; k < route.vertices.size(); ++k) {
+      const GraphVertex u = route.vertices[k - 1], v = route.vertices[k];
+      const Lane& lv = map.lane(detail::lane_of(v));
+      const Lane& lu = map.lane(detail::lane_of(u));
+      if (detail::is_end_vertex(v)) {
+        pieces.push_back({lv.start, lv.end, lv.index});
+        r.lanes.push_back(lv.index);
+      } else {
+        pieces.push_back({lu.end, lv.start, lv.index});  // connection gap
+      }
+    }
+    pieces.push_back({map.lane(cg.lane).start, cg.match, cg.lane});
+    if (r.lanes.back() != cg.lane) r.lanes.push_back(cg.lane);
+  }
+  pieces.push_back({cg.match, pg, kNoLane});
+  densify(pieces, options_.spacing, start.theta, r.path);
+  r.length = 0;
+  for (const Piece& pc : pieces) r.length += dist(pc.a, pc.b);
+  r.status = PlanStatus::kOk;
+  r.timing.path_us = us_since(t2);
+  r.timing.total_us = us_since(t0);
+  return r;
+}
+
+}  // namespace laneplan

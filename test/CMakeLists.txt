@@ -2,6 +2,9 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 # One executable for all unit tests keeps link time low on 2 cores.
 file(GLOB LANEPLAN_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+if(NOT LANEPLAN_TEST_SOURCES)
+  return()
+endif()
 add_executable(laneplan_tests ${LANEPLAN_TEST_SOURCES})
 target_link_libraries(laneplan_tests PRIVATE laneplan::laneplan GTest::gtest GTest::gtest_main
                                              nlohmann_json::nlohmann_json)

@@ -1,1 +1,349 @@
-int main() { return 0; }
+// laneplan: the command-line tool.
+//
+//   laneplan plan MAP.yaml --start X,Y[,THETA] --goal X,Y[,THETA]
+//                [--format json|geojson|csv] [-o FILE] [--svg FILE] [--repeat N]
+//   laneplan validate MAP.yaml
+//   laneplan info MAP.yaml [--json]
+//
+// Exit codes (a contract scripts rely on): 0 path found / map valid, 1 no path,
+// 2 bad map, bad arguments or a file that cannot be read or written. Every
+// failure is reported on stderr as "laneplan: ..." naming the file; nothing
+// escapes main as an exception.
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "laneplan/error.hpp"
+#include "laneplan/io.hpp"
+#include "laneplan/map.hpp"
+#include "laneplan/metrics.hpp"
+#include "laneplan/output.hpp"
+#include "laneplan/planner.hpp"
+#include "laneplan/validate.hpp"
+
+namespace {
+
+constexpr int kExitOk = 0;
+constexpr int kExitNoPath = 1;
+constexpr int kExitBad = 2;
+
+// More runs than this is a typo, not a benchmark: even at 1 ms a query it would
+// take minutes.
+constexpr int kMaxRepeat = 100000;
+
+/// A bad argument or an unusable file: exit 2 with the message.
+class CliError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+using Clock = std::chrono::steady_clock;
+
+double ms_since(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+// --- arguments -------------------------------------------------------------------------
+
+/// Parses "X,Y" or "X,Y,THETA" (finite numbers, nothing else).
+laneplan::Pose2 parse_pose(const std::string& option, const std::string& text) {
+  std::vector<double> values;
+  std::stringstream in(text);
+  std::string token;
+  bool ok = !text.empty() && text.back() != ',';
+  while (ok && std::getline(in, token, ',')) {
+    const char* begin = token.c_str();
+    char* end = nullptr;
+    errno = 0;
+    const double v = std::strtod(begin, &end);
+    // strtod skips leading blanks; trailing ones (or anything else) are refused.
+    ok = end != begin && *end == '\0' && errno != ERANGE && std::isfinite(v);
+    values.push_back(v);
+  }
+  if (!ok || values.size() < 2 || values.size() > 3) {
+    throw CliError(option + " \"" + text +
+                   "\": expected X,Y or X,Y,THETA (2 or 3 finite numbers separated by commas)");
+  }
+  return {values[0], values[1], values.size() == 3 ? values[2] : 0.0};
+}
+
+// --- files -----------------------------------------------------------------------------
+
+/// Fails early, with the file named, for a path that cannot be read: the
+/// loaders would say so too, but this gives one message for every subcommand.
+void check_readable(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    throw CliError("cannot read " + path + ": it is a directory");
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw CliError("cannot read " + path + ": " + std::strerror(errno));
+}
+
+/// Writes text to path, or to stdout when path is empty.
+void write_output(const std::string& path, const std::string& text) {
+  if (path.empty()) {
+    std::cout << text << std::flush;
+    return;
+  }
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  if (!out) throw CliError("cannot write " + path + ": " + std::strerror(errno));
+  out << text;
+  out.flush();
+  if (!out) throw CliError("cannot write " + path + ": " + std::strerror(errno));
+}
+
+struct LoadedMap {
+  std::shared_ptr<const laneplan::Map> map;
+  double build_ms = 0.0;  ///< Map::build alone, files excluded
+};
+
+LoadedMap load(const std::string& path) {
+  check_readable(path);
+  laneplan::MapData data = laneplan::io::load_map(path);
+  const auto t0 = Clock::now();
+  LoadedMap loaded;
+  loaded.map = laneplan::Map::build(std::move(data));
+  loaded.build_ms = ms_since(t0);
+  return loaded;
+}
+
+double peak_memory_mb() {
+  rusage usage{};
+  if (getrusage(RUSAGE_SELF, &usage) != 0) return 0.0;
+  return static_cast<double>(usage.ru_maxrss) / 1024.0;  // Linux: kilobytes
+}
+
+// --- plan ------------------------------------------------------------------------------
+
+struct PlanArgs {
+  std::string map;
+  std::string start, goal;
+  std::string format = "json";
+  std::string output;
+  std::string svg;
+  int repeat = 1;
+};
+
+laneplan::RunTimes summarise(std::vector<double> us) {
+  laneplan::RunTimes t;
+  t.runs = static_cast<int>(us.size());
+  if (us.empty()) return t;
+  std::sort(us.begin(), us.end());
+  const std::size_t n = us.size();
+  t.min = us.front();
+  t.max = us.back();
+  t.median = n % 2 == 1 ? us[n / 2] : 0.5 * (us[n / 2 - 1] + us[n / 2]);
+  return t;
+}
+
+std::string format_result(const std::string& format, const laneplan::Map& map,
+                          const laneplan::PlanResult& result, const laneplan::RunTimes& times) {
+  if (format == "csv") return laneplan::plan_to_csv(map, result);
+  const laneplan::PathMetrics metrics = laneplan::compute_metrics(map, result.path);
+  if (format == "geojson") return laneplan::plan_to_geojson(map, result, metrics);
+  return laneplan::plan_to_json(result, metrics, times);
+}
+
+int run_plan(const PlanArgs& args) {
+  const laneplan::Pose2 start = parse_pose("--start", args.start);
+  const laneplan::Pose2 goal = parse_pose("--goal", args.goal);
+  const LoadedMap loaded = load(args.map);
+  const laneplan::Planner planner(loaded.map);
+
+  // Only plan() is timed: loading and building the map are excluded.
+  std::vector<double> us;
+  us.reserve(args.repeat);
+  laneplan::PlanResult result;
+  for (int i = 0; i < args.repeat; ++i) {
+    const auto t0 = Clock::now();
+    result = planner.plan(start, goal);
+    us.push_back(1000.0 * ms_since(t0));
+  }
+  const laneplan::RunTimes times = summarise(std::move(us));
+
+  write_output(args.output, format_result(args.format, *loaded.map, result, times));
+  if (!args.svg.empty()) write_output(args.svg, laneplan::render_svg(*loaded.map, &result));
+  if (result.ok()) return kExitOk;
+  std::cerr << "laneplan: no path: " << laneplan::to_string(result.status)
+            << (result.message.empty() ? "" : ": " + result.message) << "\n";
+  return kExitNoPath;
+}
+
+// --- validate --------------------------------------------------------------------------
+
+int run_validate(const std::string& path) {
+  check_readable(path);
+  const laneplan::io::Diagnostics diagnostics = laneplan::validate_map(path);
+  std::size_t errors = 0, warnings = 0;
+  for (const laneplan::io::Diagnostic& d : diagnostics) {
+    std::cout << d.format() << "\n";
+    (d.severity == laneplan::io::Severity::kError ? errors : warnings) += 1;
+  }
+  std::cout << std::flush;
+  std::cerr << errors << " errors, " << warnings << " warnings\n";
+  return errors == 0 ? kExitOk : kExitBad;
+}
+
+// --- info ------------------------------------------------------------------------------
+
+nlohmann::ordered_json info_json(const std::string& path, const LoadedMap& loaded,
+                                 double memory_mb) {
+  const laneplan::MapStats& s = loaded.map->stats();
+  const laneplan::Bounds2 b = s.bounds;
+  nlohmann::ordered_json j;
+  j["map"] = path;
+  j["name"] = loaded.map->data().name;
+  j["areas"] = {{"total", s.passages + s.intersections + s.parkings + s.obstacles},
+                {"passage", s.passages},
+                {"intersection", s.intersections},
+                {"parking", s.parkings},
+                {"obstacle", s.obstacles}};
+  j["lane_features"] = s.lane_features;
+  j["lanes"] = s.lanes;
+  j["connections"] = s.connections;
+  j["reverse_pairs"] = s.reverse_pairs;
+  j["closed_lanes"] = s.closed_lanes;
+  j["blocked_lanes"] = s.blocked_lanes;
+  j["build_ms"] = loaded.build_ms;
+  if (b.empty()) {
+    j["bounds"] = nullptr;
+  } else {
+    j["bounds"] = {{"min_x", b.min_x}, {"min_y", b.min_y}, {"max_x", b.max_x}, {"max_y", b.max_y}};
+  }
+  j["grid"] = {{"width", s.grid_width}, {"height", s.grid_height},
+               {"resolution", s.grid_resolution}};
+  j["peak_memory_mb"] = memory_mb;
+  return j;
+}
+
+std::string info_text(const std::string& path, const LoadedMap& loaded, double memory_mb) {
+  const laneplan::MapStats& s = loaded.map->stats();
+  const laneplan::Bounds2 b = s.bounds;
+  char buf[512];
+  std::string out;
+  auto line = [&](const char* fmt, auto... values) {
+    std::snprintf(buf, sizeof buf, fmt, values...);
+    out += buf;
+  };
+  line("map:             %s (%s)\n", loaded.map->data().name.c_str(), path.c_str());
+  line("areas:           %zu (passage %zu, intersection %zu, parking %zu, obstacle %zu)\n",
+       s.passages + s.intersections + s.parkings + s.obstacles, s.passages, s.intersections,
+       s.parkings, s.obstacles);
+  line("lane features:   %zu\n", s.lane_features);
+  line("lanes:           %zu (two-node)\n", s.lanes);
+  line("connections:     %zu\n", s.connections);
+  line("reverse pairs:   %zu\n", s.reverse_pairs);
+  line("closed lanes:    %zu\n", s.closed_lanes);
+  line("blocked lanes:   %zu\n", s.blocked_lanes);
+  line("build time:      %.1f ms\n", loaded.build_ms);
+  if (b.empty()) {
+    line("bounds:          (empty)\n");
+  } else {
+    line("bounds:          [%g, %g] - [%g, %g] m (%g x %g m)\n", b.min_x, b.min_y, b.max_x,
+         b.max_y, b.max_x - b.min_x, b.max_y - b.min_y);
+  }
+  line("static layer:    %d x %d cells at %g m\n", s.grid_width, s.grid_height,
+       s.grid_resolution);
+  line("peak memory:     %.1f MB\n", memory_mb);
+  return out;
+}
+
+int run_info(const std::string& path, bool json) {
+  const LoadedMap loaded = load(path);
+  const double memory_mb = peak_memory_mb();
+  write_output("", json ? info_json(path, loaded, memory_mb).dump(2) + "\n"
+                        : info_text(path, loaded, memory_mb));
+  return kExitOk;
+}
+
+// --- command line ----------------------------------------------------------------------
+
+constexpr const char* kExitCodes =
+    "Exit codes: 0 path found / map valid, 1 no path, 2 bad map, bad arguments or a file "
+    "that cannot be read or written.";
+
+int run(int argc, char** argv) {
+  CLI::App app{"laneplan: global path planning on a unidirectional road network.", "laneplan"};
+  app.footer(kExitCodes);
+  app.require_subcommand(0, 1);
+
+  PlanArgs plan;
+  CLI::App* plan_cmd = app.add_subcommand("plan", "Plan a path from --start to --goal on a map.");
+  plan_cmd->add_option("map", plan.map, "Map manifest (YAML)")->required();
+  plan_cmd->add_option("--start", plan.start, "Start X,Y[,THETA] (metres, radians)")->required();
+  plan_cmd->add_option("--goal", plan.goal, "Goal X,Y[,THETA] (metres, radians)")->required();
+  plan_cmd->add_option("--format", plan.format, "Output format (default json)")
+      ->check(CLI::IsMember({"json", "geojson", "csv"}));
+  plan_cmd->add_option("-o,--output", plan.output, "Write the output to FILE instead of stdout");
+  plan_cmd->add_option("--svg", plan.svg, "Also draw the map and the path to FILE (SVG)");
+  plan_cmd->add_option("--repeat", plan.repeat, "Plan N times and report the times (default 1)")
+      ->check(CLI::Range(1, kMaxRepeat));
+  plan_cmd->footer(kExitCodes);
+
+  std::string validate_map;
+  CLI::App* validate_cmd =
+      app.add_subcommand("validate", "List every error and warning of a map, one per line.");
+  validate_cmd->add_option("map", validate_map, "Map manifest (YAML)")->required();
+  validate_cmd->footer(kExitCodes);
+
+  std::string info_map;
+  bool info_as_json = false;
+  CLI::App* info_cmd = app.add_subcommand("info", "Counts, bounds, build time and memory of a map.");
+  info_cmd->add_option("map", info_map, "Map manifest (YAML)")->required();
+  info_cmd->add_flag("--json", info_as_json, "Print a JSON object");
+  info_cmd->footer(kExitCodes);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "laneplan: " << e.what() << "\nRun with --help for more information.\n";
+    return kExitBad;
+  }
+
+  if (*plan_cmd) return run_plan(plan);
+  if (*validate_cmd) return run_validate(validate_map);
+  if (*info_cmd) return run_info(info_map, info_as_json);
+  std::cerr << app.help();
+  return kExitBad;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const CliError& e) {
+    std::cerr << "laneplan: " << e.what() << "\n";
+  } catch (const laneplan::MapError& e) {
+    std::cerr << "laneplan: bad map: " << e.what() << "\n";
+  } catch (const laneplan::Error& e) {
+    std::cerr << "laneplan: " << e.what() << "\n";
+  } catch (const std::exception& e) {
+    std::cerr << "laneplan: error: " << e.what() << "\n";
+  } catch (...) {
+    std::cerr << "laneplan: unknown error\n";
+  }
+  return kExitBad;
+}

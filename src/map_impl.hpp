@@ -1,0 +1,23 @@
+// Map::Impl: what a built Map holds. Included by the planner and metrics; the
+// CGAL types stay behind SemanticMap and RoadNetwork.
+#pragma once
+
+#include <memory>
+
+#include "laneplan/map.hpp"
+#include "road_network.hpp"
+#include "semantic_map.hpp"
+#include "static_layer.hpp"
+
+namespace laneplan {
+
+struct Map::Impl {
+  MapData data;
+  MapOptions options;
+  MapStats stats;
+  detail::StaticLayer static_layer;
+  std::unique_ptr<detail::SemanticMap> semantic;
+  std::unique_ptr<detail::RoadNetwork> network;
+};
+
+}  // namespace laneplan
