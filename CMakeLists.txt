@@ -50,6 +50,7 @@ add_library(laneplan
   src/output_json.cpp
   src/output_svg.cpp
   src/validate.cpp
+  src/sampling.cpp
 )
 add_library(laneplan::laneplan ALIAS laneplan)
 target_include_directories(laneplan

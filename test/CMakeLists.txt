@@ -1,7 +1,13 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 # One executable for all unit tests keeps link time low on 2 cores.
-file(GLOB LANEPLAN_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+# LANEPLAN_TEST_GLOBS narrows the set while developing (e.g. "planner_test.cpp").
+set(LANEPLAN_TEST_GLOBS "*_test.cpp" CACHE STRING "Unit test files to build (globs)")
+set(_globs)
+foreach(g ${LANEPLAN_TEST_GLOBS})
+  list(APPEND _globs ${CMAKE_CURRENT_SOURCE_DIR}/${g})
+endforeach()
+file(GLOB LANEPLAN_TEST_SOURCES CONFIGURE_DEPENDS ${_globs})
 if(NOT LANEPLAN_TEST_SOURCES)
   return()
 endif()

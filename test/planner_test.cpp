@@ -1,0 +1,305 @@
+// Case 1 planning on hand-drawn maps: the mapping rules of Sec. III-B, the
+// exact searches, and the failures that are statuses.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "laneplan/error.hpp"
+#include "laneplan/metrics.hpp"
+#include "laneplan/planner.hpp"
+#include "test_maps.hpp"
+
+namespace laneplan {
+namespace {
+
+using test::area;
+using test::build;
+using test::finish;
+using test::find_lane;
+using test::lane;
+using test::rect;
+
+const double kR2 = std::sqrt(2.0);
+
+double polyline_length(const Path& p) {
+  double l = 0;
+  for (std::size_t i = 1; i < p.size(); ++i) l += std::hypot(p[i].x - p[i - 1].x, p[i].y - p[i - 1].y);
+  return l;
+}
+
+void expect_endpoints(const PlanResult& r, Pose2 s, Pose2 g) {
+  ASSERT_FALSE(r.path.empty());
+  EXPECT_DOUBLE_EQ(r.path.front().x, s.x);
+  EXPECT_DOUBLE_EQ(r.path.front().y, s.y);
+  EXPECT_DOUBLE_EQ(r.path.back().x, g.x);
+  EXPECT_DOUBLE_EQ(r.path.back().y, g.y);
+}
+
+PlanResult plan(std::shared_ptr<const Map> map, Pose2 s, Pose2 g, SearchMode mode = SearchMode::kMultiSource) {
+  PlannerOptions o;
+  o.mode = mode;
+  return Planner(std::move(map), o).plan(s, g);
+}
+
+// On the loop map (see test_maps.hpp) without reverse lanes, a goal behind the
+// start on the same lane makes the robot go round the whole loop.
+TEST(Planner, GoalBehindStartGoesRound) {
+  MapOptions o;
+  o.reverse_distance = 1;  // no reverse pairs: the loop's sides are 6 m apart
+  auto map = build(test::loop_map(), o);
+  ASSERT_EQ(map->stats().reverse_pairs, 0u);
+  const Pose2 s{12, 2.5, 0}, g{8, 2.5, 0};
+  const PlanResult r = plan(map, s, g);
+  ASSERT_TRUE(r.ok()) << r.message;
+  // 0.5 cut + 5 + 4 corners of sqrt2 + 4 + 14 + 4 + 5 + 0.5 cut
+  const double expected = 0.5 + 5 + 4 * kR2 + 4 + 14 + 4 + 5 + 0.5;
+  EXPECT_NEAR(r.length, expected, 1e-9);
+  EXPECT_NEAR(polyline_length(r.path), expected, 1e-9);
+  expect_endpoints(r, s, g);
+  EXPECT_EQ(r.plan_case, PlanCase::kCase1);
+}
+
+// With reverse lanes the start and goal also map onto the opposite lane, so the
+// same query cuts across the road instead (paper Fig. 1(b)).
+TEST(Planner, GoalBehindStartUsesReverseLane) {
+  auto map = build(test::loop_map());
+  const Pose2 s{12, 2.5, 0}, g{8, 2.5, 0};
+  const PlanResult r = plan(map, s, g);
+  ASSERT_TRUE(r.ok()) << r.message;
+  EXPECT_NEAR(r.length, 5.5 + 4 + 5.5, 1e-9);
+  ASSERT_EQ(r.start_cut.size(), 2u);
+  EXPECT_DOUBLE_EQ(r.start_cut[1].x, 12);
+  EXPECT_DOUBLE_EQ(r.start_cut[1].y, 8);
+}
+
+TEST(Planner, GoalAheadOnSameLaneGoesStraight) {
+  auto map = build(test::loop_map());
+  const Pose2 s{11, 2.3, 0}, g{16, 1.6, 0};
+  const PlanResult r = plan(map, s, g);
+  ASSERT_TRUE(r.ok()) << r.message;
+  EXPECT_NEAR(r.length, 0.3 + 5 + 0.4, 1e-9);
+  ASSERT_EQ(r.lanes.size(), 1u);
+  // Every point between the cuts lies on y = 2 heading east.
+  for (const PathPoint& p : r.path) {
+    if (p.lane == kNoLane) continue;
+    EXPECT_NEAR(p.y, 2.0, 1e-12);
+    EXPECT_NEAR(p.theta, 0.0, 1e-12);
+  }
+  // Spacing: no step longer than 0.1 m.
+  for (std::size_t i = 1; i < r.path.size(); ++i)
+    EXPECT_LE(std::hypot(r.path[i].x - r.path[i - 1].x, r.path[i].y - r.path[i - 1].y), 0.1 + 1e-12);
+}
+
+TEST(Planner, GoalAheadAcrossPieces) {
+  auto map = build(test::loop_map());
+  // Start on the bottom lane, goal on the right side: along the chamfer.
+  const Pose2 s{15, 2, 0}, g{18, 5, 0};
+  const PlanResult r = plan(map, s, g);
+  ASSERT_TRUE(r.ok()) << r.message;
+  EXPECT_NEAR(r.length, 2 + kR2 + 2, 1e-9);
+}
+
+TEST(Planner, StartEqualsGoal) {
+  auto map = build(test::loop_map());
+  const Pose2 p{6, 4, 1.0};
+  const PlanResult r = plan(map, p, p);
+  ASSERT_TRUE(r.ok()) << r.message;
+  ASSERT_EQ(r.path.size(), 1u);
+  EXPECT_EQ(r.length, 0.0);
+  EXPECT_DOUBLE_EQ(r.path[0].theta, 1.0);
+}
+
+// A start exactly on a lane node: t = 1 on the piece before it maps to the
+// successor's start (the same point, a zero-length cut); t = 0 on the piece after
+// it maps to its start. Either way the cut has length 0.
+TEST(Planner, StartAndGoalOnLaneNodes) {
+  MapOptions no_reverse;
+  no_reverse.reverse_distance = 1;
+  auto map = build(test::loop_map(), no_reverse);
+  const Pose2 s{17, 2, 0}, g{3, 8, 0};
+  const PlanResult r = plan(map, s, g);
+  ASSERT_TRUE(r.ok()) << r.message;
+  EXPECT_NEAR(r.length, kR2 + 4 + kR2 + 14, 1e-9);
+  EXPECT_DOUBLE_EQ(r.start_cut[1].x, 17);
+  EXPECT_DOUBLE_EQ(r.start_cut[1].y, 2);
+  // With reverse lanes the node maps onto the top lane too: a 6 m cut, then 14 m.
+  auto with_reverse = build(test::loop_map());
+  EXPECT_NEAR(plan(with_reverse, s, g).length, 6 + 14, 1e-9);
+  for (auto mode : {SearchMode::kBranchAndBound, SearchMode::kBruteForce})
+    EXPECT_NEAR(plan(map, s, g, mode).length, r.length, 1e-9);
+}
+
+//  Mapping rule "before the lane start": p_s behind lane A's start maps to A's
+//  start; "past the end": the goal past A's end maps to A's end.
+//    (-2,1) s        A: (0,0) -----------> (10,0)        g (12,1)
+TEST(Planner, MappingBeforeStartAndPastEnd) {
+  MapData d;
+  d.areas.push_back(area(AreaKind::kPassage, "P", rect(-5, -3, 15, 3)));
+  d.lanes.push_back(lane("A", {{0, 0}, {10, 0}}));
+  auto map = build(finish(d));
+  const Pose2 s{-2, 1, 0}, g{12, 1, 0};
+  const PlanResult r = plan(map, s, g);
+  ASSERT_TRUE(r.ok()) << r.message;
+  EXPECT_NEAR(r.length, std::sqrt(5.0) + 10 + std::sqrt(5.0), 1e-9);
+  EXPECT_DOUBLE_EQ(r.start_cut[1].x, 0);
+  EXPECT_DOUBLE_EQ(r.goal_cut[0].x, 10);
+}
+
+//  Mapping rule "past the end" for a start: successors' start nodes.
+//  Goal "before the start": predecessors' end nodes (DESIGN.md §3).
+//            s (4.1,1)
+//    A: (0,0) --> (4,0)   B: (4.4,0) ------------> (20,0)
+//                  g2 (4.25,-1.5)
+TEST(Planner, MappingPastEndUsesSuccessorStart) {
+  MapData d;
+  d.areas.push_back(area(AreaKind::kPassage, "P", rect(-5, -3, 25, 3)));
+  d.lanes.push_back(lane("A", {{0, 0}, {4, 0}}));
+  d.lanes.push_back(lane("B", {{4.4, 0}, {20, 0}}));
+  auto map = build(finish(d));
+  ASSERT_EQ(map->successors(0), std::vector<LaneIndex>{1});
+  // (4.1, 1) is closest to A (distance to A's end sqrt(0.01+1) < 1.077 to B's start).
+  const Pose2 s{4.1, 1, 0}, g{15, 0.5, 0};
+  const PlanResult r = plan(map, s, g);
+  ASSERT_TRUE(r.ok()) << r.message;
+  EXPECT_DOUBLE_EQ(r.start_cut[1].x, 4.4);  // B's start, not A's end
+  EXPECT_NEAR(r.length, std::hypot(0.3, 1.0) + 10.6 + 0.5, 1e-9);
+  // Goal behind B's start (closest to B, t < 0) maps to its predecessor A's end.
+  const Pose2 s2{1, 0.5, 0}, g2{4.25, -1.5, 0};
+  ASSERT_EQ(map->closest_lanes({g2.x, g2.y})[0].lane, 1) << "test geometry: B must be closest";
+  const PlanResult r2 = plan(map, s2, g2);
+  ASSERT_TRUE(r2.ok()) << r2.message;
+  EXPECT_DOUBLE_EQ(r2.goal_cut[0].x, 4.0);
+  EXPECT_NEAR(r2.length, 0.5 + 3 + std::hypot(0.25, 1.5), 1e-9);
+}
+
+//  Parking area beside the passage: start in the parking area maps to the lane.
+//    +-------------+  y=6   parking K
+//    |   s (5,5)   |
+//    +-------------+  y=4
+//    | A: (0,2) --> (10,2) |  passage
+//    +---------------------+ y=0
+TEST(Planner, StartInParkingArea) {
+  MapData d;
+  d.areas.push_back(area(AreaKind::kPassage, "P", rect(-1, 0, 11, 4)));
+  d.areas.push_back(area(AreaKind::kParking, "K", rect(-1, 4, 11, 6)));
+  d.lanes.push_back(lane("A", {{0, 2}, {10, 2}}));
+  auto map = build(finish(d));
+  ASSERT_EQ(map->locate({5, 5})->kind, AreaKind::kParking);
+  const PlanResult r = plan(map, {5, 5, 0}, {9, 1, 0});
+  ASSERT_TRUE(r.ok()) << r.message;
+  EXPECT_NEAR(r.length, 3 + 4 + 1, 1e-9);
+  EXPECT_EQ(r.plan_case, PlanCase::kCase1);
+}
+
+//  A dead-end lane: the goal past its end maps to its end node; a start past its
+//  end (no successor) has no candidate on it, and no other lane: not mappable.
+TEST(Planner, DeadEndLane) {
+  MapData d;
+  d.areas.push_back(area(AreaKind::kPassage, "P", rect(-5, -3, 15, 3)));
+  d.lanes.push_back(lane("A", {{0, 0}, {10, 0}}));
+  auto map = build(finish(d));
+  const PlanResult ok = plan(map, {2, 1, 0}, {12, 0, 0});
+  ASSERT_TRUE(ok.ok()) << ok.message;
+  EXPECT_NEAR(ok.length, 1 + 8 + 2, 1e-9);
+  const PlanResult bad = plan(map, {12, 0, 0}, {2, 1, 0});
+  EXPECT_EQ(bad.status, PlanStatus::kStartNotMappable);
+  EXPECT_TRUE(bad.path.empty());
+  EXPECT_FALSE(bad.message.empty());
+}
+
+TEST(Planner, OutsideMapAndInObstacleAreStatuses) {
+  MapData d;
+  d.areas.push_back(area(AreaKind::kPassage, "P", rect(0, 0, 20, 10)));
+  d.areas.push_back(area(AreaKind::kObstacle, "pillar", rect(9, 4, 11, 6)));
+  d.lanes.push_back(lane("A", {{1, 2}, {19, 2}}));
+  auto map = build(finish(d));
+  EXPECT_EQ(plan(map, {-50, 2, 0}, {5, 2, 0}).status, PlanStatus::kStartOutsideMap);
+  EXPECT_EQ(plan(map, {5, 2, 0}, {500, 2, 0}).status, PlanStatus::kGoalOutsideMap);
+  EXPECT_EQ(plan(map, {10, 5, 0}, {5, 2, 0}).status, PlanStatus::kStartInObstacle);
+  // Within robot_radius (0.35 m) of the pillar: inflated.
+  EXPECT_EQ(plan(map, {5, 2, 0}, {11.2, 5, 0}).status, PlanStatus::kGoalInObstacle);
+  EXPECT_EQ(plan(map, {NAN, 2, 0}, {5, 2, 0}).status, PlanStatus::kStartOutsideMap);
+  // Outside the passage but on the grid: the union of areas is the free space.
+  const PlanResult r = plan(map, {5, 2, 0}, {5, 10.2, 0});
+  EXPECT_NE(r.status, PlanStatus::kOk);
+}
+
+//  Two disconnected lanes: no path, as a status.
+//    A: (0,0) --> (10,0)        B: (10,5) --> (0,5)  (too far apart for reverse)
+TEST(Planner, NotConnectedIsNoPath) {
+  MapData d;
+  d.areas.push_back(area(AreaKind::kPassage, "P", rect(-2, -2, 12, 16)));
+  d.lanes.push_back(lane("A", {{0, 0}, {10, 0}}));
+  d.lanes.push_back(lane("B", {{10, 14}, {0, 14}}));
+  auto map = build(finish(d));
+  const PlanResult r = plan(map, {5, 0.5, 0}, {5, 13.5, 0});
+  EXPECT_EQ(r.status, PlanStatus::kNoPath);
+  EXPECT_TRUE(r.path.empty());
+  EXPECT_NE(r.message.find("not reachable"), std::string::npos);
+}
+
+//  A cut that crosses an obstacle is not a candidate: the start's closest lane
+//  A lies behind a wall, so the planner widens Psi to the next lanes.
+//    B: (0,6) ------------> (20,6)
+//        s (10,3.9)
+//    ===== wall y in [3.2, 3.6] =====
+//    A: (0,2.9) -----------> (20,2.9)
+TEST(Planner, CutThroughObstacleIsNotACandidate) {
+  MapData d;
+  d.areas.push_back(area(AreaKind::kPassage, "P", rect(-1, 0, 21, 8)));
+  d.areas.push_back(area(AreaKind::kObstacle, "wall", rect(-1, 3.2, 21, 3.6)));
+  d.lanes.push_back(lane("A", {{0, 2.4}, {20, 2.4}}));
+  d.lanes.push_back(lane("B", {{0, 6}, {20, 6}}));
+  MapOptions o;
+  o.robot_radius = 0.2;
+  auto map = build(finish(d), o);
+  ASSERT_EQ(map->lane(map->closest_lanes({10, 3.9})[0].lane).name, "A:0");
+  const PlanResult r = plan(map, {10, 3.9, 0}, {15, 5.5, 0});
+  ASSERT_TRUE(r.ok()) << r.message;
+  EXPECT_NEAR(r.length, 2.1 + 5 + 0.5, 1e-9);
+  for (const PathPoint& p : r.path) EXPECT_EQ(map->static_cell({p.x, p.y}), kFree);
+}
+
+TEST(Planner, SearchModesAgree) {
+  auto map = build(test::loop_map());
+  const Pose2 queries[][2] = {{{12, 2.5, 0}, {8, 2.5, 0}},  {{3, 4, 0}, {17, 6, 0}},
+                              {{15, 9, 0}, {16, 1, 0}},     {{10, 5, 0}, {10, 5.01, 0}},
+                              {{1, 1, 0}, {19, 9, 0}},      {{17, 2, 0}, {3, 8, 0}}};
+  for (const auto& q : queries) {
+    const double a = plan(map, q[0], q[1], SearchMode::kMultiSource).length;
+    const double b = plan(map, q[0], q[1], SearchMode::kBranchAndBound).length;
+    const double c = plan(map, q[0], q[1], SearchMode::kBruteForce).length;
+    EXPECT_NEAR(a, c, 1e-9);
+    EXPECT_NEAR(b, c, 1e-9);
+  }
+}
+
+TEST(Planner, PathPointsCarryHeadingAndLane) {
+  auto map = build(test::loop_map());
+  const PlanResult r = plan(map, {15, 9, 0}, {16, 1, 0});
+  ASSERT_TRUE(r.ok());
+  EXPECT_EQ(r.path.front().lane, kNoLane);  // on the start cut
+  bool on_lane = false;
+  for (std::size_t i = 0; i + 1 < r.path.size(); ++i) {
+    const PathPoint& p = r.path[i];
+    const PathPoint& q = r.path[i + 1];
+    EXPECT_NEAR(p.theta, std::atan2(q.y - p.y, q.x - p.x), 1e-9);
+    if (p.lane != kNoLane) {
+      on_lane = true;
+      // Along a lane, the heading is the lane's (the loop has no connection gaps).
+      EXPECT_LT(angle_difference(p.theta, map->lane(p.lane).heading), 1e-9);
+    }
+  }
+  EXPECT_TRUE(on_lane);
+}
+
+TEST(Planner, BadOptionsThrowUsageError) {
+  auto map = build(test::loop_map());
+  PlannerOptions o;
+  o.spacing = 0;
+  EXPECT_THROW(Planner(map, o), UsageError);
+  EXPECT_THROW(Planner(nullptr), UsageError);
+}
+
+}  // namespace
+}  // namespace laneplan

@@ -1,0 +1,75 @@
+// Small hand-drawn maps for unit tests, built in code.
+#pragma once
+
+#include <initializer_list>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "laneplan/map.hpp"
+#include "laneplan/map_data.hpp"
+
+namespace laneplan::test {
+
+inline PolygonData rect(double x0, double y0, double x1, double y1) {
+  return PolygonData{{{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}, {}};
+}
+
+inline AreaData area(AreaKind kind, std::string id, PolygonData poly) {
+  AreaData a;
+  a.kind = kind;
+  a.id = std::move(id);
+  a.polygons.push_back(std::move(poly));
+  return a;
+}
+
+inline LaneData lane(std::string id, std::initializer_list<Point2> pts, bool closed = false) {
+  LaneData l;
+  l.id = std::move(id);
+  l.points = pts;
+  l.closed = closed;
+  return l;
+}
+
+/// Numbers features in order (feature_index) and names the file "test.geojson".
+inline MapData finish(MapData d) {
+  long i = 0;
+  for (auto& a : d.areas) a.feature_index = i++;
+  for (auto& l : d.lanes) l.feature_index = i++;
+  d.semantic_file = "test.geojson";
+  return d;
+}
+
+/// A loop road in one passage of 20 m x 10 m, with chamfered corners.
+///
+///   y=10 +--------------------------------------+
+///        |    (3,8) <---------------- (17,8)    |
+///        |  (2,7)/                       \(18,7) |
+///        |     |                           ^     |
+///        |     v                           |     |
+///        |  (2,3)\                       /(18,3) |
+///        |    (3,2) ---->(10,2)-----> (17,2)    |
+///   y=0  +--------------------------------------+
+///        x=0                                  x=20
+///
+/// One lane feature "loop" from (10,2) round to (10,2), counter-clockwise.
+inline MapData loop_map() {
+  MapData d;
+  d.areas.push_back(area(AreaKind::kPassage, "P", rect(0, 0, 20, 10)));
+  d.lanes.push_back(lane("loop", {{10, 2}, {17, 2}, {18, 3}, {18, 7}, {17, 8}, {3, 8}, {2, 7},
+                                  {2, 3}, {3, 2}, {10, 2}}));
+  return finish(std::move(d));
+}
+
+inline std::shared_ptr<const Map> build(MapData d, MapOptions o = {}) {
+  return Map::build(std::move(d), o);
+}
+
+/// The lane index whose name is `name` ("id:piece"), or kNoLane.
+inline LaneIndex find_lane(const Map& map, const std::string& name) {
+  for (const Lane& l : map.lanes())
+    if (l.name == name) return l.index;
+  return kNoLane;
+}
+
+}  // namespace laneplan::test
