@@ -1,0 +1,66 @@
+// Metrics of DESIGN.md §4 against hand-computed values.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "laneplan/metrics.hpp"
+#include "test_maps.hpp"
+
+namespace laneplan {
+namespace {
+
+using test::area;
+using test::build;
+using test::finish;
+using test::lane;
+using test::rect;
+
+//   B: (10,4) <---------- (0,4)
+//   A: (0,0)  ----------> (10,0)
+std::shared_ptr<const Map> two_way() {
+  MapData d;
+  d.areas.push_back(area(AreaKind::kPassage, "P", rect(-2, -2, 12, 6)));
+  d.lanes.push_back(lane("A", {{0, 0}, {10, 0}}));
+  d.lanes.push_back(lane("B", {{10, 4}, {0, 4}}));
+  return build(finish(d));
+}
+
+TEST(Metrics, HandComputed) {
+  auto map = two_way();
+  // Points at y = 1 heading east (along A), y = 3 heading east (against B).
+  const std::vector<Pose2> path = {{2, 1, 0}, {5, 1, 0}, {5, 3, 0}, {8, 3, 0}};
+  const PathMetrics m = compute_metrics(*map, path);
+  EXPECT_NEAR(m.length, 3 + 2 + 3, 1e-12);
+  EXPECT_NEAR(m.d_e, 1.0, 1e-12);
+  EXPECT_NEAR(m.theta_e, M_PI / 2, 1e-12);  // two points at 0, two at pi
+  EXPECT_EQ(m.points, 4u);
+}
+
+// A point equidistant from A and B (y = 2) takes the smaller angle, whatever the
+// order of the lanes.
+TEST(Metrics, TiesTakeTheSmallestAngle) {
+  auto map = two_way();
+  const PathMetrics m = compute_metrics(*map, std::vector<Pose2>{{5, 2, M_PI}});
+  EXPECT_NEAR(m.d_e, 2.0, 1e-12);
+  EXPECT_NEAR(m.theta_e, 0.0, 1e-12);
+}
+
+TEST(Metrics, AngleDifferenceWraps) {
+  EXPECT_NEAR(angle_difference(3.1, -3.1), 2 * M_PI - 6.2, 1e-12);
+  EXPECT_NEAR(angle_difference(0, 3 * M_PI), M_PI, 1e-12);
+  EXPECT_NEAR(angle_difference(-M_PI / 2, M_PI / 2), M_PI, 1e-12);
+}
+
+TEST(Metrics, EmptyPathAndNoLanes) {
+  auto map = two_way();
+  EXPECT_EQ(compute_metrics(*map, std::vector<Pose2>{}).length, 0.0);
+  MapData d;
+  d.areas.push_back(area(AreaKind::kPassage, "P", rect(0, 0, 1, 1)));
+  auto empty = build(finish(d));
+  const PathMetrics m = compute_metrics(*empty, std::vector<Pose2>{{0.5, 0.5, 0}, {0.6, 0.5, 0}});
+  EXPECT_NEAR(m.length, 0.1, 1e-12);
+  EXPECT_EQ(m.d_e, 0.0);
+}
+
+}  // namespace
+}  // namespace laneplan
