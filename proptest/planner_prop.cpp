@@ -1,0 +1,348 @@
+// Properties of Case 1 planning on random generated garages, with random start
+// and goal in passages and parking areas (issue: core library, "Tests").
+//
+// RapidCheck prints the failing spec and query seed; keep each one in
+// kRegressions below so it is checked on every run. Reproduce a RapidCheck run
+// with RC_PARAMS="reproduce=..." as printed.
+#include <gtest/gtest.h>
+#include <rapidcheck/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <queue>
+#include <random>
+#include <sstream>
+
+#include "laneplan/error.hpp"
+#include "laneplan/garage.hpp"
+#include "laneplan/metrics.hpp"
+#include "laneplan/planner.hpp"
+#include "laneplan/sampling.hpp"
+
+namespace laneplan {
+namespace {
+
+constexpr int kQueriesPerGarage = 12;
+
+struct Case {
+  GarageSpec spec;
+  std::uint64_t query_seed = 0;
+};
+
+std::string describe(const Case& c) {
+  std::ostringstream out;
+  out << "GarageSpec{width=" << c.spec.width << ", length=" << c.spec.length
+      << ", long=" << c.spec.long_passages << ", cross=" << c.spec.cross_passages
+      << ", occupancy_resolution=" << c.spec.occupancy_resolution << ", seed=" << c.spec.seed
+      << "} query_seed=" << c.query_seed;
+  return out.str();
+}
+
+rc::Gen<Case> gen_case() {
+  return rc::gen::apply(
+      [](int nlong, int ncross, int wcell, int lcell, int occ, std::uint64_t seed,
+         std::uint64_t qseed) {
+        Case c;
+        c.spec.long_passages = nlong;
+        c.spec.cross_passages = ncross;
+        c.spec.width = nlong * static_cast<double>(wcell);
+        c.spec.length = ncross * static_cast<double>(lcell);
+        c.spec.occupancy_resolution = occ == 0 ? 0.0 : (occ == 1 ? 0.05 : 0.1);
+        c.spec.seed = seed;
+        c.query_seed = qseed;
+        return c;
+      },
+      rc::gen::inRange(2, 5), rc::gen::inRange(2, 4), rc::gen::inRange(17, 26),
+      rc::gen::inRange(20, 45), rc::gen::inRange(0, 3),
+      rc::gen::oneOf(rc::gen::just<std::uint64_t>(0), rc::gen::arbitrary<std::uint64_t>()),
+      rc::gen::arbitrary<std::uint64_t>());
+}
+
+/// Builds the garage, or nullptr when the generator refuses the spec.
+std::shared_ptr<const Map> garage_map(const GarageSpec& spec, MapData* data_out = nullptr) {
+  MapData data;
+  try {
+    data = generate_garage(spec);
+  } catch (const UsageError&) {
+    return nullptr;
+  }
+  if (data_out) *data_out = data;
+  return Map::build(std::move(data));
+}
+
+std::vector<std::pair<Pose2, Pose2>> queries(const Map& map, std::uint64_t seed, int n) {
+  const auto pts = sample_free_points(map, 2 * static_cast<std::size_t>(n), seed);
+  std::vector<std::pair<Pose2, Pose2>> out;
+  for (std::size_t i = 0; i + 1 < pts.size(); i += 2)
+    out.push_back({{pts[i].x, pts[i].y, 0}, {pts[i + 1].x, pts[i + 1].y, 0}});
+  return out;
+}
+
+double seg_dist(const Lane& l, double x, double y) {
+  const double dx = l.end.x - l.start.x, dy = l.end.y - l.start.y;
+  const double len2 = dx * dx + dy * dy;
+  double t = len2 > 0 ? ((x - l.start.x) * dx + (y - l.start.y) * dy) / len2 : 0;
+  t = std::clamp(t, 0.0, 1.0);
+  return std::hypot(x - (l.start.x + t * dx), y - (l.start.y + t * dy));
+}
+
+/// An independent oracle for the optimal Case 1 length: the mapping rules from
+/// the public Map API and a plain O(V^2) Dijkstra over lanes (no Boost.Graph, no
+/// bound). Lane i is "entered" at its start and "left" at its end.
+double oracle_length(const Map& map, Point2 ps, Point2 pg) {
+  const double inf = std::numeric_limits<double>::infinity();
+  if (ps.x == pg.x && ps.y == pg.y) return 0;
+  struct Hit {
+    LaneIndex lane;
+    double t, cut;
+  };
+  auto psi = [&](Point2 p) {
+    std::vector<LaneIndex> out;
+    for (const auto& d : map.closest_lanes(p)) {
+      out.push_back(d.lane);
+      for (LaneIndex r : map.reverse_lanes(d.lane)) out.push_back(r);
+    }
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+    return out;
+  };
+  auto hits = [&](Point2 p, bool start, const std::vector<LaneIndex>& lanes) {
+    std::vector<Hit> out;
+    for (LaneIndex k : lanes) {
+      const Lane& l = map.lane(k);
+      const double dx = l.end.x - l.start.x, dy = l.end.y - l.start.y;
+      const double t = ((p.x - l.start.x) * dx + (p.y - l.start.y) * dy) / (dx * dx + dy * dy);
+      auto add = [&](LaneIndex i, double ti) {
+        const Lane& li = map.lane(i);
+        if (!li.usable()) return;
+        const Point2 m = ti <= 0 ? li.start
+                                 : (ti >= 1 ? li.end
+                                            : Point2{li.start.x + ti * (li.end.x - li.start.x),
+                                                     li.start.y + ti * (li.end.y - li.start.y)});
+        if (!map.segment_free(start ? p : m, start ? m : p)) return;
+        out.push_back({i, ti, std::hypot(p.x - m.x, p.y - m.y)});
+      };
+      if (t > 0 && t < 1) add(k, t);
+      else if (start && t <= 0) add(k, 0);
+      else if (start) for (LaneIndex u : map.successors(k)) add(u, 0);
+      else if (t >= 1) add(k, 1);
+      else for (LaneIndex v : map.predecessors(k)) add(v, 1);
+    }
+    return out;
+  };
+  auto S = hits(ps, true, psi(ps));
+  if (S.empty()) {
+    std::vector<LaneIndex> wide;
+    for (const auto& d : map.nearest_lanes(ps, 4)) wide.push_back(d.lane);
+    std::vector<LaneIndex> w2;
+    for (LaneIndex k : wide) {
+      w2.push_back(k);
+      for (LaneIndex r : map.reverse_lanes(k)) w2.push_back(r);
+    }
+    std::sort(w2.begin(), w2.end());
+    w2.erase(std::unique(w2.begin(), w2.end()), w2.end());
+    S = hits(ps, true, w2);
+  }
+  auto G = hits(pg, false, psi(pg));
+  if (G.empty()) {
+    std::vector<LaneIndex> w2;
+    for (const auto& d : map.nearest_lanes(pg, 4)) {
+      w2.push_back(d.lane);
+      for (LaneIndex r : map.reverse_lanes(d.lane)) w2.push_back(r);
+    }
+    std::sort(w2.begin(), w2.end());
+    w2.erase(std::unique(w2.begin(), w2.end()), w2.end());
+    G = hits(pg, false, w2);
+  }
+  double best = inf;
+  for (const Hit& s : S)
+    for (const Hit& g : G)
+      if (s.lane == g.lane && s.t <= g.t)
+        best = std::min(best, s.cut + (g.t - s.t) * map.lane(s.lane).length + g.cut);
+  // dist[i] = cost to be at the end of lane i.
+  const std::size_t n = map.lane_count();
+  std::vector<double> dist(n, inf);
+  std::vector<char> done(n, 0);
+  for (const Hit& s : S) dist[s.lane] = std::min(dist[s.lane], s.cut + (1 - s.t) * map.lane(s.lane).length);
+  for (std::size_t it = 0; it < n; ++it) {
+    std::size_t u = n;
+    for (std::size_t i = 0; i < n; ++i)
+      if (!done[i] && dist[i] < inf && (u == n || dist[i] < dist[u])) u = i;
+    if (u == n) break;
+    done[u] = 1;
+    const Lane& lu = map.lane(static_cast<LaneIndex>(u));
+    for (LaneIndex v : map.successors(static_cast<LaneIndex>(u))) {
+      const Lane& lv = map.lane(v);
+      if (!lv.usable() || !map.segment_free(lu.end, lv.start)) continue;
+      const double gap = std::hypot(lv.start.x - lu.end.x, lv.start.y - lu.end.y);
+      // Leaving on lane v part-way (a goal hit) before reaching its end:
+      for (const Hit& g : G)
+        if (g.lane == v) best = std::min(best, dist[u] + gap + g.t * lv.length + g.cut);
+      dist[v] = std::min(dist[v], dist[u] + gap + lv.length);
+    }
+  }
+  return best;
+}
+
+/// Every invariant of one query. Returns "" or the first violation.
+std::string check_query(const Map& map, const Pose2& s, const Pose2& g) {
+  std::ostringstream why;
+  PlannerOptions o;
+  const PlanResult r = Planner(std::shared_ptr<const Map>(&map, [](const Map*) {}), o).plan(s, g);
+  const double straight = std::hypot(g.x - s.x, g.y - s.y);
+  const double oracle = oracle_length(map, {s.x, s.y}, {g.x, g.y});
+  if (!r.ok()) {
+    // Statuses are fine only when the oracle agrees there is no road path.
+    if (std::isfinite(oracle) && r.status == PlanStatus::kNoPath) {
+      why << "no_path but the oracle found " << oracle;
+      return why.str();
+    }
+    if (r.status != PlanStatus::kNoPath && r.status != PlanStatus::kStartNotMappable &&
+        r.status != PlanStatus::kGoalNotMappable) {
+      why << "unexpected status " << to_string(r.status) << ": " << r.message;
+      return why.str();
+    }
+    if (!r.path.empty()) return "failed plan with a path";
+    return "";
+  }
+  if (std::abs(r.length - oracle) > 1e-9 * std::max(1.0, oracle)) {
+    why << "length " << r.length << " != oracle " << oracle;
+    return why.str();
+  }
+  if (r.path.front().x != s.x || r.path.front().y != s.y) return "path does not start at p_s";
+  if (r.path.back().x != g.x || r.path.back().y != g.y) return "path does not end at p_g";
+  if (r.length < straight - 1e-9) return "length below straight-line distance";
+  double poly = 0;
+  for (std::size_t i = 0; i < r.path.size(); ++i) {
+    const PathPoint& p = r.path[i];
+    if (map.static_cell({p.x, p.y}) != kFree) {
+      why << "point " << i << " (" << p.x << ", " << p.y << ") in an inflated obstacle";
+      return why.str();
+    }
+    if (i == 0) continue;
+    const PathPoint& a = r.path[i - 1];
+    const double len = std::hypot(p.x - a.x, p.y - a.y);
+    poly += len;
+    if (len > o.spacing + 1e-9) return "spacing exceeded";
+    if (a.lane == kNoLane) continue;
+    // Between the cuts: along lane a.lane in its direction, or a connection gap
+    // into it (shorter than connect_distance, ending at its start).
+    const Lane& l = map.lane(a.lane);
+    const bool along = seg_dist(l, a.x, a.y) < 1e-7 && seg_dist(l, p.x, p.y) < 1e-7 &&
+                       (len < 1e-12 || angle_difference(std::atan2(p.y - a.y, p.x - a.x), l.heading) < 1e-6);
+    bool gap = false;
+    for (LaneIndex v : map.predecessors(a.lane)) {
+      const Lane& lv = map.lane(v);
+      const Lane link{kNoLane, 0, 0, lv.end, l.start, 0, std::atan2(l.start.y - lv.end.y, l.start.x - lv.end.x)};
+      if (std::hypot(l.start.x - lv.end.x, l.start.y - lv.end.y) < map.options().connect_distance &&
+          seg_dist(link, a.x, a.y) < 1e-7 && seg_dist(link, p.x, p.y) < 1e-7 &&
+          (len < 1e-12 || angle_difference(std::atan2(p.y - a.y, p.x - a.x), link.heading) < 1e-6))
+        gap = true;
+    }
+    if (!along && !gap) {
+      why << "segment " << i - 1 << " (" << a.x << ", " << a.y << ") -> (" << p.x << ", " << p.y
+          << ") leaves lane " << l.name << " (" << l.start.x << ", " << l.start.y << ") -> ("
+          << l.end.x << ", " << l.end.y << ") or runs against it";
+      return why.str();
+    }
+    if (!l.usable()) return "path uses a closed or blocked lane";
+  }
+  if (std::abs(poly - r.length) > 1e-6) return "reported length differs from the polyline";
+  // The three search modes agree.
+  for (SearchMode m : {SearchMode::kBranchAndBound, SearchMode::kBruteForce}) {
+    PlannerOptions om;
+    om.mode = m;
+    const PlanResult rm = Planner(std::shared_ptr<const Map>(&map, [](const Map*) {}), om).plan(s, g);
+    if (!rm.ok() || std::abs(rm.length - r.length) > 1e-9) {
+      why << "mode " << static_cast<int>(m) << " gives " << rm.length << " vs " << r.length;
+      return why.str();
+    }
+  }
+  // The same query twice gives the same path.
+  const PlanResult again = Planner(std::shared_ptr<const Map>(&map, [](const Map*) {}), o).plan(s, g);
+  if (again.path.size() != r.path.size()) return "second run differs";
+  for (std::size_t i = 0; i < r.path.size(); ++i)
+    if (again.path[i].x != r.path[i].x || again.path[i].y != r.path[i].y ||
+        again.path[i].lane != r.path[i].lane)
+      return "second run differs";
+  return "";
+}
+
+/// All invariants on one garage; "" when they hold. *failed counts queries that
+/// ended in a status other than ok.
+std::string check_case(const Case& c, bool* skipped = nullptr, int* failed = nullptr) {
+  const auto map = garage_map(c.spec);
+  if (!map) {
+    if (skipped) *skipped = true;
+    return "";
+  }
+  for (const auto& [s, g] : queries(*map, c.query_seed, kQueriesPerGarage)) {
+    if (failed && !Planner(map).plan(s, g).ok()) ++*failed;
+    const std::string why = check_query(*map, s, g);
+    if (!why.empty()) {
+      std::ostringstream out;
+      out << describe(c) << " start (" << s.x << ", " << s.y << ") goal (" << g.x << ", " << g.y
+          << "): " << why;
+      return out.str();
+    }
+  }
+  return "";
+}
+
+/// Shuffling the features of the file leaves every length unchanged.
+std::string check_shuffle(const Case& c) {
+  MapData data;
+  const auto map = garage_map(c.spec, &data);
+  if (!map) return "";
+  std::mt19937_64 rng(c.query_seed);
+  std::shuffle(data.areas.begin(), data.areas.end(), rng);
+  std::shuffle(data.lanes.begin(), data.lanes.end(), rng);
+  const auto shuffled = Map::build(std::move(data));
+  if (shuffled->stats().reverse_pairs != map->stats().reverse_pairs)
+    return describe(c) + ": reverse pair count changes with feature order";
+  const Planner a(map), b(shuffled);
+  for (const auto& [s, g] : queries(*map, c.query_seed, kQueriesPerGarage)) {
+    const PlanResult ra = a.plan(s, g), rb = b.plan(s, g);
+    if (ra.status != rb.status || std::abs(ra.length - rb.length) > 1e-9) {
+      std::ostringstream out;
+      out << describe(c) << " start (" << s.x << ", " << s.y << ") goal (" << g.x << ", " << g.y
+          << "): " << to_string(ra.status) << " " << ra.length << " vs shuffled "
+          << to_string(rb.status) << " " << rb.length;
+      return out.str();
+    }
+  }
+  return "";
+}
+
+// Failing cases found by RapidCheck, kept so they are checked on every run.
+const Case kRegressions[] = {
+    {GarageSpec{}, 1},
+};
+
+TEST(PlannerProperty, Regressions) {
+  for (const Case& c : kRegressions) {
+    EXPECT_EQ(check_case(c), "");
+    EXPECT_EQ(check_shuffle(c), "");
+  }
+}
+
+RC_GTEST_PROP(PlannerProperty, PathsAreValidExactAndDeterministic, ()) {
+  const Case c = *gen_case();
+  bool skipped = false;
+  int failed = 0;
+  const std::string why = check_case(c, &skipped, &failed);
+  RC_PRE(!skipped);
+  RC_TAG(c.spec.occupancy_resolution > 0 ? "occupancy" : "semantic only",
+         c.spec.seed == 0 ? "regular" : "varied",
+         failed == 0 ? "all planned" : (failed <= 2 ? "1-2 statuses" : ">2 statuses"));
+  RC_ASSERT(why == "");
+}
+
+RC_GTEST_PROP(PlannerProperty, FeatureOrderDoesNotChangeLengths, ()) {
+  const Case c = *gen_case();
+  RC_ASSERT(check_shuffle(c) == "");
+}
+
+}  // namespace
+}  // namespace laneplan
