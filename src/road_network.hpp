@@ -22,8 +22,8 @@ using LaneGraph = boost::adjacency_list<boost::vecS, boost::vecS, boost::directe
                                         boost::property<boost::edge_weight_t, double>>;
 using GraphVertex = boost::graph_traits<LaneGraph>::vertex_descriptor;
 
-inline GraphVertex start_vertex(LaneIndex i) { return static_cast<GraphVertex>(2 * i); }
-inline GraphVertex end_vertex(LaneIndex i) { return static_cast<GraphVertex>(2 * i + 1); }
+inline GraphVertex start_vertex(LaneIndex i) { return 2 * static_cast<GraphVertex>(i); }
+inline GraphVertex end_vertex(LaneIndex i) { return 2 * static_cast<GraphVertex>(i) + 1; }
 inline LaneIndex lane_of(GraphVertex v) { return static_cast<LaneIndex>(v / 2); }
 inline bool is_end_vertex(GraphVertex v) { return (v & 1U) != 0; }
 
