@@ -10,6 +10,7 @@
 #include <limits>
 
 #include <boost/graph/dijkstra_shortest_paths.hpp>
+#include <boost/property_map/function_property_map.hpp>
 
 #include "laneplan/error.hpp"
 #include "map_impl.hpp"
@@ -161,7 +162,8 @@ std::vector<Candidate> map_point(const Map& map, const PlannerOptions& o, Point2
   return out;
 }
 
-/// Per-thread search buffers, so a query does not allocate them.
+/// Per-thread search buffers, so a query neither allocates them nor clears the
+/// whole graph: only the vertices the last search touched are reset.
 struct Workspace {
   std::vector<double> dist;
   std::vector<GraphVertex> pred;
@@ -170,15 +172,28 @@ struct Workspace {
   std::vector<int> tail_of;  ///< goal candidate index per vertex, -1 none
   std::vector<int> seed_of;  ///< start candidate index per vertex, -1 none
   std::vector<GraphVertex> sources;
+  std::vector<GraphVertex> touched;  ///< every vertex whose entries changed
 
   void reset(std::size_t n) {
-    dist.assign(n, kInf);
-    pred.resize(n);
-    for (std::size_t v = 0; v < n; ++v) pred[v] = v;
-    color.assign(n, boost::white_color);
-    tail.assign(n, kInf);
-    tail_of.assign(n, -1);
-    seed_of.assign(n, -1);
+    if (dist.size() != n) {
+      dist.assign(n, kInf);
+      pred.resize(n);
+      for (std::size_t v = 0; v < n; ++v) pred[v] = v;
+      color.assign(n, boost::white_color);
+      tail.assign(n, kInf);
+      tail_of.assign(n, -1);
+      seed_of.assign(n, -1);
+    } else {
+      for (GraphVertex v : touched) {
+        dist[v] = kInf;
+        pred[v] = v;
+        color[v] = boost::white_color;
+        tail[v] = kInf;
+        tail_of[v] = -1;
+        seed_of[v] = -1;
+      }
+    }
+    touched.clear();
     sources.clear();
   }
 };
@@ -193,11 +208,29 @@ struct BoundedPlus {
   }
 };
 
-/// One Dijkstra from the given seeds. For every settled vertex with a finite tail,
-/// total = dist + tail; the search stops growing once dist reaches best - min_tail.
-void run_dijkstra(const LaneGraph& g, Workspace& ws, double& best, GraphVertex& best_vertex,
-                  double min_tail, bool bounded) {
-  double bound = bounded ? best - min_tail : kInf;
+/// Straight-line distance without hypot's overflow care (coordinates are < 1e6).
+double fast_dist(Point2 a, Point2 b) {
+  const double dx = a.x - b.x, dy = a.y - b.y;
+  return std::sqrt(dx * dx + dy * dy);
+}
+
+/// One search from the seeds in ws.sources. For every settled vertex with a
+/// finite tail, total = cost + tail; best keeps the minimum.
+///
+/// heuristic_goal == nullptr: Dijkstra; with `bounded`, relaxations at or above
+/// best - min_tail are cut (no later vertex can beat best).
+/// heuristic_goal != nullptr: A* as Dijkstra on reduced costs w + h(v) - h(u),
+/// h = straight-line distance to the goal, which no lane path plus goal cut can
+/// beat (admissible and consistent), so the first bound best stays exact. Then
+/// ws.dist holds cost + h and seeds must include h.
+void run_search(const LaneGraph& g, const std::vector<Point2>& points, Workspace& ws, double& best,
+                GraphVertex& best_vertex, double min_tail, bool bounded,
+                const Point2* heuristic_goal) {
+  double bound = !bounded ? kInf : (heuristic_goal ? best : best - min_tail);
+  auto h = [&](GraphVertex v) {
+    if (!heuristic_goal) return 0.0;
+    return fast_dist(points[v], *heuristic_goal);
+  };
   struct Vis : boost::default_dijkstra_visitor {
     Workspace* ws;
     double* best;
@@ -205,12 +238,16 @@ void run_dijkstra(const LaneGraph& g, Workspace& ws, double& best, GraphVertex& 
     double* bound;
     double min_tail;
     bool bounded;
+    bool astar;
+    const decltype(h)* hf;
+    void discover_vertex(GraphVertex u, const LaneGraph&) const { ws->touched.push_back(u); }
     void examine_vertex(GraphVertex u, const LaneGraph&) const {
-      const double total = ws->dist[u] + ws->tail[u];
+      if (ws->tail[u] == kInf) return;
+      const double total = ws->dist[u] - (*hf)(u) + ws->tail[u];
       if (total < *best) {
         *best = total;
         *best_vertex = u;
-        if (bounded) *bound = *best - min_tail;
+        if (bounded) *bound = astar ? *best : *best - min_tail;
       }
     }
   } vis;
@@ -220,13 +257,22 @@ void run_dijkstra(const LaneGraph& g, Workspace& ws, double& best, GraphVertex& 
   vis.bound = &bound;
   vis.min_tail = min_tail;
   vis.bounded = bounded;
+  vis.astar = heuristic_goal != nullptr;
+  vis.hf = &h;
+  const auto index = boost::get(boost::vertex_index, g);
+  const auto weight = boost::get(boost::edge_weight, g);
+  // Reduced costs; rounding may make an edge straight at the goal a hair
+  // negative, so clamp at zero.
+  auto reduced = boost::make_function_property_map<detail::LaneGraph::edge_descriptor, double>(
+      [&](const detail::LaneGraph::edge_descriptor& e) {
+        const double w = boost::get(weight, e);
+        if (!heuristic_goal) return w;
+        return std::max(0.0, w + h(boost::target(e, g)) - h(boost::source(e, g)));
+      });
   boost::dijkstra_shortest_paths_no_init(
-      g, ws.sources.begin(), ws.sources.end(),
-      boost::make_iterator_property_map(ws.pred.begin(), boost::get(boost::vertex_index, g)),
-      boost::make_iterator_property_map(ws.dist.begin(), boost::get(boost::vertex_index, g)),
-      boost::get(boost::edge_weight, g), boost::get(boost::vertex_index, g), std::less<double>(),
-      BoundedPlus{&bound}, 0.0, vis,
-      boost::make_iterator_property_map(ws.color.begin(), boost::get(boost::vertex_index, g)));
+      g, ws.sources.begin(), ws.sources.end(), boost::make_iterator_property_map(ws.pred.begin(), index),
+      boost::make_iterator_property_map(ws.dist.begin(), index), reduced, index, std::less<double>(),
+      BoundedPlus{&bound}, 0.0, vis, boost::make_iterator_property_map(ws.color.begin(), index));
 }
 
 struct Route {
@@ -237,7 +283,7 @@ struct Route {
 };
 
 Route search(const Map& map, const PlannerOptions& o, const std::vector<Candidate>& S,
-             const std::vector<Candidate>& G) {
+             const std::vector<Candidate>& G, Point2 goal) {
   Route route;
   // Direct: the goal lies ahead on the same lane.
   for (std::size_t i = 0; i < S.size(); ++i) {
@@ -267,11 +313,17 @@ Route search(const Map& map, const PlannerOptions& o, const std::vector<Candidat
     std::reverse(route.vertices.begin(), route.vertices.end());
     route.start = ws.seed_of[v];
   };
-  auto seed = [&](int i) {
+  const std::vector<Point2>& points = map.impl().network->vertex_points();
+  // h: added to seeds in A* mode (ws.dist holds cost + h there).
+  auto seed = [&](int i, bool astar) {
     const GraphVertex v = end_vertex(S[i].lane);
-    if (S[i].cost < ws.dist[v]) {
-      if (ws.dist[v] == kInf) ws.sources.push_back(v);
-      ws.dist[v] = S[i].cost;
+    const double d = S[i].cost + (astar ? fast_dist(points[v], goal) : 0.0);
+    if (d < ws.dist[v]) {
+      if (ws.dist[v] == kInf) {
+        ws.sources.push_back(v);
+        ws.touched.push_back(v);
+      }
+      ws.dist[v] = d;
       ws.seed_of[v] = i;
     }
   };
@@ -280,12 +332,13 @@ Route search(const Map& map, const PlannerOptions& o, const std::vector<Candidat
     if (G[j].cost < ws.tail[v]) {
       ws.tail[v] = G[j].cost;
       ws.tail_of[v] = j;
+      ws.touched.push_back(v);
     }
   };
 
   if (o.mode == SearchMode::kMultiSource) {
     ws.reset(n);
-    for (int i = 0; i < static_cast<int>(S.size()); ++i) seed(i);
+    for (int i = 0; i < static_cast<int>(S.size()); ++i) seed(i, true);
     double min_tail = kInf;
     for (int j = 0; j < static_cast<int>(G.size()); ++j) {
       target(j);
@@ -293,7 +346,7 @@ Route search(const Map& map, const PlannerOptions& o, const std::vector<Candidat
     }
     double best = route.cost;
     GraphVertex best_vertex = 0;
-    run_dijkstra(g, ws, best, best_vertex, min_tail, true);
+    run_search(g, points, ws, best, best_vertex, min_tail, true, &goal);
     if (best < route.cost) extract(best_vertex, best);
     return route;
   }
@@ -302,11 +355,11 @@ Route search(const Map& map, const PlannerOptions& o, const std::vector<Candidat
   for (int i = 0; i < static_cast<int>(S.size()); ++i) {
     for (int j = 0; j < static_cast<int>(G.size()); ++j) {
       ws.reset(n);
-      seed(i);
+      seed(i, false);
       target(j);
       double best = bounded ? route.cost : kInf;
       GraphVertex best_vertex = 0;
-      run_dijkstra(g, ws, best, best_vertex, G[j].cost, bounded);
+      run_search(g, points, ws, best, best_vertex, G[j].cost, bounded, nullptr);
       if (best < route.cost) extract(best_vertex, best);
     }
   }
@@ -416,7 +469,7 @@ PlanResult Planner::plan(const Pose2& start, const Pose2& goal) const {
                 fmt_point("goal", goal) + ": no obstacle-free cut from a usable lane", t0);
 
   const auto t1 = Clock::now();
-  const Route route = search(map, options_, S, G);
+  const Route route = search(map, options_, S, G, pg);
   r.timing.search_us = us_since(t1);
   if (!route.found)
     return fail(std::move(r), PlanStatus::kNoPath,

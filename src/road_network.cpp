@@ -203,6 +203,11 @@ void RoadNetwork::find_reverse(const MapOptions& options) {
 
 void RoadNetwork::make_graph(const SegmentFree& segment_free) {
   LaneGraph g(2 * lanes_.size());
+  vertex_points_.resize(2 * lanes_.size());
+  for (const Lane& l : lanes_) {
+    vertex_points_[start_vertex(l.index)] = l.start;
+    vertex_points_[end_vertex(l.index)] = l.end;
+  }
   for (const Lane& l : lanes_) {
     if (l.usable()) boost::add_edge(start_vertex(l.index), end_vertex(l.index), l.length, g);
   }

@@ -45,6 +45,8 @@ class RoadNetwork {
   const std::vector<LaneIndex>& predecessors(LaneIndex i) const { return predecessors_[i]; }
   const std::vector<LaneIndex>& reverse(LaneIndex i) const { return reverse_[i]; }
   const LaneGraph& graph() const { return graph_; }
+  /// Position of every graph vertex (lane start and end nodes), by vertex id.
+  const std::vector<Point2>& vertex_points() const { return vertex_points_; }
   std::size_t connection_count() const { return connections_; }
   std::size_t reverse_pair_count() const { return reverse_pairs_; }
 
@@ -65,6 +67,7 @@ class RoadNetwork {
   std::vector<Lane> lanes_;
   std::vector<std::vector<LaneIndex>> successors_, predecessors_, reverse_;
   LaneGraph graph_;
+  std::vector<Point2> vertex_points_;
   std::unique_ptr<LaneTree> tree_;
   std::size_t connections_ = 0;
   std::size_t reverse_pairs_ = 0;

@@ -13,7 +13,8 @@ namespace laneplan {
 
 /// How the lane graph is searched. All three are exact and give the same length.
 enum class SearchMode {
-  kMultiSource,     ///< one Dijkstra seeded with every start cut cost (default)
+  kMultiSource,     ///< one search seeded with every start cut cost (default); A* with
+                    ///< the straight-line distance to the goal, exact
   kBranchAndBound,  ///< the paper's pair loop, with the exact bound
   kBruteForce,      ///< every start/goal pair, full search, no bound (tests)
 };
