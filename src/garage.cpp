@@ -10,6 +10,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <map>
 #include <random>
 #include <sstream>
 #include <string>
@@ -20,6 +21,8 @@
 
 namespace laneplan {
 namespace {
+
+constexpr double kPi = 3.14159265358979323846;
 
 /// Lanes keep robot_radius plus this much from every obstacle. Unit: metres.
 constexpr double kClearanceMargin = 0.3;
@@ -36,7 +39,7 @@ constexpr double kPillarEndGap = 0.5;
 /// Upper limits that keep the output loadable (the loader refuses |c| > 1e6 m)
 /// and the occupancy grid within memory.
 constexpr double kMaxSize = 1e5;
-constexpr double kPi = 3.14159265358979323846;
+constexpr int kMaxPassages = 1000;
 constexpr double kMinPieceLength = 0.1;
 constexpr double kMinResolution = 0.005;
 constexpr double kMaxCells = 2e8;
@@ -92,7 +95,9 @@ void check_fit(const GarageSpec& s, const char* extent_name, double extent, cons
   if (!(extent > 0.0 && extent <= kMaxSize)) {
     bad_spec(extent_name, extent, "must be in (0, 1e5] m");
   }
-  if (count < 2) bad_spec(count_name, count, "need at least 2 passages (no dead ends)");
+  if (count < 2 || count > kMaxPassages) {
+    bad_spec(count_name, count, "must be in [2, 1000] (2 or more: no dead ends)");
+  }
   const double gap = inner_gap(s, extent, count);
   const double edge = s.passage_width / 2.0 - s.lane_offset;  // lane to passage edge
   // A midline pillar must keep the lanes of both neighbouring passages clear.
@@ -100,10 +105,11 @@ void check_fit(const GarageSpec& s, const char* extent_name, double extent, cons
       s.pillar_size > 0.0 ? s.pillar_size + 2.0 * std::max(0.0, clearance() - edge) : 0.0;
   if (!(gap > 0.0) || gap < need) {
     std::ostringstream why;
-    why << "too small for " << count_name << " = " << count << " passages of passage_width = "
-        << s.passage_width << " m with parking_depth = " << s.parking_depth
+    why << "too small for " << count_name << " = " << count
+        << " passages of passage_width = " << s.passage_width
+        << " m with parking_depth = " << s.parking_depth
         << " m and wall_thickness = " << s.wall_thickness << " m: the gap between passages is "
-        << gap << " m, need more than " << need << " m";
+        << gap << " m, need more than 0 m and at least " << need << " m";
     bad_spec(extent_name, extent, why.str());
   }
 }
@@ -136,8 +142,8 @@ void check_spec(const GarageSpec& s) {
     if (s.occupancy_resolution < kMinResolution) {
       bad_spec("occupancy_resolution", s.occupancy_resolution, "must be >= 0.005 m (or <= 0)");
     }
-    const double cells = std::ceil(s.width / s.occupancy_resolution) *
-                         std::ceil(s.length / s.occupancy_resolution);
+    const double cells =
+        std::ceil(s.width / s.occupancy_resolution) * std::ceil(s.length / s.occupancy_resolution);
     if (cells > kMaxCells) {
       bad_spec("occupancy_resolution", s.occupancy_resolution,
                "makes more than 2e8 occupancy cells");
@@ -237,7 +243,8 @@ Ring rect(double x0, double y0, double x1, double y1) {
   return {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
 }
 
-void add_area(MapData& map, AreaKind kind, std::string id, Ring outer, std::vector<Ring> holes = {}) {
+void add_area(MapData& map, AreaKind kind, std::string id, Ring outer,
+              std::vector<Ring> holes = {}) {
   AreaData area;
   area.kind = kind;
   area.id = std::move(id);
@@ -251,16 +258,16 @@ void add_passages(const Layout& l, MapData& map) {
   const int n = static_cast<int>(l.long_x.size()), m = static_cast<int>(l.cross_y.size());
   for (int i = 0; i < n; ++i) {
     for (int j = 0; j + 1 < m; ++j) {
-      add_area(map, AreaKind::kPassage, "P-L" + num(i + 1) + "-S" + num(j + 1),
-               rect(l.edge_x[2 * i + 1], l.edge_y[2 * j + 2], l.edge_x[2 * i + 2],
-                    l.edge_y[2 * j + 3]));
+      add_area(
+          map, AreaKind::kPassage, "P-L" + num(i + 1) + "-S" + num(j + 1),
+          rect(l.edge_x[2 * i + 1], l.edge_y[2 * j + 2], l.edge_x[2 * i + 2], l.edge_y[2 * j + 3]));
     }
   }
   for (int j = 0; j < m; ++j) {
     for (int i = 0; i + 1 < n; ++i) {
-      add_area(map, AreaKind::kPassage, "P-C" + num(j + 1) + "-S" + num(i + 1),
-               rect(l.edge_x[2 * i + 2], l.edge_y[2 * j + 1], l.edge_x[2 * i + 3],
-                    l.edge_y[2 * j + 2]));
+      add_area(
+          map, AreaKind::kPassage, "P-C" + num(j + 1) + "-S" + num(i + 1),
+          rect(l.edge_x[2 * i + 2], l.edge_y[2 * j + 1], l.edge_x[2 * i + 3], l.edge_y[2 * j + 2]));
     }
   }
 }
@@ -268,9 +275,9 @@ void add_passages(const Layout& l, MapData& map) {
 void add_intersections(const Layout& l, MapData& map) {
   for (std::size_t j = 0; j < l.cross_y.size(); ++j) {
     for (std::size_t i = 0; i < l.long_x.size(); ++i) {
-      add_area(map, AreaKind::kIntersection, "X-" + num(i + 1) + "-" + num(j + 1),
-               rect(l.edge_x[2 * i + 1], l.edge_y[2 * j + 1], l.edge_x[2 * i + 2],
-                    l.edge_y[2 * j + 2]));
+      add_area(
+          map, AreaKind::kIntersection, "X-" + num(i + 1) + "-" + num(j + 1),
+          rect(l.edge_x[2 * i + 1], l.edge_y[2 * j + 1], l.edge_x[2 * i + 2], l.edge_y[2 * j + 2]));
     }
   }
 }
@@ -348,8 +355,8 @@ void add_obstacles(const Layout& l, MapData& map) {
           along_y ? pillar_positions(s, y0, y1) : pillar_positions(s, x0, x1);
       const std::string prefix = "O-P-" + num(c + 1) + "-" + num(r + 1) + "-";
       for (std::size_t k = 0; k < at.size(); ++k) {
-        const Point2 centre = along_y ? Point2{mm((x0 + x1) / 2.0), at[k]}
-                                      : Point2{at[k], mm((y0 + y1) / 2.0)};
+        const Point2 centre =
+            along_y ? Point2{mm((x0 + x1) / 2.0), at[k]} : Point2{at[k], mm((y0 + y1) / 2.0)};
         add_area(map, AreaKind::kObstacle, prefix + num(k + 1), pillar_ring(centre, s.pillar_size));
       }
     }
@@ -425,8 +432,8 @@ void add_intersection_lanes(const Layout& l, int i, int j, MapData& map) {
     if (!l.has_arm(i, j, opposite(in))) continue;
     for (Dir out : {kNorth, kEast, kSouth, kWest}) {
       if (out == opposite(in) || !l.has_arm(i, j, out)) continue;
-      const std::string id = "X-" + num(i + 1) + "-" + num(j + 1) + "-" + kDirName[in] + "-" +
-                             kDirName[out];
+      const std::string id =
+          "X-" + num(i + 1) + "-" + num(j + 1) + "-" + kDirName[in] + "-" + kDirName[out];
       const Point2 from = l.entry(i, j, in), to = l.exit(i, j, out);
       if (out == in) {
         map.lanes.push_back(straight_lane(id, from, to, 1));
@@ -460,6 +467,8 @@ std::size_t below(std::mt19937_64& rng, std::size_t n) {
   return static_cast<std::size_t>(uniform01(rng) * n);
 }
 
+// The ids say what a lane is: "X-i-j-<in>-<out>" inside intersections, a turn
+// when the two directions differ.
 bool is_intersection_lane(const LaneData& lane) { return lane.id.rfind("X-", 0) == 0; }
 bool is_turn(const LaneData& lane) {
   const std::size_t n = lane.id.size();
@@ -471,8 +480,8 @@ void close_some_passage_lanes(std::mt19937_64& rng, MapData& map) {
   for (std::size_t k = 0; k < map.lanes.size(); ++k) {
     if (!is_intersection_lane(map.lanes[k])) passage.push_back(k);
   }
-  const std::size_t count =
-      std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(kClosedShare * passage.size())));
+  const std::size_t count = std::max<std::size_t>(
+      1, static_cast<std::size_t>(std::lround(kClosedShare * passage.size())));
   for (std::size_t c = 0; c < count && c < passage.size(); ++c) {
     // Partial Fisher-Yates: each closed lane is drawn from those still open.
     std::swap(passage[c], passage[c + below(rng, passage.size() - c)]);
@@ -483,27 +492,20 @@ void close_some_passage_lanes(std::mt19937_64& rng, MapData& map) {
 /// Drops turning lanes, but never the last lane out of an entry or into an exit,
 /// so every lane end keeps a successor and every start a predecessor.
 void drop_some_turns(std::mt19937_64& rng, MapData& map) {
-  auto key = [](const Point2& p) { return std::make_pair(p.x, p.y); };
-  std::vector<std::pair<std::pair<double, double>, int>> outs, ins;
-  auto count = [](std::vector<std::pair<std::pair<double, double>, int>>& v,
-                  std::pair<double, double> k) -> int& {
-    for (auto& e : v) {
-      if (e.first == k) return e.second;
-    }
-    v.push_back({k, 0});
-    return v.back().second;
-  };
+  // Entry and exit points are bit-identical between the lanes that share them.
+  using Key = std::pair<double, double>;
+  auto key = [](const Point2& p) { return Key(p.x, p.y); };
+  std::map<Key, int> outs, ins;  // intersection lanes leaving an entry / reaching an exit
   for (const LaneData& lane : map.lanes) {
     if (!is_intersection_lane(lane)) continue;
-    ++count(outs, key(lane.points.front()));
-    ++count(ins, key(lane.points.back()));
+    ++outs[key(lane.points.front())];
+    ++ins[key(lane.points.back())];
   }
   std::vector<LaneData> kept;
   for (LaneData& lane : map.lanes) {
-    const bool draw = is_turn(lane) && uniform01(rng) < kDropTurnChance;
-    if (draw) {
-      int& out = count(outs, key(lane.points.front()));
-      int& in = count(ins, key(lane.points.back()));
+    if (is_turn(lane) && uniform01(rng) < kDropTurnChance) {
+      int& out = outs[key(lane.points.front())];
+      int& in = ins[key(lane.points.back())];
       if (out > 1 && in > 1) {
         --out;
         --in;

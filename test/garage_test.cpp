@@ -1,0 +1,558 @@
+// Tests of the garage generator (garage.hpp). Every property is computed here
+// from the generated MapData alone (point-in-polygon, Eq. (2) by brute force),
+// not through the library's own geometry, so the tests also hold the map to what
+// the loader and the road network will assume.
+//
+// The default garage, seen from above (not to scale; # wall, = passage, X
+// intersection, . parking, o pillar on the midline of back-to-back rows):
+//
+//   #######################
+//   #.....................#
+//   #..X=====X=====X=====X#..   cross passage 3
+//   #..|  .o.|  .o.|  .o.|#
+//   #..|  .o.|  .o.|  .o.|#     long passages 1..4 run along y
+//   #..X=====X=====X=====X#     cross passage 2
+//   #..|  .o.|  .o.|  .o.|#
+//   #..X=====X=====X=====X#     cross passage 1
+//   #.....................#
+//   #######################
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "laneplan/error.hpp"
+#include "laneplan/garage.hpp"
+#include "laneplan/io.hpp"
+
+namespace laneplan {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kEps = 1e-9;  // boundary tolerance of the point tests, metres
+
+// --- small geometry oracle -----------------------------------------------------------
+
+enum class Where { kOutside, kBoundary, kInside };
+
+double segment_point_distance(Point2 p, Point2 a, Point2 b) {
+  const double dx = b.x - a.x, dy = b.y - a.y, len2 = dx * dx + dy * dy;
+  double t = len2 > 0 ? ((p.x - a.x) * dx + (p.y - a.y) * dy) / len2 : 0.0;
+  t = std::clamp(t, 0.0, 1.0);
+  return std::hypot(p.x - a.x - t * dx, p.y - a.y - t * dy);
+}
+
+/// Even-odd test of one ring, with points within kEps of an edge reported apart.
+Where locate_in_ring(Point2 p, const Ring& ring) {
+  bool inside = false;
+  for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) {
+    const Point2 a = ring[j], b = ring[i];
+    if (segment_point_distance(p, a, b) <= kEps) return Where::kBoundary;
+    if ((a.y > p.y) != (b.y > p.y) && p.x < a.x + (p.y - a.y) * (b.x - a.x) / (b.y - a.y)) {
+      inside = !inside;
+    }
+  }
+  return inside ? Where::kInside : Where::kOutside;
+}
+
+Where locate(Point2 p, const PolygonData& polygon) {
+  Where w = locate_in_ring(p, polygon.outer);
+  if (w != Where::kInside) return w;
+  for (const Ring& hole : polygon.holes) {
+    const Where h = locate_in_ring(p, hole);
+    if (h == Where::kBoundary) return Where::kBoundary;
+    if (h == Where::kInside) return Where::kOutside;
+  }
+  return Where::kInside;
+}
+
+Where locate(Point2 p, const AreaData& area) {
+  Where best = Where::kOutside;
+  for (const PolygonData& polygon : area.polygons) best = std::max(best, locate(p, polygon));
+  return best;
+}
+
+double cross(Point2 o, Point2 a, Point2 b) {
+  return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
+}
+
+bool segments_cross(Point2 a, Point2 b, Point2 c, Point2 d) {
+  return cross(a, b, c) * cross(a, b, d) < 0 && cross(c, d, a) * cross(c, d, b) < 0;
+}
+
+double segment_distance(Point2 a, Point2 b, Point2 c, Point2 d) {
+  if (segments_cross(a, b, c, d)) return 0.0;
+  return std::min({segment_point_distance(a, c, d), segment_point_distance(b, c, d),
+                   segment_point_distance(c, a, b), segment_point_distance(d, a, b)});
+}
+
+/// Distance from segment ab to the solid area (0 when it touches or enters it).
+double distance_to_area(Point2 a, Point2 b, const AreaData& area) {
+  if (locate(a, area) != Where::kOutside) return 0.0;
+  double best = 1e300;
+  for (const PolygonData& polygon : area.polygons) {
+    auto ring_distance = [&](const Ring& ring) {
+      for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) {
+        best = std::min(best, segment_distance(a, b, ring[j], ring[i]));
+      }
+    };
+    ring_distance(polygon.outer);
+    for (const Ring& hole : polygon.holes) ring_distance(hole);
+  }
+  return best;
+}
+
+double heading(Point2 a, Point2 b) { return std::atan2(b.y - a.y, b.x - a.x); }
+
+double angle_between(double a, double b) {
+  double d = std::fmod(std::abs(a - b), 2 * kPi);
+  return d > kPi ? 2 * kPi - d : d;
+}
+
+double degrees(double rad) { return rad * 180.0 / kPi; }
+
+// --- helpers over MapData --------------------------------------------------------------
+
+GarageSpec without_grid(GarageSpec spec) {
+  spec.occupancy_resolution = 0.0;
+  return spec;
+}
+
+int count_kind(const MapData& map, AreaKind kind) {
+  return static_cast<int>(std::count_if(map.areas.begin(), map.areas.end(),
+                                        [&](const AreaData& a) { return a.kind == kind; }));
+}
+
+bool passable(const AreaData& area) { return area.kind != AreaKind::kObstacle; }
+
+bool intersection_lane(const LaneData& lane) { return lane.id.rfind("X-", 0) == 0; }
+
+bool same_map(const MapData& a, const MapData& b) {
+  if (a.name != b.name || a.areas.size() != b.areas.size() || a.lanes.size() != b.lanes.size()) {
+    return false;
+  }
+  for (std::size_t k = 0; k < a.areas.size(); ++k) {
+    const AreaData &x = a.areas[k], &y = b.areas[k];
+    if (x.kind != y.kind || x.id != y.id || x.feature_index != y.feature_index ||
+        x.polygons.size() != y.polygons.size()) {
+      return false;
+    }
+    for (std::size_t p = 0; p < x.polygons.size(); ++p) {
+      if (x.polygons[p].outer != y.polygons[p].outer ||
+          x.polygons[p].holes != y.polygons[p].holes) {
+        return false;
+      }
+    }
+  }
+  for (std::size_t k = 0; k < a.lanes.size(); ++k) {
+    const LaneData &x = a.lanes[k], &y = b.lanes[k];
+    if (x.id != y.id || x.points != y.points || x.closed != y.closed ||
+        x.speed_limit != y.speed_limit || x.feature_index != y.feature_index) {
+      return false;
+    }
+  }
+  if (a.occupancy.has_value() != b.occupancy.has_value()) return false;
+  return !a.occupancy ||
+         (a.occupancy->cells == b.occupancy->cells && a.occupancy->width == b.occupancy->width &&
+          a.occupancy->height == b.occupancy->height);
+}
+
+/// Eq. (2) by brute force over every two-node lane: each lane end must have a
+/// successor start (another polyline's first vertex or the next piece) within
+/// connect_distance and connect_angle_deg, each lane start a predecessor end.
+void expect_connected(const MapData& map) {
+  struct Piece {
+    Point2 s, e;
+    double theta;
+    const LaneData* lane;
+    std::size_t k;
+  };
+  std::vector<Piece> pieces;
+  for (const LaneData& lane : map.lanes) {
+    for (std::size_t k = 0; k + 1 < lane.points.size(); ++k) {
+      pieces.push_back({lane.points[k], lane.points[k + 1],
+                        heading(lane.points[k], lane.points[k + 1]), &lane, k});
+    }
+  }
+  const double d_min = map.parameters.connect_distance;
+  const double a_min = map.parameters.connect_angle_deg * kPi / 180.0;
+  for (const Piece& i : pieces) {
+    bool has_next = false, has_prev = false;
+    for (const Piece& j : pieces) {
+      if (&i == &j) continue;
+      const bool next = std::hypot(j.s.x - i.e.x, j.s.y - i.e.y) < d_min &&
+                        angle_between(j.theta, i.theta) < a_min;
+      const bool prev = std::hypot(j.e.x - i.s.x, j.e.y - i.s.y) < d_min &&
+                        angle_between(j.theta, i.theta) < a_min;
+      has_next = has_next || next;
+      has_prev = has_prev || prev;
+    }
+    EXPECT_TRUE(has_next) << i.lane->id << " piece " << i.k << " has no successor";
+    EXPECT_TRUE(has_prev) << i.lane->id << " piece " << i.k << " has no predecessor";
+  }
+}
+
+void expect_lanes_clear(const MapData& map) {
+  const double need = map.parameters.robot_radius + 0.3;
+  for (const AreaData& area : map.areas) {
+    if (area.kind != AreaKind::kObstacle) continue;
+    for (const LaneData& lane : map.lanes) {
+      for (std::size_t k = 0; k + 1 < lane.points.size(); ++k) {
+        const double d = distance_to_area(lane.points[k], lane.points[k + 1], area);
+        EXPECT_GE(d, need - 1e-9) << lane.id << " piece " << k << " passes " << area.id;
+      }
+    }
+  }
+}
+
+void expect_vertices_in_areas(const MapData& map) {
+  for (const LaneData& lane : map.lanes) {
+    for (const Point2& p : lane.points) {
+      const bool in_some = std::any_of(map.areas.begin(), map.areas.end(), [&](const AreaData& a) {
+        return passable(a) && locate(p, a) != Where::kOutside;
+      });
+      EXPECT_TRUE(in_some) << lane.id << " vertex (" << p.x << ", " << p.y << ")";
+    }
+  }
+}
+
+/// Samples a grid of points inside the walls (offset so they rarely fall on an
+/// edge): each lies in exactly one passable area, up to boundary ties.
+void expect_tiling(const MapData& map, const GarageSpec& spec, double step) {
+  const double lo = spec.wall_thickness;
+  int checked = 0;
+  for (double y = lo + 0.0137; y < spec.length - lo; y += step) {
+    for (double x = lo + 0.0113; x < spec.width - lo; x += step) {
+      int inside = 0;
+      bool tie = false;
+      for (const AreaData& area : map.areas) {
+        if (!passable(area)) continue;
+        const Where w = locate({x, y}, area);
+        inside += w == Where::kInside;
+        tie = tie || w == Where::kBoundary;
+      }
+      if (tie) continue;
+      ++checked;
+      ASSERT_EQ(inside, 1) << "point (" << x << ", " << y << ")";
+    }
+  }
+  EXPECT_GT(checked, 100);
+  // Nothing passable reaches into the walls or beyond.
+  for (const AreaData& area : map.areas) {
+    if (!passable(area)) continue;
+    for (const Point2& p : area.polygons[0].outer) {
+      EXPECT_GE(p.x, lo - 1e-9);
+      EXPECT_LE(p.x, spec.width - lo + 1e-9);
+      EXPECT_GE(p.y, lo - 1e-9);
+      EXPECT_LE(p.y, spec.length - lo + 1e-9);
+    }
+  }
+}
+
+// --- tests ---------------------------------------------------------------------------------
+
+TEST(GarageTest, SameSpecGivesSameMapAndText) {
+  const MapData a = generate_garage(GarageSpec{}), b = generate_garage(GarageSpec{});
+  EXPECT_TRUE(same_map(a, b));
+  EXPECT_EQ(io::semantic_to_geojson(a), io::semantic_to_geojson(b));
+}
+
+TEST(GarageTest, DefaultCounts) {
+  const GarageSpec spec;
+  const MapData map = generate_garage(without_grid(spec));
+  const int n = spec.long_passages, m = spec.cross_passages;
+  EXPECT_EQ(count_kind(map, AreaKind::kIntersection), 12);
+  EXPECT_EQ(count_kind(map, AreaKind::kIntersection), n * m);
+  EXPECT_EQ(count_kind(map, AreaKind::kPassage), n * (m - 1) + m * (n - 1));
+  EXPECT_GT(count_kind(map, AreaKind::kParking), 0);
+  EXPECT_GT(count_kind(map, AreaKind::kObstacle), 1);  // the walls and pillars
+
+  // Intersection lanes by intersection: through ("-N-N") and turning ones.
+  std::map<std::string, std::pair<int, int>> by_intersection;  // id -> (through, turns)
+  for (const LaneData& lane : map.lanes) {
+    if (!intersection_lane(lane)) continue;
+    const std::string x = lane.id.substr(0, lane.id.size() - 4);
+    const bool through = lane.id.back() == lane.id[lane.id.size() - 3];
+    (through ? by_intersection[x].first : by_intersection[x].second)++;
+  }
+  EXPECT_EQ(static_cast<int>(by_intersection.size()), n * m);
+  int both = 0;
+  for (const auto& [id, counts] : by_intersection) both += counts.first > 0 && counts.second > 0;
+  EXPECT_GE(both, 6);
+  // No U-turns: 4-way 4x3 lanes, T-junction 3x2, L-corner 2x1.
+  EXPECT_EQ(by_intersection["X-2-2"].first + by_intersection["X-2-2"].second, 12);
+  EXPECT_EQ(by_intersection["X-2-1"].first + by_intersection["X-2-1"].second, 6);
+  EXPECT_EQ(by_intersection["X-1-1"].first + by_intersection["X-1-1"].second, 2);
+  // Two lanes per passage segment, each split into pieces of at most 10 m.
+  int passage_lanes = 0;
+  for (const LaneData& lane : map.lanes) {
+    if (intersection_lane(lane)) continue;
+    ++passage_lanes;
+    for (std::size_t k = 0; k + 1 < lane.points.size(); ++k) {
+      const Point2 a = lane.points[k], b = lane.points[k + 1];
+      EXPECT_LE(std::hypot(b.x - a.x, b.y - a.y), spec.lane_piece_length + 1e-9) << lane.id;
+    }
+  }
+  EXPECT_EQ(passage_lanes, 2 * count_kind(map, AreaKind::kPassage));
+}
+
+TEST(GarageTest, IdsAreUniquePerKind) {
+  const MapData map = generate_garage(without_grid(GarageSpec{}));
+  std::set<std::pair<int, std::string>> seen;
+  for (const AreaData& area : map.areas) {
+    EXPECT_FALSE(area.id.empty());
+    EXPECT_TRUE(seen.insert({static_cast<int>(area.kind), area.id}).second) << area.id;
+  }
+  std::set<std::string> lanes;
+  for (const LaneData& lane : map.lanes) EXPECT_TRUE(lanes.insert(lane.id).second) << lane.id;
+  EXPECT_EQ(lanes.count("L1-S2-N"), 1u);
+  EXPECT_EQ(lanes.count("C2-S3-W"), 1u);
+  EXPECT_EQ(lanes.count("X-2-2-N-E"), 1u);
+  EXPECT_EQ(seen.count({static_cast<int>(AreaKind::kPassage), "P-L1-S2"}), 1u);
+  EXPECT_EQ(seen.count({static_cast<int>(AreaKind::kIntersection), "X-4-3"}), 1u);
+  EXPECT_EQ(seen.count({static_cast<int>(AreaKind::kObstacle), "O-WALL"}), 1u);
+}
+
+TEST(GarageTest, WallIsOnePolygonWithAHole) {
+  const GarageSpec spec;
+  const MapData map = generate_garage(without_grid(spec));
+  const auto wall = std::find_if(map.areas.begin(), map.areas.end(),
+                                 [](const AreaData& a) { return a.id == "O-WALL"; });
+  ASSERT_NE(wall, map.areas.end());
+  ASSERT_EQ(wall->polygons.size(), 1u);
+  ASSERT_EQ(wall->polygons[0].holes.size(), 1u);
+  EXPECT_EQ(locate({spec.width / 2, spec.wall_thickness / 2}, *wall), Where::kInside);
+  EXPECT_EQ(locate({spec.width / 2, spec.length / 2}, *wall), Where::kOutside);
+}
+
+TEST(GarageTest, EveryLaneEndHasASuccessorAndEveryStartAPredecessor) {
+  expect_connected(generate_garage(without_grid(GarageSpec{})));
+}
+
+TEST(GarageTest, TurnsStartAndEndOnTheirPassageLanes) {
+  const MapData map = generate_garage(without_grid(GarageSpec{}));
+  std::map<std::pair<double, double>, const LaneData*> ends, starts;  // passage lanes
+  for (const LaneData& lane : map.lanes) {
+    if (intersection_lane(lane)) continue;
+    ends[{lane.points.back().x, lane.points.back().y}] = &lane;
+    starts[{lane.points.front().x, lane.points.front().y}] = &lane;
+  }
+  const double tolerance = 10.0 * kPi / 180.0;
+  for (const LaneData& lane : map.lanes) {
+    if (!intersection_lane(lane)) continue;
+    const auto in = ends.find({lane.points.front().x, lane.points.front().y});
+    const auto out = starts.find({lane.points.back().x, lane.points.back().y});
+    ASSERT_NE(in, ends.end()) << lane.id << " does not start where a passage lane ends";
+    ASSERT_NE(out, starts.end()) << lane.id << " does not end where a passage lane starts";
+    const auto& p = lane.points;
+    const auto& a = in->second->points;
+    const auto& b = out->second->points;
+    EXPECT_LT(angle_between(heading(p[0], p[1]), heading(a[a.size() - 2], a.back())), tolerance)
+        << lane.id;
+    EXPECT_LT(angle_between(heading(p[p.size() - 2], p.back()), heading(b[0], b[1])), tolerance)
+        << lane.id;
+    if (lane.id.back() != lane.id[lane.id.size() - 3]) {
+      EXPECT_GE(p.size(), 7u) << lane.id << ": a turn has at least 6 pieces";
+    }
+    // Wholly inside its own intersection square.
+    const std::string x = lane.id.substr(0, lane.id.size() - 4);
+    const auto area = std::find_if(map.areas.begin(), map.areas.end(), [&](const AreaData& c) {
+      return c.kind == AreaKind::kIntersection && c.id == x;
+    });
+    ASSERT_NE(area, map.areas.end()) << x;
+    for (const Point2& q : p) EXPECT_NE(locate(q, *area), Where::kOutside) << lane.id;
+  }
+}
+
+TEST(GarageTest, LaneVerticesLieInPassableAreas) {
+  expect_vertices_in_areas(generate_garage(without_grid(GarageSpec{})));
+}
+
+TEST(GarageTest, LanesKeepClearOfObstacles) {
+  expect_lanes_clear(generate_garage(without_grid(GarageSpec{})));
+}
+
+TEST(GarageTest, AreasTileTheInsideOfTheWalls) {
+  const GarageSpec spec;
+  expect_tiling(generate_garage(without_grid(spec)), spec, 0.25);
+}
+
+TEST(GarageTest, OccupancyMatchesTheSemanticMap) {
+  const GarageSpec spec;
+  const MapData map = generate_garage(spec);
+  ASSERT_TRUE(map.occupancy.has_value());
+  const OccupancyData& occ = *map.occupancy;
+  EXPECT_EQ(occ.width, static_cast<int>(std::lround(spec.width / spec.occupancy_resolution)));
+  EXPECT_EQ(occ.height, static_cast<int>(std::lround(spec.length / spec.occupancy_resolution)));
+  EXPECT_EQ(occ.resolution, spec.occupancy_resolution);
+  EXPECT_EQ(occ.origin, (Point2{0.0, 0.0}));
+  ASSERT_EQ(occ.cells.size(), static_cast<std::size_t>(occ.width) * occ.height);
+  int checked = 0, free = 0;
+  for (int row = 0; row < occ.height; row += 7) {
+    for (int col = 0; col < occ.width; col += 5) {
+      const Point2 c{(col + 0.5) * occ.resolution, (row + 0.5) * occ.resolution};
+      bool in_passable = false, in_obstacle = false, tie = false;
+      for (const AreaData& area : map.areas) {
+        const Where w = locate(c, area);
+        tie = tie || w == Where::kBoundary;
+        if (w != Where::kInside) continue;
+        (passable(area) ? in_passable : in_obstacle) = true;
+      }
+      if (tie) continue;
+      ++checked;
+      const int expected = in_passable && !in_obstacle ? 0 : 100;
+      free += expected == 0;
+      ASSERT_EQ(occ.at(col, row), expected) << "cell (" << col << ", " << row << ")";
+    }
+  }
+  EXPECT_GT(checked, 100000);
+  EXPECT_GT(free, checked / 2);
+}
+
+TEST(GarageTest, SeedsVaryTheGarageDeterministically) {
+  const MapData regular = generate_garage(without_grid(GarageSpec{}));
+  int with_extra_pillars = 0, with_dropped_turns = 0;
+  for (std::uint64_t seed = 1; seed <= 12; ++seed) {
+    GarageSpec spec = without_grid(GarageSpec{});
+    spec.seed = seed;
+    const MapData a = generate_garage(spec), b = generate_garage(spec);
+    ASSERT_TRUE(same_map(a, b)) << "seed " << seed;
+    EXPECT_FALSE(same_map(a, regular)) << "seed " << seed;
+    int passage = 0, closed = 0;
+    for (const LaneData& lane : a.lanes) {
+      if (intersection_lane(lane)) {
+        EXPECT_FALSE(lane.closed);
+        continue;
+      }
+      ++passage;
+      closed += lane.closed;
+    }
+    EXPECT_GE(closed, 1) << "seed " << seed;
+    EXPECT_LE(closed, std::max(1, passage / 10)) << "seed " << seed;
+    with_dropped_turns += a.lanes.size() < regular.lanes.size();
+    with_extra_pillars +=
+        count_kind(a, AreaKind::kObstacle) > count_kind(regular, AreaKind::kObstacle);
+    expect_connected(a);
+    expect_lanes_clear(a);
+    expect_vertices_in_areas(a);
+  }
+  EXPECT_GE(with_dropped_turns, 6);
+  EXPECT_GE(with_extra_pillars, 6);
+}
+
+TEST(GarageTest, ExtraPillarsAreInTheOccupancyGrid) {
+  GarageSpec spec;
+  spec.seed = 3;
+  spec.occupancy_resolution = 0.1;
+  const MapData map = generate_garage(spec);
+  int extra = 0;
+  for (const AreaData& area : map.areas) {
+    if (area.id.rfind("O-X-", 0) != 0) continue;
+    ++extra;
+    const Ring& r = area.polygons[0].outer;
+    const Point2 c{(r[0].x + r[2].x) / 2, (r[0].y + r[2].y) / 2};
+    const int col = static_cast<int>(c.x / map.occupancy->resolution);
+    const int row = static_cast<int>(c.y / map.occupancy->resolution);
+    EXPECT_EQ(map.occupancy->at(col, row), 100) << area.id;
+    // Inside one parking area.
+    const bool in_parking = std::any_of(map.areas.begin(), map.areas.end(), [&](const AreaData& a) {
+      return a.kind == AreaKind::kParking && locate(c, a) == Where::kInside;
+    });
+    EXPECT_TRUE(in_parking) << area.id;
+  }
+  EXPECT_GE(extra, 1);
+}
+
+TEST(GarageTest, OtherSpecsKeepTheInvariants) {
+  std::vector<GarageSpec> specs(5);
+  specs[0].long_passages = 2;
+  specs[0].cross_passages = 2;
+  specs[0].width = 40;
+  specs[0].length = 40;
+  specs[1].long_passages = 6;
+  specs[1].cross_passages = 5;
+  specs[1].width = 130;
+  specs[1].length = 110;
+  specs[2].passage_width = 4.0;
+  specs[2].lane_offset = 1.0;
+  specs[2].lane_piece_length = 3.3;
+  specs[3].pillar_size = 0.0;  // no pillars
+  specs[3].width = 61.7;
+  specs[4].long_passages = 3;
+  specs[4].cross_passages = 7;  // blocks wider than long: rows split across
+  specs[4].seed = 99;
+  for (const GarageSpec& raw : specs) {
+    const GarageSpec spec = without_grid(raw);
+    SCOPED_TRACE(::testing::Message() << spec.long_passages << "x" << spec.cross_passages << " in "
+                                      << spec.width << " x " << spec.length);
+    const MapData map = generate_garage(spec);
+    EXPECT_EQ(count_kind(map, AreaKind::kIntersection), spec.long_passages * spec.cross_passages);
+    expect_connected(map);
+    expect_lanes_clear(map);
+    expect_vertices_in_areas(map);
+    expect_tiling(map, spec, 0.5);
+  }
+}
+
+void expect_usage_error(const GarageSpec& spec, const std::string& field) {
+  try {
+    generate_garage(spec);
+    ADD_FAILURE() << "no UsageError for " << field;
+  } catch (const UsageError& e) {
+    EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
+  }
+}
+
+TEST(GarageTest, BadSpecsThrowUsageErrorNamingTheField) {
+  GarageSpec s;
+  s.long_passages = 1;
+  expect_usage_error(s, "long_passages = 1");
+  s = GarageSpec{};
+  s.cross_passages = 0;
+  expect_usage_error(s, "cross_passages = 0");
+  s = GarageSpec{};
+  s.width = std::nan("");
+  expect_usage_error(s, "width = nan");
+  s = GarageSpec{};
+  s.lane_piece_length = INFINITY;
+  expect_usage_error(s, "lane_piece_length = inf");
+  s = GarageSpec{};
+  s.width = 30;  // four passages and their parking rows do not fit
+  expect_usage_error(s, "width = 30");
+  s = GarageSpec{};
+  s.passage_width = 40;  // passages overlap
+  expect_usage_error(s, "GarageSpec.");
+  s = GarageSpec{};
+  s.lane_offset = 3.0;  // on the passage edge
+  expect_usage_error(s, "lane_offset = 3");
+  s = GarageSpec{};
+  s.length = -5;
+  expect_usage_error(s, "length = -5");
+  s = GarageSpec{};
+  s.pillar_size = -1;
+  expect_usage_error(s, "pillar_size = -1");
+  s = GarageSpec{};
+  s.pillar_spacing = 0.5;
+  expect_usage_error(s, "pillar_spacing = 0.5");
+  s = GarageSpec{};
+  s.wall_thickness = 0;
+  expect_usage_error(s, "wall_thickness = 0");
+  s = GarageSpec{};
+  s.occupancy_resolution = 1e-4;
+  expect_usage_error(s, "occupancy_resolution");
+}
+
+TEST(GarageTest, ManifestParametersAreTheDefaults) {
+  const MapData map = generate_garage(without_grid(GarageSpec{}));
+  const MapOptions defaults;
+  for (const MapParameterSpec& p : map_parameter_specs()) {
+    EXPECT_EQ(map.parameters.*p.field, defaults.*p.field) << p.key;
+  }
+}
+
+}  // namespace
+}  // namespace laneplan
