@@ -97,22 +97,27 @@ double oracle_length(const Map& map, Point2 ps, Point2 pg) {
     LaneIndex lane;
     double t, cut;
   };
-  auto psi = [&](Point2 p) {
-    std::vector<LaneIndex> out;
-    for (const auto& d : map.closest_lanes(p)) {
-      out.push_back(d.lane);
-      for (LaneIndex r : map.reverse_lanes(d.lane)) out.push_back(r);
+  // Psi as (lane, reverse_only): closest lanes and their reverse lanes; a
+  // reverse lane maps only where p projects onto it.
+  auto psi_from = [&](const std::vector<LaneDistance>& near) {
+    std::vector<std::pair<LaneIndex, bool>> out;
+    for (const auto& d : near) {
+      out.push_back({d.lane, false});
+      for (LaneIndex r : map.reverse_lanes(d.lane)) out.push_back({r, true});
     }
     std::sort(out.begin(), out.end());
-    out.erase(std::unique(out.begin(), out.end()), out.end());
-    return out;
+    std::vector<std::pair<LaneIndex, bool>> uniq;
+    for (const auto& e : out)
+      if (uniq.empty() || uniq.back().first != e.first) uniq.push_back(e);
+    return uniq;
   };
-  auto hits = [&](Point2 p, bool start, const std::vector<LaneIndex>& lanes) {
+  auto hits = [&](Point2 p, bool start, const std::vector<std::pair<LaneIndex, bool>>& lanes) {
     std::vector<Hit> out;
-    for (LaneIndex k : lanes) {
+    for (const auto& [k, reverse_only] : lanes) {
       const Lane& l = map.lane(k);
       const double dx = l.end.x - l.start.x, dy = l.end.y - l.start.y;
       const double t = ((p.x - l.start.x) * dx + (p.y - l.start.y) * dy) / (dx * dx + dy * dy);
+      if (reverse_only && (t < 0 || t > 1)) continue;
       auto add = [&](LaneIndex i, double ti) {
         const Lane& li = map.lane(i);
         if (!li.usable()) return;
@@ -131,30 +136,10 @@ double oracle_length(const Map& map, Point2 ps, Point2 pg) {
     }
     return out;
   };
-  auto S = hits(ps, true, psi(ps));
-  if (S.empty()) {
-    std::vector<LaneIndex> wide;
-    for (const auto& d : map.nearest_lanes(ps, 4)) wide.push_back(d.lane);
-    std::vector<LaneIndex> w2;
-    for (LaneIndex k : wide) {
-      w2.push_back(k);
-      for (LaneIndex r : map.reverse_lanes(k)) w2.push_back(r);
-    }
-    std::sort(w2.begin(), w2.end());
-    w2.erase(std::unique(w2.begin(), w2.end()), w2.end());
-    S = hits(ps, true, w2);
-  }
-  auto G = hits(pg, false, psi(pg));
-  if (G.empty()) {
-    std::vector<LaneIndex> w2;
-    for (const auto& d : map.nearest_lanes(pg, 4)) {
-      w2.push_back(d.lane);
-      for (LaneIndex r : map.reverse_lanes(d.lane)) w2.push_back(r);
-    }
-    std::sort(w2.begin(), w2.end());
-    w2.erase(std::unique(w2.begin(), w2.end()), w2.end());
-    G = hits(pg, false, w2);
-  }
+  auto S = hits(ps, true, psi_from(map.closest_lanes(ps)));
+  if (S.empty()) S = hits(ps, true, psi_from(map.nearest_lanes(ps, 4)));
+  auto G = hits(pg, false, psi_from(map.closest_lanes(pg)));
+  if (G.empty()) G = hits(pg, false, psi_from(map.nearest_lanes(pg, 4)));
   double best = inf;
   for (const Hit& s : S)
     for (const Hit& g : G)

@@ -93,25 +93,42 @@ struct Candidate {
 
 enum class End { kStart, kGoal };
 
+/// A member of Psi: a closest lane, or a reverse lane of one.
+struct PsiLane {
+  LaneIndex lane;
+  bool reverse_only;  ///< only a reverse lane of the closest ones
+};
+
 /// Psi: the closest lanes (all tied ones) and their reverse lanes, sorted.
-std::vector<LaneIndex> psi_of(const Map& map, const std::vector<LaneDistance>& near) {
-  std::vector<LaneIndex> psi;
+std::vector<PsiLane> psi_of(const Map& map, const std::vector<LaneDistance>& near) {
+  std::vector<PsiLane> psi;
   for (const LaneDistance& d : near) {
-    psi.push_back(d.lane);
-    for (LaneIndex r : map.reverse_lanes(d.lane)) psi.push_back(r);
+    psi.push_back({d.lane, false});
+    for (LaneIndex r : map.reverse_lanes(d.lane)) psi.push_back({r, true});
   }
-  std::sort(psi.begin(), psi.end());
-  psi.erase(std::unique(psi.begin(), psi.end()), psi.end());
+  // A lane that is both closest and reverse counts as closest.
+  std::sort(psi.begin(), psi.end(), [](const PsiLane& a, const PsiLane& b) {
+    return a.lane != b.lane ? a.lane < b.lane : a.reverse_only < b.reverse_only;
+  });
+  psi.erase(std::unique(psi.begin(), psi.end(),
+                        [](const PsiLane& a, const PsiLane& b) { return a.lane == b.lane; }),
+            psi.end());
   return psi;
 }
 
 /// The mapping rules of Sec. III-B 1) and 2), with the goal's "before the start"
-/// rule taken as the predecessors' end nodes (DESIGN.md §3).
-void add_candidates(const Map& map, Point2 p, LaneIndex k, End end, std::vector<Candidate>& out) {
+/// rule taken as the predecessors' end nodes (DESIGN.md §3). A reverse lane is in
+/// Psi so that the robot may cross the road to it: it gives a candidate only where
+/// p projects onto it (t in [0, 1]). Otherwise the rules would send the cut along
+/// the road to the node of a neighbouring piece, a long diagonal off the network.
+void add_candidates(const Map& map, Point2 p, const PsiLane& k_in, End end,
+                    std::vector<Candidate>& out) {
+  const LaneIndex k = k_in.lane;
   const Lane& lane = map.lane(k);
   const double dx = lane.end.x - lane.start.x, dy = lane.end.y - lane.start.y;
   const double len2 = dx * dx + dy * dy;
   const double t = len2 > 0 ? ((p.x - lane.start.x) * dx + (p.y - lane.start.y) * dy) / len2 : 0;
+  if (k_in.reverse_only && (t < 0 || t > 1)) return;
   auto add = [&](LaneIndex i, double ti) {
     const Lane& l = map.lane(i);
     if (!l.usable()) return;
@@ -144,11 +161,12 @@ void add_candidates(const Map& map, Point2 p, LaneIndex k, End end, std::vector<
 
 std::vector<Candidate> map_point(const Map& map, const PlannerOptions& o, Point2 p, End end) {
   std::vector<Candidate> out;
-  for (LaneIndex k : psi_of(map, map.closest_lanes(p, o.tie_tolerance)))
+  for (const PsiLane& k : psi_of(map, map.closest_lanes(p, o.tie_tolerance)))
     add_candidates(map, p, k, end, out);
   if (out.empty()) {
     // Every cut from the closest lanes crosses an obstacle: widen Psi.
-    for (LaneIndex k : psi_of(map, map.nearest_lanes(p, static_cast<std::size_t>(o.widen_lanes))))
+    for (const PsiLane& k :
+         psi_of(map, map.nearest_lanes(p, static_cast<std::size_t>(o.widen_lanes))))
       add_candidates(map, p, k, end, out);
   }
   std::sort(out.begin(), out.end(), [](const Candidate& a, const Candidate& b) {

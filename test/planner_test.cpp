@@ -260,6 +260,28 @@ TEST(Planner, CutThroughObstacleIsNotACandidate) {
   for (const PathPoint& p : r.path) EXPECT_EQ(map->static_cell({p.x, p.y}), kFree);
 }
 
+//  A reverse lane maps a point only where the point projects onto it, so the
+//  cut crosses the road instead of running diagonally to a node.
+//    S: (20,3) <---- (10,3) <---- (0,3)          g (13,1.5) is 1.5 m from N:1 and S:0
+//    N: (0,0)  ----> (10,0) ----> (20,0)         S:0's reverse lanes: N:0 and N:1 (tie)
+//          s (2,0.5)
+//  With the paper's rules N:0 (g past its end) would give the cut (10,0) -> g,
+//  3.35 m diagonally across the passage.
+TEST(Planner, ReverseLanesMapOnlyWherePointProjects) {
+  MapData d;
+  d.areas.push_back(area(AreaKind::kPassage, "P", rect(-1, -1.5, 21, 4.5)));
+  d.lanes.push_back(lane("N", {{0, 0}, {10, 0}, {20, 0}}));
+  d.lanes.push_back(lane("S", {{20, 3}, {10, 3}, {0, 3}}));
+  auto map = build(finish(d));
+  const LaneIndex s0 = find_lane(*map, "S:0");
+  ASSERT_EQ(map->reverse_lanes(s0).size(), 2u);
+  const PlanResult r = plan(map, {2, 0.5, 0}, {13, 1.5, 0});
+  ASSERT_TRUE(r.ok()) << r.message;
+  EXPECT_NEAR(r.length, 0.5 + 8 + 3 + 1.5, 1e-9);
+  EXPECT_DOUBLE_EQ(r.goal_cut[0].x, 13);
+  EXPECT_DOUBLE_EQ(r.goal_cut[0].y, 0);
+}
+
 TEST(Planner, SearchModesAgree) {
   auto map = build(test::loop_map());
   const Pose2 queries[][2] = {{{12, 2.5, 0}, {8, 2.5, 0}},  {{3, 4, 0}, {17, 6, 0}},
