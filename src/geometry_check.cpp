@@ -87,9 +87,7 @@ std::string crossing_text(const CgalPolygon& ring) {
   for (std::size_t i = 0; i < n; ++i) {
     for (std::size_t j = i + 1; j < n; ++j) {
       if (!edges_conflict(ring, i, j)) continue;
-      const auto vertex = [&](std::size_t k) {
-        return point_text({ring[k].x(), ring[k].y()});
-      };
+      const auto vertex = [&](std::size_t k) { return point_text({ring[k].x(), ring[k].y()}); };
       return ": edge " + std::to_string(i) + " " + vertex(i) + "-" + vertex((i + 1) % n) +
              " meets edge " + std::to_string(j) + " " + vertex(j) + "-" + vertex((j + 1) % n);
     }
@@ -126,8 +124,8 @@ void check_hole_inside(const CgalPolygon& outer, const CgalPolygon& hole, const 
   for (auto v = hole.vertices_begin(); v != hole.vertices_end(); ++v) {
     if (outer.bounded_side(*v) == CGAL::ON_UNBOUNDED_SIDE) {
       report.add(io::Severity::kError, area.feature_index, area.id,
-                 name + " is not inside the outer ring: vertex " +
-                     point_text({v->x(), v->y()}) + " lies outside it");
+                 name + " is not inside the outer ring: vertex " + point_text({v->x(), v->y()}) +
+                     " lies outside it");
       return;
     }
   }
@@ -136,7 +134,8 @@ void check_hole_inside(const CgalPolygon& outer, const CgalPolygon& hole, const 
 void check_area(const AreaData& area, const Reporter& report) {
   for (std::size_t p = 0; p < area.polygons.size(); ++p) {
     const PolygonData& polygon = area.polygons[p];
-    const std::string prefix = area.polygons.size() > 1 ? "polygon " + std::to_string(p) + ", " : "";
+    const std::string prefix =
+        area.polygons.size() > 1 ? "polygon " + std::to_string(p) + ", " : "";
     CgalPolygon outer;
     const bool outer_ok = check_ring(polygon.outer, prefix + "outer ring", area, report, outer);
     for (std::size_t h = 0; h < polygon.holes.size(); ++h) {

@@ -17,8 +17,8 @@ namespace laneplan::io {
 namespace {
 
 void add_error(Diagnostics& diagnostics, const MapError& e) {
-  diagnostics.push_back({Severity::kError, e.file(), e.feature_index(), e.feature_id(),
-                         e.message()});
+  diagnostics.push_back(
+      {Severity::kError, e.file(), e.feature_index(), e.feature_id(), e.message()});
 }
 
 // A path written in the manifest, relative to the manifest's folder unless absolute.
@@ -57,9 +57,9 @@ std::string read_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     const int error = errno;
-    throw MapError(path, -1, "",
-                   std::string("cannot read file: ") +
-                       (error != 0 ? std::strerror(error) : "cannot open it"));
+    throw MapError(
+        path, -1, "",
+        std::string("cannot read file: ") + (error != 0 ? std::strerror(error) : "cannot open it"));
   }
   std::ostringstream text;
   text << in.rdbuf();

@@ -15,8 +15,7 @@ namespace laneplan::io {
 namespace {
 
 constexpr int kSupportedVersion = 1;
-const char* const kTopLevelKeys[] = {"laneplan_map", "name", "semantic", "occupancy",
-                                     "parameters"};
+const char* const kTopLevelKeys[] = {"laneplan_map", "name", "semantic", "occupancy", "parameters"};
 
 struct Reporter {
   const std::string& file;
@@ -39,11 +38,16 @@ std::string at_line(const YAML::Node& node) {
 
 const char* type_name(const YAML::Node& node) {
   switch (node.Type()) {
-    case YAML::NodeType::Null: return "nothing (null)";
-    case YAML::NodeType::Scalar: return "a scalar";
-    case YAML::NodeType::Sequence: return "a list";
-    case YAML::NodeType::Map: return "a mapping";
-    case YAML::NodeType::Undefined: break;
+    case YAML::NodeType::Null:
+      return "nothing (null)";
+    case YAML::NodeType::Scalar:
+      return "a scalar";
+    case YAML::NodeType::Sequence:
+      return "a list";
+    case YAML::NodeType::Map:
+      return "a mapping";
+    case YAML::NodeType::Undefined:
+      break;
   }
   return "an undefined node";
 }
@@ -75,8 +79,8 @@ const MapParameterSpec* find_spec(const std::string& key) {
 // duplicate keys (and lookups silently return the first), so they are reported
 // here instead of being lost.
 std::vector<std::pair<std::string, YAML::Node>> mapping_entries(const YAML::Node& map,
-                                                                 const std::string& where,
-                                                                 const Reporter& report) {
+                                                                const std::string& where,
+                                                                const Reporter& report) {
   std::vector<std::pair<std::string, YAML::Node>> entries;
   std::map<std::string, int> seen;
   for (const auto& item : map) {

@@ -17,7 +17,7 @@ namespace laneplan::io {
 
 namespace {
 
-// 2^28 cells is a 13 km x 13 km map at 5 cm (256 MB as int8): anything bigger is a
+// 2^28 cells is an 819 m x 819 m map at 5 cm (256 MB as int8): anything bigger is a
 // corrupt header, not a map, and must not reach the allocator.
 constexpr std::uint64_t kMaxCells = std::uint64_t{1} << 28;
 // Header numbers beyond this cannot be a valid width, height or maxval; stopping
@@ -105,6 +105,12 @@ class PgmReader {
   std::size_t pos_ = 0;
 };
 
+const char* netpbm_format_name(char kind) {
+  if (kind == '1' || kind == '4') return "PBM bitmap";
+  if (kind == '3' || kind == '6') return "PPM colour";
+  return "PAM";
+}
+
 char read_magic(std::string_view bytes, const PgmReader& reader) {
   if (bytes.size() >= 4 && bytes.substr(0, 4) == "\x89PNG") {
     reader.fail("PNG images are not supported; convert the image to PGM (P5 or P2)");
@@ -114,10 +120,7 @@ char read_magic(std::string_view bytes, const PgmReader& reader) {
   }
   const char kind = bytes[1];
   if (kind != '5' && kind != '2') {
-    const bool bitmap = kind == '1' || kind == '4';
-    const bool colour = kind == '3' || kind == '6';
-    reader.fail(std::string("P") + kind + " (" +
-                (bitmap ? "PBM bitmap" : colour ? "PPM colour" : "PAM") +
+    reader.fail(std::string("P") + kind + " (" + netpbm_format_name(kind) +
                 ") images are not supported; only greyscale PGM P5 or P2");
   }
   if (bytes.size() > 2 && !is_pnm_space(bytes[2]) && bytes[2] != '#') {
@@ -147,18 +150,30 @@ void check_header(std::uint64_t width, std::uint64_t height, std::uint64_t maxva
   }
 }
 
+void check_raster_size(char kind, std::uint64_t width, std::uint64_t height,
+                       const PgmReader& reader) {
+  const std::uint64_t cells = width * height;
+  const std::uint64_t available = reader.remaining();
+  const std::string size = std::to_string(width) + " x " + std::to_string(height);
+  if (kind == '5' && available < cells) {
+    reader.fail("truncated pixel data: expected " + std::to_string(cells) + " bytes for " + size +
+                ", found " + std::to_string(available));
+  }
+  // A plain value takes at least one digit and one separator (but the last).
+  if (kind == '2' && available + 1 < 2 * cells) {
+    reader.fail("truncated pixel data: " + std::to_string(cells) + " values for " + size +
+                " need at least " + std::to_string(2 * cells - 1) + " bytes, found " +
+                std::to_string(available));
+  }
+}
+
 std::string pixel_position(std::size_t index, int width) {
   return "column " + std::to_string(index % width) + ", row " + std::to_string(index / width);
 }
 
 void read_binary_raster(PgmReader& reader, PgmImage& image) {
   const std::size_t cells = image.pixels.size();
-  const std::size_t available = reader.remaining();
-  if (available < cells) {
-    reader.fail("truncated pixel data: expected " + std::to_string(cells) + " bytes for " +
-                std::to_string(image.width) + " x " + std::to_string(image.height) + ", found " +
-                std::to_string(available));
-  }
+  const std::size_t available = reader.remaining();  // >= cells: see check_raster_size
   if (available > cells) {
     reader.fail(std::to_string(available - cells) + " bytes of extra data after the " +
                 std::to_string(cells) + " bytes of pixel data");
@@ -167,9 +182,8 @@ void read_binary_raster(PgmReader& reader, PgmImage& image) {
   for (std::size_t i = 0; i < cells; ++i) {
     const auto value = static_cast<std::uint8_t>(raster[i]);
     if (value > image.maxval) {
-      reader.fail("pixel value " + std::to_string(value) + " at " +
-                  pixel_position(i, image.width) + " is above maxval " +
-                  std::to_string(image.maxval));
+      reader.fail("pixel value " + std::to_string(value) + " at " + pixel_position(i, image.width) +
+                  " is above maxval " + std::to_string(image.maxval));
     }
     image.pixels[i] = value;
   }
@@ -183,12 +197,11 @@ void read_plain_raster(PgmReader& reader, PgmImage& image) {
       reader.fail("truncated pixel data: found " + std::to_string(i) + " of " +
                   std::to_string(cells) + " values");
     }
-    const std::uint64_t value = reader.read_number("pixel value at " +
-                                                   pixel_position(i, image.width));
+    const std::uint64_t value =
+        reader.read_number("pixel value at " + pixel_position(i, image.width));
     if (value > static_cast<std::uint64_t>(image.maxval)) {
-      reader.fail("pixel value " + std::to_string(value) + " at " +
-                  pixel_position(i, image.width) + " is above maxval " +
-                  std::to_string(image.maxval));
+      reader.fail("pixel value " + std::to_string(value) + " at " + pixel_position(i, image.width) +
+                  " is above maxval " + std::to_string(image.maxval));
     }
     image.pixels[i] = static_cast<std::uint8_t>(value);
   }
@@ -230,13 +243,13 @@ void read_origin(const YAML::Node& node, OccupancyYaml& out, const std::string& 
   out.origin_y = yaml_number(node[1], "origin y", file);
   out.origin_yaw = yaml_number(node[2], "origin yaw", file);
   if (std::abs(out.origin_x) > kMaxCoordinate || std::abs(out.origin_y) > kMaxCoordinate) {
-    yaml_fail(file, node, "origin [" + node[0].Scalar() + ", " + node[1].Scalar() +
-                              "] is absurd (|c| > 1e6 m)");
+    yaml_fail(
+        file, node,
+        "origin [" + node[0].Scalar() + ", " + node[1].Scalar() + "] is absurd (|c| > 1e6 m)");
   }
   // A rotated grid would need every consumer to rotate cells; no map we know uses it.
   if (out.origin_yaw != 0.0) {
-    yaml_fail(file, node[2],
-              "origin yaw " + node[2].Scalar() + " is not supported, only 0");
+    yaml_fail(file, node[2], "origin yaw " + node[2].Scalar() + " is not supported, only 0");
   }
 }
 
@@ -281,6 +294,10 @@ void check_values(const OccupancyYaml& yaml, const std::string& file) {
   if (!(yaml.free_thresh < yaml.occupied_thresh)) {
     fail("free_thresh " + number_text(yaml.free_thresh) + " must be smaller than occupied_thresh " +
          number_text(yaml.occupied_thresh));
+  }
+  if (!(std::abs(yaml.origin_x) <= kMaxCoordinate && std::abs(yaml.origin_y) <= kMaxCoordinate)) {
+    fail("origin [" + number_text(yaml.origin_x) + ", " + number_text(yaml.origin_y) +
+         "] is absurd (|c| > 1e6 m)");
   }
   if (yaml.origin_yaw != 0.0) {
     fail("origin yaw " + number_text(yaml.origin_yaw) + " is not supported, only 0");
@@ -357,9 +374,11 @@ PgmImage parse_pgm(std::string_view bytes, const std::string& file) {
   image.width = static_cast<int>(width);
   image.height = static_cast<int>(height);
   image.maxval = static_cast<int>(maxval);
+  if (kind == '5') reader.skip_raster_delimiter();
+  // Refuse a truncated raster before allocating for the size its header claims.
+  check_raster_size(kind, width, height, reader);
   image.pixels.assign(width * height, 0);
   if (kind == '5') {
-    reader.skip_raster_delimiter();
     read_binary_raster(reader, image);
   } else {
     read_plain_raster(reader, image);

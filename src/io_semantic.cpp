@@ -222,14 +222,12 @@ void read_lane_properties(const json& properties, LaneData& lane, FeatureReport&
     if (it->is_number() && std::isfinite(value) && value > 0.0) {
       lane.speed_limit = value;
     } else {
-      report.error("properties.speed_limit must be a positive number (m/s), got " +
-                   describe(*it));
+      report.error("properties.speed_limit must be a positive number (m/s), got " + describe(*it));
     }
   }
 }
 
-void read_lane(const json& feature, const json& properties, FeatureReport& report,
-               MapData& out) {
+void read_lane(const json& feature, const json& properties, FeatureReport& report, MapData& out) {
   LaneData lane;
   lane.id = report.id;
   lane.feature_index = report.index;
@@ -307,8 +305,7 @@ void read_collection(const json& root, const std::string& file, MapData& out,
     return;
   }
   const auto type = root.find("type");
-  if (type == root.end() || !type->is_string() ||
-      type->get<std::string>() != "FeatureCollection") {
+  if (type == root.end() || !type->is_string() || type->get<std::string>() != "FeatureCollection") {
     fail("the semantic file must be a GeoJSON FeatureCollection; its type is " +
          (type == root.end() ? std::string("missing") : describe(*type)));
     return;
@@ -327,9 +324,60 @@ void read_collection(const json& root, const std::string& file, MapData& out,
 // nlohmann prefixes its messages with "[json.exception.parse_error.101] ".
 std::string without_exception_tag(const std::string& what) {
   const std::size_t end = what.find("] ");
-  return what.rfind("[json.exception.", 0) == 0 && end != std::string::npos
-             ? what.substr(end + 2)
-             : what;
+  return what.rfind("[json.exception.", 0) == 0 && end != std::string::npos ? what.substr(end + 2)
+                                                                            : what;
+}
+
+// Where a SAX parse stops. nlohmann's out_of_range errors (a number that
+// overflows to infinity, the only way JSON text can hold a non-finite coordinate)
+// carry no position, so the text is parsed a second time to find it.
+class ErrorPosition : public nlohmann::json_sax<json> {
+ public:
+  std::size_t position = 0;
+
+  bool null() override { return true; }
+  bool boolean(bool) override { return true; }
+  bool number_integer(number_integer_t) override { return true; }
+  bool number_unsigned(number_unsigned_t) override { return true; }
+  bool number_float(number_float_t, const string_t&) override { return true; }
+  bool string(string_t&) override { return true; }
+  bool binary(binary_t&) override { return true; }
+  bool start_object(std::size_t) override { return true; }
+  bool key(string_t&) override { return true; }
+  bool end_object() override { return true; }
+  bool start_array(std::size_t) override { return true; }
+  bool end_array() override { return true; }
+  bool parse_error(std::size_t byte, const std::string& token,
+                   const nlohmann::detail::exception&) override {
+    // byte counts the characters read, up to and including the bad token.
+    position = byte >= token.size() ? byte - token.size() : 0;
+    return false;
+  }
+};
+
+// "line 3, column 7" of the byte at 0-based offset (1-based, as editors count).
+std::string line_and_column(std::string_view text, std::size_t offset) {
+  const std::size_t end = std::min(offset, text.size());
+  std::size_t line = 1;
+  std::size_t column = 1;
+  for (std::size_t i = 0; i < end; ++i) {
+    if (text[i] == '\n') {
+      ++line;
+      column = 1;
+    } else {
+      ++column;
+    }
+  }
+  return "line " + std::to_string(line) + ", column " + std::to_string(column);
+}
+
+std::string parse_error_text(std::string_view text, const json::exception& e) {
+  if (dynamic_cast<const json::parse_error*>(&e) != nullptr) {
+    return without_exception_tag(e.what());
+  }
+  ErrorPosition sax;
+  json::sax_parse(text.begin(), text.end(), &sax);
+  return "at " + line_and_column(text, sax.position) + ": " + without_exception_tag(e.what());
 }
 
 }  // namespace
@@ -340,8 +388,8 @@ void parse_semantic(std::string_view text, const std::string& file, MapData& out
   try {
     root = json::parse(text.begin(), text.end());
   } catch (const json::exception& e) {
-    diagnostics.push_back({Severity::kError, file, -1, "",
-                           "invalid JSON: " + without_exception_tag(e.what())});
+    diagnostics.push_back(
+        {Severity::kError, file, -1, "", "invalid JSON: " + parse_error_text(text, e)});
     return;
   }
   try {

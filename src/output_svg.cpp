@@ -57,11 +57,21 @@ std::string xml_escape(const std::string& text) {
   out.reserve(text.size());
   for (char c : text) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&apos;";
+        break;
       default:
         // Control characters other than tab/newline are not allowed in XML 1.0.
         if (static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\n') {
@@ -110,10 +120,14 @@ void append_ring(const Frame& f, const Ring& ring, std::string& d) {
 
 const char* area_fill(AreaKind kind) {
   switch (kind) {
-    case AreaKind::kPassage: return kPassageFill;
-    case AreaKind::kIntersection: return kIntersectionFill;
-    case AreaKind::kParking: return kParkingFill;
-    case AreaKind::kObstacle: return kObstacleFill;
+    case AreaKind::kPassage:
+      return kPassageFill;
+    case AreaKind::kIntersection:
+      return kIntersectionFill;
+    case AreaKind::kParking:
+      return kParkingFill;
+    case AreaKind::kObstacle:
+      return kObstacleFill;
   }
   return kPassageFill;
 }
@@ -131,8 +145,9 @@ void draw_areas_of_kind(const Frame& f, const Map& map, AreaKind kind, const cha
       for (const Ring& hole : polygon.holes) append_ring(f, hole, d);
     }
     if (d.empty()) continue;
-    out += "<path d=\"" + d + "\"><title>" + xml_escape(std::string(to_string(kind)) + " " +
-                                                         describe_feature(area.feature_index, area.id)) +
+    out += "<path d=\"" + d + "\"><title>" +
+           xml_escape(std::string(to_string(kind)) + " " +
+                      describe_feature(area.feature_index, area.id)) +
            "</title></path>\n";
   }
   out += "</g>\n";
@@ -236,8 +251,8 @@ void draw_polyline(const Frame& f, const std::vector<Point2>& points, const char
     if (!pts.empty()) pts += ' ';
     pts += f.pt(p.x, p.y);
   }
-  out += std::string("<polyline id=\"") + id + "\" points=\"" + pts +
-         "\" fill=\"none\" stroke=\"" + colour + "\" stroke-width=\"" + fmt(width) +
+  out += std::string("<polyline id=\"") + id + "\" points=\"" + pts + "\" fill=\"none\" stroke=\"" +
+         colour + "\" stroke-width=\"" + fmt(width) +
          "\" stroke-linejoin=\"round\" stroke-linecap=\"round\"/>\n";
 }
 
@@ -264,10 +279,11 @@ std::string title_text(const Map& map, const PlanResult* result) {
   if (result == nullptr) return text;
   char length[64];
   std::snprintf(length, sizeof length, "%.2f m", result->length);
-  text += ": status " + std::string(to_string(result->status)) + ", " +
-          to_string(result->plan_case);
+  text += ": status " + std::string(to_string(result->status));
+  // A failed query has no meaningful case (it may have failed before the
+  // classification), so only its reason is shown.
   if (result->ok()) {
-    text += ", length " + std::string(length);
+    text += ", " + std::string(to_string(result->plan_case)) + ", length " + length;
   } else if (!result->message.empty()) {
     text += " (" + result->message + ")";
   }
@@ -275,16 +291,16 @@ std::string title_text(const Map& map, const PlanResult* result) {
 }
 
 // A swatch and a label; returns the x after it (in metres).
-double legend_item(double x, double y, double px, const char* colour, const char* label,
-                   bool line, std::string& out) {
+double legend_item(double x, double y, double px, const char* colour, const char* label, bool line,
+                   std::string& out) {
   if (line) {
     out += "<line x1=\"" + fmt(x) + "\" y1=\"" + fmt(y - 4 * px) + "\" x2=\"" + fmt(x + 14 * px) +
            "\" y2=\"" + fmt(y - 4 * px) + "\" stroke=\"" + colour + "\" stroke-width=\"" +
            fmt(3 * px) + "\"/>\n";
   } else {
     out += "<rect x=\"" + fmt(x) + "\" y=\"" + fmt(y - 10 * px) + "\" width=\"" + fmt(14 * px) +
-           "\" height=\"" + fmt(10 * px) + "\" fill=\"" + colour + "\" stroke=\"#333\" stroke-width=\"" +
-           fmt(0.5 * px) + "\"/>\n";
+           "\" height=\"" + fmt(10 * px) + "\" fill=\"" + colour +
+           "\" stroke=\"#333\" stroke-width=\"" + fmt(0.5 * px) + "\"/>\n";
   }
   out += "<text x=\"" + fmt(x + 18 * px) + "\" y=\"" + fmt(y) + "\">" + label + "</text>\n";
   // About 0.6 em a character for a sans-serif font, plus a gap.
@@ -311,6 +327,8 @@ void draw_header(const Frame& f, const Map& map, const PlanResult* result, doubl
   x = legend_item(x, y, px, kPathColour, "path", true, out);
   legend_item(x, y, px, kCutColour, "cut", true, out);
   out += "</g>\n</g>\n";
+  out += "<line x1=\"0\" y1=\"" + fmt(f.header) + "\" x2=\"" + fmt(f.width) + "\" y2=\"" +
+         fmt(f.header) + "\" stroke=\"#999\" stroke-width=\"" + fmt(px) + "\"/>\n";
 }
 
 void check(const SvgOptions& options) {
@@ -339,7 +357,7 @@ std::string render_svg(const Map& map, const PlanResult* result, const SvgOption
   // Intersections go over passages (they usually overlap them), obstacles last.
   draw_areas_of_kind(f, map, AreaKind::kPassage, "", out);
   draw_areas_of_kind(f, map, AreaKind::kParking, "", out);
-  draw_areas_of_kind(f, map, AreaKind::kIntersection, "fill-opacity=\"0.45\"", out);
+  draw_areas_of_kind(f, map, AreaKind::kIntersection, "fill-opacity=\"0.7\"", out);
   if (options.draw_static_layer) {
     const GridView grid = map.static_layer();
     draw_cells(f, grid, kInflated, "static_inflated", kInflatedFill, "fill-opacity=\"0.6\"", out);

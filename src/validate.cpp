@@ -135,13 +135,16 @@ void check_connectivity(const Map& map, Diagnostics& out) {
   for (std::size_t i = 0; i < n; ++i) {
     if (size[component[i]] > size[main_component]) main_component = component[i];
   }
+  // Without a single cycle every lane is its own component and "the main
+  // network" means nothing; the dead-end warnings already say what is wrong.
+  if (size[main_component] < 2) return;
   std::vector<char> in_main(n, 0);
   for (std::size_t i = 0; i < n; ++i) in_main[i] = component[i] == main_component;
   const std::vector<char> from_main = reachable(map, in_main, false);
   const std::vector<char> to_main = reachable(map, in_main, true);
   const std::string main_text = "the main network (the largest strongly connected part, " +
-                                std::to_string(size[main_component]) + " of " +
-                                std::to_string(n) + " lanes)";
+                                std::to_string(size[main_component]) + " of " + std::to_string(n) +
+                                " lanes)";
   for (std::size_t i = 0; i < n; ++i) {
     if (in_main[i]) continue;
     std::string why;
@@ -255,7 +258,8 @@ void check_lanes(const Map& map, Diagnostics& out) {
     const Point2 mid{0.5 * (lane.start.x + lane.end.x), 0.5 * (lane.start.y + lane.end.y)};
     if (map.locate_all(lane.start).empty() && map.locate_all(mid).empty() &&
         map.locate_all(lane.end).empty()) {
-      out.push_back(lane_warning(map, lane, "lies outside every passage, intersection and parking area"));
+      out.push_back(
+          lane_warning(map, lane, "lies outside every passage, intersection and parking area"));
     }
     if (lane.blocked) {
       out.push_back(lane_warning(

@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -62,6 +63,20 @@ double ms_since(Clock::time_point t0) {
 
 // --- arguments -------------------------------------------------------------------------
 
+/// One decimal number, blanks around it allowed; no hex, no "inf" or "nan"
+/// (from_chars with the general format reads neither hex nor a leading '+').
+bool parse_number(std::string token, double& value) {
+  const auto blank = [](char c) { return c == ' ' || c == '\t'; };
+  while (!token.empty() && blank(token.back())) token.pop_back();
+  std::size_t begin = 0;
+  while (begin < token.size() && blank(token[begin])) ++begin;
+  if (begin < token.size() && token[begin] == '+') ++begin;
+  const char* first = token.data() + begin;
+  const char* last = token.data() + token.size();
+  const auto [end, ec] = std::from_chars(first, last, value, std::chars_format::general);
+  return first != last && ec == std::errc() && end == last && std::isfinite(value);
+}
+
 /// Parses "X,Y" or "X,Y,THETA" (finite numbers, nothing else).
 laneplan::Pose2 parse_pose(const std::string& option, const std::string& text) {
   std::vector<double> values;
@@ -69,12 +84,8 @@ laneplan::Pose2 parse_pose(const std::string& option, const std::string& text) {
   std::string token;
   bool ok = !text.empty() && text.back() != ',';
   while (ok && std::getline(in, token, ',')) {
-    const char* begin = token.c_str();
-    char* end = nullptr;
-    errno = 0;
-    const double v = std::strtod(begin, &end);
-    // strtod skips leading blanks; trailing ones (or anything else) are refused.
-    ok = end != begin && *end == '\0' && errno != ERANGE && std::isfinite(v);
+    double v = 0.0;
+    ok = parse_number(token, v);
     values.push_back(v);
   }
   if (!ok || values.size() < 2 || values.size() > 3) {
@@ -168,14 +179,16 @@ int run_plan(const PlanArgs& args) {
   const LoadedMap loaded = load(args.map);
   const laneplan::Planner planner(loaded.map);
 
-  // Only plan() is timed: loading and building the map are excluded.
+  // Only plan() is timed: loading and building the map are excluded, and so is
+  // freeing the previous run's result.
   std::vector<double> us;
   us.reserve(args.repeat);
   laneplan::PlanResult result;
   for (int i = 0; i < args.repeat; ++i) {
     const auto t0 = Clock::now();
-    result = planner.plan(start, goal);
+    laneplan::PlanResult run = planner.plan(start, goal);
     us.push_back(1000.0 * ms_since(t0));
+    result = std::move(run);
   }
   const laneplan::RunTimes times = summarise(std::move(us));
 
@@ -228,8 +241,8 @@ nlohmann::ordered_json info_json(const std::string& path, const LoadedMap& loade
   } else {
     j["bounds"] = {{"min_x", b.min_x}, {"min_y", b.min_y}, {"max_x", b.max_x}, {"max_y", b.max_y}};
   }
-  j["grid"] = {{"width", s.grid_width}, {"height", s.grid_height},
-               {"resolution", s.grid_resolution}};
+  j["grid"] = {
+      {"width", s.grid_width}, {"height", s.grid_height}, {"resolution", s.grid_resolution}};
   j["peak_memory_mb"] = memory_mb;
   return j;
 }
@@ -257,11 +270,10 @@ std::string info_text(const std::string& path, const LoadedMap& loaded, double m
   if (b.empty()) {
     line("bounds:          (empty)\n");
   } else {
-    line("bounds:          [%g, %g] - [%g, %g] m (%g x %g m)\n", b.min_x, b.min_y, b.max_x,
-         b.max_y, b.max_x - b.min_x, b.max_y - b.min_y);
+    line("bounds:          [%g, %g] - [%g, %g] m (%g x %g m)\n", b.min_x, b.min_y, b.max_x, b.max_y,
+         b.max_x - b.min_x, b.max_y - b.min_y);
   }
-  line("static layer:    %d x %d cells at %g m\n", s.grid_width, s.grid_height,
-       s.grid_resolution);
+  line("static layer:    %d x %d cells at %g m\n", s.grid_width, s.grid_height, s.grid_resolution);
   line("peak memory:     %.1f MB\n", memory_mb);
   return out;
 }
@@ -306,7 +318,8 @@ int run(int argc, char** argv) {
 
   std::string info_map;
   bool info_as_json = false;
-  CLI::App* info_cmd = app.add_subcommand("info", "Counts, bounds, build time and memory of a map.");
+  CLI::App* info_cmd =
+      app.add_subcommand("info", "Counts, bounds, build time and memory of a map.");
   info_cmd->add_option("map", info_map, "Map manifest (YAML)")->required();
   info_cmd->add_flag("--json", info_as_json, "Print a JSON object");
   info_cmd->footer(kExitCodes);

@@ -1,0 +1,154 @@
+// Map loading and building benchmarks (issue 2, "Performance"; see bench/README.md).
+//
+//   BM_MapBuild            Map::build from a pre-loaded MapData (copied, untimed)
+//   BM_LoadMap             io::load_map: manifest YAML + GeoJSON + occupancy YAML + PGM
+//   BM_LoadAndBuild        both, what `laneplan info` / a robot does at start-up
+//   BM_MapBuildScaling/<k> Map::build of a generated garage k times wider and longer
+//
+// When data/garage/garage.yaml does not exist yet, the demo garage is generated with
+// generate_garage(GarageSpec{}) and written once to a temporary folder with
+// io::write_map, so the load benchmarks still read real files; the label says so.
+// No assertion on time anywhere.
+#include <benchmark/benchmark.h>
+
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <string>
+#include <utility>
+
+#include "laneplan/garage.hpp"
+#include "laneplan/io.hpp"
+#include "laneplan/map.hpp"
+
+namespace {
+
+using laneplan::Map;
+using laneplan::MapData;
+
+const char* const kDemoManifest = LANEPLAN_SOURCE_DIR "/data/garage/garage.yaml";
+
+struct Demo {
+  std::string manifest;  ///< what the load benchmarks read
+  MapData data;          ///< loaded once from it
+  std::string label;
+};
+
+const Demo& demo() {
+  static const Demo d = [] {
+    Demo out;
+    if (std::ifstream(kDemoManifest).good()) {
+      out.manifest = kDemoManifest;
+      out.label = "demo garage (data/garage/garage.yaml)";
+    } else {
+      const auto dir = std::filesystem::temp_directory_path() / "laneplan_bench_map";
+      laneplan::io::write_map(laneplan::generate_garage(laneplan::GarageSpec{}), dir.string(),
+                              "garage");
+      out.manifest = (dir / "garage.yaml").string();
+      out.label = "generated GarageSpec{} (data/garage/garage.yaml missing)";
+    }
+    out.data = laneplan::io::load_map(out.manifest);
+    return out;
+  }();
+  return d;
+}
+
+/// k times the demo's width and length, k times as many long and cross passages.
+laneplan::GarageSpec scaled_spec(int k) {
+  laneplan::GarageSpec spec;
+  spec.width = 75.0 * k;
+  spec.length = 128.0 * k;
+  spec.long_passages = 4 * k;
+  spec.cross_passages = 3 * k;
+  return spec;
+}
+
+const MapData& scaled_data(int k) {
+  static std::map<int, MapData> cache;  // benchmarks run on one thread
+  auto it = cache.find(k);
+  if (it == cache.end()) it = cache.emplace(k, laneplan::generate_garage(scaled_spec(k))).first;
+  return it->second;
+}
+
+void map_counters(benchmark::State& state, const Map& map) {
+  const laneplan::MapStats& s = map.stats();
+  state.counters["lanes"] = static_cast<double>(s.lanes);
+  state.counters["connections"] = static_cast<double>(s.connections);
+  state.counters["reverse_pairs"] = static_cast<double>(s.reverse_pairs);
+  state.counters["areas"] =
+      static_cast<double>(s.passages + s.intersections + s.parkings + s.obstacles);
+  state.counters["grid_cells"] = static_cast<double>(s.grid_width) * s.grid_height;
+  state.counters["stats_build_ms"] = s.build_ms;  // Map::build's own clock, last build
+}
+
+/// Builds copies of `data`; the copy and the destruction of the map are not timed.
+void build_loop(benchmark::State& state, const MapData& data) {
+  std::shared_ptr<const Map> map;
+  for (auto _ : state) {
+    state.PauseTiming();
+    map.reset();
+    MapData copy = data;
+    state.ResumeTiming();
+    map = Map::build(std::move(copy));
+    benchmark::DoNotOptimize(map.get());
+  }
+  if (map) map_counters(state, *map);
+}
+
+void BM_MapBuild(benchmark::State& state) {
+  const Demo& d = demo();
+  build_loop(state, d.data);
+  state.SetLabel(d.label);
+}
+
+void BM_LoadMap(benchmark::State& state) {
+  const Demo& d = demo();
+  std::size_t cells = 0;
+  for (auto _ : state) {
+    MapData data = laneplan::io::load_map(d.manifest);
+    cells = data.occupancy ? data.occupancy->cells.size() : 0;
+    benchmark::DoNotOptimize(data);
+    state.PauseTiming();
+    { MapData gone = std::move(data); }  // freeing is not part of loading
+    state.ResumeTiming();
+  }
+  state.counters["occupancy_cells"] = static_cast<double>(cells);
+  state.SetLabel(d.label);
+}
+
+void BM_LoadAndBuild(benchmark::State& state) {
+  const Demo& d = demo();
+  std::shared_ptr<const Map> map;
+  for (auto _ : state) {
+    state.PauseTiming();
+    map.reset();
+    state.ResumeTiming();
+    map = Map::build(laneplan::io::load_map(d.manifest));
+    benchmark::DoNotOptimize(map.get());
+  }
+  if (map) map_counters(state, *map);
+  state.SetLabel(d.label);
+}
+
+void BM_MapBuildScaling(benchmark::State& state) {
+  const int k = static_cast<int>(state.range(0));
+  const MapData& data = scaled_data(k);
+  build_loop(state, data);
+  const laneplan::GarageSpec spec = scaled_spec(k);
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "generated %gx%g m, %d long + %d cross passages", spec.width,
+                spec.length, spec.long_passages, spec.cross_passages);
+  state.SetLabel(buf);
+}
+
+BENCHMARK(BM_MapBuild)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_LoadMap)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_LoadAndBuild)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MapBuildScaling)->Arg(1)->Arg(2)->Arg(4)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();

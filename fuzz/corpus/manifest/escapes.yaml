@@ -1,0 +1,5 @@
+laneplan_map: 1
+semantic: "a\u00e9\x00.geojson"
+name: |
+  multi
+  line

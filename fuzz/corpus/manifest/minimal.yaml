@@ -1,0 +1,2 @@
+laneplan_map: 1
+semantic: a.geojson

@@ -1,0 +1,7 @@
+image: w.pgm
+mode: scale
+resolution: 0.03
+origin: [-15.1, -25, 0]
+negate: true
+occupied_thresh: 0.65
+free_thresh: 0.1

@@ -1,0 +1,3 @@
+laneplan_map: 1
+semantic: [a.geojson
+name: x

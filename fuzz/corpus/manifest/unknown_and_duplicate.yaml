@@ -1,0 +1,4 @@
+laneplan_map: 1
+semantic: a.geojson
+author: me
+semantic: b.geojson

@@ -1,0 +1,4 @@
+laneplan_map: 1
+semantic: a.geojson
+parameters:
+  robot_radus: 0.3

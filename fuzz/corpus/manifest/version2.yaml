@@ -1,0 +1,2 @@
+laneplan_map: 2
+semantic: a.geojson

@@ -1,0 +1,507 @@
+// Tests of the `laneplan` command-line tool: its output formats, exit codes and
+// messages, run as a user would run it (a child process) on a tiny map written
+// here and on the demo garage.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+struct CliRun {
+  int code = -1;  ///< exit code; -1 when killed by a signal (a crash)
+  std::string out, err;
+};
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void write(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
+
+/// Single-quoted for the shell.
+std::string q(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+fs::path scratch() {
+  static const fs::path dir = [] {
+    fs::path d = fs::path(testing::TempDir()) / ("laneplan_cli_test_" + std::to_string(getpid()));
+    fs::create_directories(d);
+    return d;
+  }();
+  return dir;
+}
+
+// Removes the scratch folder when the test program ends.
+class ScratchCleanup : public testing::Environment {
+ public:
+  void TearDown() override {
+    std::error_code ec;
+    fs::remove_all(scratch(), ec);
+  }
+};
+const testing::Environment* const kScratchCleanup =
+    testing::AddGlobalTestEnvironment(new ScratchCleanup);
+
+CliRun laneplan(const std::string& args) {
+  const std::string out = (scratch() / "stdout").string();
+  const std::string err = (scratch() / "stderr").string();
+  const std::string cmd = q(LANEPLAN_CLI) + " " + args + " >" + q(out) + " 2>" + q(err);
+  const int status = std::system(cmd.c_str());
+  CliRun r;
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = slurp(out);
+  r.err = slurp(err);
+  return r;
+}
+
+std::string describe(const CliRun& r) {
+  return "exit " + std::to_string(r.code) + "\n--- stdout:\n" + r.out.substr(0, 2000) +
+         "\n--- stderr:\n" + r.err;
+}
+
+// The tiny map: a two-lane passage with a pillar between the lanes.
+//
+//  y 6 +--------------------------------------+
+//      |   B:1 <--------- B:0 <---------      |  B: (18,4.5) -> (10,4.5) -> (2,4.5)
+//      |                [##]                  |  pillar 9..11 x 2.5..3.5
+//      |   ---------> A:0 ---------> A:1      |  A: (2,1.5) -> (10,1.5) -> (18,1.5)
+//    0 +--------------------------------------+
+//      0                                     20  x
+constexpr const char* kTinyFeatures = R"(
+  {"type": "Feature", "properties": {"kind": "passage", "id": "P"},
+   "geometry": {"type": "Polygon", "coordinates": [[[0,0],[20,0],[20,6],[0,6],[0,0]]]}},
+  {"type": "Feature", "properties": {"kind": "lane", "id": "A"},
+   "geometry": {"type": "LineString", "coordinates": [[2,1.5],[10,1.5],[18,1.5]]}},
+  {"type": "Feature", "properties": {"kind": "lane", "id": "B"},
+   "geometry": {"type": "LineString", "coordinates": [[18,4.5],[10,4.5],[2,4.5]]}},
+  {"type": "Feature", "properties": {"kind": "obstacle", "id": "pillar"},
+   "geometry": {"type": "Polygon", "coordinates": [[[9,2.5],[11,2.5],[11,3.5],[9,3.5],[9,2.5]]]}})";
+
+/// Writes <name>.yaml + <name>.geojson; `extra` is appended to the features.
+std::string write_map(const std::string& name, const std::string& extra = "") {
+  const fs::path dir = scratch() / name;
+  fs::create_directories(dir);
+  write((dir / "map.yaml").string(),
+        "laneplan_map: 1\nname: " + name + "\nsemantic: " + name + ".geojson\n");
+  write((dir / (name + ".geojson")).string(),
+        std::string(R"({"type": "FeatureCollection", "features": [)") + kTinyFeatures + extra +
+            "]}\n");
+  return (dir / "map.yaml").string();
+}
+
+const std::string& tiny() {
+  static const std::string path = write_map("tiny");
+  return path;
+}
+
+const std::string& bad_map() {
+  // Feature 4 has a kind no map format knows.
+  static const std::string path = write_map("bad", R"(,
+  {"type": "Feature", "properties": {"kind": "road", "id": "R9"},
+   "geometry": {"type": "LineString", "coordinates": [[2,3],[18,3]]}})");
+  return path;
+}
+
+json parse(const std::string& text) {
+  try {
+    return json::parse(text);
+  } catch (const std::exception& e) {
+    ADD_FAILURE() << "not JSON (" << e.what() << "):\n" << text.substr(0, 500);
+    return json();
+  }
+}
+
+// --- plan ----------------------------------------------------------------------------
+
+TEST(CliPlan, GoodQueryPrintsTheJsonContract) {
+  const CliRun r = laneplan("plan " + q(tiny()) + " --start 3,1 --goal 16,1");
+  ASSERT_EQ(r.code, 0) << describe(r);
+  const json j = parse(r.out);
+  ASSERT_TRUE(j.is_object());
+  EXPECT_EQ(j.size(), 7u);
+  EXPECT_EQ(j["status"], "ok");
+  EXPECT_EQ(j["case"], "case1");
+  EXPECT_TRUE(j["message"].is_string());
+  // p_s -> cut (0.5) -> lane A (13) -> cut (0.5) -> p_g
+  EXPECT_NEAR(j["length"].get<double>(), 14.0, 1e-6);
+  EXPECT_NEAR(j["metrics"]["length"].get<double>(), j["length"].get<double>(), 0.05);
+  EXPECT_TRUE(j["metrics"]["d_e"].is_number());
+  EXPECT_TRUE(j["metrics"]["theta_e"].is_number());
+  EXPECT_EQ(j["time_us"]["runs"], 1);
+  const json& path = j["path"];
+  ASSERT_GE(path.size(), 100u);  // 14 m at 0.1 m
+  EXPECT_NEAR(path.front()[0].get<double>(), 3.0, 1e-6);
+  EXPECT_NEAR(path.front()[1].get<double>(), 1.0, 1e-6);
+  EXPECT_NEAR(path.back()[0].get<double>(), 16.0, 1e-6);
+  EXPECT_NEAR(path.back()[1].get<double>(), 1.0, 1e-6);
+  for (const json& p : path) ASSERT_EQ(p.size(), 3u);
+}
+
+TEST(CliPlan, RepeatTimesEveryRun) {
+  const CliRun r = laneplan("plan " + q(tiny()) + " --start 3,1 --goal 16,1 --repeat 7");
+  ASSERT_EQ(r.code, 0) << describe(r);
+  const json t = parse(r.out)["time_us"];
+  EXPECT_EQ(t["runs"], 7);
+  EXPECT_LE(t["min"].get<double>(), t["median"].get<double>());
+  EXPECT_LE(t["median"].get<double>(), t["max"].get<double>());
+  EXPECT_GT(t["max"].get<double>(), 0.0);
+}
+
+TEST(CliPlan, StartInAnObstacleExitsOneWithTheReason) {
+  const CliRun r = laneplan("plan " + q(tiny()) + " --start 10,3 --goal 16,1");
+  ASSERT_EQ(r.code, 1) << describe(r);
+  const json j = parse(r.out);
+  EXPECT_EQ(j["status"], "start_in_obstacle");
+  EXPECT_TRUE(j["path"].empty());
+}
+
+TEST(CliPlan, NegativeCoordinatesAreValuesNotOptions) {
+  const CliRun r = laneplan("plan " + q(tiny()) + " --start -30,-4 --goal 16,1");
+  ASSERT_EQ(r.code, 1) << describe(r);
+  EXPECT_EQ(parse(r.out)["status"], "start_outside_map");
+}
+
+TEST(CliPlan, FailureIsReportedInGeojsonAndCsvToo) {
+  const CliRun g = laneplan("plan " + q(tiny()) + " --start 10,3 --goal 16,1 --format geojson");
+  ASSERT_EQ(g.code, 1) << describe(g);
+  EXPECT_EQ(parse(g.out)["features"][0]["properties"]["status"], "start_in_obstacle");
+  const CliRun c = laneplan("plan " + q(tiny()) + " --start 10,3 --goal 16,1 --format csv");
+  ASSERT_EQ(c.code, 1) << describe(c);
+  EXPECT_EQ(c.out, "x,y,theta,lane_id\n");
+}
+
+TEST(CliPlan, GeojsonAndCsvFormats) {
+  const std::string query = "plan " + q(tiny()) + " --start 3,1 --goal 16,1";
+  const CliRun js = laneplan(query);
+  ASSERT_EQ(js.code, 0) << describe(js);
+  const std::size_t points = parse(js.out)["path"].size();
+
+  const CliRun g = laneplan(query + " --format geojson");
+  ASSERT_EQ(g.code, 0) << describe(g);
+  const json fc = parse(g.out);
+  EXPECT_EQ(fc["type"], "FeatureCollection");
+  ASSERT_EQ(fc["features"].size(), 3u);
+  EXPECT_EQ(fc["features"][0]["geometry"]["coordinates"].size(), points);
+  EXPECT_EQ(fc["features"][0]["properties"]["status"], "ok");
+  EXPECT_EQ(fc["features"][1]["properties"]["role"], "start_cut");
+  EXPECT_EQ(fc["features"][2]["properties"]["role"], "goal_cut");
+
+  const CliRun c = laneplan(query + " --format csv");
+  ASSERT_EQ(c.code, 0) << describe(c);
+  std::stringstream rows(c.out);
+  std::string line;
+  std::getline(rows, line);
+  EXPECT_EQ(line, "x,y,theta,lane_id");
+  std::size_t n = 0, on_a = 0;
+  while (std::getline(rows, line)) {
+    ++n;
+    on_a += line.find(",A:") != std::string::npos;
+  }
+  EXPECT_EQ(n, points);
+  EXPECT_GT(on_a, points / 2);  // most of the path runs along lane A
+}
+
+TEST(CliPlan, OutputAndSvgFiles) {
+  const std::string out = (scratch() / "plan_out.geojson").string();
+  const std::string svg = (scratch() / "plan_out.svg").string();
+  fs::remove(out);
+  fs::remove(svg);
+  const CliRun r = laneplan("plan " + q(tiny()) + " --start 3,1 --goal 16,1 --format geojson -o " +
+                            q(out) + " --svg " + q(svg));
+  ASSERT_EQ(r.code, 0) << describe(r);
+  EXPECT_EQ(r.out, "");  // -o replaces stdout
+  EXPECT_EQ(parse(slurp(out))["type"], "FeatureCollection");
+  const std::string drawing = slurp(svg);
+  EXPECT_NE(drawing.find("<svg"), std::string::npos);
+  EXPECT_NE(drawing.find("viewBox"), std::string::npos);
+  EXPECT_NE(drawing.find("id=\"path\""), std::string::npos);
+}
+
+TEST(CliPlan, UnwritableOutputExitsTwoNamingTheFile) {
+  const std::string bad = (scratch() / "no_such_dir" / "out.json").string();
+  for (const std::string& flag : {"-o", "--svg"}) {
+    const CliRun r =
+        laneplan("plan " + q(tiny()) + " --start 3,1 --goal 16,1 " + flag + " " + q(bad));
+    EXPECT_EQ(r.code, 2) << flag << "\n" << describe(r);
+    EXPECT_NE(r.err.find("laneplan: "), std::string::npos) << describe(r);
+    EXPECT_NE(r.err.find(bad), std::string::npos) << describe(r);
+  }
+}
+
+TEST(CliPlan, MissingMapExitsTwoNamingTheFile) {
+  const std::string missing = (scratch() / "does_not_exist.yaml").string();
+  const CliRun r = laneplan("plan " + q(missing) + " --start 3,1 --goal 16,1");
+  EXPECT_EQ(r.code, 2) << describe(r);
+  EXPECT_EQ(r.err.rfind("laneplan: ", 0), 0u) << describe(r);
+  EXPECT_NE(r.err.find(missing), std::string::npos) << describe(r);
+}
+
+TEST(CliPlan, BadMapExitsTwoNamingFileAndFeature) {
+  const CliRun r = laneplan("plan " + q(bad_map()) + " --start 3,1 --goal 16,1");
+  EXPECT_EQ(r.code, 2) << describe(r);
+  EXPECT_NE(r.err.find("bad.geojson"), std::string::npos) << describe(r);
+  EXPECT_TRUE(r.err.find("feature 4") != std::string::npos || r.err.find("R9") != std::string::npos)
+      << describe(r);
+}
+
+TEST(CliPlan, BadStartOrGoalExitsTwo) {
+  for (const std::string& pose : {"1", "1,x", "1,2,3,4", "nan,1", "1,inf", "1,,2", "1,2,", " ", "",
+                                  "1e999,0", "3;1", "0x1p3,2"}) {
+    const CliRun r = laneplan("plan " + q(tiny()) + " --start " + q(pose) + " --goal 16,1");
+    EXPECT_EQ(r.code, 2) << pose << "\n" << describe(r);
+    EXPECT_NE(r.err.find("--start"), std::string::npos) << pose << "\n" << describe(r);
+    const CliRun g = laneplan("plan " + q(tiny()) + " --start 3,1 --goal " + q(pose));
+    EXPECT_EQ(g.code, 2) << pose << "\n" << describe(g);
+    EXPECT_NE(g.err.find("--goal"), std::string::npos) << pose << "\n" << describe(g);
+  }
+}
+
+TEST(CliPlan, ThetaIsAccepted) {
+  const CliRun r = laneplan("plan " + q(tiny()) + " --start 3,1,1.57 --goal=16,1,-3.1");
+  EXPECT_EQ(r.code, 0) << describe(r);
+}
+
+TEST(CliPlan, BadOptionsExitTwo) {
+  const std::string base = "plan " + q(tiny()) + " --start 3,1 --goal 16,1 ";
+  for (const std::string& extra :
+       {"--format xml", "--repeat 0", "--repeat -3", "--repeat 1000000000", "--repeat many",
+        "--no-such-option", "extra_positional"}) {
+    const CliRun r = laneplan(base + extra);
+    EXPECT_EQ(r.code, 2) << extra << "\n" << describe(r);
+    EXPECT_EQ(r.err.rfind("laneplan: ", 0), 0u) << extra << "\n" << describe(r);
+  }
+  const CliRun no_goal = laneplan("plan " + q(tiny()) + " --start 3,1");
+  EXPECT_EQ(no_goal.code, 2) << describe(no_goal);
+  EXPECT_NE(no_goal.err.find("--goal"), std::string::npos) << describe(no_goal);
+}
+
+// --- help, subcommands -----------------------------------------------------------------
+
+TEST(CliHelp, EverySubcommandHasHelp) {
+  for (const std::string& cmd : {"--help", "-h", "plan --help", "validate --help", "info --help"}) {
+    const CliRun r = laneplan(cmd);
+    EXPECT_EQ(r.code, 0) << cmd << "\n" << describe(r);
+    EXPECT_NE(r.out.find("Usage"), std::string::npos) << cmd << "\n" << describe(r);
+  }
+  EXPECT_NE(laneplan("plan --help").out.find("--start"), std::string::npos);
+  EXPECT_NE(laneplan("info --help").out.find("--json"), std::string::npos);
+  const CliRun top = laneplan("--help");
+  for (const char* sub : {"plan", "validate", "info"}) {
+    EXPECT_NE(top.out.find(sub), std::string::npos) << sub;
+  }
+}
+
+TEST(CliHelp, NoOrUnknownSubcommandExitsTwo) {
+  const CliRun none = laneplan("");
+  EXPECT_EQ(none.code, 2) << describe(none);
+  EXPECT_NE(none.err.find("plan"), std::string::npos) << describe(none);  // the help
+  const CliRun unknown = laneplan("frobnicate");
+  EXPECT_EQ(unknown.code, 2) << describe(unknown);
+}
+
+// --- validate --------------------------------------------------------------------------
+
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream in(text);
+  for (std::string line; std::getline(in, line);) out.push_back(line);
+  return out;
+}
+
+TEST(CliValidate, GoodMapExitsZeroWithFormattedWarnings) {
+  const CliRun r = laneplan("validate " + q(tiny()));
+  ASSERT_EQ(r.code, 0) << describe(r);
+  const std::vector<std::string> lines = lines_of(r.out);
+  // Lanes A and B are dead ends at both ends: at least those four warnings.
+  EXPECT_GE(lines.size(), 4u) << describe(r);
+  const std::regex form(R"(^.+:(-|[0-9]+(\(.*\))?):(error|warning): .+$)");
+  for (const std::string& line : lines) {
+    EXPECT_TRUE(std::regex_match(line, form)) << line;
+    EXPECT_NE(line.find("tiny.geojson"), std::string::npos) << line;
+  }
+  EXPECT_EQ(r.err, "0 errors, " + std::to_string(lines.size()) + " warnings\n");
+}
+
+TEST(CliValidate, BadMapExitsTwoWithAnErrorLine) {
+  const CliRun r = laneplan("validate " + q(bad_map()));
+  EXPECT_EQ(r.code, 2) << describe(r);
+  std::size_t errors = 0;
+  bool names_feature = false;
+  for (const std::string& line : lines_of(r.out)) {
+    if (line.find(":error: ") == std::string::npos) continue;
+    ++errors;
+    names_feature = names_feature || line.find("bad.geojson:4") != std::string::npos;
+  }
+  EXPECT_TRUE(names_feature) << describe(r);
+  std::smatch m;
+  ASSERT_TRUE(std::regex_match(r.err, m, std::regex(R"(([0-9]+) errors, ([0-9]+) warnings\n)")))
+      << describe(r);
+  EXPECT_GE(errors, 1u);
+  EXPECT_EQ(std::stoul(m[1]), errors);
+}
+
+TEST(CliValidate, MissingFileExitsTwo) {
+  const std::string missing = (scratch() / "missing.yaml").string();
+  const CliRun r = laneplan("validate " + q(missing));
+  EXPECT_EQ(r.code, 2) << describe(r);
+  EXPECT_NE((r.out + r.err).find(missing), std::string::npos) << describe(r);
+}
+
+// --- info ------------------------------------------------------------------------------
+
+TEST(CliInfo, TextCountsEverything) {
+  const CliRun r = laneplan("info " + q(tiny()));
+  ASSERT_EQ(r.code, 0) << describe(r);
+  for (const char* key :
+       {"areas:", "passage 1", "obstacle 1", "lane features:   2", "lanes:           4",
+        "connections:", "reverse pairs:", "closed lanes:", "blocked lanes:", "build time:",
+        "bounds:", "static layer:", "peak memory:"}) {
+    EXPECT_NE(r.out.find(key), std::string::npos) << key << "\n" << r.out;
+  }
+}
+
+TEST(CliInfo, JsonHasTheSameFigures) {
+  const CliRun r = laneplan("info " + q(tiny()) + " --json");
+  ASSERT_EQ(r.code, 0) << describe(r);
+  const json j = parse(r.out);
+  EXPECT_EQ(j["areas"]["passage"], 1);
+  EXPECT_EQ(j["areas"]["obstacle"], 1);
+  EXPECT_EQ(j["areas"]["total"], 2);
+  EXPECT_EQ(j["lane_features"], 2);
+  EXPECT_EQ(j["lanes"], 4);
+  // A:0 -> A:1 and B:0 -> B:1 at least.
+  EXPECT_GE(j["connections"].get<int>(), 2);
+  EXPECT_GE(j["reverse_pairs"].get<int>(), 1);
+  EXPECT_EQ(j["closed_lanes"], 0);
+  EXPECT_EQ(j["blocked_lanes"], 0);
+  EXPECT_GE(j["build_ms"].get<double>(), 0.0);
+  EXPECT_LE(j["bounds"]["min_x"].get<double>(), 0.0);
+  EXPECT_GE(j["bounds"]["max_x"].get<double>(), 20.0);
+  EXPECT_GT(j["grid"]["width"].get<int>(), 0);
+  EXPECT_GT(j["peak_memory_mb"].get<double>(), 0.0);
+}
+
+TEST(CliInfo, BadMapExitsTwo) {
+  const CliRun r = laneplan("info " + q(bad_map()));
+  EXPECT_EQ(r.code, 2) << describe(r);
+  EXPECT_NE(r.err.find("bad.geojson"), std::string::npos) << describe(r);
+}
+
+// --- the demo garage -------------------------------------------------------------------
+
+const std::string kGarage = std::string(LANEPLAN_SOURCE_DIR) + "/data/garage/garage.yaml";
+const std::string kGarageGeojson = std::string(LANEPLAN_SOURCE_DIR) + "/data/garage/garage.geojson";
+
+using Ring = std::vector<std::pair<double, double>>;
+
+bool in_ring(const Ring& ring, double x, double y) {
+  bool in = false;
+  for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) {
+    const auto [xi, yi] = ring[i];
+    const auto [xj, yj] = ring[j];
+    if ((yi > y) != (yj > y) && x < (xj - xi) * (y - yi) / (yj - yi) + xi) in = !in;
+  }
+  return in;
+}
+
+/// Even-odd over every ring of every polygon of the feature.
+bool in_feature(const json& geometry, double x, double y) {
+  std::vector<json> polygons;
+  if (geometry["type"] == "Polygon") polygons.push_back(geometry["coordinates"]);
+  if (geometry["type"] == "MultiPolygon") {
+    for (const json& p : geometry["coordinates"]) polygons.push_back(p);
+  }
+  bool in = false;
+  for (const json& polygon : polygons) {
+    for (const json& ring_json : polygon) {
+      Ring ring;
+      for (const json& c : ring_json) ring.push_back({c[0].get<double>(), c[1].get<double>()});
+      if (in_ring(ring, x, y)) in = !in;
+    }
+  }
+  return in;
+}
+
+// Start and goal for a Case 1 query: midpoints of lane pieces that lie in a
+// passage and in no other area, the first and the last such in the file (far
+// apart in a garage). Read from the file so the test follows the generator.
+bool passage_points(std::pair<double, double>& start, std::pair<double, double>& goal) {
+  const json fc = json::parse(slurp(kGarageGeojson));
+  std::vector<std::pair<double, double>> candidates;
+  for (const json& lane : fc["features"]) {
+    if (lane["properties"].value("kind", "") != "lane") continue;
+    const json& c = lane["geometry"]["coordinates"];
+    for (std::size_t i = 0; i + 1 < c.size(); ++i) {
+      const double x = 0.5 * (c[i][0].get<double>() + c[i + 1][0].get<double>());
+      const double y = 0.5 * (c[i][1].get<double>() + c[i + 1][1].get<double>());
+      bool passage = false, other = false;
+      for (const json& f : fc["features"]) {
+        const std::string kind = f["properties"].value("kind", "");
+        if (kind == "lane" || !in_feature(f["geometry"], x, y)) continue;
+        (kind == "passage" ? passage : other) = true;
+      }
+      if (passage && !other) candidates.push_back({x, y});
+    }
+  }
+  if (candidates.size() < 2) return false;
+  start = candidates.front();
+  goal = candidates.back();
+  return true;
+}
+
+std::string pose(const std::pair<double, double>& p) {
+  return std::to_string(p.first) + "," + std::to_string(p.second);
+}
+
+TEST(CliGarage, PlansAcrossTheGarageAndDrawsIt) {
+  if (!fs::exists(kGarage) || !fs::exists(kGarageGeojson)) GTEST_SKIP() << "no " << kGarage;
+  std::pair<double, double> start, goal;
+  ASSERT_TRUE(passage_points(start, goal));
+  const std::string svg = (scratch() / "garage.svg").string();
+  const CliRun r = laneplan("plan " + q(kGarage) + " --start " + pose(start) + " --goal " +
+                            pose(goal) + " --repeat 5 --svg " + q(svg));
+  ASSERT_EQ(r.code, 0) << describe(r);
+  const json j = parse(r.out);
+  EXPECT_EQ(j["status"], "ok");
+  EXPECT_EQ(j["case"], "case1");
+  const double straight = std::hypot(goal.first - start.first, goal.second - start.second);
+  EXPECT_GE(j["length"].get<double>(), straight - 1e-6);
+  EXPECT_EQ(j["time_us"]["runs"], 5);
+  EXPECT_LT(j["metrics"]["d_e"].get<double>(), 0.5);  // it follows the lanes
+  const auto size = fs::file_size(svg);
+  EXPECT_GT(size, 10000u);
+  EXPECT_LT(size, 5u * 1024 * 1024) << "the SVG should stay a few MB at most";
+}
+
+TEST(CliGarage, ValidateAndInfo) {
+  if (!fs::exists(kGarage)) GTEST_SKIP() << "no " << kGarage;
+  const CliRun v = laneplan("validate " + q(kGarage));
+  EXPECT_EQ(v.code, 0) << describe(v);
+  const CliRun i = laneplan("info " + q(kGarage) + " --json");
+  ASSERT_EQ(i.code, 0) << describe(i);
+  const json j = parse(i.out);
+  EXPECT_GE(j["areas"]["intersection"].get<int>(), 6);
+  EXPECT_GT(j["lanes"].get<int>(), 0);
+  EXPECT_LE(j["peak_memory_mb"].get<double>(), 64.0) << "issue 2: info on the garage <= 64 MB";
+}
+
+}  // namespace
