@@ -8,8 +8,8 @@ if(LANEPLAN_PROPTEST_SOURCES)
                                                    rapidcheck)
   target_include_directories(laneplan_proptests PRIVATE ${PROJECT_SOURCE_DIR}/src)
   target_compile_definitions(laneplan_proptests PRIVATE LANEPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  # 500 random garages per property (RapidCheck defaults to 100); a run with
-  # RC_PARAMS set in the environment overrides this.
+  # 500 random garages per property under ctest (RapidCheck defaults to 100);
+  # run laneplan_proptests directly with RC_PARAMS to choose otherwise.
   gtest_discover_tests(laneplan_proptests DISCOVERY_TIMEOUT 60
                        PROPERTIES TIMEOUT 900 LABELS property ENVIRONMENT "RC_PARAMS=max_success=500")
 endif()
