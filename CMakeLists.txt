@@ -61,13 +61,10 @@ target_link_libraries(laneplan PRIVATE CGAL::CGAL Boost::graph Eigen3::Eigen
 target_compile_options(laneplan PRIVATE -Wall -Wextra)
 set_target_properties(laneplan PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-find_package(CLI11 QUIET CONFIG)
+find_package(CLI11 2.0 REQUIRED CONFIG)
 add_executable(laneplan_cli src/cli/main.cpp)
 set_target_properties(laneplan_cli PROPERTIES OUTPUT_NAME laneplan)
-target_link_libraries(laneplan_cli PRIVATE laneplan::laneplan)
-if(CLI11_FOUND)
-  target_link_libraries(laneplan_cli PRIVATE CLI11::CLI11)
-endif()
+target_link_libraries(laneplan_cli PRIVATE laneplan::laneplan CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(laneplan_cli PRIVATE -Wall -Wextra)
 
 # Tools that make data/ (the demo garage); not installed.
