@@ -174,11 +174,14 @@ std::string pixel_position(std::size_t index, int width) {
 void read_binary_raster(PgmReader& reader, PgmImage& image) {
   const std::size_t cells = image.pixels.size();
   const std::size_t available = reader.remaining();  // >= cells: see check_raster_size
-  if (available > cells) {
+  const std::string_view raster = reader.rest();
+  // Writers often end the file with a newline; anything else after the raster is
+  // a size mismatch.
+  const std::string_view tail = raster.substr(cells);
+  if (tail.find_first_not_of(" \t\r\n") != std::string_view::npos) {
     reader.fail(std::to_string(available - cells) + " bytes of extra data after the " +
                 std::to_string(cells) + " bytes of pixel data");
   }
-  const std::string_view raster = reader.rest();
   for (std::size_t i = 0; i < cells; ++i) {
     const auto value = static_cast<std::uint8_t>(raster[i]);
     if (value > image.maxval) {

@@ -338,7 +338,8 @@ TEST(CliValidate, GoodMapExitsZeroWithFormattedWarnings) {
     EXPECT_TRUE(std::regex_match(line, form)) << line;
     EXPECT_NE(line.find("tiny.geojson"), std::string::npos) << line;
   }
-  EXPECT_EQ(r.err, "0 errors, " + std::to_string(lines.size()) + " warnings\n");
+  EXPECT_EQ(r.err, "0 errors, " + std::to_string(lines.size()) +
+                       (lines.size() == 1 ? " warning\n" : " warnings\n"));
 }
 
 TEST(CliValidate, BadMapExitsTwoWithAnErrorLine) {
@@ -353,7 +354,7 @@ TEST(CliValidate, BadMapExitsTwoWithAnErrorLine) {
   }
   EXPECT_TRUE(names_feature) << describe(r);
   std::smatch m;
-  ASSERT_TRUE(std::regex_match(r.err, m, std::regex(R"(([0-9]+) errors, ([0-9]+) warnings\n)")))
+  ASSERT_TRUE(std::regex_match(r.err, m, std::regex(R"(([0-9]+) errors?, ([0-9]+) warnings?\n)")))
       << describe(r);
   EXPECT_GE(errors, 1u);
   EXPECT_EQ(std::stoul(m[1]), errors);

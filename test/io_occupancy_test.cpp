@@ -116,6 +116,15 @@ TEST(IoOccupancy, RefusesTruncatedBinaryData) {
 TEST(IoOccupancy, RefusesExtraBinaryData) {
   expect_pgm_error(p5(3, 2, 255, {1, 2, 3, 4, 5, 6, 7, 8}),
                    "2 bytes of extra data after the 6 bytes of pixel data");
+  expect_pgm_error(p5(3, 2, 255, {1, 2, 3, 4, 5, 6, '\n', 7}),
+                   "2 bytes of extra data after the 6 bytes of pixel data");
+}
+
+// A trailing newline (common in writers) is not extra data.
+TEST(IoOccupancy, AcceptsTrailingNewlineAfterBinaryRaster) {
+  const PgmImage img = parse_pgm(p5(3, 2, 255, {1, 2, 3, 4, 5, 6, '\n'}), "t.pgm");
+  EXPECT_EQ(img.pixels.size(), 6u);
+  EXPECT_EQ(img.pixels[5], 6);
 }
 
 TEST(IoOccupancy, RefusesTruncatedAsciiData) {

@@ -211,7 +211,8 @@ int run_validate(const std::string& path) {
     (d.severity == laneplan::io::Severity::kError ? errors : warnings) += 1;
   }
   std::cout << std::flush;
-  std::cerr << errors << " errors, " << warnings << " warnings\n";
+  std::cerr << errors << (errors == 1 ? " error, " : " errors, ") << warnings
+            << (warnings == 1 ? " warning\n" : " warnings\n");
   return errors == 0 ? kExitOk : kExitBad;
 }
 
