@@ -13,6 +13,7 @@
 
 #include "laneplan/error.hpp"
 #include "laneplan/io.hpp"
+#include "temp_dir.hpp"
 
 namespace laneplan::io {
 namespace {
@@ -353,29 +354,7 @@ TEST(IoOccupancy, RefusesImageThatDoesNotMatchItsSize) {
 
 // --- files --------------------------------------------------------------------------
 
-class TempDir {
- public:
-  TempDir() {
-    std::random_device random;
-    path_ = fs::temp_directory_path() /
-            ("laneplan_io_occ_" + std::to_string(::getpid()) + "_" + std::to_string(random()));
-    fs::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  std::string write(const std::string& name, const std::string& bytes) const {
-    const fs::path file = path_ / name;
-    fs::create_directories(file.parent_path());
-    std::ofstream(file, std::ios::binary) << bytes;
-    return file.string();
-  }
-  std::string path(const std::string& name) const { return (path_ / name).string(); }
-
- private:
-  fs::path path_;
-};
+using test::TempDir;
 
 TEST(IoOccupancy, LoadsImageRelativeToYamlFolder) {
   const TempDir dir;

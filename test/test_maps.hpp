@@ -23,6 +23,13 @@ inline AreaData area(AreaKind kind, std::string id, PolygonData poly) {
   return a;
 }
 
+/// With an explicit feature index (for maps not numbered by finish()).
+inline AreaData area(AreaKind kind, std::string id, long feature_index, PolygonData poly) {
+  AreaData a = area(kind, std::move(id), std::move(poly));
+  a.feature_index = feature_index;
+  return a;
+}
+
 inline LaneData lane(std::string id, std::initializer_list<Point2> pts, bool closed = false) {
   LaneData l;
   l.id = std::move(id);
@@ -56,8 +63,9 @@ inline MapData finish(MapData d) {
 inline MapData loop_map() {
   MapData d;
   d.areas.push_back(area(AreaKind::kPassage, "P", rect(0, 0, 20, 10)));
-  d.lanes.push_back(lane("loop", {{10, 2}, {17, 2}, {18, 3}, {18, 7}, {17, 8}, {3, 8}, {2, 7},
-                                  {2, 3}, {3, 2}, {10, 2}}));
+  d.lanes.push_back(
+      lane("loop",
+           {{10, 2}, {17, 2}, {18, 3}, {18, 7}, {17, 8}, {3, 8}, {2, 7}, {2, 3}, {3, 2}, {10, 2}}));
   return finish(std::move(d));
 }
 

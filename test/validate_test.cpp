@@ -10,6 +10,7 @@
 #include "laneplan/io.hpp"
 #include "laneplan/map.hpp"
 #include "laneplan/validate.hpp"
+#include "test_maps.hpp"
 
 namespace laneplan {
 namespace {
@@ -18,18 +19,8 @@ using io::Diagnostic;
 using io::Diagnostics;
 using io::Severity;
 
-PolygonData rect(double x0, double y0, double x1, double y1) {
-  return {{{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}, {}};
-}
-
-AreaData area(AreaKind kind, const std::string& id, long index, PolygonData polygon) {
-  AreaData a;
-  a.kind = kind;
-  a.id = id;
-  a.feature_index = index;
-  a.polygons.push_back(std::move(polygon));
-  return a;
-}
+using test::area;
+using test::rect;
 
 LaneData lane(const std::string& id, long index, std::vector<Point2> points) {
   LaneData l;
