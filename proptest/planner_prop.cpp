@@ -128,11 +128,16 @@ double oracle_length(const Map& map, Point2 ps, Point2 pg) {
         if (!map.segment_free(start ? p : m, start ? m : p)) return;
         out.push_back({i, ti, std::hypot(p.x - m.x, p.y - m.y)});
       };
-      if (t > 0 && t < 1) add(k, t);
-      else if (start && t <= 0) add(k, 0);
-      else if (start) for (LaneIndex u : map.successors(k)) add(u, 0);
-      else if (t >= 1) add(k, 1);
-      else for (LaneIndex v : map.predecessors(k)) add(v, 1);
+      if (t > 0 && t < 1)
+        add(k, t);
+      else if (start && t <= 0)
+        add(k, 0);
+      else if (start)
+        for (LaneIndex u : map.successors(k)) add(u, 0);
+      else if (t >= 1)
+        add(k, 1);
+      else
+        for (LaneIndex v : map.predecessors(k)) add(v, 1);
     }
     return out;
   };
@@ -149,7 +154,8 @@ double oracle_length(const Map& map, Point2 ps, Point2 pg) {
   const std::size_t n = map.lane_count();
   std::vector<double> dist(n, inf);
   std::vector<char> done(n, 0);
-  for (const Hit& s : S) dist[s.lane] = std::min(dist[s.lane], s.cut + (1 - s.t) * map.lane(s.lane).length);
+  for (const Hit& s : S)
+    dist[s.lane] = std::min(dist[s.lane], s.cut + (1 - s.t) * map.lane(s.lane).length);
   for (std::size_t it = 0; it < n; ++it) {
     std::size_t u = n;
     for (std::size_t i = 0; i < n; ++i)
@@ -214,12 +220,19 @@ std::string check_query(const Map& map, const Pose2& s, const Pose2& g) {
     // Between the cuts: along lane a.lane in its direction, or a connection gap
     // into it (shorter than connect_distance, ending at its start).
     const Lane& l = map.lane(a.lane);
-    const bool along = seg_dist(l, a.x, a.y) < 1e-7 && seg_dist(l, p.x, p.y) < 1e-7 &&
-                       (len < 1e-12 || angle_difference(std::atan2(p.y - a.y, p.x - a.x), l.heading) < 1e-6);
+    const bool along =
+        seg_dist(l, a.x, a.y) < 1e-7 && seg_dist(l, p.x, p.y) < 1e-7 &&
+        (len < 1e-12 || angle_difference(std::atan2(p.y - a.y, p.x - a.x), l.heading) < 1e-6);
     bool gap = false;
     for (LaneIndex v : map.predecessors(a.lane)) {
       const Lane& lv = map.lane(v);
-      const Lane link{kNoLane, 0, 0, lv.end, l.start, 0, std::atan2(l.start.y - lv.end.y, l.start.x - lv.end.x)};
+      const Lane link{kNoLane,
+                      0,
+                      0,
+                      lv.end,
+                      l.start,
+                      0,
+                      std::atan2(l.start.y - lv.end.y, l.start.x - lv.end.x)};
       if (std::hypot(l.start.x - lv.end.x, l.start.y - lv.end.y) < map.options().connect_distance &&
           seg_dist(link, a.x, a.y) < 1e-7 && seg_dist(link, p.x, p.y) < 1e-7 &&
           (len < 1e-12 || angle_difference(std::atan2(p.y - a.y, p.x - a.x), link.heading) < 1e-6))
@@ -238,14 +251,16 @@ std::string check_query(const Map& map, const Pose2& s, const Pose2& g) {
   for (SearchMode m : {SearchMode::kBranchAndBound, SearchMode::kBruteForce}) {
     PlannerOptions om;
     om.mode = m;
-    const PlanResult rm = Planner(std::shared_ptr<const Map>(&map, [](const Map*) {}), om).plan(s, g);
+    const PlanResult rm =
+        Planner(std::shared_ptr<const Map>(&map, [](const Map*) {}), om).plan(s, g);
     if (!rm.ok() || std::abs(rm.length - r.length) > 1e-9) {
       why << "mode " << static_cast<int>(m) << " gives " << rm.length << " vs " << r.length;
       return why.str();
     }
   }
   // The same query twice gives the same path.
-  const PlanResult again = Planner(std::shared_ptr<const Map>(&map, [](const Map*) {}), o).plan(s, g);
+  const PlanResult again =
+      Planner(std::shared_ptr<const Map>(&map, [](const Map*) {}), o).plan(s, g);
   if (again.path.size() != r.path.size()) return "second run differs";
   for (std::size_t i = 0; i < r.path.size(); ++i)
     if (again.path[i].x != r.path[i].x || again.path[i].y != r.path[i].y ||

@@ -30,10 +30,18 @@ std::shared_ptr<const Map> Map::build(MapData data, const MapOptions& options) {
   MapStats& s = impl->stats;
   for (const AreaData& a : impl->data.areas) {
     switch (a.kind) {
-      case AreaKind::kPassage: ++s.passages; break;
-      case AreaKind::kIntersection: ++s.intersections; break;
-      case AreaKind::kParking: ++s.parkings; break;
-      case AreaKind::kObstacle: ++s.obstacles; break;
+      case AreaKind::kPassage:
+        ++s.passages;
+        break;
+      case AreaKind::kIntersection:
+        ++s.intersections;
+        break;
+      case AreaKind::kParking:
+        ++s.parkings;
+        break;
+      case AreaKind::kObstacle:
+        ++s.obstacles;
+        break;
     }
   }
   s.lane_features = impl->data.lanes.size();

@@ -48,8 +48,7 @@ void validate(const MapOptions& options) {
     const double value = options.*spec.field;
     if (!in_range(spec, value)) {
       std::ostringstream out;
-      out << "map option " << spec.key << " = " << value << " is out of range "
-          << range_text(spec);
+      out << "map option " << spec.key << " = " << value << " is out of range " << range_text(spec);
       throw UsageError(out.str());
     }
   }

@@ -19,26 +19,40 @@ namespace laneplan {
 
 const char* to_string(PlanStatus status) {
   switch (status) {
-    case PlanStatus::kOk: return "ok";
-    case PlanStatus::kStartOutsideMap: return "start_outside_map";
-    case PlanStatus::kGoalOutsideMap: return "goal_outside_map";
-    case PlanStatus::kStartInObstacle: return "start_in_obstacle";
-    case PlanStatus::kGoalInObstacle: return "goal_in_obstacle";
-    case PlanStatus::kStartNotMappable: return "start_not_mappable";
-    case PlanStatus::kGoalNotMappable: return "goal_not_mappable";
-    case PlanStatus::kNoPath: return "no_path";
+    case PlanStatus::kOk:
+      return "ok";
+    case PlanStatus::kStartOutsideMap:
+      return "start_outside_map";
+    case PlanStatus::kGoalOutsideMap:
+      return "goal_outside_map";
+    case PlanStatus::kStartInObstacle:
+      return "start_in_obstacle";
+    case PlanStatus::kGoalInObstacle:
+      return "goal_in_obstacle";
+    case PlanStatus::kStartNotMappable:
+      return "start_not_mappable";
+    case PlanStatus::kGoalNotMappable:
+      return "goal_not_mappable";
+    case PlanStatus::kNoPath:
+      return "no_path";
   }
   return "unknown";
 }
 
 const char* to_string(PlanCase plan_case) {
   switch (plan_case) {
-    case PlanCase::kCase1: return "case1";
-    case PlanCase::kCase2: return "case2";
-    case PlanCase::kPassageToIntersection: return "passage_to_intersection";
-    case PlanCase::kIntersectionToPassage: return "intersection_to_passage";
-    case PlanCase::kSameIntersection: return "same_intersection";
-    case PlanCase::kFallback: return "fallback";
+    case PlanCase::kCase1:
+      return "case1";
+    case PlanCase::kCase2:
+      return "case2";
+    case PlanCase::kPassageToIntersection:
+      return "passage_to_intersection";
+    case PlanCase::kIntersectionToPassage:
+      return "intersection_to_passage";
+    case PlanCase::kSameIntersection:
+      return "same_intersection";
+    case PlanCase::kFallback:
+      return "fallback";
   }
   return "unknown";
 }
@@ -137,7 +151,8 @@ void add_candidates(const Map& map, Point2 p, const PsiLane& k_in, End end,
     c.t = ti;
     c.match = at(l, ti);
     c.cut = dist(p, c.match);
-    const bool clear = end == End::kStart ? map.segment_free(p, c.match) : map.segment_free(c.match, p);
+    const bool clear =
+        end == End::kStart ? map.segment_free(p, c.match) : map.segment_free(c.match, p);
     if (!clear) return;
     c.cost = end == End::kStart ? c.cut + (1 - ti) * l.length : ti * l.length + c.cut;
     out.push_back(c);
@@ -288,16 +303,18 @@ void run_search(const LaneGraph& g, const std::vector<Point2>& points, Workspace
         return std::max(0.0, w + h(boost::target(e, g)) - h(boost::source(e, g)));
       });
   boost::dijkstra_shortest_paths_no_init(
-      g, ws.sources.begin(), ws.sources.end(), boost::make_iterator_property_map(ws.pred.begin(), index),
-      boost::make_iterator_property_map(ws.dist.begin(), index), reduced, index, std::less<double>(),
-      BoundedPlus{&bound}, 0.0, vis, boost::make_iterator_property_map(ws.color.begin(), index));
+      g, ws.sources.begin(), ws.sources.end(),
+      boost::make_iterator_property_map(ws.pred.begin(), index),
+      boost::make_iterator_property_map(ws.dist.begin(), index), reduced, index,
+      std::less<double>(), BoundedPlus{&bound}, 0.0, vis,
+      boost::make_iterator_property_map(ws.color.begin(), index));
 }
 
 struct Route {
   bool found = false;
   double cost = kInf;
-  int start = -1, goal = -1;            ///< candidate indices
-  std::vector<GraphVertex> vertices;    ///< end(start lane) ... start(goal lane); empty if direct
+  int start = -1, goal = -1;          ///< candidate indices
+  std::vector<GraphVertex> vertices;  ///< end(start lane) ... start(goal lane); empty if direct
 };
 
 Route search(const Map& map, const PlannerOptions& o, const std::vector<Candidate>& S,
@@ -399,7 +416,8 @@ void densify(const std::vector<Piece>& pieces, double spacing, double start_thet
     const int steps = std::max(1, static_cast<int>(std::ceil(len / spacing - 1e-9)));
     for (int s = 0; s < steps; ++s) {
       const double f = static_cast<double>(s) / steps;
-      out.push_back({pc.a.x + f * (pc.b.x - pc.a.x), pc.a.y + f * (pc.b.y - pc.a.y), theta, pc.lane});
+      out.push_back(
+          {pc.a.x + f * (pc.b.x - pc.a.x), pc.a.y + f * (pc.b.y - pc.a.y), theta, pc.lane});
     }
   }
   if (pieces.empty()) return;
@@ -438,8 +456,8 @@ PlanStatus check_point(const Map& map, const Pose2& p, bool is_start, std::strin
   }
   const StaticCell cell = map.static_cell({p.x, p.y});
   if (cell != kFree) {
-    message = fmt_point(what, p) + (cell == kObstacle ? " is in an obstacle"
-                                                      : " is within robot_radius of an obstacle");
+    message = fmt_point(what, p) +
+              (cell == kObstacle ? " is in an obstacle" : " is within robot_radius of an obstacle");
     return is_start ? PlanStatus::kStartInObstacle : PlanStatus::kGoalInObstacle;
   }
   return PlanStatus::kOk;

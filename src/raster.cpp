@@ -46,8 +46,8 @@ void fill_polygon(const PolygonData& polygon, const GridSpec& grid, std::vector<
     for (std::size_t k = 0; k + 1 < xs.size(); k += 2) {
       // Cells whose centre x lies in [xs[k], xs[k+1]].
       const int c0 = std::max(0, static_cast<int>(std::ceil((xs[k] - grid.origin.x) / res - 0.5)));
-      const int c1 = std::min(grid.width - 1,
-                              static_cast<int>(std::floor((xs[k + 1] - grid.origin.x) / res - 0.5)));
+      const int c1 = std::min(
+          grid.width - 1, static_cast<int>(std::floor((xs[k + 1] - grid.origin.x) / res - 0.5)));
       std::uint8_t* line = mask.data() + static_cast<std::size_t>(row) * grid.width;
       for (int c = c0; c <= c1; ++c) line[c] = value;
     }

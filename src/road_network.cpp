@@ -256,9 +256,10 @@ std::vector<LaneDistance> RoadNetwork::closest(Point2 p, double tie_tolerance) c
     out.push_back(distance_to(j, p));
     best = std::min(best, out.back().distance);
   }
-  out.erase(std::remove_if(out.begin(), out.end(),
-                           [&](const LaneDistance& d) { return d.distance > best + tie_tolerance; }),
-            out.end());
+  out.erase(
+      std::remove_if(out.begin(), out.end(),
+                     [&](const LaneDistance& d) { return d.distance > best + tie_tolerance; }),
+      out.end());
   return out;
 }
 

@@ -17,9 +17,9 @@ namespace laneplan::detail {
 /// Vertices 2i and 2i+1 are the start and end node of lane i. Edges: lane
 /// start -> end (usable lanes only, weight = length) and lane end -> successor
 /// start (weight = gap length).
-using LaneGraph = boost::adjacency_list<boost::vecS, boost::vecS, boost::directedS,
-                                        boost::no_property,
-                                        boost::property<boost::edge_weight_t, double>>;
+using LaneGraph =
+    boost::adjacency_list<boost::vecS, boost::vecS, boost::directedS, boost::no_property,
+                          boost::property<boost::edge_weight_t, double>>;
 using GraphVertex = boost::graph_traits<LaneGraph>::vertex_descriptor;
 
 inline GraphVertex start_vertex(LaneIndex i) { return 2 * static_cast<GraphVertex>(i); }

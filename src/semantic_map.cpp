@@ -37,10 +37,14 @@ CgalPolygon make_ring(const Ring& ring, const MapData& data, const AreaData& are
 
 int kind_rank(AreaKind kind) {
   switch (kind) {
-    case AreaKind::kIntersection: return 0;
-    case AreaKind::kParking: return 1;
-    case AreaKind::kPassage: return 2;
-    case AreaKind::kObstacle: return 3;
+    case AreaKind::kIntersection:
+      return 0;
+    case AreaKind::kParking:
+      return 1;
+    case AreaKind::kPassage:
+      return 2;
+    case AreaKind::kObstacle:
+      return 3;
   }
   return 4;
 }
@@ -138,7 +142,8 @@ std::vector<AreaRef> SemanticMap::locate_all(Point2 p) const {
     if (!out.empty() && out.back().index == ip.area) continue;
     out.push_back({ip.area, ip.kind});
   }
-  std::sort(out.begin(), out.end(), [](const AreaRef& x, const AreaRef& y) { return x.index < y.index; });
+  std::sort(out.begin(), out.end(),
+            [](const AreaRef& x, const AreaRef& y) { return x.index < y.index; });
   out.erase(std::unique(out.begin(), out.end(),
                         [](const AreaRef& x, const AreaRef& y) { return x.index == y.index; }),
             out.end());

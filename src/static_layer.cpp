@@ -30,9 +30,8 @@ GridSpec grid_from_areas(const MapData& data, double resolution, double margin) 
   const double h = std::ceil((b.max_y - b.min_y + 2 * margin) / resolution);
   if (w * h > kMaxCells) {
     std::ostringstream out;
-    out << "map of " << (b.max_x - b.min_x) << " m x " << (b.max_y - b.min_y)
-        << " m needs " << w << " x " << h << " cells at grid_resolution " << resolution
-        << " m; more than 2^28 cells";
+    out << "map of " << (b.max_x - b.min_x) << " m x " << (b.max_y - b.min_y) << " m needs " << w
+        << " x " << h << " cells at grid_resolution " << resolution << " m; more than 2^28 cells";
     throw MapError(data.manifest_file, -1, "", out.str());
   }
   grid.width = std::max(1, static_cast<int>(w));
@@ -90,7 +89,8 @@ void StaticLayer::inflate(double radius) {
   // The nearest obstacle cell of a free cell always has a non-obstacle 4-neighbour,
   // so stamping from those boundary cells alone is exact.
   auto obstacle = [&](int c, int r) {
-    return c < 0 || r < 0 || c >= w || r >= h || cells_[static_cast<std::size_t>(r) * w + c] == kObstacle;
+    return c < 0 || r < 0 || c >= w || r >= h ||
+           cells_[static_cast<std::size_t>(r) * w + c] == kObstacle;
   };
   auto stamp = [&](int c, int r) {
     for (int dr = -k; dr <= k; ++dr) {

@@ -14,8 +14,8 @@ namespace {
 
 using test::area;
 using test::build;
-using test::finish;
 using test::find_lane;
+using test::finish;
 using test::lane;
 using test::rect;
 
@@ -23,7 +23,8 @@ const double kR2 = std::sqrt(2.0);
 
 double polyline_length(const Path& p) {
   double l = 0;
-  for (std::size_t i = 1; i < p.size(); ++i) l += std::hypot(p[i].x - p[i - 1].x, p[i].y - p[i - 1].y);
+  for (std::size_t i = 1; i < p.size(); ++i)
+    l += std::hypot(p[i].x - p[i - 1].x, p[i].y - p[i - 1].y);
   return l;
 }
 
@@ -35,7 +36,8 @@ void expect_endpoints(const PlanResult& r, Pose2 s, Pose2 g) {
   EXPECT_DOUBLE_EQ(r.path.back().y, g.y);
 }
 
-PlanResult plan(std::shared_ptr<const Map> map, Pose2 s, Pose2 g, SearchMode mode = SearchMode::kMultiSource) {
+PlanResult plan(std::shared_ptr<const Map> map, Pose2 s, Pose2 g,
+                SearchMode mode = SearchMode::kMultiSource) {
   PlannerOptions o;
   o.mode = mode;
   return Planner(std::move(map), o).plan(s, g);
@@ -87,7 +89,8 @@ TEST(Planner, GoalAheadOnSameLaneGoesStraight) {
   }
   // Spacing: no step longer than 0.1 m.
   for (std::size_t i = 1; i < r.path.size(); ++i)
-    EXPECT_LE(std::hypot(r.path[i].x - r.path[i - 1].x, r.path[i].y - r.path[i - 1].y), 0.1 + 1e-12);
+    EXPECT_LE(std::hypot(r.path[i].x - r.path[i - 1].x, r.path[i].y - r.path[i - 1].y),
+              0.1 + 1e-12);
 }
 
 TEST(Planner, GoalAheadAcrossPieces) {
@@ -284,9 +287,9 @@ TEST(Planner, ReverseLanesMapOnlyWherePointProjects) {
 
 TEST(Planner, SearchModesAgree) {
   auto map = build(test::loop_map());
-  const Pose2 queries[][2] = {{{12, 2.5, 0}, {8, 2.5, 0}},  {{3, 4, 0}, {17, 6, 0}},
-                              {{15, 9, 0}, {16, 1, 0}},     {{10, 5, 0}, {10, 5.01, 0}},
-                              {{1, 1, 0}, {19, 9, 0}},      {{17, 2, 0}, {3, 8, 0}}};
+  const Pose2 queries[][2] = {{{12, 2.5, 0}, {8, 2.5, 0}}, {{3, 4, 0}, {17, 6, 0}},
+                              {{15, 9, 0}, {16, 1, 0}},    {{10, 5, 0}, {10, 5.01, 0}},
+                              {{1, 1, 0}, {19, 9, 0}},     {{17, 2, 0}, {3, 8, 0}}};
   for (const auto& q : queries) {
     const double a = plan(map, q[0], q[1], SearchMode::kMultiSource).length;
     const double b = plan(map, q[0], q[1], SearchMode::kBranchAndBound).length;

@@ -35,7 +35,8 @@ TEST(PlannerThreads, ConcurrentQueriesMatchSequential) {
       // Each thread walks the queries in a different order.
       for (std::size_t k = 0; k < expected.size(); ++k) {
         const std::size_t q = (k * strides[t] + t) % expected.size();
-        got[t][q] = planner.plan({pts[2 * q].x, pts[2 * q].y, 0}, {pts[2 * q + 1].x, pts[2 * q + 1].y, 0});
+        got[t][q] =
+            planner.plan({pts[2 * q].x, pts[2 * q].y, 0}, {pts[2 * q + 1].x, pts[2 * q + 1].y, 0});
       }
     });
   }

@@ -14,8 +14,8 @@ namespace {
 
 using test::area;
 using test::build;
-using test::finish;
 using test::find_lane;
+using test::finish;
 using test::lane;
 using test::rect;
 
@@ -69,10 +69,10 @@ TEST(RoadNetwork, Eq2UsesDistanceAndAngleThresholds) {
 // Angles are compared modulo 2 pi: headings 179 deg and -179 deg differ by 2 deg.
 TEST(RoadNetwork, Eq2ComparesAnglesModulo2Pi) {
   const double a = 179.0 * M_PI / 180, b = -179.0 * M_PI / 180;
-  auto map = build(two_lanes({{10, 0}, {10 + 10 * std::cos(a), 10 * std::sin(a)}},
-                             {{10 + 10 * std::cos(a), 10 * std::sin(a)},
-                              {10 + 10 * std::cos(a) + 10 * std::cos(b),
-                               10 * std::sin(a) + 10 * std::sin(b)}}));
+  auto map = build(
+      two_lanes({{10, 0}, {10 + 10 * std::cos(a), 10 * std::sin(a)}},
+                {{10 + 10 * std::cos(a), 10 * std::sin(a)},
+                 {10 + 10 * std::cos(a) + 10 * std::cos(b), 10 * std::sin(a) + 10 * std::sin(b)}}));
   EXPECT_EQ(map->successors(0), std::vector<LaneIndex>{1});
 }
 
@@ -123,8 +123,8 @@ TEST(RoadNetwork, ReverseNormalisesAngleDifference) {
   auto dir = [](double deg, double len) {
     return Point2{len * std::cos(deg * M_PI / 180), len * std::sin(deg * M_PI / 180)};
   };
-  const Point2 a1 = dir(10, 10), b0 = {a1.x, a1.y + 3}, b1 = {b0.x + dir(-170, 10).x,
-                                                              b0.y + dir(-170, 10).y};
+  const Point2 a1 = dir(10, 10), b0 = {a1.x, a1.y + 3},
+               b1 = {b0.x + dir(-170, 10).x, b0.y + dir(-170, 10).y};
   auto opposite = build(two_lanes({{0, 0}, a1}, {b0, b1}));
   EXPECT_EQ(opposite->reverse_lanes(0), std::vector<LaneIndex>{1});
 

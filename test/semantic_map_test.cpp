@@ -33,9 +33,9 @@ TEST(SemanticMap, LocateInsideBoundaryAndHoles) {
   auto map = build(two_areas());
   EXPECT_EQ(map->locate({2, 3})->index, 0u);
   EXPECT_EQ(map->locate({8, 3})->kind, AreaKind::kIntersection);
-  EXPECT_FALSE(map->locate({6.5, 1.5}).has_value());     // in the hole
-  EXPECT_EQ(map->locate({6, 1.5})->index, 1u);           // on the hole's boundary
-  EXPECT_EQ(map->locate({0, 0})->index, 0u);             // corner counts as inside
+  EXPECT_FALSE(map->locate({6.5, 1.5}).has_value());  // in the hole
+  EXPECT_EQ(map->locate({6, 1.5})->index, 1u);        // on the hole's boundary
+  EXPECT_EQ(map->locate({0, 0})->index, 0u);          // corner counts as inside
   EXPECT_FALSE(map->locate({11, 1}).has_value());
   // On the shared edge both contain it; the intersection wins.
   EXPECT_EQ(map->locate_all({5, 2}).size(), 2u);
@@ -77,7 +77,8 @@ TEST(SemanticMap, IndexAgreesWithScan) {
 //   bow tie: (0,0) (4,4) (4,0) (0,4) crosses itself
 TEST(SemanticMap, NonSimplePolygonIsRefused) {
   MapData d;
-  d.areas.push_back(area(AreaKind::kPassage, "bowtie", PolygonData{{{0, 0}, {4, 4}, {4, 0}, {0, 4}}, {}}));
+  d.areas.push_back(
+      area(AreaKind::kPassage, "bowtie", PolygonData{{{0, 0}, {4, 4}, {4, 0}, {0, 4}}, {}}));
   try {
     build(finish(d));
     FAIL() << "expected MapError";

@@ -33,12 +33,12 @@ TEST(StaticLayer, WithoutOccupancyAreasAreFreeSpace) {
   o.grid_resolution = 0.1;
   const auto layer = detail::StaticLayer::build(corridor(), o);
   EXPECT_EQ(layer.at({2, 2}), kFree);
-  EXPECT_EQ(layer.at({5, 2}), kObstacle);       // pillar
-  EXPECT_EQ(layer.at({4.3, 2}), kInflated);     // 0.2 m from the pillar
-  EXPECT_EQ(layer.at({4.1, 2}), kFree);         // 0.4 m from the pillar
-  EXPECT_EQ(layer.at({2, 4.2}), kObstacle);     // outside every area
-  EXPECT_EQ(layer.at({2, 3.85}), kInflated);    // within 0.3 m of the outside
-  EXPECT_EQ(layer.at({-100, 2}), kObstacle);    // off the grid
+  EXPECT_EQ(layer.at({5, 2}), kObstacle);     // pillar
+  EXPECT_EQ(layer.at({4.3, 2}), kInflated);   // 0.2 m from the pillar
+  EXPECT_EQ(layer.at({4.1, 2}), kFree);       // 0.4 m from the pillar
+  EXPECT_EQ(layer.at({2, 4.2}), kObstacle);   // outside every area
+  EXPECT_EQ(layer.at({2, 3.85}), kInflated);  // within 0.3 m of the outside
+  EXPECT_EQ(layer.at({-100, 2}), kObstacle);  // off the grid
   EXPECT_FALSE(layer.in_bounds({-100, 2}));
 }
 
@@ -66,11 +66,13 @@ TEST(StaticLayer, InflationMatchesBruteForce) {
         for (int cc = col - 4; cc <= col + 4 && !near; ++cc) {
           const bool obst = rr < 0 || cc < 0 || rr >= g.height || cc >= g.width ||
                             raw[static_cast<std::size_t>(rr) * g.width + cc];
-          if (obst && (rr - row) * (rr - row) + (cc - col) * (cc - col) <= r * r + 1e-9) near = true;
+          if (obst && (rr - row) * (rr - row) + (cc - col) * (cc - col) <= r * r + 1e-9)
+            near = true;
         }
       const auto v = layer.cells()[static_cast<std::size_t>(row) * g.width + col];
       const bool obstacle = raw[static_cast<std::size_t>(row) * g.width + col];
-      ASSERT_EQ(v, obstacle ? kObstacle : (near ? kInflated : kFree)) << "cell " << col << "," << row;
+      ASSERT_EQ(v, obstacle ? kObstacle : (near ? kInflated : kFree))
+          << "cell " << col << "," << row;
     }
   }
 }
@@ -81,11 +83,11 @@ TEST(StaticLayer, SegmentFreeVisitsEveryCellOnTheWay) {
   o.grid_resolution = 0.1;
   const auto layer = detail::StaticLayer::build(corridor(), o);
   EXPECT_TRUE(layer.segment_free({1, 1}, {9, 1}));
-  EXPECT_FALSE(layer.segment_free({1, 2}, {9, 2}));        // through the pillar
-  EXPECT_FALSE(layer.segment_free({4, 1.4}, {6, 2.6}));    // diagonal through it
-  EXPECT_TRUE(layer.segment_free({4.4, 1}, {4.4, 3}));     // beside it
-  EXPECT_FALSE(layer.segment_free({1, 1}, {1, 5}));        // leaves the passage
-  EXPECT_TRUE(layer.segment_free({2, 2}, {2, 2}));         // a point
+  EXPECT_FALSE(layer.segment_free({1, 2}, {9, 2}));      // through the pillar
+  EXPECT_FALSE(layer.segment_free({4, 1.4}, {6, 2.6}));  // diagonal through it
+  EXPECT_TRUE(layer.segment_free({4.4, 1}, {4.4, 3}));   // beside it
+  EXPECT_FALSE(layer.segment_free({1, 1}, {1, 5}));      // leaves the passage
+  EXPECT_TRUE(layer.segment_free({2, 2}, {2, 2}));       // a point
   // Clipping a pillar corner: from (4.45,1.45) heading to (4.55,1.55) cuts the
   // corner cell of the pillar.
   EXPECT_FALSE(layer.segment_free({4.0, 1.0}, {4.6, 1.6}));

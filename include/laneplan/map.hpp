@@ -19,15 +19,15 @@ namespace laneplan {
 /// One two-node lane (a piece of a lane polyline).
 struct Lane {
   LaneIndex index = kNoLane;
-  std::size_t source = 0;     ///< index into MapData::lanes
-  int piece = 0;              ///< which piece of the polyline (0-based)
+  std::size_t source = 0;  ///< index into MapData::lanes
+  int piece = 0;           ///< which piece of the polyline (0-based)
   Point2 start;
   Point2 end;
-  double length = 0.0;        ///< metres
-  double heading = 0.0;       ///< radians, direction start -> end
-  bool closed = false;        ///< properties.closed of its feature
-  bool blocked = false;       ///< crosses a lethal cell of the static layer
-  std::string name;           ///< "<feature id or #index>:<piece>", for output
+  double length = 0.0;   ///< metres
+  double heading = 0.0;  ///< radians, direction start -> end
+  bool closed = false;   ///< properties.closed of its feature
+  bool blocked = false;  ///< crosses a lethal cell of the static layer
+  std::string name;      ///< "<feature id or #index>:<piece>", for output
 
   /// Closed or blocked lanes are not travelled.
   bool usable() const { return !closed && !blocked; }
@@ -35,24 +35,24 @@ struct Lane {
 
 /// A semantic area as the map holds it.
 struct AreaRef {
-  std::size_t index = 0;      ///< index into MapData::areas
+  std::size_t index = 0;  ///< index into MapData::areas
   AreaKind kind = AreaKind::kPassage;
 };
 
 /// Result of a closest-lane query.
 struct LaneDistance {
   LaneIndex lane = kNoLane;
-  double distance = 0.0;      ///< metres, exact to the segment
-  Point2 foot;                ///< closest point on the segment
-  double t = 0.0;             ///< foot = start + t (end - start), t in [0, 1]
+  double distance = 0.0;  ///< metres, exact to the segment
+  Point2 foot;            ///< closest point on the segment
+  double t = 0.0;         ///< foot = start + t (end - start), t in [0, 1]
 };
 
 /// A read-only view of a grid layer.
 struct GridView {
   int width = 0;
   int height = 0;
-  double resolution = 0.0;    ///< metres per cell
-  Point2 origin;              ///< lower-left corner of cell (0, 0)
+  double resolution = 0.0;              ///< metres per cell
+  Point2 origin;                        ///< lower-left corner of cell (0, 0)
   const std::uint8_t* cells = nullptr;  ///< row-major, bottom row first
 
   bool in_bounds(int col, int row) const {
@@ -66,21 +66,21 @@ struct GridView {
 /// Static layer cell values.
 enum StaticCell : std::uint8_t {
   kFree = 0,
-  kInflated = 1,   ///< within robot_radius of an obstacle
-  kObstacle = 2,   ///< occupied, unknown, semantic obstacle, or outside all areas
+  kInflated = 1,  ///< within robot_radius of an obstacle
+  kObstacle = 2,  ///< occupied, unknown, semantic obstacle, or outside all areas
 };
 
 /// Counts and timings of a built map (laneplan info).
 struct MapStats {
   std::size_t passages = 0, intersections = 0, parkings = 0, obstacles = 0;
   std::size_t lane_features = 0;
-  std::size_t lanes = 0;              ///< two-node lanes
-  std::size_t connections = 0;        ///< successor links (Eq. 2 + consecutive pieces)
-  std::size_t reverse_pairs = 0;      ///< unordered pairs of reverse lanes
+  std::size_t lanes = 0;          ///< two-node lanes
+  std::size_t connections = 0;    ///< successor links (Eq. 2 + consecutive pieces)
+  std::size_t reverse_pairs = 0;  ///< unordered pairs of reverse lanes
   std::size_t closed_lanes = 0;
   std::size_t blocked_lanes = 0;
   double build_ms = 0.0;
-  Bounds2 bounds;                     ///< of areas, lanes and the static layer
+  Bounds2 bounds;  ///< of areas, lanes and the static layer
   int grid_width = 0, grid_height = 0;
   double grid_resolution = 0.0;
 };

@@ -25,17 +25,17 @@ struct PolygonData {
 /// One semantic area feature (Polygon or MultiPolygon).
 struct AreaData {
   AreaKind kind = AreaKind::kPassage;
-  std::string id;               ///< properties.id as text; empty when absent
-  long feature_index = -1;      ///< index in the GeoJSON features array
+  std::string id;                     ///< properties.id as text; empty when absent
+  long feature_index = -1;            ///< index in the GeoJSON features array
   std::vector<PolygonData> polygons;  ///< one for Polygon, several for MultiPolygon
 };
 
 /// One lane feature: a directed polyline (N vertices make N-1 two-node lanes).
 struct LaneData {
-  std::string id;               ///< properties.id as text; empty when absent
+  std::string id;  ///< properties.id as text; empty when absent
   long feature_index = -1;
-  std::vector<Point2> points;   ///< direction of travel = vertex order
-  bool closed = false;          ///< properties.closed
+  std::vector<Point2> points;         ///< direction of travel = vertex order
+  bool closed = false;                ///< properties.closed
   std::optional<double> speed_limit;  ///< properties.speed_limit, m/s
 };
 
@@ -44,15 +44,17 @@ struct LaneData {
 /// Cell (col, row) covers [origin.x + col*res, +res) x [origin.y + row*res, +res);
 /// row 0 is the bottom row (the image's last line).
 struct OccupancyData {
-  std::string file;             ///< the map_server YAML it came from (for messages)
-  std::string image_file;       ///< the image it names
+  std::string file;        ///< the map_server YAML it came from (for messages)
+  std::string image_file;  ///< the image it names
   int width = 0;
   int height = 0;
-  double resolution = 0.05;     ///< metres per cell
-  Point2 origin;                ///< map-frame position of cell (0,0)'s lower-left corner
+  double resolution = 0.05;        ///< metres per cell
+  Point2 origin;                   ///< map-frame position of cell (0,0)'s lower-left corner
   std::vector<std::int8_t> cells;  ///< row-major, bottom row first, size width*height
 
-  std::int8_t at(int col, int row) const { return cells[static_cast<std::size_t>(row) * width + col]; }
+  std::int8_t at(int col, int row) const {
+    return cells[static_cast<std::size_t>(row) * width + col];
+  }
 };
 
 /// The whole map as read from disk.

@@ -40,7 +40,7 @@ enum class PlanStatus {
   kGoalInObstacle,
   kStartNotMappable,  ///< no obstacle-free cut from the start to a usable lane
   kGoalNotMappable,
-  kNoPath,            ///< start and goal are not connected on the road network
+  kNoPath,  ///< start and goal are not connected on the road network
 };
 
 /// "ok", "start_outside_map", ..., "no_path".
@@ -48,12 +48,12 @@ const char* to_string(PlanStatus status);
 
 /// Where start and goal lie, as the planner classified the query.
 enum class PlanCase {
-  kCase1,                   ///< both in passages or parking areas
-  kCase2,                   ///< both in intersections (different ones)
+  kCase1,  ///< both in passages or parking areas
+  kCase2,  ///< both in intersections (different ones)
   kPassageToIntersection,
   kIntersectionToPassage,
   kSameIntersection,
-  kFallback,                ///< planned on the grid, not the road network
+  kFallback,  ///< planned on the grid, not the road network
 };
 
 /// "case1", "case2", "passage_to_intersection", ... "fallback".
@@ -63,24 +63,24 @@ const char* to_string(PlanCase plan_case);
 struct PathPoint {
   double x = 0.0;
   double y = 0.0;
-  double theta = 0.0;           ///< radians, direction of travel
-  LaneIndex lane = kNoLane;     ///< kNoLane on a cut or a connection gap
+  double theta = 0.0;        ///< radians, direction of travel
+  LaneIndex lane = kNoLane;  ///< kNoLane on a cut or a connection gap
 };
 
 using Path = std::vector<PathPoint>;
 
 struct PlanTiming {
   double total_us = 0.0;
-  double mapping_us = 0.0;      ///< classify + map start/goal onto lanes
-  double search_us = 0.0;       ///< graph search
-  double path_us = 0.0;         ///< building the output points
+  double mapping_us = 0.0;  ///< classify + map start/goal onto lanes
+  double search_us = 0.0;   ///< graph search
+  double path_us = 0.0;     ///< building the output points
 };
 
 struct PlanResult {
   PlanStatus status = PlanStatus::kNoPath;
-  std::string message;          ///< why, for a status other than kOk
-  Path path;                    ///< empty unless kOk
-  double length = 0.0;          ///< metres, of the planned geometry
+  std::string message;  ///< why, for a status other than kOk
+  Path path;            ///< empty unless kOk
+  double length = 0.0;  ///< metres, of the planned geometry
   PlanCase plan_case = PlanCase::kCase1;
   PlanTiming timing;
   /// Start cut (p_s -> match) and goal cut (match -> p_g); empty on failure.
