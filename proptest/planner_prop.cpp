@@ -344,5 +344,40 @@ RC_GTEST_PROP(PlannerProperty, FeatureOrderDoesNotChangeLengths, ()) {
   RC_ASSERT(check_shuffle(c) == "");
 }
 
+// Any start and goal on or around the map, obstacles and the outside included:
+// plan() never throws, and a failure is a status with a message and no path.
+RC_GTEST_PROP(PlannerProperty, AnyPointGivesAPathOrAStatus, ()) {
+  const Case c = *gen_case();
+  const auto map = garage_map(c.spec);
+  RC_PRE(map != nullptr);
+  const Bounds2 b = map->bounds();
+  std::mt19937_64 rng(c.query_seed);
+  std::uniform_real_distribution<double> ux(b.min_x - 5, b.max_x + 5), uy(b.min_y - 5, b.max_y + 5);
+  const Planner planner(map);
+  int ok = 0;
+  for (int q = 0; q < 40; ++q) {
+    const Pose2 s{ux(rng), uy(rng), 0}, g{ux(rng), uy(rng), 0};
+    PlanResult r;
+    try {
+      r = planner.plan(s, g);
+    } catch (const std::exception& e) {
+      RC_FAIL(describe(c) + ": plan() threw " + e.what());
+    }
+    if (r.ok()) {
+      ++ok;
+      RC_ASSERT(!r.path.empty());
+      RC_ASSERT(map->static_cell({s.x, s.y}) == kFree);
+      RC_ASSERT(map->static_cell({g.x, g.y}) == kFree);
+    } else {
+      RC_ASSERT(r.path.empty());
+      RC_ASSERT(!r.message.empty());
+      const bool start_bad = map->static_cell({s.x, s.y}) != kFree;
+      if (r.status == PlanStatus::kStartInObstacle || r.status == PlanStatus::kStartOutsideMap)
+        RC_ASSERT(start_bad);
+    }
+  }
+  RC_TAG(ok > 0 ? "some planned" : "none planned");
+}
+
 }  // namespace
 }  // namespace laneplan
