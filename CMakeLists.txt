@@ -43,12 +43,14 @@ add_library(laneplan
   src/semantic_map.cpp
   src/road_network.cpp
   src/static_layer.cpp
+  src/potential_map.cpp
   src/map.cpp
   src/planner.cpp
   src/metrics.cpp
   src/garage.cpp
   src/output_json.cpp
   src/output_svg.cpp
+  src/output_image.cpp
   src/validate.cpp
   src/sampling.cpp
 )

@@ -4,6 +4,7 @@
 //   BM_LoadMap             io::load_map: manifest YAML + GeoJSON + occupancy YAML + PGM
 //   BM_LoadAndBuild        both, what `laneplan info` / a robot does at start-up
 //   BM_MapBuildScaling/<k> Map::build of a generated garage k times wider and longer
+//   BM_PotentialMaps       build_potential_maps alone (issue 3: all of the demo's <= 300 ms)
 //
 // When data/garage/garage.yaml does not exist yet, the demo garage is generated with
 // generate_garage(GarageSpec{}) and written once to a temporary folder with
@@ -19,10 +20,13 @@
 #include <memory>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "laneplan/garage.hpp"
 #include "laneplan/io.hpp"
 #include "laneplan/map.hpp"
+#include "map_impl.hpp"
+#include "potential_map.hpp"
 
 namespace {
 
@@ -144,10 +148,30 @@ void BM_MapBuildScaling(benchmark::State& state) {
   state.SetLabel(buf);
 }
 
+/// The potential-map builder alone, on the parts of a map built once (untimed).
+void BM_PotentialMaps(benchmark::State& state) {
+  const Demo& d = demo();
+  const std::shared_ptr<const Map> map = Map::build(d.data);
+  const Map::Impl& m = map->impl();
+  std::vector<laneplan::PotentialMap> maps;
+  for (auto _ : state) {
+    maps = laneplan::detail::build_potential_maps(m.data, m.options, m.static_layer, *m.semantic,
+                                                  *m.network);
+    benchmark::DoNotOptimize(maps.data());
+  }
+  std::size_t cells = 0;
+  for (const laneplan::PotentialMap& p : maps) cells += p.combined.size();
+  state.counters["maps"] = static_cast<double>(maps.size());
+  state.counters["cells"] = static_cast<double>(cells);
+  state.counters["bytes"] = static_cast<double>(cells * 3 * sizeof(std::uint16_t));
+  state.SetLabel(d.label);
+}
+
 BENCHMARK(BM_MapBuild)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_LoadMap)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_LoadAndBuild)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_MapBuildScaling)->Arg(1)->Arg(2)->Arg(4)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PotentialMaps)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -4,6 +4,7 @@
 
 #include "laneplan/error.hpp"
 #include "map_impl.hpp"
+#include "potential_map.hpp"
 
 namespace laneplan {
 
@@ -26,6 +27,11 @@ std::shared_ptr<const Map> Map::build(MapData data, const MapOptions& options) {
   const detail::StaticLayer& layer = impl->static_layer;
   impl->network = std::make_unique<detail::RoadNetwork>(
       impl->data, options, [&layer](Point2 a, Point2 b) { return layer.segment_free(a, b); });
+  const auto tp = std::chrono::steady_clock::now();
+  impl->potential_maps =
+      detail::build_potential_maps(impl->data, options, layer, *impl->semantic, *impl->network);
+  const double potential_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - tp).count();
 
   MapStats& s = impl->stats;
   for (const AreaData& a : impl->data.areas) {
@@ -67,6 +73,9 @@ std::shared_ptr<const Map> Map::build(MapData data, const MapOptions& options) {
   s.grid_width = g.width;
   s.grid_height = g.height;
   s.grid_resolution = g.resolution;
+  s.potential_maps = impl->potential_maps.size();
+  s.potential_build_ms = potential_ms;
+  for (const PotentialMap& m : impl->potential_maps) s.potential_cells += m.combined.size();
   s.build_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   return std::shared_ptr<const Map>(new Map(std::move(impl)));
@@ -112,5 +121,13 @@ GridView Map::static_layer() const {
 bool Map::in_map(Point2 p) const { return impl_->static_layer.in_bounds(p); }
 StaticCell Map::static_cell(Point2 p) const { return impl_->static_layer.at(p); }
 bool Map::segment_free(Point2 a, Point2 b) const { return impl_->static_layer.segment_free(a, b); }
+
+const std::vector<PotentialMap>& Map::potential_maps() const { return impl_->potential_maps; }
+const PotentialMap* Map::potential_map(const std::string& intersection_id) const {
+  // A dozen maps per garage: a linear scan beats keeping an index in sync.
+  for (const PotentialMap& m : impl_->potential_maps)
+    if (m.id == intersection_id) return &m;
+  return nullptr;
+}
 
 }  // namespace laneplan

@@ -3,8 +3,10 @@
 #pragma once
 
 #include <memory>
+#include <vector>
 
 #include "laneplan/map.hpp"
+#include "laneplan/potential_map.hpp"
 #include "road_network.hpp"
 #include "semantic_map.hpp"
 #include "static_layer.hpp"
@@ -18,6 +20,8 @@ struct Map::Impl {
   detail::StaticLayer static_layer;
   std::unique_ptr<detail::SemanticMap> semantic;
   std::unique_ptr<detail::RoadNetwork> network;
+  /// One per intersection, in MapData::areas order (potential_map.hpp).
+  std::vector<PotentialMap> potential_maps;
 };
 
 }  // namespace laneplan

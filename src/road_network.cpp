@@ -79,8 +79,6 @@ RoadNetwork::RoadNetwork(const MapData& data, const MapOptions& options,
 }
 
 RoadNetwork::~RoadNetwork() = default;
-RoadNetwork::RoadNetwork(RoadNetwork&&) noexcept = default;
-RoadNetwork& RoadNetwork::operator=(RoadNetwork&&) noexcept = default;
 
 void RoadNetwork::make_lanes(const MapData& data, const SegmentFree& segment_free) {
   for (std::size_t f = 0; f < data.lanes.size(); ++f) {
@@ -202,7 +200,9 @@ void RoadNetwork::find_reverse(const MapOptions& options) {
 }
 
 void RoadNetwork::make_graph(const SegmentFree& segment_free) {
-  LaneGraph g(2 * lanes_.size());
+  // Built in place: assigning or swapping an adjacency_list copies it.
+  LaneGraph& g = graph_;
+  for (std::size_t v = 0; v < 2 * lanes_.size(); ++v) boost::add_vertex(g);
   vertex_points_.resize(2 * lanes_.size());
   for (const Lane& l : lanes_) {
     vertex_points_[start_vertex(l.index)] = l.start;
@@ -219,7 +219,6 @@ void RoadNetwork::make_graph(const SegmentFree& segment_free) {
       boost::add_edge(end_vertex(l.index), start_vertex(j), dist(l.end, lj.start), g);
     }
   }
-  graph_.swap(g);
 }
 
 LaneDistance RoadNetwork::distance_to(LaneIndex i, Point2 p) const {

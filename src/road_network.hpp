@@ -37,8 +37,10 @@ class RoadNetwork {
   /// Throws MapError for a lane with fewer than 2 distinct vertices.
   RoadNetwork(const MapData& data, const MapOptions& options, const SegmentFree& segment_free);
   ~RoadNetwork();
-  RoadNetwork(RoadNetwork&&) noexcept;
-  RoadNetwork& operator=(RoadNetwork&&) noexcept;
+  // Held behind a pointer by Map; not copied or moved (Boost.Graph's
+  // adjacency_list copies on assignment).
+  RoadNetwork(const RoadNetwork&) = delete;
+  RoadNetwork& operator=(const RoadNetwork&) = delete;
 
   const std::vector<Lane>& lanes() const { return lanes_; }
   const std::vector<LaneIndex>& successors(LaneIndex i) const { return successors_[i]; }

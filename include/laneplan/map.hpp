@@ -12,6 +12,7 @@
 
 #include "laneplan/map_data.hpp"
 #include "laneplan/map_options.hpp"
+#include "laneplan/potential_map.hpp"
 #include "laneplan/types.hpp"
 
 namespace laneplan {
@@ -80,7 +81,10 @@ struct MapStats {
   std::size_t closed_lanes = 0;
   std::size_t blocked_lanes = 0;
   double build_ms = 0.0;
-  Bounds2 bounds;  ///< of areas, lanes and the static layer
+  std::size_t potential_maps = 0;   ///< one per intersection
+  double potential_build_ms = 0.0;  ///< part of build_ms
+  std::size_t potential_cells = 0;  ///< summed over the potential maps
+  Bounds2 bounds;                   ///< of areas, lanes and the static layer
   int grid_width = 0, grid_height = 0;
   double grid_resolution = 0.0;
 };
@@ -135,6 +139,12 @@ class Map {
   StaticCell static_cell(Point2 p) const;
   /// True when no point of segment ab lies in a lethal (inflated or obstacle) cell.
   bool segment_free(Point2 a, Point2 b) const;
+
+  // --- potential maps (one per intersection) ---------------------------------
+  /// In the order of the intersections in MapData::areas.
+  const std::vector<PotentialMap>& potential_maps() const;
+  /// The potential map of the intersection with this id, or nullptr.
+  const PotentialMap* potential_map(const std::string& intersection_id) const;
 
   /// Internal: the implementation (src/map_impl.hpp).
   struct Impl;

@@ -4,14 +4,17 @@
 //                [--format json|geojson|csv] [-o FILE] [--svg FILE] [--repeat N]
 //   laneplan validate MAP.yaml
 //   laneplan info MAP.yaml [--json]
+//   laneplan render MAP.yaml --layer static|semantic|combined --intersection ID
+//                  -o FILE.png|.pgm|.svg [--scale PX_PER_M]
 //
-// Exit codes (a contract scripts rely on): 0 path found / map valid, 1 no path,
-// 2 bad map, bad arguments or a file that cannot be read or written. Every
-// failure is reported on stderr as "laneplan: ..." naming the file; nothing
-// escapes main as an exception.
+// Exit codes (a contract scripts rely on): 0 path found / map valid / picture
+// written, 1 no path, 2 bad map, bad arguments (an unknown intersection id too)
+// or a file that cannot be read or written. Every failure is reported on stderr
+// as "laneplan: ..." naming the file; nothing escapes main as an exception.
 #include <sys/resource.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <charconv>
 #include <chrono>
@@ -287,11 +290,67 @@ int run_info(const std::string& path, bool json) {
   return kExitOk;
 }
 
+// --- render ----------------------------------------------------------------------------
+
+struct RenderArgs {
+  std::string map;
+  std::string layer = "combined";
+  std::string intersection;
+  std::string output;
+  double scale = 50.0;  ///< SVG pixels per metre: an intersection is only ~10 m wide
+};
+
+laneplan::PotentialLayer parse_layer(const std::string& name) {
+  if (name == "static") return laneplan::PotentialLayer::kStatic;
+  if (name == "semantic") return laneplan::PotentialLayer::kSemantic;
+  return laneplan::PotentialLayer::kCombined;  // CLI11 has checked the name
+}
+
+/// ".png", ".pgm" or ".svg" (any case), else a CliError: checked before the map
+/// is built, so a typo costs no build time.
+std::string image_format(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (ext != ".png" && ext != ".pgm" && ext != ".svg") {
+    throw CliError("-o " + path + ": unknown picture format \"" + ext +
+                   "\" (the file name must end in .png, .pgm or .svg)");
+  }
+  return ext;
+}
+
+int run_render(const RenderArgs& args) {
+  const std::string format = image_format(args.output);
+  const laneplan::PotentialLayer layer = parse_layer(args.layer);
+  const LoadedMap loaded = load(args.map);
+  const laneplan::PotentialMap* potential = loaded.map->potential_map(args.intersection);
+  if (potential == nullptr) {
+    std::string ids;
+    for (const laneplan::PotentialMap& p : loaded.map->potential_maps()) {
+      ids += (ids.empty() ? "" : ", ") + p.id;
+    }
+    throw CliError("unknown intersection \"" + args.intersection + "\" in " + args.map +
+                   (ids.empty() ? ": the map has no intersection" : "; valid ids: " + ids));
+  }
+  std::string picture;
+  if (format == ".png") {
+    picture = laneplan::render_layer_png(*potential, layer);
+  } else if (format == ".pgm") {
+    picture = laneplan::render_layer_pgm(*potential, layer);
+  } else {
+    laneplan::SvgOptions options;
+    options.scale = args.scale;
+    picture = laneplan::render_layer_svg(*loaded.map, *potential, layer, options);
+  }
+  write_output(args.output, picture);
+  return kExitOk;
+}
+
 // --- command line ----------------------------------------------------------------------
 
 constexpr const char* kExitCodes =
-    "Exit codes: 0 path found / map valid, 1 no path, 2 bad map, bad arguments or a file "
-    "that cannot be read or written.";
+    "Exit codes: 0 path found / map valid / picture written, 1 no path, 2 bad map, bad "
+    "arguments, unknown intersection or a file that cannot be read or written.";
 
 int run(int argc, char** argv) {
   CLI::App app{"laneplan: global path planning on a unidirectional road network.", "laneplan"};
@@ -325,6 +384,22 @@ int run(int argc, char** argv) {
   info_cmd->add_flag("--json", info_as_json, "Print a JSON object");
   info_cmd->footer(kExitCodes);
 
+  RenderArgs render;
+  CLI::App* render_cmd = app.add_subcommand(
+      "render", "Draw a layer of one intersection's potential map (like the paper's Fig. 5).");
+  render_cmd->add_option("map", render.map, "Map manifest (YAML)")->required();
+  render_cmd->add_option("--layer", render.layer, "static, semantic or combined (default combined)")
+      ->check(CLI::IsMember({"static", "semantic", "combined"}));
+  render_cmd->add_option("--intersection", render.intersection, "Id of the intersection")
+      ->required();
+  render_cmd
+      ->add_option("-o,--output", render.output,
+                   "Picture file; its extension (.png, .pgm, .svg) chooses the format")
+      ->required();
+  render_cmd->add_option("--scale", render.scale, "SVG pixels per metre (default 50)")
+      ->check(CLI::Range(1.0, 1000.0));
+  render_cmd->footer(kExitCodes);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -339,6 +414,7 @@ int run(int argc, char** argv) {
   if (*plan_cmd) return run_plan(plan);
   if (*validate_cmd) return run_validate(validate_map);
   if (*info_cmd) return run_info(info_map, info_as_json);
+  if (*render_cmd) return run_render(render);
   std::cerr << app.help();
   return kExitBad;
 }
