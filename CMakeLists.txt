@@ -44,9 +44,11 @@ add_library(laneplan
   src/road_network.cpp
   src/static_layer.cpp
   src/potential_map.cpp
+  src/boundary_crossings.cpp
   src/map.cpp
   src/planner.cpp
   src/metrics.cpp
+  src/grid_search.cpp
   src/garage.cpp
   src/output_json.cpp
   src/output_svg.cpp

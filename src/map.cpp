@@ -2,6 +2,7 @@
 
 #include <chrono>
 
+#include "boundary_crossings.hpp"
 #include "laneplan/error.hpp"
 #include "map_impl.hpp"
 #include "potential_map.hpp"
@@ -27,6 +28,7 @@ std::shared_ptr<const Map> Map::build(MapData data, const MapOptions& options) {
   const detail::StaticLayer& layer = impl->static_layer;
   impl->network = std::make_unique<detail::RoadNetwork>(
       impl->data, options, [&layer](Point2 a, Point2 b) { return layer.segment_free(a, b); });
+  impl->crossings = detail::build_boundary_crossings(impl->data, impl->network->lanes());
   const auto tp = std::chrono::steady_clock::now();
   impl->potential_maps =
       detail::build_potential_maps(impl->data, options, layer, *impl->semantic, *impl->network);
@@ -74,6 +76,7 @@ std::shared_ptr<const Map> Map::build(MapData data, const MapOptions& options) {
   s.grid_height = g.height;
   s.grid_resolution = g.resolution;
   s.potential_maps = impl->potential_maps.size();
+  for (const auto& c : impl->crossings) s.boundary_crossings += c.crossings.size();
   s.potential_build_ms = potential_ms;
   for (const PotentialMap& m : impl->potential_maps) s.potential_cells += m.combined.size();
   s.build_ms =

@@ -5,6 +5,7 @@
 #include <memory>
 #include <vector>
 
+#include "boundary_crossings.hpp"
 #include "laneplan/map.hpp"
 #include "laneplan/potential_map.hpp"
 #include "road_network.hpp"
@@ -22,6 +23,9 @@ struct Map::Impl {
   std::unique_ptr<detail::RoadNetwork> network;
   /// One per intersection, in MapData::areas order (potential_map.hpp).
   std::vector<PotentialMap> potential_maps;
+  /// Lane crossings of each intersection boundary, in MapData::areas order
+  /// (boundary_crossings.hpp).
+  std::vector<detail::IntersectionCrossings> crossings;
 };
 
 }  // namespace laneplan

@@ -81,10 +81,11 @@ struct MapStats {
   std::size_t closed_lanes = 0;
   std::size_t blocked_lanes = 0;
   double build_ms = 0.0;
-  std::size_t potential_maps = 0;   ///< one per intersection
-  double potential_build_ms = 0.0;  ///< part of build_ms
-  std::size_t potential_cells = 0;  ///< summed over the potential maps
-  Bounds2 bounds;                   ///< of areas, lanes and the static layer
+  std::size_t potential_maps = 0;      ///< one per intersection
+  double potential_build_ms = 0.0;     ///< part of build_ms
+  std::size_t potential_cells = 0;     ///< summed over the potential maps
+  std::size_t boundary_crossings = 0;  ///< lane entries + exits, all intersections
+  Bounds2 bounds;                      ///< of areas, lanes and the static layer
   int grid_width = 0, grid_height = 0;
   double grid_resolution = 0.0;
 };

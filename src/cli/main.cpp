@@ -247,6 +247,10 @@ nlohmann::ordered_json info_json(const std::string& path, const LoadedMap& loade
   }
   j["grid"] = {
       {"width", s.grid_width}, {"height", s.grid_height}, {"resolution", s.grid_resolution}};
+  j["potential_maps"] = {{"count", s.potential_maps},
+                         {"cells", s.potential_cells},
+                         {"build_ms", s.potential_build_ms}};
+  j["boundary_crossings"] = s.boundary_crossings;
   j["peak_memory_mb"] = memory_mb;
   return j;
 }
@@ -278,6 +282,9 @@ std::string info_text(const std::string& path, const LoadedMap& loaded, double m
          b.max_x - b.min_x, b.max_y - b.min_y);
   }
   line("static layer:    %d x %d cells at %g m\n", s.grid_width, s.grid_height, s.grid_resolution);
+  line("potential maps:  %zu (%zu cells, built in %.1f ms)\n", s.potential_maps, s.potential_cells,
+       s.potential_build_ms);
+  line("boundary points: %zu (lanes entering or leaving intersections)\n", s.boundary_crossings);
   line("peak memory:     %.1f MB\n", memory_mb);
   return out;
 }

@@ -1,0 +1,381 @@
+// The grid search inside an intersection (DESIGN.md §3 "Case 2"): exact costs on
+// hand-made maps, walls and gaps, corner cutting, unreachable cells, several
+// sources, early stop, symmetry, and a Bellman-Ford oracle on random grids.
+#include "grid_search.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <limits>
+#include <random>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "laneplan/potential_map.hpp"
+
+namespace laneplan::detail {
+namespace {
+
+constexpr double kRes = 0.05;
+const double kSqrt2 = std::sqrt(2.0);
+
+// A map drawn as it looks: rows[0] is the TOP row (the map stores the bottom row
+// first). '#' = lethal, '*' = p0 (kPotentialScale), anything else = 0. Letters mark
+// cells that a test looks up with at().
+struct Sketch {
+  std::vector<std::string> rows;
+  PotentialMap map;
+
+  explicit Sketch(std::vector<std::string> r, double res = kRes) : rows(std::move(r)) {
+    map.height = static_cast<int>(rows.size());
+    map.width = static_cast<int>(rows.front().size());
+    map.resolution = res;
+    map.origin = {1.0, -2.0};
+    map.combined.assign(static_cast<std::size_t>(map.width) * map.height, 0);
+    for (int r = 0; r < map.height; ++r) {
+      const std::string& line = rows[map.height - 1 - r];
+      EXPECT_EQ(static_cast<int>(line.size()), map.width);
+      for (int c = 0; c < map.width; ++c) {
+        std::uint16_t v = 0;
+        if (line[c] == '#') v = kLethal;
+        if (line[c] == '*') v = kPotentialScale;
+        map.combined[map.index(c, r)] = v;
+      }
+    }
+  }
+  // The cell marked with `ch` (exactly one expected).
+  std::int32_t at(char ch) const {
+    for (int r = 0; r < map.height; ++r) {
+      const std::size_t c = rows[map.height - 1 - r].find(ch);
+      if (c != std::string::npos)
+        return static_cast<std::int32_t>(map.index(static_cast<int>(c), r));
+    }
+    ADD_FAILURE() << "no cell " << ch;
+    return -1;
+  }
+};
+
+PotentialMap random_map(std::mt19937& rng, int width, int height, double lethal_fraction) {
+  PotentialMap m;
+  m.width = width;
+  m.height = height;
+  m.resolution = kRes;
+  m.combined.resize(static_cast<std::size_t>(width) * height);
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  std::uniform_int_distribution<int> pot(0, kPotentialScale);
+  for (auto& v : m.combined)
+    v = u01(rng) < lethal_fraction ? kLethal : static_cast<std::uint16_t>(pot(rng));
+  return m;
+}
+
+bool is_neighbour(const PotentialMap& m, std::int32_t a, std::int32_t b) {
+  const int dc = std::abs(a % m.width - b % m.width);
+  const int dr = std::abs(a / m.width - b / m.width);
+  return std::max(dc, dr) == 1;
+}
+
+// Checks that path is a chain of 8-neighbours from `from` to `to` over passable cells.
+void expect_valid_path(const PotentialMap& m, const std::vector<std::int32_t>& path,
+                       std::int32_t from, std::int32_t to) {
+  ASSERT_FALSE(path.empty());
+  EXPECT_EQ(path.front(), from);
+  EXPECT_EQ(path.back(), to);
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    EXPECT_NE(m.combined[path[i]], kLethal) << "path cell " << path[i] << " is lethal";
+    if (i > 0) EXPECT_TRUE(is_neighbour(m, path[i - 1], path[i]));
+  }
+}
+
+TEST(GridSearch, StraightCostsOnUniformZeroGrid) {
+  // A . . . . . . . . .   costs 0, res, 2 res, ... along the row
+  Sketch s({"A........."});
+  const GridField f = grid_dijkstra(s.map, {s.at('A')}, {});
+  for (int c = 0; c < 10; ++c) EXPECT_NEAR(f.cost[c], c * kRes, 1e-9) << c;
+  EXPECT_EQ(f.parent[0], -1);
+  EXPECT_EQ(extract_cells(f, 0), std::vector<std::int32_t>{0});
+  EXPECT_EQ(extract_cells(f, 9).size(), 10u);
+}
+
+TEST(GridSearch, DiagonalAndOctileCostsOnUniformZeroGrid) {
+  // 7 x 5, source bottom-left; every cell costs the octile distance:
+  //   . . . . . . .
+  //   . . . . . . .
+  //   . . . . . . .
+  //   . . . . . . .
+  //   A . . . . . .
+  Sketch s({".......", ".......", ".......", ".......", "A......"});
+  const GridField f = grid_dijkstra(s.map, {s.at('A')}, {});
+  for (int r = 0; r < 5; ++r) {
+    for (int c = 0; c < 7; ++c) {
+      const int lo = std::min(c, r), hi = std::max(c, r);
+      EXPECT_NEAR(f.cost[s.map.index(c, r)], (hi - lo) * kRes + lo * kRes * kSqrt2, 1e-9)
+          << c << "," << r;
+    }
+  }
+  // Pure diagonal: n * res * sqrt(2), n + 1 cells.
+  EXPECT_NEAR(f.cost[s.map.index(4, 4)], 4 * kRes * kSqrt2, 1e-9);
+  const auto path = extract_cells(f, static_cast<std::int32_t>(s.map.index(4, 4)));
+  ASSERT_EQ(path.size(), 5u);
+  for (int i = 0; i < 5; ++i) EXPECT_EQ(path[i], static_cast<std::int32_t>(s.map.index(i, i)));
+}
+
+TEST(GridSearch, WeightScalesUniformPotentialCost) {
+  // p = p0 everywhere: each step costs len * (1 + w).
+  //   * * * * * *
+  //   * * * * * *
+  //   A * * * * *
+  Sketch s({"******", "******", "A*****"});
+  s.map.combined[s.at('A')] = kPotentialScale;
+  const std::int32_t straight = static_cast<std::int32_t>(s.map.index(5, 0));
+  const std::int32_t diag = static_cast<std::int32_t>(s.map.index(2, 2));
+  for (double w : {0.0, 0.5, 1.0, 3.0}) {
+    GridSearchOptions opt;
+    opt.weight = w;
+    const GridField f = grid_dijkstra(s.map, {s.at('A')}, {}, opt);
+    EXPECT_NEAR(f.cost[straight], 5 * kRes * (1 + w), 1e-9) << w;
+    EXPECT_NEAR(f.cost[diag], 2 * kRes * kSqrt2 * (1 + w), 1e-9) << w;
+  }
+  // w = 1 doubles the zero-potential cost.
+  Sketch zero({"......", "......", "A....."});
+  const GridField f0 = grid_dijkstra(zero.map, {zero.at('A')}, {});
+  const GridField f1 = grid_dijkstra(s.map, {s.at('A')}, {});
+  for (std::size_t i = 0; i < f0.cost.size(); ++i) EXPECT_NEAR(f1.cost[i], 2 * f0.cost[i], 1e-9);
+}
+
+TEST(GridSearch, HalfPotentialUsesMeanOfTheTwoCells) {
+  // A (p = 0) next to B (p = p0): one step costs res * (1 + w * 0.5).
+  Sketch s({"A*"});
+  const GridField f = grid_dijkstra(s.map, {s.at('A')}, {});
+  EXPECT_NEAR(f.cost[1], kRes * 1.5, 1e-12);
+}
+
+TEST(GridSearch, WallWithGapPathGoesThroughGap) {
+  //   . . . # . . .
+  //   A . . # . . B
+  //   . . . # . . .
+  //   . . . . . . .   <- the gap, bottom row
+  Sketch s({"...#...", "A..#..B", "...#...", "......."});
+  const std::int32_t a = s.at('A'), b = s.at('B');
+  const GridField f = grid_dijkstra(s.map, {a}, {});
+  const auto path = extract_cells(f, b);
+  expect_valid_path(s.map, path, a, b);
+  const std::int32_t gap = static_cast<std::int32_t>(s.map.index(3, 0));
+  EXPECT_NE(std::find(path.begin(), path.end(), gap), path.end());
+  // The wall's end blocks the diagonals (2,1)->(3,0) and (3,0)->(4,1), so the optimum
+  // is 2 diagonals down to (2,0), 2 straight to (4,0), 2 diagonals up to B (6,2).
+  EXPECT_NEAR(f.cost[b], 4 * kRes * kSqrt2 + 2 * kRes, 1e-9);
+  for (std::size_t i = 0; i < f.cost.size(); ++i) {
+    if (s.map.combined[i] == kLethal) {
+      EXPECT_TRUE(std::isinf(f.cost[i]));
+      EXPECT_EQ(f.parent[i], -1);
+    }
+  }
+}
+
+TEST(GridSearch, DiagonalMayNotCutALethalCorner) {
+  //   . B
+  //   A #
+  Sketch one({".B", "A#"});
+  const GridField f = grid_dijkstra(one.map, {one.at('A')}, {});
+  EXPECT_NEAR(f.cost[one.at('B')], 2 * kRes, 1e-9);  // around, not res * sqrt(2)
+  EXPECT_EQ(extract_cells(f, one.at('B')).size(), 3u);
+
+  //   # B
+  //   A #     both corners lethal: B is unreachable
+  Sketch both({"#B", "A#"});
+  const GridField g = grid_dijkstra(both.map, {both.at('A')}, {});
+  EXPECT_TRUE(std::isinf(g.cost[both.at('B')]));
+}
+
+TEST(GridSearch, UnreachableTargetIsInfWithEmptyPath) {
+  //   A . # . .
+  //   . . # B .
+  //   . . # . .
+  Sketch s({"A.#..", "..#B.", "..#.."});
+  const std::int32_t b = s.at('B');
+  for (const auto& targets : {std::vector<std::int32_t>{}, std::vector<std::int32_t>{b}}) {
+    const GridField f = grid_dijkstra(s.map, {s.at('A')}, targets);
+    EXPECT_TRUE(std::isinf(f.cost[b]));
+    EXPECT_EQ(f.parent[b], -1);
+    EXPECT_TRUE(extract_cells(f, b).empty());
+  }
+}
+
+TEST(GridSearch, MultipleSourcesTakeTheNearer) {
+  //   A . . . . . T . C
+  Sketch s({"A.....T.C"});
+  const GridField f = grid_dijkstra(s.map, {s.at('A'), s.at('C')}, {});
+  EXPECT_NEAR(f.cost[s.at('T')], 2 * kRes, 1e-9);
+  EXPECT_EQ(extract_cells(f, s.at('T')).front(), s.at('C'));
+  EXPECT_EQ(f.cost[s.at('A')], 0.0);
+  EXPECT_EQ(f.cost[s.at('C')], 0.0);
+  EXPECT_NEAR(f.cost[4], 4 * kRes, 1e-9);  // midway-left cell belongs to A
+  EXPECT_EQ(extract_cells(f, 4).front(), s.at('A'));
+}
+
+TEST(GridSearch, InvalidSourcesAndTargetsAreIgnored) {
+  //   # A .
+  Sketch s({"#A."});
+  const GridField f = grid_dijkstra(s.map, {0, -1, 3, 99, s.at('A'), s.at('A')}, {});
+  EXPECT_TRUE(std::isinf(f.cost[0]));  // lethal source: not a source
+  EXPECT_NEAR(f.cost[2], kRes, 1e-12);
+  const GridField none = grid_dijkstra(s.map, {0}, {});
+  for (double c : none.cost) EXPECT_TRUE(std::isinf(c));
+  // Only invalid targets: stops at once, sources still at 0.
+  const GridField g = grid_dijkstra(s.map, {s.at('A')}, {0, -5, 77});
+  EXPECT_EQ(g.cost[s.at('A')], 0.0);
+}
+
+TEST(GridSearch, RejectsMalformedMapAndWeight) {
+  Sketch s({"A.."});
+  PotentialMap bad = s.map;
+  bad.combined.pop_back();
+  EXPECT_THROW(grid_dijkstra(bad, {0}, {}), std::invalid_argument);
+  GridSearchOptions neg;
+  neg.weight = -1.0;
+  EXPECT_THROW(grid_dijkstra(s.map, {0}, {}, neg), std::invalid_argument);
+  PotentialMap empty;
+  EXPECT_TRUE(grid_dijkstra(empty, {0}, {}).cost.empty());
+}
+
+TEST(GridSearch, CellOf) {
+  Sketch s({"....", "...."}, 0.5);  // origin (1, -2), 4 x 2 cells of 0.5 m
+  EXPECT_EQ(cell_of(s.map, {1.0, -2.0}), 0);
+  EXPECT_EQ(cell_of(s.map, {1.49, -1.51}), 0);
+  EXPECT_EQ(cell_of(s.map, {1.5, -2.0}), 1);
+  EXPECT_EQ(cell_of(s.map, {2.99, -1.01}), 7);
+  EXPECT_EQ(cell_of(s.map, {2.25, -1.25}), static_cast<std::int32_t>(s.map.index(2, 1)));
+  EXPECT_EQ(cell_of(s.map, {3.0, -1.5}), -1);  // right edge is outside (half-open)
+  EXPECT_EQ(cell_of(s.map, {2.0, -1.0}), -1);  // top edge
+  EXPECT_EQ(cell_of(s.map, {0.99, -1.5}), -1);
+  EXPECT_EQ(cell_of(s.map, {1.5, -2.01}), -1);
+  EXPECT_EQ(cell_of(s.map, {std::nan(""), -1.5}), -1);
+  EXPECT_EQ(cell_of(s.map, {1e300, -1.5}), -1);
+  EXPECT_EQ(cell_of(PotentialMap{}, {0.0, 0.0}), -1);
+}
+
+TEST(GridSearch, EarlyStopGivesTheSameTargetCosts) {
+  std::mt19937 rng(7);
+  for (int trial = 0; trial < 20; ++trial) {
+    const PotentialMap m = random_map(rng, 30, 25, 0.2);
+    const std::int32_t n = m.width * m.height;
+    std::uniform_int_distribution<std::int32_t> cell(0, n - 1);
+    std::vector<std::int32_t> sources = {cell(rng), cell(rng)};
+    std::vector<std::int32_t> targets = {cell(rng), cell(rng), cell(rng)};
+    const GridField full = grid_dijkstra(m, sources, {});
+    const GridField early = grid_dijkstra(m, sources, targets);
+    for (std::int32_t t : targets) {
+      // The early search is a prefix of the full one: bit-identical.
+      EXPECT_EQ(early.cost[t], full.cost[t]) << trial;
+      EXPECT_EQ(extract_cells(early, t), extract_cells(full, t)) << trial;
+    }
+  }
+}
+
+TEST(GridSearch, EarlyStopSettlesFewerCells) {
+  // A target next to the source on a big open grid: the search stops long before
+  // the far corner is reached.
+  Sketch s({std::string(50, '.'), std::string(50, '.'), "AT" + std::string(48, '.')});
+  const GridField f = grid_dijkstra(s.map, {s.at('A')}, {s.at('T')});
+  EXPECT_NEAR(f.cost[s.at('T')], kRes, 1e-12);
+  EXPECT_TRUE(std::isinf(f.cost[s.map.index(49, 2)]));
+}
+
+TEST(GridSearch, CostsAreSymmetric) {
+  std::mt19937 rng(11);
+  for (int trial = 0; trial < 10; ++trial) {
+    const PotentialMap m = random_map(rng, 20, 16, 0.15);
+    std::vector<std::int32_t> passable;
+    for (std::int32_t i = 0; i < static_cast<std::int32_t>(m.combined.size()); ++i) {
+      if (m.combined[i] != kLethal) passable.push_back(i);
+    }
+    std::uniform_int_distribution<std::size_t> pick(0, passable.size() - 1);
+    std::vector<std::int32_t> cells;
+    for (int k = 0; k < 6; ++k) cells.push_back(passable[pick(rng)]);
+    std::vector<GridField> fields;
+    for (std::int32_t c : cells) fields.push_back(grid_dijkstra(m, {c}, {}));
+    for (std::size_t i = 0; i < cells.size(); ++i) {
+      for (std::size_t j = 0; j < cells.size(); ++j) {
+        const double ab = fields[i].cost[cells[j]], ba = fields[j].cost[cells[i]];
+        if (std::isinf(ab)) {
+          EXPECT_TRUE(std::isinf(ba));
+        } else {
+          EXPECT_NEAR(ab, ba, 1e-9 * std::max(1.0, ab)) << trial << " " << i << " " << j;
+        }
+      }
+    }
+  }
+}
+
+// Independent oracle: Bellman-Ford relaxation of every 8-neighbour edge until
+// nothing changes, with the step cost written straight from the definition.
+std::vector<double> bellman_ford(const PotentialMap& m, const std::vector<std::int32_t>& sources,
+                                 double w) {
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<double> d(m.combined.size(), inf);
+  auto lethal = [&](int c, int r) { return m.combined[m.index(c, r)] == kLethal; };
+  for (std::int32_t s : sources) {
+    if (m.combined[s] != kLethal) d[s] = 0.0;
+  }
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (int r = 0; r < m.height; ++r) {
+      for (int c = 0; c < m.width; ++c) {
+        if (lethal(c, r) || std::isinf(d[m.index(c, r)])) continue;
+        for (int dr = -1; dr <= 1; ++dr) {
+          for (int dc = -1; dc <= 1; ++dc) {
+            if (dr == 0 && dc == 0) continue;
+            const int nc = c + dc, nr = r + dr;
+            if (!m.in_bounds(nc, nr) || lethal(nc, nr)) continue;
+            if (dc != 0 && dr != 0 && (lethal(c + dc, r) || lethal(c, r + dr))) continue;
+            const double len = (dc != 0 && dr != 0) ? m.resolution * std::sqrt(2.0) : m.resolution;
+            const double mean =
+                0.5 *
+                (static_cast<double>(m.combined[m.index(c, r)]) + m.combined[m.index(nc, nr)]) /
+                kPotentialScale;
+            const double cand = d[m.index(c, r)] + len * (1.0 + w * mean);
+            if (cand < d[m.index(nc, nr)]) {  // strictly positive steps: terminates
+              d[m.index(nc, nr)] = cand;
+              changed = true;
+            }
+          }
+        }
+      }
+    }
+  }
+  return d;
+}
+
+TEST(GridSearchOracle, MatchesBellmanFordOnRandomGrids) {
+  std::mt19937 rng(2026);
+  for (int trial = 0; trial < 60; ++trial) {
+    const PotentialMap m = random_map(rng, 12, 9, 0.2);
+    std::uniform_int_distribution<std::int32_t> cell(0, m.width * m.height - 1);
+    std::vector<std::int32_t> sources = {cell(rng)};
+    if (trial % 3 == 0) sources.push_back(cell(rng));
+    GridSearchOptions opt;
+    opt.weight = std::vector<double>{0.0, 1.0, 4.0}[trial % 3];
+    const GridField f = grid_dijkstra(m, sources, {}, opt);
+    const std::vector<double> want = bellman_ford(m, sources, opt.weight);
+    for (std::size_t i = 0; i < want.size(); ++i) {
+      if (std::isinf(want[i])) {
+        EXPECT_TRUE(std::isinf(f.cost[i])) << trial << " cell " << i;
+        EXPECT_TRUE(extract_cells(f, static_cast<std::int32_t>(i)).empty());
+        continue;
+      }
+      EXPECT_NEAR(f.cost[i], want[i], 1e-9 * std::max(1.0, want[i])) << trial << " cell " << i;
+      // The parent chain is a valid path whose recomputed cost equals the field.
+      const auto path = extract_cells(f, static_cast<std::int32_t>(i));
+      ASSERT_FALSE(path.empty());
+      EXPECT_NE(std::find(sources.begin(), sources.end(), path.front()), sources.end());
+      expect_valid_path(m, path, path.front(), static_cast<std::int32_t>(i));
+    }
+  }
+}
+
+}  // namespace
+}  // namespace laneplan::detail
