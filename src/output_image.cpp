@@ -16,6 +16,7 @@
 
 #include "laneplan/error.hpp"
 #include "laneplan/output.hpp"
+#include "svg_text.hpp"
 
 namespace laneplan {
 namespace {
@@ -212,38 +213,9 @@ std::string base64(const std::string& data) {
 
 // --- SVG ---------------------------------------------------------------------------------
 
-std::string fmt(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.3f", v);
-  std::string s(buf);
-  while (!s.empty() && s.back() == '0') s.pop_back();
-  if (!s.empty() && s.back() == '.') s.pop_back();
-  if (s == "-0" || s.empty()) s = "0";
-  return s;
-}
+std::string fmt(double v) { return detail::svg_number(v); }
 
-std::string xml_escape(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += static_cast<unsigned char>(c) < 0x20 ? ' ' : c;
-    }
-  }
-  return out;
-}
+using detail::xml_escape;
 
 /// Clips segment ab to the rectangle (Liang-Barsky); false when nothing is left.
 bool clip(Point2& a, Point2& b, const Bounds2& r) {

@@ -14,6 +14,7 @@
 
 #include "laneplan/error.hpp"
 #include "laneplan/output.hpp"
+#include "svg_text.hpp"
 
 namespace laneplan {
 namespace {
@@ -41,48 +42,9 @@ constexpr double kTitleFontPx = 15.0;
 constexpr double kLegendFontPx = 12.0;
 constexpr double kMinWidthPx = 720.0;
 
-// Millimetres are more than any map needs and keep the file small.
-std::string fmt(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.3f", v);
-  std::string s(buf);
-  while (!s.empty() && s.back() == '0') s.pop_back();
-  if (!s.empty() && s.back() == '.') s.pop_back();
-  if (s == "-0" || s.empty()) s = "0";
-  return s;
-}
+std::string fmt(double v) { return detail::svg_number(v); }
 
-std::string xml_escape(const std::string& text) {
-  std::string out;
-  out.reserve(text.size());
-  for (char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      case '\'':
-        out += "&apos;";
-        break;
-      default:
-        // Control characters other than tab/newline are not allowed in XML 1.0.
-        if (static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\n') {
-          out += ' ';
-        } else {
-          out += c;
-        }
-    }
-  }
-  return out;
-}
+using detail::xml_escape;
 
 /// Map frame -> drawing frame (metres, y down).
 struct Frame {

@@ -15,68 +15,20 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli_run.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
+using laneplan::test::CliRun;
+using laneplan::test::describe;
+using laneplan::test::laneplan;
+using laneplan::test::q;
+using laneplan::test::scratch;
+using laneplan::test::slurp;
 using nlohmann::json;
 
-struct CliRun {
-  int code = -1;  ///< exit code; -1 when killed by a signal (a crash)
-  std::string out, err;
-};
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 void write(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
-
-/// Single-quoted for the shell.
-std::string q(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
-
-fs::path scratch() {
-  static const fs::path dir = [] {
-    fs::path d = fs::path(testing::TempDir()) / ("laneplan_cli_test_" + std::to_string(getpid()));
-    fs::create_directories(d);
-    return d;
-  }();
-  return dir;
-}
-
-// Removes the scratch folder when the test program ends.
-class ScratchCleanup : public testing::Environment {
- public:
-  void TearDown() override {
-    std::error_code ec;
-    fs::remove_all(scratch(), ec);
-  }
-};
-const testing::Environment* const kScratchCleanup =
-    testing::AddGlobalTestEnvironment(new ScratchCleanup);
-
-CliRun laneplan(const std::string& args) {
-  const std::string out = (scratch() / "stdout").string();
-  const std::string err = (scratch() / "stderr").string();
-  const std::string cmd = q(LANEPLAN_CLI) + " " + args + " >" + q(out) + " 2>" + q(err);
-  const int status = std::system(cmd.c_str());
-  CliRun r;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = slurp(out);
-  r.err = slurp(err);
-  return r;
-}
-
-std::string describe(const CliRun& r) {
-  return "exit " + std::to_string(r.code) + "\n--- stdout:\n" + r.out.substr(0, 2000) +
-         "\n--- stderr:\n" + r.err;
-}
 
 // The tiny map: a two-lane passage with a pillar between the lanes.
 //

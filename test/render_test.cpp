@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "cli_run.hpp"
 #include "laneplan/error.hpp"
 #include "laneplan/output.hpp"
 #include "laneplan/potential_map.hpp"
@@ -23,6 +24,12 @@ namespace laneplan {
 namespace {
 
 namespace fs = std::filesystem;
+using test::CliRun;
+using test::describe;
+using test::laneplan;
+using test::q;
+using test::scratch;
+using test::slurp;
 
 // --- a hand-filled potential map ---------------------------------------------------------
 
@@ -379,61 +386,6 @@ TEST(RenderSvg, BadScaleIsAUsageError) {
 }
 
 // --- the command line ---------------------------------------------------------------------
-
-struct CliRun {
-  int code = -1;  ///< exit code; -1 when killed by a signal (a crash)
-  std::string out, err;
-};
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::string q(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
-
-fs::path scratch() {
-  static const fs::path dir = [] {
-    fs::path d =
-        fs::path(testing::TempDir()) / ("laneplan_render_test_" + std::to_string(getpid()));
-    fs::create_directories(d);
-    return d;
-  }();
-  return dir;
-}
-
-class ScratchCleanup : public testing::Environment {
- public:
-  void TearDown() override {
-    std::error_code ec;
-    fs::remove_all(scratch(), ec);
-  }
-};
-const testing::Environment* const kScratchCleanup =
-    testing::AddGlobalTestEnvironment(new ScratchCleanup);
-
-CliRun laneplan(const std::string& args) {
-  const std::string out = (scratch() / "stdout").string();
-  const std::string err = (scratch() / "stderr").string();
-  const std::string cmd = q(LANEPLAN_CLI) + " " + args + " >" + q(out) + " 2>" + q(err);
-  const int status = std::system(cmd.c_str());
-  CliRun r;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = slurp(out);
-  r.err = slurp(err);
-  return r;
-}
-
-std::string describe(const CliRun& r) {
-  return "exit " + std::to_string(r.code) + "\n--- stdout:\n" + r.out.substr(0, 2000) +
-         "\n--- stderr:\n" + r.err;
-}
 
 const std::string kGarage = std::string(LANEPLAN_SOURCE_DIR) + "/data/garage/garage.yaml";
 
