@@ -22,6 +22,7 @@
 #include <utility>
 #include <vector>
 
+#include "bench_common.hpp"
 #include "laneplan/garage.hpp"
 #include "laneplan/io.hpp"
 #include "laneplan/map.hpp"
@@ -33,7 +34,7 @@ namespace {
 using laneplan::Map;
 using laneplan::MapData;
 
-const char* const kDemoManifest = LANEPLAN_SOURCE_DIR "/data/garage/garage.yaml";
+using laneplan::bench::kDemoManifest;
 
 struct Demo {
   std::string manifest;  ///< what the load benchmarks read
@@ -60,15 +61,7 @@ const Demo& demo() {
   return d;
 }
 
-/// k times the demo's width and length, k times as many long and cross passages.
-laneplan::GarageSpec scaled_spec(int k) {
-  laneplan::GarageSpec spec;
-  spec.width = 75.0 * k;
-  spec.length = 128.0 * k;
-  spec.long_passages = 4 * k;
-  spec.cross_passages = 3 * k;
-  return spec;
-}
+using laneplan::bench::scaled_spec;
 
 const MapData& scaled_data(int k) {
   static std::map<int, MapData> cache;  // benchmarks run on one thread

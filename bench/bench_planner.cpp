@@ -24,6 +24,7 @@
 #include <utility>
 #include <vector>
 
+#include "bench_common.hpp"
 #include "laneplan/garage.hpp"
 #include "laneplan/io.hpp"
 #include "laneplan/map.hpp"
@@ -46,7 +47,7 @@ constexpr std::uint64_t kGoalSeed = 20240602;
 /// Timing passes of the distribution benchmarks; a query's time is its minimum.
 constexpr int kPasses = 5;
 
-const char* const kDemoManifest = LANEPLAN_SOURCE_DIR "/data/garage/garage.yaml";
+using laneplan::bench::kDemoManifest;
 
 struct Query {
   Pose2 start;
@@ -96,16 +97,7 @@ const Scene& demo_scene() {
   return scene;
 }
 
-/// The garage of the scaling benchmarks: k times the demo's width and length,
-/// k times as many long and cross passages.
-laneplan::GarageSpec scaled_spec(int k) {
-  laneplan::GarageSpec spec;
-  spec.width = 75.0 * k;
-  spec.length = 128.0 * k;
-  spec.long_passages = 4 * k;
-  spec.cross_passages = 3 * k;
-  return spec;
-}
+using laneplan::bench::scaled_spec;
 
 const Scene& scaled_scene(int k) {
   static std::map<int, Scene> scenes;  // benchmarks run on one thread
