@@ -49,6 +49,8 @@ add_library(laneplan
   src/planner.cpp
   src/metrics.cpp
   src/grid_search.cpp
+  src/grid_cache.cpp
+  src/grid_path.cpp
   src/garage.cpp
   src/output_json.cpp
   src/output_svg.cpp

@@ -3,26 +3,14 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
-#include <functional>
-#include <limits>
-#include <queue>
 #include <stdexcept>
 #include <utility>
 
 namespace laneplan::detail {
 namespace {
 
-struct HeapEntry {
-  double cost;
-  std::int32_t cell;
-  // Ties by cell index so the order of settling (and so every parent) is fully
-  // determined by the map, never by heap internals.
-  bool operator>(const HeapEntry& o) const {
-    return cost > o.cost || (cost == o.cost && cell > o.cell);
-  }
-};
-
-// The 8 neighbours: orthogonal first (diagonal == false), then diagonal.
+// The 8 neighbours: orthogonal first (diagonal == false), then diagonal. The order
+// is part of the result: it decides ties between equal-cost parents.
 struct Step {
   int dc;
   int dr;
@@ -31,94 +19,176 @@ struct Step {
 constexpr Step kSteps[8] = {{1, 0, false}, {-1, 0, false}, {0, 1, false}, {0, -1, false},
                             {1, 1, true},  {-1, 1, true},  {1, -1, true}, {-1, -1, true}};
 
-}  // namespace
+/// A monotone priority queue on integer keys (Ahuja et al.'s radix heap): keys
+/// pushed are never below the last key popped, which Dijkstra (and A* with a
+/// consistent heuristic) guarantees. Amortised O(log C) per entry, with plain
+/// vector appends instead of a heap's sift; entries of equal key pop in a fixed
+/// order determined by the pushes, so results never depend on chance.
+class RadixHeap {
+ public:
+  bool empty() const { return size_ == 0; }
+  void push(GridCost key, std::int32_t cell) {
+    buckets_[bucket(key)].push_back({key, cell});
+    ++size_;
+  }
+  std::pair<GridCost, std::int32_t> pop() {
+    if (buckets_[0].empty()) {
+      std::size_t i = 1;
+      while (buckets_[i].empty()) ++i;
+      GridCost lo = kUnreached;
+      for (const auto& e : buckets_[i]) lo = std::min(lo, e.first);
+      last_ = lo;
+      for (const auto& e : buckets_[i]) buckets_[bucket(e.first)].push_back(e);
+      buckets_[i].clear();
+    }
+    const auto e = buckets_[0].back();
+    buckets_[0].pop_back();
+    --size_;
+    return e;
+  }
 
-GridField grid_dijkstra(const PotentialMap& map, const std::vector<std::int32_t>& sources,
-                        const std::vector<std::int32_t>& targets,
-                        const GridSearchOptions& options) {
+ private:
+  std::size_t bucket(GridCost key) const {
+    const GridCost x = key ^ last_;
+    return x == 0 ? 0 : 64 - static_cast<std::size_t>(__builtin_clzll(x));
+  }
+  std::vector<std::pair<GridCost, std::int32_t>> buckets_[65];
+  GridCost last_ = 0;
+  std::size_t size_ = 0;
+};
+
+void check_map(const PotentialMap& map) {
+  if (map.width < 0 || map.height < 0 ||
+      map.combined.size() != static_cast<std::size_t>(map.width) * map.height) {
+    throw std::invalid_argument("grid search: combined layer size != width * height");
+  }
+}
+
+void check_weight(double w) {
+  if (!(w >= 0.0 && w <= 1000.0)) {
+    throw std::invalid_argument("grid search: weight must be in [0, 1000]");
+  }
+}
+
+/// Octile distance in cost units, a lower bound of every path's cost.
+GridCost octile(int dc, int dr) {
+  const GridCost a = static_cast<GridCost>(std::abs(dc)), b = static_cast<GridCost>(std::abs(dr));
+  const GridCost lo = std::min(a, b), hi = std::max(a, b);
+  return (hi - lo) * kCostScale + lo * kDiagonalUnits;
+}
+
+/// The search itself. `cost` and `parent` are sized n and initialised by the
+/// caller (kUnreached, -1); parent may be null.
+void search(const PotentialMap& map, const std::vector<std::int32_t>& sources,
+            const std::vector<std::int32_t>& targets, const StepCosts& steps, bool astar,
+            GridCost* cost, std::int32_t* parent) {
   const int width = map.width;
   const int height = map.height;
-  if (width < 0 || height < 0 ||
-      map.combined.size() != static_cast<std::size_t>(width) * static_cast<std::size_t>(height)) {
-    throw std::invalid_argument("grid_dijkstra: combined layer size != width * height");
-  }
-  if (!(options.weight >= 0.0) || !std::isfinite(options.weight)) {
-    throw std::invalid_argument("grid_dijkstra: weight must be finite and >= 0");
-  }
   const std::int32_t n = static_cast<std::int32_t>(map.combined.size());
   const std::uint16_t* const value = map.combined.data();
-  constexpr double kInf = std::numeric_limits<double>::infinity();
-
-  GridField field;
-  field.cost.assign(n, kInf);
-  field.parent.assign(n, -1);
-  double* const cost = field.cost.data();
-  std::int32_t* const parent = field.parent.data();
-
-  // Step cost = len + len * w / (2 S) * (p_u + p_v): precompute the two factors
-  // per step length so the inner loop is one add and one multiply-add.
-  const double res = map.resolution;
-  const double k = options.weight / (2.0 * static_cast<double>(kPotentialScale));
-  const double len[2] = {res, res * std::sqrt(2.0)};
-  const double lenk[2] = {len[0] * k, len[1] * k};
   std::int32_t offset[8];
   for (int s = 0; s < 8; ++s) offset[s] = kSteps[s].dr * width + kSteps[s].dc;
-
-  std::priority_queue<HeapEntry, std::vector<HeapEntry>, std::greater<HeapEntry>> heap;
-  for (std::int32_t s : sources) {
-    if (s < 0 || s >= n || value[s] == kLethal || cost[s] == 0.0) continue;
-    cost[s] = 0.0;
-    heap.push({0.0, s});
-  }
 
   // Targets still to settle; a per-cell flag so duplicates count once.
   std::vector<std::uint8_t> pending;
   std::size_t remaining = 0;
+  std::int32_t only_target = -1;
   if (!targets.empty()) {
     pending.assign(n, 0);
     for (std::int32_t t : targets) {
       if (t < 0 || t >= n || value[t] == kLethal || pending[t]) continue;
       pending[t] = 1;
       ++remaining;
+      only_target = t;
     }
-    if (remaining == 0) return field;  // nothing reachable to wait for
+    if (remaining == 0) {
+      for (std::int32_t s : sources)
+        if (s >= 0 && s < n && value[s] != kLethal) cost[s] = 0;
+      return;
+    }
   }
+  astar = astar && remaining == 1;
+  const int tc = astar ? only_target % width : 0, tr = astar ? only_target / width : 0;
+  auto h = [&](std::int32_t u) -> GridCost {
+    return astar ? octile(u % width - tc, u / width - tr) : 0;
+  };
 
+  RadixHeap heap;
+  for (std::int32_t s : sources) {
+    if (s < 0 || s >= n || value[s] == kLethal || cost[s] == 0) continue;
+    cost[s] = 0;
+    heap.push(h(s), s);
+  }
   while (!heap.empty()) {
-    const HeapEntry top = heap.top();
-    heap.pop();
-    const std::int32_t u = top.cell;
-    // Lazy deletion: an entry is pushed only on a strict improvement, so the
-    // entry with cost == cost[u] is popped once, when u is settled; others are stale.
-    if (top.cost != cost[u]) continue;
-    if (!pending.empty() && pending[u]) {
+    const auto [key, u] = heap.pop();
+    const GridCost cu = cost[u];
+    // Lazy deletion: an entry is pushed only on a strict improvement, so the entry
+    // with key == cost[u] + h(u) is popped once, when u is settled; others are stale.
+    if (key != cu + h(u)) continue;
+    if (remaining > 0 && pending[u]) {
       pending[u] = 0;
       if (--remaining == 0) break;
     }
     const int c = u % width;
     const int r = u / width;
-    const double pu = value[u];
+    const std::uint32_t pu = value[u];
+    const bool inner = c > 0 && r > 0 && c + 1 < width && r + 1 < height;
     for (int s = 0; s < 8; ++s) {
       const Step& st = kSteps[s];
-      const int nc = c + st.dc;
-      const int nr = r + st.dr;
-      if (nc < 0 || nr < 0 || nc >= width || nr >= height) continue;
+      if (!inner) {
+        const int nc = c + st.dc, nr = r + st.dr;
+        if (nc < 0 || nr < 0 || nc >= width || nr >= height) continue;
+      }
       const std::int32_t v = u + offset[s];
-      if (value[v] == kLethal) continue;
+      const std::uint32_t pv = value[v];
+      if (pv == kLethal) continue;
       if (st.diagonal && (value[u + st.dc] == kLethal || value[u + st.dr * width] == kLethal)) {
         continue;  // would cut the corner of a lethal cell
       }
-      // (pu + pv) is an exact sum of two integers < 2^17, so the step cost is
-      // bit-identical in both directions.
-      const double d = top.cost + (len[st.diagonal] + lenk[st.diagonal] * (pu + value[v]));
+      const GridCost d = cu + steps.step(st.diagonal, pu + pv);
       if (d < cost[v]) {
         cost[v] = d;
-        parent[v] = u;
-        heap.push({d, v});
+        if (parent) parent[v] = u;
+        heap.push(d + h(v), v);
       }
     }
   }
+}
+
+}  // namespace
+
+StepCosts::StepCosts(double weight) {
+  for (int d = 0; d < 2; ++d)
+    per_potential[d] = base[d] * weight / (2.0 * static_cast<double>(kPotentialScale));
+}
+
+GridField grid_dijkstra(const PotentialMap& map, const std::vector<std::int32_t>& sources,
+                        const std::vector<std::int32_t>& targets,
+                        const GridSearchOptions& options, bool astar) {
+  check_map(map);
+  check_weight(options.weight);
+  GridField field;
+  field.unit = metres_per_unit(map.resolution);
+  field.cost.assign(map.combined.size(), kUnreached);
+  field.parent.assign(map.combined.size(), -1);
+  search(map, sources, targets, StepCosts(options.weight), astar, field.cost.data(),
+         field.parent.data());
   return field;
+}
+
+std::vector<std::uint32_t> grid_field32(const PotentialMap& map, std::int32_t source,
+                                        const GridSearchOptions& options) {
+  check_map(map);
+  check_weight(options.weight);
+  const std::int32_t n = static_cast<std::int32_t>(map.combined.size());
+  if (source < 0 || source >= n || map.combined[source] == kLethal) return {};
+  std::vector<GridCost> cost(map.combined.size(), kUnreached);
+  search(map, {source}, {}, StepCosts(options.weight), false, cost.data(), nullptr);
+  std::vector<std::uint32_t> out(cost.size());
+  constexpr GridCost kMax32 = std::numeric_limits<std::uint32_t>::max();
+  for (std::size_t i = 0; i < cost.size(); ++i)
+    out[i] = static_cast<std::uint32_t>(std::min(cost[i], kMax32));
+  return out;
 }
 
 std::int32_t cell_of(const PotentialMap& map, Point2 p) {
@@ -134,7 +204,7 @@ std::vector<std::int32_t> extract_cells(const GridField& field, std::int32_t tar
   std::vector<std::int32_t> path;
   const std::int32_t n = static_cast<std::int32_t>(field.cost.size());
   if (target < 0 || target >= n || field.parent.size() != field.cost.size() ||
-      !std::isfinite(field.cost[target])) {
+      field.cost[target] == kUnreached) {
     return path;
   }
   // Parents form a tree rooted at the sources; the bound only guards a corrupt field.
@@ -145,6 +215,117 @@ std::vector<std::int32_t> extract_cells(const GridField& field, std::int32_t tar
   if (static_cast<std::int32_t>(path.size()) > n) return {};
   std::reverse(path.begin(), path.end());
   return path;
+}
+
+std::vector<std::int32_t> descend_field(const PotentialMap& map, const StepCosts& steps,
+                                        const std::vector<std::uint32_t>& field,
+                                        std::int32_t from) {
+  constexpr std::uint32_t kMax32 = std::numeric_limits<std::uint32_t>::max();
+  const std::int32_t n = static_cast<std::int32_t>(map.combined.size());
+  std::vector<std::int32_t> path;
+  if (field.size() != map.combined.size() || from < 0 || from >= n || field[from] == kMax32)
+    return path;
+  const std::uint16_t* const value = map.combined.data();
+  std::int32_t u = from;
+  path.push_back(u);
+  // Each step strictly lowers the cost (steps cost >= kCostScale), so the walk
+  // ends within cost / kCostScale steps; the bound guards a corrupt field.
+  while (field[u] != 0 && static_cast<std::int32_t>(path.size()) <= n) {
+    const int c = u % map.width, r = u / map.width;
+    std::int32_t next = -1;
+    for (const Step& st : kSteps) {
+      const int nc = c + st.dc, nr = r + st.dr;
+      if (!map.in_bounds(nc, nr)) continue;
+      const std::int32_t v = static_cast<std::int32_t>(map.index(nc, nr));
+      if (value[v] == kLethal || field[v] == kMax32) continue;
+      if (st.diagonal && (value[map.index(nc, r)] == kLethal || value[map.index(c, nr)] == kLethal))
+        continue;
+      if (static_cast<GridCost>(field[v]) + steps.step(st.diagonal, value[u] + value[v]) ==
+          field[u]) {
+        next = v;
+        break;
+      }
+    }
+    if (next < 0) return {};  // not a field of this map and weight
+    u = next;
+    path.push_back(u);
+  }
+  if (field[u] != 0) return {};
+  return path;
+}
+
+namespace {
+
+/// Calls visit(cell index, length of ab inside that cell) for every cell the closed
+/// segment ab touches, in order (Amanatides & Woo); a corner crossing also visits
+/// both side cells with length 0. Returns false as soon as visit does, or when the
+/// segment leaves the grid.
+template <typename Visit>
+bool walk_cells(const PotentialMap& map, Point2 a, Point2 b, Visit&& visit) {
+  const double res = map.resolution;
+  const double ax = (a.x - map.origin.x) / res, ay = (a.y - map.origin.y) / res;
+  const double bx = (b.x - map.origin.x) / res, by = (b.y - map.origin.y) / res;
+  if (!(ax >= 0 && ay >= 0 && bx >= 0 && by >= 0 && ax < map.width && bx < map.width &&
+        ay < map.height && by < map.height))
+    return false;
+  int c = static_cast<int>(ax), r = static_cast<int>(ay);
+  const int ce = static_cast<int>(bx), re = static_cast<int>(by);
+  const double dx = bx - ax, dy = by - ay;
+  const double total = std::hypot(dx, dy) * res;
+  const int sc = dx > 0 ? 1 : -1, sr = dy > 0 ? 1 : -1;
+  const double inf = std::numeric_limits<double>::infinity();
+  const double tdx = dx != 0 ? std::abs(1.0 / dx) : inf;
+  const double tdy = dy != 0 ? std::abs(1.0 / dy) : inf;
+  double tx = dx != 0 ? (dx > 0 ? (c + 1 - ax) : (ax - c)) * tdx : inf;
+  double ty = dy != 0 ? (dy > 0 ? (r + 1 - ay) : (ay - r)) * tdy : inf;
+  double t_prev = 0.0;
+  const int max_steps = std::abs(ce - c) + std::abs(re - r) + 2;
+  for (int step = 0; step <= max_steps; ++step) {
+    if (!map.in_bounds(c, r)) return false;
+    const std::int32_t i = static_cast<std::int32_t>(map.index(c, r));
+    if (c == ce && r == re) return visit(i, (1.0 - t_prev) * total);
+    const double t_next = std::min({tx, ty, 1.0});
+    if (!visit(i, (t_next - t_prev) * total)) return false;
+    t_prev = t_next;
+    if (tx < ty) {
+      c += sc;
+      tx += tdx;
+    } else if (ty < tx) {
+      r += sr;
+      ty += tdy;
+    } else {
+      const int nc = c + sc, nr = r + sr;
+      if (!map.in_bounds(nc, r) || !visit(static_cast<std::int32_t>(map.index(nc, r)), 0.0))
+        return false;
+      if (!map.in_bounds(c, nr) || !visit(static_cast<std::int32_t>(map.index(c, nr)), 0.0))
+        return false;
+      c = nc;
+      r = nr;
+      tx += tdx;
+      ty += tdy;
+    }
+  }
+  return true;  // rounding left the walk one cell short of b's cell: all seen were fine
+}
+
+}  // namespace
+
+bool segment_passable(const PotentialMap& map, Point2 a, Point2 b) {
+  if (map.combined.size() != static_cast<std::size_t>(map.width) * map.height) return false;
+  return walk_cells(map, a, b,
+                    [&](std::int32_t i, double) { return map.combined[i] != kLethal; });
+}
+
+double segment_cost(const PotentialMap& map, Point2 a, Point2 b, double weight) {
+  double cost = 0.0;
+  const double k = weight / static_cast<double>(kPotentialScale);
+  const bool ok = walk_cells(map, a, b, [&](std::int32_t i, double len) {
+    const std::uint16_t p = map.combined[i];
+    if (p == kLethal) return false;
+    cost += len * (1.0 + k * p);
+    return true;
+  });
+  return ok ? cost : std::numeric_limits<double>::infinity();
 }
 
 }  // namespace laneplan::detail

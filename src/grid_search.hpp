@@ -1,17 +1,25 @@
-// Grid search inside an intersection (DESIGN.md §3 "Case 2", issue 3): an
-// 8-connected Dijkstra over the combined layer of a PotentialMap.
+// Grid search on a PotentialMap (DESIGN.md §3 "Case 2", issue 3): an 8-connected
+// Dijkstra (or A*) over the combined layer, on integer costs.
 //
-// Step cost between neighbouring passable cells u, v:
-//   len(u, v) * (1 + w * (p_u + p_v) / (2 * kPotentialScale))
-// with len = resolution or resolution * sqrt(2). It depends on u and v only
-// through len and the sum p_u + p_v, both symmetric, so cost(u -> v) ==
-// cost(v -> u) exactly, and so does every path cost read backwards (up to the
-// rounding of the sum's order). A field computed from A therefore also gives the
-// exact cost *to* A from any cell: the "reversed steps" search from the goal is the
-// same search, and fields can be precomputed per boundary crossing (§7).
+// Costs are integers in units of resolution / kCostScale, so that a search is
+// exact and fast (a radix heap instead of a binary heap, DESIGN.md §7), and a
+// path can be read back from a stored field by comparing integers. The step
+// cost between neighbouring passable cells u, v is
+//   base + round(base * w * (p_u + p_v) / (2 * kPotentialScale))
+// with base = kCostScale for an orthogonal step and kDiagonalUnits =
+// ceil(kCostScale * sqrt 2) for a diagonal one: never less than the Euclidean
+// step (the planner's straight-line heuristic stays admissible), 1.3e-5 relative
+// above it on a diagonal. It depends on u and v only through the step kind and
+// p_u + p_v, so cost(u -> v) == cost(v -> u) exactly: a field computed from a
+// cell A gives the exact cost *to* A from every cell, which lets Map::build
+// store one field per boundary crossing (DESIGN.md §7).
+//
+// A diagonal step may not cut the corner of a lethal cell: both orthogonal
+// neighbours it passes must be passable (the same rule as Map::segment_free).
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "laneplan/potential_map.hpp"
@@ -19,34 +27,69 @@
 
 namespace laneplan::detail {
 
+using GridCost = std::uint64_t;
+inline constexpr GridCost kUnreached = std::numeric_limits<GridCost>::max();
+/// Cost units per cell edge.
+inline constexpr std::uint32_t kCostScale = 4096;
+/// ceil(kCostScale * sqrt(2)).
+inline constexpr std::uint32_t kDiagonalUnits = 5793;
+
 struct GridSearchOptions {
-  /// w of the step cost: length x (1 + w * p/p0). 0 gives plain Euclidean
-  /// 8-connected lengths. Must be >= 0 (a negative weight could make steps
-  /// negative and Dijkstra wrong). DEFAULT: 1
+  /// w of the step cost: length x (1 + w * p/p0). 0 gives plain 8-connected
+  /// lengths. Range: [0, 1000]. DEFAULT: 1
   double weight = 1.0;
 };
 
-/// The result of one search: cost-to-come from the nearest source, per cell.
-struct GridField {
-  /// Metres weighted by the potential; +inf where unreached or lethal.
-  std::vector<double> cost;
-  /// Index of the predecessor cell on a cheapest path; -1 for sources and
-  /// unreached cells.
-  std::vector<std::int32_t> parent;
+/// The step costs of one weight, precomputed.
+struct StepCosts {
+  std::uint32_t base[2] = {kCostScale, kDiagonalUnits};  ///< orthogonal, diagonal
+  double per_potential[2] = {0.0, 0.0};                  ///< base * w / (2 S)
+
+  explicit StepCosts(double weight);
+  GridCost step(bool diagonal, std::uint32_t potential_sum) const {
+    return base[diagonal] +
+           static_cast<GridCost>(per_potential[diagonal] * potential_sum + 0.5);
+  }
 };
 
-/// 8-connected Dijkstra over map.combined from the given source cells (cost 0).
-/// Sources that are lethal or out of range are ignored. If `targets` is not empty
-/// the search stops once every passable in-range target is settled (costs of the
-/// targets and of every cell settled before them are final; other cells may hold
-/// upper bounds or +inf; if no target is passable and in range, only the sources are
-/// set). A diagonal step may not cut the corner of a lethal cell:
-/// both orthogonal neighbours it passes must be passable.
-/// Throws std::invalid_argument if map.combined.size() != width * height or
-/// options.weight is negative or not finite.
+/// Metres per cost unit on a map of this resolution.
+inline double metres_per_unit(double resolution) { return resolution / kCostScale; }
+
+/// The result of one search.
+struct GridField {
+  /// Cost-to-come from the nearest source, in units; kUnreached where unreached
+  /// or lethal.
+  std::vector<GridCost> cost;
+  /// Predecessor on a cheapest path; -1 for sources and unreached cells.
+  std::vector<std::int32_t> parent;
+  double unit = 0.0;  ///< metres per cost unit
+
+  /// cost[i] in metres (weighted), +inf when unreached.
+  double metres(std::int32_t i) const {
+    return cost[i] == kUnreached ? std::numeric_limits<double>::infinity()
+                                 : static_cast<double>(cost[i]) * unit;
+  }
+};
+
+/// Dijkstra over map.combined from the given source cells (cost 0). Sources
+/// that are lethal or out of range are ignored. If `targets` is not empty the
+/// search stops once every passable in-range target is settled (their costs and
+/// those of every cell settled before them are final; other cells may hold upper
+/// bounds or kUnreached; if no target is passable and in range, only the sources
+/// are set). With exactly one target and `astar`, the search is A* with the
+/// octile distance (consistent with these step costs): the target's cost and
+/// path are exact and optimal, other cells are not final.
+/// Throws std::invalid_argument if map.combined.size() != width * height or the
+/// weight is out of range.
 GridField grid_dijkstra(const PotentialMap& map, const std::vector<std::int32_t>& sources,
                         const std::vector<std::int32_t>& targets,
-                        const GridSearchOptions& options = {});
+                        const GridSearchOptions& options = {}, bool astar = false);
+
+/// The full cost field of one source, as 32-bit units (saturated at
+/// UINT32_MAX, which also marks unreached cells): what Map::build stores per
+/// boundary crossing. Empty if the source is lethal or out of range.
+std::vector<std::uint32_t> grid_field32(const PotentialMap& map, std::int32_t source,
+                                        const GridSearchOptions& options = {});
 
 /// The index of the cell containing p (cells are half-open, [x, x + res)), or -1
 /// outside the grid (or for a NaN coordinate).
@@ -55,5 +98,21 @@ std::int32_t cell_of(const PotentialMap& map, Point2 p);
 /// The cell path from a source to `target` by following parents, source first;
 /// empty if target is out of range or unreached.
 std::vector<std::int32_t> extract_cells(const GridField& field, std::int32_t target);
+
+/// The cell path from `from` down a stored field to its source (cost 0), `from`
+/// first: at each cell the first neighbour (orthogonal before diagonal, fixed
+/// order) whose cost plus the step equals the cell's cost. Empty if `from` is
+/// unreached or the field does not fit the map.
+std::vector<std::int32_t> descend_field(const PotentialMap& map, const StepCosts& steps,
+                                        const std::vector<std::uint32_t>& field,
+                                        std::int32_t from);
+
+/// True when both end points and every cell the closed segment ab touches (a
+/// corner crossing touches both side cells) lie in the grid and are passable.
+bool segment_passable(const PotentialMap& map, Point2 a, Point2 b);
+
+/// The continuous counterpart of a grid path's cost: the integral of
+/// (1 + w p/p0) along ab, p read per cell, in metres. ab must be passable.
+double segment_cost(const PotentialMap& map, Point2 a, Point2 b, double weight);
 
 }  // namespace laneplan::detail

@@ -32,6 +32,9 @@ std::shared_ptr<const Map> Map::build(MapData data, const MapOptions& options) {
   const auto tp = std::chrono::steady_clock::now();
   impl->potential_maps =
       detail::build_potential_maps(impl->data, options, layer, *impl->semantic, *impl->network);
+  impl->grids = std::make_unique<detail::GridCache>(&impl->potential_maps, &impl->crossings,
+                                                    &impl->static_layer, impl->network.get(),
+                                                    options);
   const double potential_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - tp).count();
 

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "boundary_crossings.hpp"
+#include "grid_cache.hpp"
 #include "laneplan/map.hpp"
 #include "laneplan/potential_map.hpp"
 #include "road_network.hpp"
@@ -26,6 +27,8 @@ struct Map::Impl {
   /// Lane crossings of each intersection boundary, in MapData::areas order
   /// (boundary_crossings.hpp).
   std::vector<detail::IntersectionCrossings> crossings;
+  /// Crossing fields and the fallback grid, built on first use (grid_cache.hpp).
+  std::unique_ptr<detail::GridCache> grids;
 };
 
 }  // namespace laneplan

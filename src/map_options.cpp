@@ -24,6 +24,8 @@ const std::vector<MapParameterSpec>& map_parameter_specs() {
       {"potential_max", "", 0, 65535, false, true, &MapOptions::potential_max, "p0 of Eq. (4)"},
       {"grid_resolution", "m", 0.005, 5, true, true, &MapOptions::grid_resolution,
        "cell size of rasterised layers"},
+      {"potential_weight", "", 0, 100, true, true, &MapOptions::potential_weight,
+       "w of the grid step cost length x (1 + w p/p0) inside intersections"},
   };
   return specs;
 }

@@ -1,7 +1,12 @@
-// Case 1 planning (paper Sec. III-B, Alg. 2) with the exact searches of
-// DESIGN.md §3. A start is joined to the network at (lane, t) through a straight
-// cut; the goal is left at (lane, t) through a cut. The graph search runs from
-// the end nodes of the start lanes to the start nodes of the goal lanes.
+// Planning (paper Sec. III-B, Alg. 2 and 3) with the exact searches of DESIGN.md
+// §3. A start in a passage or parking area is joined to the network at (lane, t)
+// through a straight cut; a start inside an intersection through a grid path to
+// one of its exits (the cost read from the exit's stored field). The goal is left
+// the same way, through a cut or from an entry. One graph search runs from the
+// end nodes of the start lanes to the start nodes of the goal lanes, seeded with
+// the access costs, so the total is minimal over every combination. Same
+// intersection: the direct grid path competes too. When the network gives
+// nothing, the whole-map grid does (fallback).
 #include "laneplan/planner.hpp"
 
 #include <algorithm>
@@ -12,6 +17,8 @@
 #include <boost/graph/dijkstra_shortest_paths.hpp>
 #include <boost/property_map/function_property_map.hpp>
 
+#include "grid_path.hpp"
+#include "grid_search.hpp"
 #include "laneplan/error.hpp"
 #include "map_impl.hpp"
 
@@ -55,6 +62,10 @@ const char* to_string(PlanCase plan_case) {
       return "fallback";
   }
   return "unknown";
+}
+
+const char* to_string(IntersectionMode mode) {
+  return mode == IntersectionMode::kExact ? "exact" : "piecewise";
 }
 
 void validate(const PlannerOptions& o) {
@@ -101,8 +112,11 @@ struct Candidate {
   LaneIndex lane = kNoLane;
   double t = 0.0;
   Point2 match;
-  double cut = 0.0;   ///< length of the straight cut
+  double cut = 0.0;   ///< access cost the search counts: the cut's length, or the
+                      ///< grid cost (0 in piecewise mode)
   double cost = 0.0;  ///< start: seed at end(lane); goal: tail from start(lane)
+  int field = -1;     ///< crossing index of a grid access, -1 for a straight cut
+  double grid = 0.0;  ///< grid access cost (weighted metres), when field >= 0
 };
 
 enum class End { kStart, kGoal };
@@ -317,9 +331,14 @@ struct Route {
   std::vector<GraphVertex> vertices;  ///< end(start lane) ... start(goal lane); empty if direct
 };
 
+/// `bound`: a total already available (the direct grid path in one intersection);
+/// only routes below it are returned. `astar`: the straight-line heuristic is
+/// admissible only when every tail is at least its straight distance to the goal,
+/// which piecewise tails (graph length alone) are not.
 Route search(const Map& map, const PlannerOptions& o, const std::vector<Candidate>& S,
-             const std::vector<Candidate>& G, Point2 goal) {
+             const std::vector<Candidate>& G, Point2 goal, double bound, bool astar) {
   Route route;
+  route.cost = bound;
   // Direct: the goal lies ahead on the same lane.
   for (std::size_t i = 0; i < S.size(); ++i) {
     for (std::size_t j = 0; j < G.size(); ++j) {
@@ -373,7 +392,7 @@ Route search(const Map& map, const PlannerOptions& o, const std::vector<Candidat
 
   if (o.mode == SearchMode::kMultiSource) {
     ws.reset(n);
-    for (int i = 0; i < static_cast<int>(S.size()); ++i) seed(i, true);
+    for (int i = 0; i < static_cast<int>(S.size()); ++i) seed(i, astar);
     double min_tail = kInf;
     for (int j = 0; j < static_cast<int>(G.size()); ++j) {
       target(j);
@@ -381,7 +400,7 @@ Route search(const Map& map, const PlannerOptions& o, const std::vector<Candidat
     }
     double best = route.cost;
     GraphVertex best_vertex = 0;
-    run_search(g, points, ws, best, best_vertex, min_tail, true, &goal);
+    run_search(g, points, ws, best, best_vertex, min_tail, true, astar ? &goal : nullptr);
     if (best < route.cost) extract(best_vertex, best);
     return route;
   }
@@ -463,14 +482,86 @@ PlanStatus check_point(const Map& map, const Pose2& p, bool is_start, std::strin
   return PlanStatus::kOk;
 }
 
-PlanCase classify(const Map& map, Point2 s, Point2 g) {
-  const auto as = map.locate(s), ag = map.locate(g);
-  const bool si = as && as->kind == AreaKind::kIntersection;
-  const bool gi = ag && ag->kind == AreaKind::kIntersection;
-  if (si && gi) return as->index == ag->index ? PlanCase::kSameIntersection : PlanCase::kCase2;
-  if (si) return PlanCase::kIntersectionToPassage;
-  if (gi) return PlanCase::kPassageToIntersection;
+/// Where a point lies: the crossings slot of its intersection, or -1 for a
+/// passage, a parking area, the margin between areas, or an intersection without
+/// a potential map.
+int intersection_slot(const Map& map, Point2 p) {
+  const auto a = map.locate(p);
+  if (!a || a->kind != AreaKind::kIntersection) return -1;
+  const detail::GridCache& grids = *map.impl().grids;
+  const int slot = grids.crossings_of_area(a->index);
+  return slot >= 0 && grids.potential_map(static_cast<std::size_t>(slot)) ? slot : -1;
+}
+
+PlanCase classify(int slot_s, int slot_g) {
+  if (slot_s >= 0 && slot_g >= 0)
+    return slot_s == slot_g ? PlanCase::kSameIntersection : PlanCase::kCase2;
+  if (slot_s >= 0) return PlanCase::kIntersectionToPassage;
+  if (slot_g >= 0) return PlanCase::kPassageToIntersection;
   return PlanCase::kCase1;
+}
+
+double centre_offset(const PotentialMap& pm, std::int32_t cell, Point2 p) {
+  return dist(p, pm.cell_centre(cell % pm.width, cell / pm.width));
+}
+
+/// The exits (start) or entries (goal) of intersection `slot` as candidates, each
+/// with its grid cost read from the crossing's field at p's cell, plus the straight
+/// bits from p to its cell centre and from the crossing's cell centre to the
+/// crossing.
+std::vector<Candidate> intersection_candidates(const Map& map, const PlannerOptions& o, Point2 p,
+                                               int slot, End end) {
+  std::vector<Candidate> out;
+  const detail::GridCache& grids = *map.impl().grids;
+  const PotentialMap& pm = *grids.potential_map(static_cast<std::size_t>(slot));
+  const std::int32_t cell = detail::cell_of(pm, p);
+  if (cell < 0 || pm.combined[cell] == kLethal) return out;
+  const detail::IntersectionCrossings& ic = map.impl().crossings[static_cast<std::size_t>(slot)];
+  const detail::IntersectionFields& fields = grids.fields(static_cast<std::size_t>(slot));
+  const double unit = detail::metres_per_unit(pm.resolution);
+  const detail::CrossingKind want =
+      end == End::kStart ? detail::CrossingKind::kExit : detail::CrossingKind::kEntry;
+  constexpr std::uint32_t kMax32 = std::numeric_limits<std::uint32_t>::max();
+  for (std::size_t k = 0; k < ic.crossings.size(); ++k) {
+    const detail::BoundaryCrossing& c = ic.crossings[k];
+    const detail::CrossingField& f = fields.fields[k];
+    if (c.kind != want || !c.usable || f.cost.empty() || f.cost[cell] == kMax32) continue;
+    const Lane& l = map.lane(c.lane);
+    Candidate cand;
+    cand.lane = c.lane;
+    cand.t = c.t;
+    cand.match = c.point;
+    cand.field = static_cast<int>(k);
+    cand.grid = f.cost[cell] * unit + centre_offset(pm, cell, p) + centre_offset(pm, f.cell, c.point);
+    cand.cut = o.intersection_mode == IntersectionMode::kExact ? cand.grid : 0.0;
+    cand.cost = end == End::kStart ? cand.cut + (1 - c.t) * l.length : c.t * l.length + cand.cut;
+    out.push_back(cand);
+  }
+  return out;
+}
+
+/// The access cost a candidate really has (the objective's share).
+double access_cost(const Candidate& c) { return c.field >= 0 ? c.grid : c.cut; }
+
+/// Appends the polyline as pieces off the network.
+void append_polyline(const std::vector<Point2>& poly, std::vector<Piece>& pieces) {
+  for (std::size_t k = 1; k < poly.size(); ++k) pieces.push_back({poly[k - 1], poly[k], kNoLane});
+}
+
+/// The smoothed grid path between p and a crossing of intersection `slot`, in
+/// travel order (p first for a start, the crossing first for a goal).
+std::vector<Point2> access_polyline(const Map& map, Point2 p, int slot, const Candidate& c,
+                                    End end) {
+  const detail::GridCache& grids = *map.impl().grids;
+  const PotentialMap& pm = *grids.potential_map(static_cast<std::size_t>(slot));
+  const detail::CrossingField& f = grids.fields(static_cast<std::size_t>(slot)).fields[c.field];
+  const double w = map.options().potential_weight;
+  std::vector<std::int32_t> cells =
+      detail::descend_field(pm, detail::StepCosts(w), f.cost, detail::cell_of(pm, p));
+  auto free = [&map](Point2 a, Point2 b) { return map.segment_free(a, b); };
+  if (end == End::kStart) return detail::smooth_cells(pm, cells, p, c.match, w, free);
+  std::reverse(cells.begin(), cells.end());
+  return detail::smooth_cells(pm, cells, c.match, p, w, free);
 }
 
 }  // namespace
@@ -486,60 +577,132 @@ PlanResult Planner::plan(const Pose2& start, const Pose2& goal) const {
   if (s != PlanStatus::kOk) return fail(std::move(r), s, message, t0);
 
   const Point2 ps{start.x, start.y}, pg{goal.x, goal.y};
-  // Intersections are mapped like passages until the potential-map search exists.
-  r.plan_case = classify(map, ps, pg);
+  const int slot_s = intersection_slot(map, ps), slot_g = intersection_slot(map, pg);
+  r.plan_case = classify(slot_s, slot_g);
   if (dist(ps, pg) == 0) {
     r.status = PlanStatus::kOk;
     r.path.push_back({ps.x, ps.y, start.theta, kNoLane});
     r.timing.total_us = us_since(t0);
     return r;
   }
-  const std::vector<Candidate> S = map_point(map, options_, ps, End::kStart);
-  const std::vector<Candidate> G = map_point(map, options_, pg, End::kGoal);
+  const double w = map.options().potential_weight;
+  const bool exact = options_.intersection_mode == IntersectionMode::kExact;
+  const std::vector<Candidate> S = slot_s >= 0
+                                       ? intersection_candidates(map, options_, ps, slot_s, End::kStart)
+                                       : map_point(map, options_, ps, End::kStart);
+  const std::vector<Candidate> G = slot_g >= 0
+                                       ? intersection_candidates(map, options_, pg, slot_g, End::kGoal)
+                                       : map_point(map, options_, pg, End::kGoal);
   r.timing.mapping_us = us_since(t0);
-  if (S.empty())
-    return fail(std::move(r), PlanStatus::kStartNotMappable,
-                fmt_point("start", start) + ": no obstacle-free cut to a usable lane", t0);
-  if (G.empty())
-    return fail(std::move(r), PlanStatus::kGoalNotMappable,
-                fmt_point("goal", goal) + ": no obstacle-free cut from a usable lane", t0);
 
   const auto t1 = Clock::now();
-  const Route route = search(map, options_, S, G, pg);
+  // Both in one intersection: the direct grid path is a candidate total.
+  double direct = kInf;
+  std::vector<std::int32_t> direct_cells;
+  if (slot_s >= 0 && slot_s == slot_g) {
+    const PotentialMap& pm = *map.impl().grids->potential_map(static_cast<std::size_t>(slot_s));
+    const std::int32_t a = detail::cell_of(pm, ps), b = detail::cell_of(pm, pg);
+    detail::GridSearchOptions gopt;
+    gopt.weight = w;
+    const detail::GridField field = detail::grid_dijkstra(pm, {a}, {b}, gopt, true);
+    direct_cells = detail::extract_cells(field, b);
+    if (!direct_cells.empty())
+      direct = field.metres(b) + centre_offset(pm, a, ps) + centre_offset(pm, b, pg);
+  }
+  Route route;
+  if (!S.empty() && !G.empty()) {
+    route = search(map, options_, S, G, pg, exact ? direct : kInf, exact);
+    // Piecewise: the route was chosen by graph length; its real total decides
+    // against the direct path.
+    if (route.found && !exact && direct < kInf) {
+      const double total = route.cost - S[route.start].cut - G[route.goal].cut +
+                           access_cost(S[route.start]) + access_cost(G[route.goal]);
+      if (direct <= total) route = Route{};
+    }
+  }
   r.timing.search_us = us_since(t1);
-  if (!route.found)
-    return fail(std::move(r), PlanStatus::kNoPath,
-                "goal is not reachable from start on the road network", t0);
 
   const auto t2 = Clock::now();
-  const Candidate& cs = S[route.start];
-  const Candidate& cg = G[route.goal];
   std::vector<Piece> pieces;
-  pieces.push_back({ps, cs.match, kNoLane});
-  r.start_cut = {ps, cs.match};
-  r.goal_cut = {cg.match, pg};
-  if (route.vertices.empty()) {
-    pieces.push_back({cs.match, cg.match, cs.lane});
-    r.lanes.push_back(cs.lane);
-  } else {
-    // Vertices alternate end(a) -> start(b) (gap) -> end(b) (lane b) ... -> start(goal lane).
-    pieces.push_back({cs.match, map.lane(cs.lane).end, cs.lane});
-    r.lanes.push_back(cs.lane);
-    for (std::size_t k = 1; k < route.vertices.size(); ++k) {
-      const GraphVertex u = route.vertices[k - 1], v = route.vertices[k];
-      const Lane& lv = map.lane(detail::lane_of(v));
-      const Lane& lu = map.lane(detail::lane_of(u));
-      if (detail::is_end_vertex(v)) {
-        pieces.push_back({lv.start, lv.end, lv.index});
-        r.lanes.push_back(lv.index);
-      } else {
-        pieces.push_back({lu.end, lv.start, lv.index});  // connection gap
-      }
+  if (!route.found && direct < kInf) {
+    const PotentialMap& pm = *map.impl().grids->potential_map(static_cast<std::size_t>(slot_s));
+    const std::vector<Point2> poly = detail::smooth_cells(
+        pm, direct_cells, ps, pg, w, [&map](Point2 a, Point2 b) { return map.segment_free(a, b); });
+    append_polyline(poly, pieces);
+    r.start_cut = poly;
+    r.cost = direct;
+  } else if (!route.found) {
+    PlanStatus why = PlanStatus::kNoPath;
+    std::string what = "goal is not reachable from start on the road network";
+    if (S.empty()) {
+      why = PlanStatus::kStartNotMappable;
+      what = fmt_point("start", start) +
+             (slot_s >= 0 ? ": no exit of its intersection is reachable on the grid"
+                          : ": no obstacle-free cut to a usable lane");
+    } else if (G.empty()) {
+      why = PlanStatus::kGoalNotMappable;
+      what = fmt_point("goal", goal) +
+             (slot_g >= 0 ? ": no entry of its intersection reaches it on the grid"
+                          : ": no obstacle-free cut from a usable lane");
     }
-    pieces.push_back({map.lane(cg.lane).start, cg.match, cg.lane});
-    if (r.lanes.back() != cg.lane) r.lanes.push_back(cg.lane);
+    if (!options_.fallback) return fail(std::move(r), why, what, t0);
+    // Guaranteed result: the whole-map grid, if the free space connects them.
+    const PotentialMap& fg = map.impl().grids->fallback_grid();
+    const std::int32_t a = detail::cell_of(fg, ps), b = detail::cell_of(fg, pg);
+    if (!detail::grid_connected(fg, a, b)) {
+      r.timing.search_us = us_since(t1);
+      return fail(std::move(r), why,
+                  what + "; start and goal are not connected in the inflated free space", t0);
+    }
+    detail::GridSearchOptions gopt;
+    gopt.weight = w;
+    const detail::GridField field = detail::grid_dijkstra(fg, {a}, {b}, gopt, true);
+    r.timing.search_us = us_since(t1);
+    const std::vector<Point2> poly =
+        detail::smooth_cells(fg, detail::extract_cells(field, b), ps, pg, w,
+                             [&map](Point2 p, Point2 q) { return map.segment_free(p, q); });
+    append_polyline(poly, pieces);
+    r.plan_case = PlanCase::kFallback;
+    r.cost = field.metres(b) + centre_offset(fg, a, ps) + centre_offset(fg, b, pg);
+    r.message = what + "; planned on the whole-map grid";
+  } else {
+    const Candidate& cs = S[route.start];
+    const Candidate& cg = G[route.goal];
+    r.cost = route.cost - cs.cut - cg.cut + access_cost(cs) + access_cost(cg);
+    if (cs.field >= 0) {
+      r.start_cut = access_polyline(map, ps, slot_s, cs, End::kStart);
+    } else {
+      r.start_cut = {ps, cs.match};
+    }
+    if (cg.field >= 0) {
+      r.goal_cut = access_polyline(map, pg, slot_g, cg, End::kGoal);
+    } else {
+      r.goal_cut = {cg.match, pg};
+    }
+    append_polyline(r.start_cut, pieces);
+    if (route.vertices.empty()) {
+      pieces.push_back({cs.match, cg.match, cs.lane});
+      r.lanes.push_back(cs.lane);
+    } else {
+      // Vertices alternate end(a) -> start(b) (gap) -> end(b) (lane b) ... -> start(goal lane).
+      pieces.push_back({cs.match, map.lane(cs.lane).end, cs.lane});
+      r.lanes.push_back(cs.lane);
+      for (std::size_t k = 1; k < route.vertices.size(); ++k) {
+        const GraphVertex u = route.vertices[k - 1], v = route.vertices[k];
+        const Lane& lv = map.lane(detail::lane_of(v));
+        const Lane& lu = map.lane(detail::lane_of(u));
+        if (detail::is_end_vertex(v)) {
+          pieces.push_back({lv.start, lv.end, lv.index});
+          r.lanes.push_back(lv.index);
+        } else {
+          pieces.push_back({lu.end, lv.start, lv.index});  // connection gap
+        }
+      }
+      pieces.push_back({map.lane(cg.lane).start, cg.match, cg.lane});
+      if (r.lanes.back() != cg.lane) r.lanes.push_back(cg.lane);
+    }
+    append_polyline(r.goal_cut, pieces);
   }
-  pieces.push_back({cg.match, pg, kNoLane});
   densify(pieces, options_.spacing, start.theta, r.path);
   r.length = 0;
   for (const Piece& pc : pieces) r.length += dist(pc.a, pc.b);

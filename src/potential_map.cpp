@@ -186,15 +186,21 @@ std::vector<PotentialMap> build_potential_maps(const MapData& data, const MapOpt
     m.area = ai;
     m.id = a.id;
     m.resolution = res;
-    // Cell edges on multiples of res from (0, 0): the 1e-9 slack keeps a bound that
-    // is already on a multiple (6.0 / 0.05 = 120.00000000000001) from gaining a cell.
-    const long c0 = static_cast<long>(std::floor((box.min_x - options.margin) / res + 1e-9));
-    const long r0 = static_cast<long>(std::floor((box.min_y - options.margin) / res + 1e-9));
-    const long c1 = static_cast<long>(std::ceil((box.max_x + options.margin) / res - 1e-9));
-    const long r1 = static_cast<long>(std::ceil((box.max_y + options.margin) / res - 1e-9));
+    // Cell edges on multiples of res from the static layer's origin when it has the
+    // same resolution (then every grid cell is exactly one static cell and the grid
+    // search, the planner's checks and the fallback grid agree cell for cell), else
+    // from (0, 0). The 1e-9 slack keeps a bound that is already on a multiple
+    // (6.0 / 0.05 = 120.00000000000001) from gaining a cell.
+    const GridSpec& sg = static_layer.grid();
+    const bool aligned = std::abs(sg.resolution - res) <= 1e-12 * res;
+    const double ax = aligned ? sg.origin.x : 0.0, ay = aligned ? sg.origin.y : 0.0;
+    const long c0 = static_cast<long>(std::floor((box.min_x - options.margin - ax) / res + 1e-9));
+    const long r0 = static_cast<long>(std::floor((box.min_y - options.margin - ay) / res + 1e-9));
+    const long c1 = static_cast<long>(std::ceil((box.max_x + options.margin - ax) / res - 1e-9));
+    const long r1 = static_cast<long>(std::ceil((box.max_y + options.margin - ay) / res - 1e-9));
     m.width = static_cast<int>(std::max(c1 - c0, 1L));
     m.height = static_cast<int>(std::max(r1 - r0, 1L));
-    m.origin = {c0 * res, r0 * res};
+    m.origin = {ax + c0 * res, ay + r0 * res};
     const std::size_t n = static_cast<std::size_t>(m.width) * m.height;
     m.static_layer.assign(n, 0);
     m.semantic_layer.assign(n, 0);

@@ -21,7 +21,8 @@ namespace laneplan::detail {
 namespace {
 
 constexpr double kRes = 0.05;
-const double kSqrt2 = std::sqrt(2.0);
+// A diagonal step costs ceil(4096 sqrt 2) / 4096 cell edges (grid_search.hpp).
+const double kSqrt2 = static_cast<double>(kDiagonalUnits) / kCostScale;
 
 // A map drawn as it looks: rows[0] is the TOP row (the map stores the bottom row
 // first). '#' = lethal, '*' = p0 (kPotentialScale), anything else = 0. Letters mark
@@ -94,7 +95,7 @@ TEST(GridSearch, StraightCostsOnUniformZeroGrid) {
   // A . . . . . . . . .   costs 0, res, 2 res, ... along the row
   Sketch s({"A........."});
   const GridField f = grid_dijkstra(s.map, {s.at('A')}, {});
-  for (int c = 0; c < 10; ++c) EXPECT_NEAR(f.cost[c], c * kRes, 1e-9) << c;
+  for (int c = 0; c < 10; ++c) EXPECT_NEAR(f.metres(c), c * kRes, 1e-9) << c;
   EXPECT_EQ(f.parent[0], -1);
   EXPECT_EQ(extract_cells(f, 0), std::vector<std::int32_t>{0});
   EXPECT_EQ(extract_cells(f, 9).size(), 10u);
@@ -112,12 +113,12 @@ TEST(GridSearch, DiagonalAndOctileCostsOnUniformZeroGrid) {
   for (int r = 0; r < 5; ++r) {
     for (int c = 0; c < 7; ++c) {
       const int lo = std::min(c, r), hi = std::max(c, r);
-      EXPECT_NEAR(f.cost[s.map.index(c, r)], (hi - lo) * kRes + lo * kRes * kSqrt2, 1e-9)
+      EXPECT_NEAR(f.metres(s.map.index(c, r)), (hi - lo) * kRes + lo * kRes * kSqrt2, 1e-9)
           << c << "," << r;
     }
   }
   // Pure diagonal: n * res * sqrt(2), n + 1 cells.
-  EXPECT_NEAR(f.cost[s.map.index(4, 4)], 4 * kRes * kSqrt2, 1e-9);
+  EXPECT_NEAR(f.metres(s.map.index(4, 4)), 4 * kRes * kSqrt2, 1e-9);
   const auto path = extract_cells(f, static_cast<std::int32_t>(s.map.index(4, 4)));
   ASSERT_EQ(path.size(), 5u);
   for (int i = 0; i < 5; ++i) EXPECT_EQ(path[i], static_cast<std::int32_t>(s.map.index(i, i)));
@@ -136,21 +137,25 @@ TEST(GridSearch, WeightScalesUniformPotentialCost) {
     GridSearchOptions opt;
     opt.weight = w;
     const GridField f = grid_dijkstra(s.map, {s.at('A')}, {}, opt);
-    EXPECT_NEAR(f.cost[straight], 5 * kRes * (1 + w), 1e-9) << w;
-    EXPECT_NEAR(f.cost[diag], 2 * kRes * kSqrt2 * (1 + w), 1e-9) << w;
+    EXPECT_NEAR(f.metres(straight), 5 * kRes * (1 + w), 1e-9) << w;
+    // The potential part of a step is rounded to whole units: w = 0.5 gives a
+    // diagonal of 5793 + round(2896.5) units.
+    const double diag_units = kDiagonalUnits + std::floor(kDiagonalUnits * w + 0.5);
+    EXPECT_NEAR(f.metres(diag), 2 * diag_units * kRes / kCostScale, 1e-12) << w;
+    EXPECT_NEAR(f.metres(diag), 2 * kRes * std::sqrt(2.0) * (1 + w), 1e-4) << w;
   }
   // w = 1 doubles the zero-potential cost.
   Sketch zero({"......", "......", "A....."});
   const GridField f0 = grid_dijkstra(zero.map, {zero.at('A')}, {});
   const GridField f1 = grid_dijkstra(s.map, {s.at('A')}, {});
-  for (std::size_t i = 0; i < f0.cost.size(); ++i) EXPECT_NEAR(f1.cost[i], 2 * f0.cost[i], 1e-9);
+  for (std::size_t i = 0; i < f0.cost.size(); ++i) EXPECT_NEAR(f1.metres(i), 2 * f0.metres(i), 1e-9);
 }
 
 TEST(GridSearch, HalfPotentialUsesMeanOfTheTwoCells) {
   // A (p = 0) next to B (p = p0): one step costs res * (1 + w * 0.5).
   Sketch s({"A*"});
   const GridField f = grid_dijkstra(s.map, {s.at('A')}, {});
-  EXPECT_NEAR(f.cost[1], kRes * 1.5, 1e-12);
+  EXPECT_NEAR(f.metres(1), kRes * 1.5, 1e-12);
 }
 
 TEST(GridSearch, WallWithGapPathGoesThroughGap) {
@@ -167,10 +172,10 @@ TEST(GridSearch, WallWithGapPathGoesThroughGap) {
   EXPECT_NE(std::find(path.begin(), path.end(), gap), path.end());
   // The wall's end blocks the diagonals (2,1)->(3,0) and (3,0)->(4,1), so the optimum
   // is 2 diagonals down to (2,0), 2 straight to (4,0), 2 diagonals up to B (6,2).
-  EXPECT_NEAR(f.cost[b], 4 * kRes * kSqrt2 + 2 * kRes, 1e-9);
+  EXPECT_NEAR(f.metres(b), 4 * kRes * kSqrt2 + 2 * kRes, 1e-9);
   for (std::size_t i = 0; i < f.cost.size(); ++i) {
     if (s.map.combined[i] == kLethal) {
-      EXPECT_TRUE(std::isinf(f.cost[i]));
+      EXPECT_TRUE(std::isinf(f.metres(i)));
       EXPECT_EQ(f.parent[i], -1);
     }
   }
@@ -181,14 +186,14 @@ TEST(GridSearch, DiagonalMayNotCutALethalCorner) {
   //   A #
   Sketch one({".B", "A#"});
   const GridField f = grid_dijkstra(one.map, {one.at('A')}, {});
-  EXPECT_NEAR(f.cost[one.at('B')], 2 * kRes, 1e-9);  // around, not res * sqrt(2)
+  EXPECT_NEAR(f.metres(one.at('B')), 2 * kRes, 1e-9);  // around, not res * sqrt(2)
   EXPECT_EQ(extract_cells(f, one.at('B')).size(), 3u);
 
   //   # B
   //   A #     both corners lethal: B is unreachable
   Sketch both({"#B", "A#"});
   const GridField g = grid_dijkstra(both.map, {both.at('A')}, {});
-  EXPECT_TRUE(std::isinf(g.cost[both.at('B')]));
+  EXPECT_TRUE(std::isinf(g.metres(both.at('B'))));
 }
 
 TEST(GridSearch, UnreachableTargetIsInfWithEmptyPath) {
@@ -199,7 +204,7 @@ TEST(GridSearch, UnreachableTargetIsInfWithEmptyPath) {
   const std::int32_t b = s.at('B');
   for (const auto& targets : {std::vector<std::int32_t>{}, std::vector<std::int32_t>{b}}) {
     const GridField f = grid_dijkstra(s.map, {s.at('A')}, targets);
-    EXPECT_TRUE(std::isinf(f.cost[b]));
+    EXPECT_TRUE(std::isinf(f.metres(b)));
     EXPECT_EQ(f.parent[b], -1);
     EXPECT_TRUE(extract_cells(f, b).empty());
   }
@@ -209,11 +214,11 @@ TEST(GridSearch, MultipleSourcesTakeTheNearer) {
   //   A . . . . . T . C
   Sketch s({"A.....T.C"});
   const GridField f = grid_dijkstra(s.map, {s.at('A'), s.at('C')}, {});
-  EXPECT_NEAR(f.cost[s.at('T')], 2 * kRes, 1e-9);
+  EXPECT_NEAR(f.metres(s.at('T')), 2 * kRes, 1e-9);
   EXPECT_EQ(extract_cells(f, s.at('T')).front(), s.at('C'));
-  EXPECT_EQ(f.cost[s.at('A')], 0.0);
-  EXPECT_EQ(f.cost[s.at('C')], 0.0);
-  EXPECT_NEAR(f.cost[4], 4 * kRes, 1e-9);  // midway-left cell belongs to A
+  EXPECT_EQ(f.metres(s.at('A')), 0.0);
+  EXPECT_EQ(f.metres(s.at('C')), 0.0);
+  EXPECT_NEAR(f.metres(4), 4 * kRes, 1e-9);  // midway-left cell belongs to A
   EXPECT_EQ(extract_cells(f, 4).front(), s.at('A'));
 }
 
@@ -221,13 +226,13 @@ TEST(GridSearch, InvalidSourcesAndTargetsAreIgnored) {
   //   # A .
   Sketch s({"#A."});
   const GridField f = grid_dijkstra(s.map, {0, -1, 3, 99, s.at('A'), s.at('A')}, {});
-  EXPECT_TRUE(std::isinf(f.cost[0]));  // lethal source: not a source
-  EXPECT_NEAR(f.cost[2], kRes, 1e-12);
+  EXPECT_TRUE(std::isinf(f.metres(0)));  // lethal source: not a source
+  EXPECT_NEAR(f.metres(2), kRes, 1e-12);
   const GridField none = grid_dijkstra(s.map, {0}, {});
-  for (double c : none.cost) EXPECT_TRUE(std::isinf(c));
+  for (GridCost c : none.cost) EXPECT_EQ(c, kUnreached);
   // Only invalid targets: stops at once, sources still at 0.
   const GridField g = grid_dijkstra(s.map, {s.at('A')}, {0, -5, 77});
-  EXPECT_EQ(g.cost[s.at('A')], 0.0);
+  EXPECT_EQ(g.metres(s.at('A')), 0.0);
 }
 
 TEST(GridSearch, RejectsMalformedMapAndWeight) {
@@ -270,7 +275,7 @@ TEST(GridSearch, EarlyStopGivesTheSameTargetCosts) {
     const GridField early = grid_dijkstra(m, sources, targets);
     for (std::int32_t t : targets) {
       // The early search is a prefix of the full one: bit-identical.
-      EXPECT_EQ(early.cost[t], full.cost[t]) << trial;
+      EXPECT_EQ(early.metres(t), full.metres(t)) << trial;
       EXPECT_EQ(extract_cells(early, t), extract_cells(full, t)) << trial;
     }
   }
@@ -281,8 +286,8 @@ TEST(GridSearch, EarlyStopSettlesFewerCells) {
   // the far corner is reached.
   Sketch s({std::string(50, '.'), std::string(50, '.'), "AT" + std::string(48, '.')});
   const GridField f = grid_dijkstra(s.map, {s.at('A')}, {s.at('T')});
-  EXPECT_NEAR(f.cost[s.at('T')], kRes, 1e-12);
-  EXPECT_TRUE(std::isinf(f.cost[s.map.index(49, 2)]));
+  EXPECT_NEAR(f.metres(s.at('T')), kRes, 1e-12);
+  EXPECT_TRUE(std::isinf(f.metres(s.map.index(49, 2))));
 }
 
 TEST(GridSearch, CostsAreSymmetric) {
@@ -300,44 +305,41 @@ TEST(GridSearch, CostsAreSymmetric) {
     for (std::int32_t c : cells) fields.push_back(grid_dijkstra(m, {c}, {}));
     for (std::size_t i = 0; i < cells.size(); ++i) {
       for (std::size_t j = 0; j < cells.size(); ++j) {
-        const double ab = fields[i].cost[cells[j]], ba = fields[j].cost[cells[i]];
-        if (std::isinf(ab)) {
-          EXPECT_TRUE(std::isinf(ba));
-        } else {
-          EXPECT_NEAR(ab, ba, 1e-9 * std::max(1.0, ab)) << trial << " " << i << " " << j;
-        }
+        // Integer costs: exactly equal both ways.
+        EXPECT_EQ(fields[i].cost[cells[j]], fields[j].cost[cells[i]]) << trial << " " << i << " " << j;
       }
     }
   }
 }
 
 // Independent oracle: Bellman-Ford relaxation of every 8-neighbour edge until
-// nothing changes, with the step cost written straight from the definition.
-std::vector<double> bellman_ford(const PotentialMap& m, const std::vector<std::int32_t>& sources,
-                                 double w) {
-  const double inf = std::numeric_limits<double>::infinity();
-  std::vector<double> d(m.combined.size(), inf);
+// nothing changes, with the step cost written straight from its definition in
+// grid_search.hpp (integer units of resolution / kCostScale).
+std::vector<GridCost> bellman_ford(const PotentialMap& m, const std::vector<std::int32_t>& sources,
+                                   double w) {
+  std::vector<GridCost> d(m.combined.size(), kUnreached);
   auto lethal = [&](int c, int r) { return m.combined[m.index(c, r)] == kLethal; };
   for (std::int32_t s : sources) {
-    if (m.combined[s] != kLethal) d[s] = 0.0;
+    if (m.combined[s] != kLethal) d[s] = 0;
   }
   for (bool changed = true; changed;) {
     changed = false;
     for (int r = 0; r < m.height; ++r) {
       for (int c = 0; c < m.width; ++c) {
-        if (lethal(c, r) || std::isinf(d[m.index(c, r)])) continue;
+        if (lethal(c, r) || d[m.index(c, r)] == kUnreached) continue;
         for (int dr = -1; dr <= 1; ++dr) {
           for (int dc = -1; dc <= 1; ++dc) {
             if (dr == 0 && dc == 0) continue;
             const int nc = c + dc, nr = r + dr;
             if (!m.in_bounds(nc, nr) || lethal(nc, nr)) continue;
             if (dc != 0 && dr != 0 && (lethal(c + dc, r) || lethal(c, r + dr))) continue;
-            const double len = (dc != 0 && dr != 0) ? m.resolution * std::sqrt(2.0) : m.resolution;
-            const double mean =
-                0.5 *
-                (static_cast<double>(m.combined[m.index(c, r)]) + m.combined[m.index(nc, nr)]) /
-                kPotentialScale;
-            const double cand = d[m.index(c, r)] + len * (1.0 + w * mean);
+            const double base = (dc != 0 && dr != 0) ? 5793.0 : 4096.0;  // ceil(4096 sqrt 2)
+            const double sum =
+                static_cast<double>(m.combined[m.index(c, r)]) + m.combined[m.index(nc, nr)];
+            const double per_potential = base * w / (2.0 * kPotentialScale);
+            const GridCost step =
+                static_cast<GridCost>(base) + static_cast<GridCost>(std::floor(per_potential * sum + 0.5));
+            const GridCost cand = d[m.index(c, r)] + step;
             if (cand < d[m.index(nc, nr)]) {  // strictly positive steps: terminates
               d[m.index(nc, nr)] = cand;
               changed = true;
@@ -360,14 +362,14 @@ TEST(GridSearchOracle, MatchesBellmanFordOnRandomGrids) {
     GridSearchOptions opt;
     opt.weight = std::vector<double>{0.0, 1.0, 4.0}[trial % 3];
     const GridField f = grid_dijkstra(m, sources, {}, opt);
-    const std::vector<double> want = bellman_ford(m, sources, opt.weight);
+    const std::vector<GridCost> want = bellman_ford(m, sources, opt.weight);
     for (std::size_t i = 0; i < want.size(); ++i) {
-      if (std::isinf(want[i])) {
-        EXPECT_TRUE(std::isinf(f.cost[i])) << trial << " cell " << i;
+      if (want[i] == kUnreached) {
+        EXPECT_TRUE(std::isinf(f.metres(i))) << trial << " cell " << i;
         EXPECT_TRUE(extract_cells(f, static_cast<std::int32_t>(i)).empty());
         continue;
       }
-      EXPECT_NEAR(f.cost[i], want[i], 1e-9 * std::max(1.0, want[i])) << trial << " cell " << i;
+      EXPECT_EQ(f.cost[i], want[i]) << trial << " cell " << i;
       // The parent chain is a valid path whose recomputed cost equals the field.
       const auto path = extract_cells(f, static_cast<std::int32_t>(i));
       ASSERT_FALSE(path.empty());
@@ -375,6 +377,83 @@ TEST(GridSearchOracle, MatchesBellmanFordOnRandomGrids) {
       expect_valid_path(m, path, path.front(), static_cast<std::int32_t>(i));
     }
   }
+}
+
+
+TEST(GridSearchOracle, AStarAndStoredFieldsAgreeWithDijkstra) {
+  std::mt19937 rng(99);
+  for (int trial = 0; trial < 40; ++trial) {
+    const PotentialMap m = random_map(rng, 25, 18, 0.2);
+    std::uniform_int_distribution<std::int32_t> cell(0, m.width * m.height - 1);
+    const std::int32_t a = cell(rng), b = cell(rng);
+    GridSearchOptions opt;
+    opt.weight = std::vector<double>{0.0, 1.0, 3.0}[trial % 3];
+    const GridField full = grid_dijkstra(m, {a}, {}, opt);
+    const GridField astar = grid_dijkstra(m, {a}, {b}, opt, true);
+    EXPECT_EQ(astar.cost[b], full.cost[b]) << trial;
+    const std::vector<std::uint32_t> f32 = grid_field32(m, a, opt);
+    if (m.combined[a] == kLethal) {
+      EXPECT_TRUE(f32.empty());
+      continue;
+    }
+    ASSERT_EQ(f32.size(), full.cost.size());
+    for (std::size_t i = 0; i < f32.size(); ++i) {
+      if (full.cost[i] == kUnreached) {
+        EXPECT_EQ(f32[i], std::numeric_limits<std::uint32_t>::max());
+      } else {
+        EXPECT_EQ(f32[i], full.cost[i]);
+      }
+    }
+    // Walking down the stored field from b reaches a, over passable neighbours,
+    // and the walk's recomputed cost is the field's value.
+    const StepCosts steps(opt.weight);
+    const std::vector<std::int32_t> down = descend_field(m, steps, f32, b);
+    if (full.cost[b] == kUnreached) {
+      EXPECT_TRUE(down.empty());
+      continue;
+    }
+    expect_valid_path(m, down, b, a);
+    GridCost sum = 0;
+    for (std::size_t k = 1; k < down.size(); ++k) {
+      const bool diag = down[k] % m.width != down[k - 1] % m.width &&
+                        down[k] / m.width != down[k - 1] / m.width;
+      sum += steps.step(diag, static_cast<std::uint32_t>(m.combined[down[k]]) +
+                                  m.combined[down[k - 1]]);
+    }
+    EXPECT_EQ(sum, full.cost[b]) << trial;
+  }
+}
+
+TEST(GridSearch, AStarStopsEarlyOnOpenGround) {
+  Sketch s({std::string(60, '.'), std::string(60, '.'), "A...T" + std::string(55, '.')});
+  const GridField f = grid_dijkstra(s.map, {s.at('A')}, {s.at('T')}, {}, true);
+  EXPECT_NEAR(f.metres(s.at('T')), 4 * kRes, 1e-12);
+  EXPECT_EQ(f.cost[s.map.index(59, 0)], kUnreached);  // never reached behind the goal
+  EXPECT_EQ(extract_cells(f, s.at('T')).size(), 5u);
+}
+
+TEST(GridSearch, SegmentPassableAndCost) {
+  // Row 1 has a wall with a gap at column 4; the top row is at p0.
+  //   * * * * * * * *
+  //   # # # # . # # #
+  //   . . . . . . . .
+  Sketch s({"********", "####.###", "........"}, 1.0);  // origin (1, -2), 1 m cells
+  auto pt = [&](double c, double r) { return Point2{1.0 + c, -2.0 + r}; };
+  EXPECT_TRUE(segment_passable(s.map, pt(0.5, 0.5), pt(7.5, 0.5)));
+  EXPECT_NEAR(segment_cost(s.map, pt(0.5, 0.5), pt(7.5, 0.5), 1.0), 7.0, 1e-12);
+  // Through the gap, straight up: 0.5 m on the bottom row at 0, 1 m in the gap at 0,
+  // 0.5 m in the top row at p0 (x 2 with w = 1).
+  EXPECT_TRUE(segment_passable(s.map, pt(4.5, 0.5), pt(4.5, 2.5)));
+  EXPECT_NEAR(segment_cost(s.map, pt(4.5, 0.5), pt(4.5, 2.5), 1.0), 0.5 + 1.0 + 0.5 * 2, 1e-12);
+  EXPECT_NEAR(segment_cost(s.map, pt(4.5, 0.5), pt(4.5, 2.5), 0.0), 2.0, 1e-12);
+  // Through the wall: not passable, infinite cost.
+  EXPECT_FALSE(segment_passable(s.map, pt(1.5, 0.5), pt(1.5, 2.5)));
+  EXPECT_TRUE(std::isinf(segment_cost(s.map, pt(1.5, 0.5), pt(1.5, 2.5), 1.0)));
+  // Exactly through the corner of the gap cell and a wall cell: touches both.
+  EXPECT_FALSE(segment_passable(s.map, pt(3.0, 0.0), pt(5.0, 2.0)));
+  // Leaving the grid.
+  EXPECT_FALSE(segment_passable(s.map, pt(0.5, 0.5), pt(8.5, 0.5)));
+  EXPECT_FALSE(segment_passable(s.map, pt(0.5, 0.5), pt(std::nan(""), 0.5)));
 }
 
 }  // namespace

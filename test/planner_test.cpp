@@ -37,10 +37,31 @@ void expect_endpoints(const PlanResult& r, Pose2 s, Pose2 g) {
 }
 
 PlanResult plan(std::shared_ptr<const Map> map, Pose2 s, Pose2 g,
-                SearchMode mode = SearchMode::kMultiSource) {
+                SearchMode mode = SearchMode::kMultiSource, bool fallback = true) {
   PlannerOptions o;
   o.mode = mode;
+  o.fallback = fallback;
   return Planner(std::move(map), o).plan(s, g);
+}
+
+PlanResult plan_no_fallback(std::shared_ptr<const Map> map, Pose2 s, Pose2 g) {
+  return plan(std::move(map), s, g, SearchMode::kMultiSource, false);
+}
+
+// Every point of a fallback path is in free space, and it runs from s to g.
+void expect_fallback(const Map& map, const PlanResult& r, Pose2 s, Pose2 g) {
+  ASSERT_TRUE(r.ok()) << r.message;
+  EXPECT_EQ(r.plan_case, PlanCase::kFallback);
+  EXPECT_TRUE(r.lanes.empty());
+  ASSERT_FALSE(r.path.empty());
+  EXPECT_DOUBLE_EQ(r.path.front().x, s.x);
+  EXPECT_DOUBLE_EQ(r.path.back().y, g.y);
+  for (const PathPoint& p : r.path) EXPECT_EQ(map.static_cell({p.x, p.y}), kFree);
+  for (std::size_t i = 1; i < r.path.size(); ++i) {
+    EXPECT_TRUE(map.segment_free({r.path[i - 1].x, r.path[i - 1].y}, {r.path[i].x, r.path[i].y}));
+  }
+  EXPECT_GE(r.length, std::hypot(g.x - s.x, g.y - s.y) - 1e-9);
+  EXPECT_GE(r.cost, r.length - 1e-3);  // weighted: never below the metres (up to rounding)
 }
 
 // On the loop map (see test_maps.hpp) without reverse lanes, a goal behind the
@@ -204,10 +225,17 @@ TEST(Planner, DeadEndLane) {
   const PlanResult ok = plan(map, {2, 1, 0}, {12, 0, 0});
   ASSERT_TRUE(ok.ok()) << ok.message;
   EXPECT_NEAR(ok.length, 1 + 8 + 2, 1e-9);
-  const PlanResult bad = plan(map, {12, 0, 0}, {2, 1, 0});
+  const PlanResult bad = plan_no_fallback(map, {12, 0, 0}, {2, 1, 0});
   EXPECT_EQ(bad.status, PlanStatus::kStartNotMappable);
   EXPECT_TRUE(bad.path.empty());
   EXPECT_FALSE(bad.message.empty());
+  // The free space connects them: the whole-map grid plans, and says why.
+  const PlanResult fb = plan(map, {12, 0, 0}, {2, 1, 0});
+  expect_fallback(*map, fb, {12, 0, 0}, {2, 1, 0});
+  EXPECT_NE(fb.message.find("no obstacle-free cut"), std::string::npos) << fb.message;
+  // Open ground: the weighted path bends towards the lane (y = 0) but no more
+  // than the potential pays for: 10.33 m against 10.05 m straight.
+  EXPECT_LT(fb.length, 1.05 * std::hypot(10.0, 1.0));
 }
 
 TEST(Planner, OutsideMapAndInObstacleAreStatuses) {
@@ -235,10 +263,28 @@ TEST(Planner, NotConnectedIsNoPath) {
   d.lanes.push_back(lane("A", {{0, 0}, {10, 0}}));
   d.lanes.push_back(lane("B", {{10, 14}, {0, 14}}));
   auto map = build(finish(d));
-  const PlanResult r = plan(map, {5, 0.5, 0}, {5, 13.5, 0});
+  const PlanResult r = plan_no_fallback(map, {5, 0.5, 0}, {5, 13.5, 0});
   EXPECT_EQ(r.status, PlanStatus::kNoPath);
   EXPECT_TRUE(r.path.empty());
   EXPECT_NE(r.message.find("not reachable"), std::string::npos);
+  const PlanResult fb = plan(map, {5, 0.5, 0}, {5, 13.5, 0});
+  expect_fallback(*map, fb, {5, 0.5, 0}, {5, 13.5, 0});
+}
+
+//  The same two lanes with a wall across the passage: the free space does not
+//  connect them either, so even the fallback finds nothing.
+TEST(Planner, WallAcrossThePassageIsNoPathEvenWithFallback) {
+  MapData d;
+  d.areas.push_back(area(AreaKind::kPassage, "P", rect(-2, -2, 12, 16)));
+  d.areas.push_back(area(AreaKind::kObstacle, "wall", rect(-3, 6, 13, 7)));
+  d.lanes.push_back(lane("A", {{0, 0}, {10, 0}}));
+  d.lanes.push_back(lane("B", {{10, 14}, {0, 14}}));
+  auto map = build(finish(d));
+  const PlanResult r = plan(map, {5, 0.5, 0}, {5, 13.5, 0});
+  EXPECT_EQ(r.status, PlanStatus::kNoPath);
+  EXPECT_TRUE(r.path.empty());
+  EXPECT_NE(r.message.find("not connected in the inflated free space"), std::string::npos)
+      << r.message;
 }
 
 //  A cut that crosses an obstacle is not a candidate: the start's closest lane

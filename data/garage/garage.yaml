@@ -12,3 +12,4 @@ parameters:
   potential_sigma: 1.0  # (0, 100] m: sigma of Eq. (4)
   potential_max: 100.0  # (0, 65535]: p0 of Eq. (4)
   grid_resolution: 0.05  # [0.005, 5] m: cell size of rasterised layers
+  potential_weight: 1.0  # [0, 100]: w of the grid step cost length x (1 + w p/p0) inside intersections

@@ -30,6 +30,10 @@ struct MapOptions {
   /// Cell size of rasterised layers (static layer without occupancy file,
   /// potential maps). Unit: metres. Range: [0.005, 5]. DEFAULT: 0.05
   double grid_resolution = 0.05;
+  /// w of the grid step cost inside intersections (and of the fallback grid):
+  /// step length x (1 + w p/p0). 0 ignores the lanes there. Unit: dimensionless.
+  /// Range: [0, 100]. DEFAULT: 1
+  double potential_weight = 1.0;
 };
 
 /// One documented parameter: key, unit, range and how to read/write it.

@@ -19,6 +19,14 @@ enum class SearchMode {
   kBruteForce,      ///< every start/goal pair, full search, no bound (tests)
 };
 
+/// How a start or goal inside an intersection is joined to the road network.
+enum class IntersectionMode {
+  kExact,      ///< grid costs to every exit / from every entry seed the graph search:
+               ///< the hybrid total is minimal over all exit/entry pairs (default)
+  kPiecewise,  ///< the paper's Alg. 3: exit and entry chosen by graph length alone,
+               ///< then the grid paths to them (for comparison; never cheaper)
+};
+
 struct PlannerOptions {
   /// Search mode. DEFAULT: kMultiSource
   SearchMode mode = SearchMode::kMultiSource;
@@ -30,6 +38,13 @@ struct PlannerOptions {
   /// When no cut from the closest lanes is obstacle-free, try this many nearest
   /// lanes (and their reverse lanes). Range: [1, 1000]. DEFAULT: 4
   int widen_lanes = 4;
+  /// Start or goal inside an intersection. DEFAULT: kExact
+  IntersectionMode intersection_mode = IntersectionMode::kExact;
+  /// When the road network gives no path (disconnected, closed lanes, a point
+  /// that cannot be joined to a lane) but start and goal are connected in the
+  /// inflated free space, plan on the whole-map grid and report kFallback.
+  /// DEFAULT: true
+  bool fallback = true;
 };
 
 enum class PlanStatus {
@@ -40,7 +55,8 @@ enum class PlanStatus {
   kGoalInObstacle,
   kStartNotMappable,  ///< no obstacle-free cut from the start to a usable lane
   kGoalNotMappable,
-  kNoPath,  ///< start and goal are not connected on the road network
+  kNoPath,  ///< start and goal are not connected on the road network (nor, with
+            ///< PlannerOptions::fallback, in the inflated free space)
 };
 
 /// "ok", "start_outside_map", ..., "no_path".
@@ -53,8 +69,11 @@ enum class PlanCase {
   kPassageToIntersection,
   kIntersectionToPassage,
   kSameIntersection,
-  kFallback,  ///< planned on the grid, not the road network
+  kFallback,  ///< planned on the whole-map grid, not the road network
 };
+
+/// "exact", "piecewise".
+const char* to_string(IntersectionMode mode);
 
 /// "case1", "case2", "passage_to_intersection", ... "fallback".
 const char* to_string(PlanCase plan_case);
@@ -81,9 +100,15 @@ struct PlanResult {
   std::string message;  ///< why, for a status other than kOk
   Path path;            ///< empty unless kOk
   double length = 0.0;  ///< metres, of the planned geometry
+  /// What the planner minimised: metres along lanes and straight cuts plus the
+  /// weighted grid cost (metres x (1 + w p/p0)) inside intersections or on the
+  /// fallback grid.
+  double cost = 0.0;
   PlanCase plan_case = PlanCase::kCase1;
   PlanTiming timing;
-  /// Start cut (p_s -> match) and goal cut (match -> p_g); empty on failure.
+  /// Start cut (p_s -> match) and goal cut (match -> p_g); empty on failure. From a
+  /// point inside an intersection the "cut" is the grid polyline to the exit (from
+  /// the entry).
   std::vector<Point2> start_cut;
   std::vector<Point2> goal_cut;
   /// The lanes travelled, in order.

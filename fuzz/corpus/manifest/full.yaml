@@ -11,3 +11,4 @@ parameters:
   potential_sigma: 1.0
   potential_max: 100
   grid_resolution: 0.05
+  potential_weight: 1

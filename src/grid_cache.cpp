@@ -1,0 +1,135 @@
+#include "grid_cache.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "grid_search.hpp"
+#include "potential_map.hpp"
+
+namespace laneplan::detail {
+
+GridCache::GridCache(const std::vector<PotentialMap>* maps,
+                     const std::vector<IntersectionCrossings>* crossings,
+                     const StaticLayer* static_layer, const RoadNetwork* network,
+                     const MapOptions& options)
+    : maps_(maps),
+      crossings_(crossings),
+      static_layer_(static_layer),
+      network_(network),
+      options_(options),
+      map_of_(crossings->size(), -1),
+      field_once_(new std::once_flag[crossings->size()]),
+      fields_(crossings->size()) {
+  for (std::size_t i = 0; i < crossings->size(); ++i) {
+    for (std::size_t m = 0; m < maps->size(); ++m) {
+      if ((*maps)[m].area == (*crossings)[i].area) map_of_[i] = static_cast<int>(m);
+    }
+  }
+}
+
+const PotentialMap* GridCache::potential_map(std::size_t i) const {
+  return map_of_[i] < 0 ? nullptr : &(*maps_)[map_of_[i]];
+}
+
+int GridCache::crossings_of_area(std::size_t area) const {
+  for (std::size_t i = 0; i < crossings_->size(); ++i)
+    if ((*crossings_)[i].area == area) return static_cast<int>(i);
+  return -1;
+}
+
+const IntersectionFields& GridCache::fields(std::size_t i) const {
+  std::call_once(field_once_[i], [&] {
+    IntersectionFields& out = fields_[i];
+    const IntersectionCrossings& ic = (*crossings_)[i];
+    const PotentialMap* pm = potential_map(i);
+    GridSearchOptions gopt;
+    gopt.weight = options_.potential_weight;
+    out.fields.resize(ic.crossings.size());
+    for (std::size_t k = 0; k < ic.crossings.size(); ++k) {
+      const BoundaryCrossing& c = ic.crossings[k];
+      CrossingField& f = out.fields[k];
+      if (!pm) continue;
+      f.cell = cell_of(*pm, c.point);
+      // Crossings of closed or blocked lanes are never travelled: no field.
+      if (f.cell >= 0 && c.usable) f.cost = grid_field32(*pm, f.cell, gopt);
+    }
+  });
+  return fields_[i];
+}
+
+const PotentialMap& GridCache::fallback_grid() const {
+  std::call_once(fallback_once_,
+                 [&] { fallback_ = build_fallback_grid(*static_layer_, *network_, options_); });
+  return fallback_;
+}
+
+PotentialMap build_fallback_grid(const StaticLayer& static_layer, const RoadNetwork& network,
+                                 const MapOptions& options) {
+  const GridSpec& g = static_layer.grid();
+  PotentialMap m;
+  m.id = "fallback";
+  m.width = g.width;
+  m.height = g.height;
+  m.resolution = g.resolution;
+  m.origin = g.origin;
+  const std::vector<std::uint8_t>& cells = static_layer.cells();
+  m.combined.assign(cells.size(), kLethal);
+  const double sigma = options.potential_sigma;
+  for (int br = 0; br < g.height; br += kFallbackBlock) {
+    for (int bc = 0; bc < g.width; bc += kFallbackBlock) {
+      const int c1 = std::min(bc + kFallbackBlock, g.width);
+      const int r1 = std::min(br + kFallbackBlock, g.height);
+      bool any_free = false;
+      for (int r = br; r < r1 && !any_free; ++r)
+        for (int c = bc; c < c1 && !any_free; ++c)
+          any_free = cells[static_cast<std::size_t>(r) * g.width + c] == kFree;
+      if (!any_free) continue;  // only lethal cells: no distance query
+      const Point2 centre{g.origin.x + 0.5 * (bc + c1) * g.resolution,
+                          g.origin.y + 0.5 * (br + r1) * g.resolution};
+      const double d = network.distance(centre);
+      const std::uint16_t p =
+          std::isfinite(d) ? quantised_potential(d * d, sigma) : kPotentialScale;
+      for (int r = br; r < r1; ++r) {
+        for (int c = bc; c < c1; ++c) {
+          const std::size_t i = static_cast<std::size_t>(r) * g.width + c;
+          if (cells[i] == kFree) m.combined[i] = p;
+        }
+      }
+    }
+  }
+  return m;
+}
+
+bool grid_connected(const PotentialMap& map, std::int32_t a, std::int32_t b) {
+  const std::int32_t n = static_cast<std::int32_t>(map.combined.size());
+  if (a < 0 || b < 0 || a >= n || b >= n) return false;
+  const std::uint16_t* v = map.combined.data();
+  if (v[a] == kLethal || v[b] == kLethal) return false;
+  if (a == b) return true;
+  std::vector<std::uint8_t> seen(map.combined.size(), 0);
+  std::vector<std::int32_t> queue;
+  queue.push_back(a);
+  seen[a] = 1;
+  const int w = map.width;
+  for (std::size_t head = 0; head < queue.size(); ++head) {
+    const std::int32_t u = queue[head];
+    const int c = u % w, r = u / w;
+    for (int dr = -1; dr <= 1; ++dr) {
+      for (int dc = -1; dc <= 1; ++dc) {
+        if (dr == 0 && dc == 0) continue;
+        const int nc = c + dc, nr = r + dr;
+        if (!map.in_bounds(nc, nr)) continue;
+        const std::int32_t x = static_cast<std::int32_t>(map.index(nc, nr));
+        if (seen[x] || v[x] == kLethal) continue;
+        if (dc != 0 && dr != 0 && (v[map.index(nc, r)] == kLethal || v[map.index(c, nr)] == kLethal))
+          continue;
+        if (x == b) return true;
+        seen[x] = 1;
+        queue.push_back(x);
+      }
+    }
+  }
+  return false;
+}
+
+}  // namespace laneplan::detail

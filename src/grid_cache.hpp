@@ -1,0 +1,81 @@
+// Query-independent grid work, computed once per map on first use (DESIGN.md §7):
+//  * per intersection, one cost field per boundary crossing on its potential map
+//    (symmetric step costs make field[cell] the exact cost between that cell and
+//    the crossing, both ways), so a Case 2 query reads the cost from p_s to every
+//    exit and from every entry to p_g by lookup;
+//  * the whole-map fallback grid: the static layer's cells with the potential of
+//    Eq. (4) (lethal where the static layer is not free).
+// Each is built at most once, by the first query that needs it, under
+// std::call_once: a built Map stays safe to query from many threads, and a map
+// whose queries never enter an intersection never pays for it.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <vector>
+
+#include "boundary_crossings.hpp"
+#include "laneplan/map_options.hpp"
+#include "laneplan/potential_map.hpp"
+#include "road_network.hpp"
+#include "static_layer.hpp"
+
+namespace laneplan::detail {
+
+/// The field of one boundary crossing.
+struct CrossingField {
+  std::int32_t cell = -1;            ///< the crossing point's cell; -1 outside the grid
+  std::vector<std::uint32_t> cost;   ///< grid_field32 from `cell`; empty when unusable
+};
+
+/// The fields of one intersection, in IntersectionCrossings::crossings order.
+struct IntersectionFields {
+  std::vector<CrossingField> fields;
+};
+
+class GridCache {
+ public:
+  /// potential_of[i]: the index into `maps` of crossings[i]'s intersection, or -1.
+  GridCache(const std::vector<PotentialMap>* maps,
+            const std::vector<IntersectionCrossings>* crossings, const StaticLayer* static_layer,
+            const RoadNetwork* network, const MapOptions& options);
+
+  /// The fields of crossings[i] (built on first call).
+  const IntersectionFields& fields(std::size_t i) const;
+  /// The potential map of crossings[i]'s intersection, or null.
+  const PotentialMap* potential_map(std::size_t i) const;
+  /// The fallback grid (built on first call).
+  const PotentialMap& fallback_grid() const;
+  /// Index into crossings of the intersection area `area` (MapData::areas), or -1.
+  int crossings_of_area(std::size_t area) const;
+
+ private:
+  const std::vector<PotentialMap>* maps_;
+  const std::vector<IntersectionCrossings>* crossings_;
+  const StaticLayer* static_layer_;
+  const RoadNetwork* network_;
+  MapOptions options_;
+  std::vector<int> map_of_;
+  std::unique_ptr<std::once_flag[]> field_once_;
+  mutable std::vector<IntersectionFields> fields_;
+  mutable std::once_flag fallback_once_;
+  mutable PotentialMap fallback_;
+};
+
+/// The whole-map grid of the fallback: the geometry of the static layer, combined =
+/// kLethal where the static layer is not kFree, else Eq. (4) of the distance to the
+/// nearest lane (every lane, usable or not: the potential describes the road, not
+/// its state), sampled once per block of kFallbackBlock x kFallbackBlock cells at
+/// the block centre (sigma is metres, the cells centimetres: a block of 0.4 m moves
+/// the potential by at most a few per cent of p0). Only `combined` is filled.
+inline constexpr int kFallbackBlock = 8;
+PotentialMap build_fallback_grid(const StaticLayer& static_layer, const RoadNetwork& network,
+                                 const MapOptions& options);
+
+/// True when a 4/8-connected flood fill of the passable cells (diagonals only
+/// where both side cells are passable, as in the grid search) joins a and b.
+bool grid_connected(const PotentialMap& map, std::int32_t a, std::int32_t b);
+
+}  // namespace laneplan::detail
