@@ -5,6 +5,9 @@
 //   BM_LoadAndBuild        both, what `laneplan info` / a robot does at start-up
 //   BM_MapBuildScaling/<k> Map::build of a generated garage k times wider and longer
 //   BM_PotentialMaps       build_potential_maps alone (issue 3: all of the demo's <= 300 ms)
+//   BM_CrossingFields      the cost field of every boundary crossing (what the first
+//                          query in each intersection builds, or Map::prepare_grids)
+//   BM_FallbackGrid        the whole-map fallback grid (built by the first fallback query)
 //
 // When data/garage/garage.yaml does not exist yet, the demo garage is generated with
 // generate_garage(GarageSpec{}) and written once to a temporary folder with
@@ -23,6 +26,7 @@
 #include <vector>
 
 #include "bench_common.hpp"
+#include "grid_cache.hpp"
 #include "laneplan/garage.hpp"
 #include "laneplan/io.hpp"
 #include "laneplan/map.hpp"
@@ -160,11 +164,49 @@ void BM_PotentialMaps(benchmark::State& state) {
   state.SetLabel(d.label);
 }
 
+void BM_CrossingFields(benchmark::State& state) {
+  const Demo& d = demo();
+  const std::shared_ptr<const Map> map = Map::build(d.data);
+  const Map::Impl& m = map->impl();
+  std::size_t fields = 0, bytes = 0;
+  for (auto _ : state) {
+    // A fresh cache each time: fields are built once per map.
+    const laneplan::detail::GridCache cache(&m.potential_maps, &m.crossings, &m.static_layer,
+                                            m.network.get(), m.options);
+    fields = bytes = 0;
+    for (std::size_t i = 0; i < m.crossings.size(); ++i) {
+      for (const auto& f : cache.fields(i).fields) {
+        fields += f.cost.empty() ? 0 : 1;
+        bytes += f.cost.size() * sizeof(std::uint32_t);
+      }
+    }
+  }
+  state.counters["fields"] = static_cast<double>(fields);
+  state.counters["bytes"] = static_cast<double>(bytes);
+  state.SetLabel(d.label);
+}
+
+void BM_FallbackGrid(benchmark::State& state) {
+  const Demo& d = demo();
+  const std::shared_ptr<const Map> map = Map::build(d.data);
+  const Map::Impl& m = map->impl();
+  laneplan::PotentialMap grid;
+  for (auto _ : state) {
+    grid = laneplan::detail::build_fallback_grid(m.static_layer, *m.network, m.options);
+    benchmark::DoNotOptimize(grid.combined.data());
+  }
+  state.counters["cells"] = static_cast<double>(grid.combined.size());
+  state.counters["bytes"] = static_cast<double>(grid.combined.size() * sizeof(std::uint16_t));
+  state.SetLabel(d.label);
+}
+
 BENCHMARK(BM_MapBuild)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_LoadMap)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_LoadAndBuild)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_MapBuildScaling)->Arg(1)->Arg(2)->Arg(4)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PotentialMaps)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CrossingFields)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FallbackGrid)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

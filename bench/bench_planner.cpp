@@ -6,6 +6,14 @@
 //                                     median/p90/p99/max as counters
 //   BM_Case1QueryScaling/<k>          the same on generated garages k times wider and
 //                                     longer (k = 1, 2, 4)
+//   BM_CombinationDistribution/<combination>/<exact|piecewise>
+//                                     1000 queries with start and/or goal inside
+//                                     intersections (issue 3): case2,
+//                                     passage_to_intersection, intersection_to_passage,
+//                                     same_intersection; grids prepared beforehand
+//                                     (Map::prepare_grids, timed in bench_map)
+//   BM_FallbackDistribution           100 passage queries on the demo garage with every
+//                                     lane closed: each one planned on the whole-map grid
 //
 // The queries are start/goal pairs drawn with sample_free_points (passages and
 // parking areas, fixed seeds), so every run and every mode plans the same queries.
@@ -114,6 +122,28 @@ const Scene& scaled_scene(int k) {
     it = scenes.emplace(k, std::move(s)).first;
   }
   return it->second;
+}
+
+/// Queries for one start/goal combination on the demo garage.
+std::vector<Query> combination_queries(const Map& map, const std::string& combination) {
+  laneplan::SampleOptions inter, pass;
+  inter.passages = inter.parkings = false;
+  inter.intersections = true;
+  const bool si = combination == "case2" || combination == "intersection_to_passage" ||
+                  combination == "same_intersection";
+  const bool gi = combination == "case2" || combination == "passage_to_intersection" ||
+                  combination == "same_intersection";
+  const std::size_t n = combination == "same_intersection" ? 20 * kQueries : kQueries;
+  const auto starts = laneplan::sample_free_points(map, n, kStartSeed + 7, si ? inter : pass);
+  const auto goals = laneplan::sample_free_points(map, n, kGoalSeed + 7, gi ? inter : pass);
+  std::vector<Query> q;
+  for (std::size_t i = 0; i < std::min(starts.size(), goals.size()) && q.size() < kQueries; ++i) {
+    const auto as = map.locate(starts[i]), ag = map.locate(goals[i]);
+    const bool same = as && ag && as->index == ag->index;
+    if (combination == "same_intersection" ? !same : (combination == "case2" && same)) continue;
+    q.push_back({{starts[i].x, starts[i].y, 0.0}, {goals[i].x, goals[i].y, 0.0}});
+  }
+  return q;
 }
 
 const char* mode_name(SearchMode m) {
@@ -265,7 +295,75 @@ void BM_Case1QueryScaling(benchmark::State& state) {
   state.SetLabel(scene.label);
 }
 
+void BM_CombinationDistribution(benchmark::State& state, std::string combination,
+                                laneplan::IntersectionMode mode) {
+  const Scene& scene = demo_scene();
+  scene.map->prepare_grids();
+  static std::map<std::string, std::vector<Query>> cache;
+  auto it = cache.find(combination);
+  if (it == cache.end())
+    it = cache.emplace(combination, combination_queries(*scene.map, combination)).first;
+  if (it->second.empty()) {
+    state.SkipWithError("no queries for this combination");
+    return;
+  }
+  PlannerOptions options;
+  options.intersection_mode = mode;
+  const laneplan::Planner planner(scene.map, options);
+  Distribution d;
+  for (auto _ : state) d = measure(planner, it->second);
+  report(state, d, *scene.map);
+  double cost = 0;
+  int ok = 0;
+  for (const Query& q : it->second) {
+    const PlanResult r = planner.plan(q.start, q.goal);
+    if (r.ok()) {
+      cost += r.cost;
+      ++ok;
+    }
+  }
+  state.counters["mean_cost"] = ok ? cost / ok : 0.0;
+  state.SetLabel(scene.label);
+}
+
+void BM_FallbackDistribution(benchmark::State& state) {
+  static const Scene scene = [] {
+    Scene s;
+    laneplan::MapData data = file_exists(kDemoManifest)
+                                 ? laneplan::io::load_map(kDemoManifest)
+                                 : laneplan::generate_garage(laneplan::GarageSpec{});
+    for (laneplan::LaneData& l : data.lanes) l.closed = true;
+    s.map = Map::build(std::move(data));
+    s.map->prepare_grids();
+    s.queries = draw_queries(*s.map);
+    s.queries.resize(std::min<std::size_t>(s.queries.size(), 100));
+    s.label = "demo garage, every lane closed";
+    return s;
+  }();
+  const laneplan::Planner planner(scene.map);
+  Distribution d;
+  for (auto _ : state) d = measure(planner, scene.queries);
+  report(state, d, *scene.map);
+  state.SetLabel(scene.label);
+}
+
 const int registered = [] {
+  for (const char* c :
+       {"case2", "passage_to_intersection", "intersection_to_passage", "same_intersection"}) {
+    for (laneplan::IntersectionMode m :
+         {laneplan::IntersectionMode::kExact, laneplan::IntersectionMode::kPiecewise}) {
+      benchmark::RegisterBenchmark(
+          (std::string("BM_CombinationDistribution/") + c + "/" + laneplan::to_string(m)).c_str(),
+          BM_CombinationDistribution, std::string(c), m)
+          ->Unit(benchmark::kMicrosecond)
+          ->UseManualTime()
+          ->Iterations(1);
+    }
+  }
+  benchmark::RegisterBenchmark("BM_FallbackDistribution", BM_FallbackDistribution)
+      ->Unit(benchmark::kMillisecond)
+      ->UseManualTime()
+      ->Iterations(1);
   for (SearchMode m :
        {SearchMode::kMultiSource, SearchMode::kBranchAndBound, SearchMode::kBruteForce}) {
     benchmark::RegisterBenchmark((std::string("BM_Case1Query/") + mode_name(m)).c_str(),

@@ -1,15 +1,24 @@
 find_package(GTest REQUIRED)
 find_package(rapidcheck REQUIRED)
 include(GoogleTest)
+# One binary per *_prop.cpp, each with its own number of random cases under ctest
+# (RapidCheck defaults to 100); run a binary directly with RC_PARAMS to choose otherwise.
+set(LANEPLAN_PROP_SUCCESS_planner 500)
+set(LANEPLAN_PROP_SUCCESS_intersection 150)  # whole-map flood fills: ~0.4 s a case
 file(GLOB LANEPLAN_PROPTEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_prop.cpp)
-if(LANEPLAN_PROPTEST_SOURCES)
-  add_executable(laneplan_proptests ${LANEPLAN_PROPTEST_SOURCES})
-  target_link_libraries(laneplan_proptests PRIVATE laneplan::laneplan GTest::gtest GTest::gtest_main
-                                                   rapidcheck)
-  target_include_directories(laneplan_proptests PRIVATE ${PROJECT_SOURCE_DIR}/src)
-  target_compile_definitions(laneplan_proptests PRIVATE LANEPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  # 500 random garages per property under ctest (RapidCheck defaults to 100);
-  # run laneplan_proptests directly with RC_PARAMS to choose otherwise.
-  gtest_discover_tests(laneplan_proptests DISCOVERY_TIMEOUT 60
-                       PROPERTIES TIMEOUT 900 LABELS property ENVIRONMENT "RC_PARAMS=max_success=500")
-endif()
+foreach(src ${LANEPLAN_PROPTEST_SOURCES})
+  get_filename_component(stem ${src} NAME_WE)
+  string(REGEX REPLACE "_prop$" "" key ${stem})
+  set(success ${LANEPLAN_PROP_SUCCESS_${key}})
+  if(NOT success)
+    set(success 100)
+  endif()
+  set(target laneplan_${key}_proptests)
+  add_executable(${target} ${src})
+  target_link_libraries(${target} PRIVATE laneplan::laneplan GTest::gtest GTest::gtest_main
+                                          rapidcheck)
+  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  target_compile_definitions(${target} PRIVATE LANEPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60
+                       PROPERTIES TIMEOUT 1500 LABELS property ENVIRONMENT "RC_PARAMS=max_success=${success}")
+endforeach()

@@ -180,6 +180,7 @@ double oracle_length(const Map& map, Point2 ps, Point2 pg) {
 std::string check_query(const Map& map, const Pose2& s, const Pose2& g) {
   std::ostringstream why;
   PlannerOptions o;
+  o.fallback = false;  // the oracle is the road network's
   const PlanResult r = Planner(std::shared_ptr<const Map>(&map, [](const Map*) {}), o).plan(s, g);
   const double straight = std::hypot(g.x - s.x, g.y - s.y);
   const double oracle = oracle_length(map, {s.x, s.y}, {g.x, g.y});
@@ -251,6 +252,7 @@ std::string check_query(const Map& map, const Pose2& s, const Pose2& g) {
   for (SearchMode m : {SearchMode::kBranchAndBound, SearchMode::kBruteForce}) {
     PlannerOptions om;
     om.mode = m;
+    om.fallback = false;
     const PlanResult rm =
         Planner(std::shared_ptr<const Map>(&map, [](const Map*) {}), om).plan(s, g);
     if (!rm.ok() || std::abs(rm.length - r.length) > 1e-9) {

@@ -121,7 +121,8 @@ bool grid_connected(const PotentialMap& map, std::int32_t a, std::int32_t b) {
         if (!map.in_bounds(nc, nr)) continue;
         const std::int32_t x = static_cast<std::int32_t>(map.index(nc, nr));
         if (seen[x] || v[x] == kLethal) continue;
-        if (dc != 0 && dr != 0 && (v[map.index(nc, r)] == kLethal || v[map.index(c, nr)] == kLethal))
+        if (dc != 0 && dr != 0 &&
+            (v[map.index(nc, r)] == kLethal || v[map.index(c, nr)] == kLethal))
           continue;
         if (x == b) return true;
         seen[x] = 1;

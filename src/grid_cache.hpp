@@ -26,8 +26,8 @@ namespace laneplan::detail {
 
 /// The field of one boundary crossing.
 struct CrossingField {
-  std::int32_t cell = -1;            ///< the crossing point's cell; -1 outside the grid
-  std::vector<std::uint32_t> cost;   ///< grid_field32 from `cell`; empty when unusable
+  std::int32_t cell = -1;           ///< the crossing point's cell; -1 outside the grid
+  std::vector<std::uint32_t> cost;  ///< grid_field32 from `cell`; empty when unusable
 };
 
 /// The fields of one intersection, in IntersectionCrossings::crossings order.

@@ -163,8 +163,8 @@ StepCosts::StepCosts(double weight) {
 }
 
 GridField grid_dijkstra(const PotentialMap& map, const std::vector<std::int32_t>& sources,
-                        const std::vector<std::int32_t>& targets,
-                        const GridSearchOptions& options, bool astar) {
+                        const std::vector<std::int32_t>& targets, const GridSearchOptions& options,
+                        bool astar) {
   check_map(map);
   check_weight(options.weight);
   GridField field;
@@ -312,8 +312,7 @@ bool walk_cells(const PotentialMap& map, Point2 a, Point2 b, Visit&& visit) {
 
 bool segment_passable(const PotentialMap& map, Point2 a, Point2 b) {
   if (map.combined.size() != static_cast<std::size_t>(map.width) * map.height) return false;
-  return walk_cells(map, a, b,
-                    [&](std::int32_t i, double) { return map.combined[i] != kLethal; });
+  return walk_cells(map, a, b, [&](std::int32_t i, double) { return map.combined[i] != kLethal; });
 }
 
 double segment_cost(const PotentialMap& map, Point2 a, Point2 b, double weight) {

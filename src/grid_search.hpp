@@ -47,8 +47,7 @@ struct StepCosts {
 
   explicit StepCosts(double weight);
   GridCost step(bool diagonal, std::uint32_t potential_sum) const {
-    return base[diagonal] +
-           static_cast<GridCost>(per_potential[diagonal] * potential_sum + 0.5);
+    return base[diagonal] + static_cast<GridCost>(per_potential[diagonal] * potential_sum + 0.5);
   }
 };
 
@@ -104,8 +103,7 @@ std::vector<std::int32_t> extract_cells(const GridField& field, std::int32_t tar
 /// order) whose cost plus the step equals the cell's cost. Empty if `from` is
 /// unreached or the field does not fit the map.
 std::vector<std::int32_t> descend_field(const PotentialMap& map, const StepCosts& steps,
-                                        const std::vector<std::uint32_t>& field,
-                                        std::int32_t from);
+                                        const std::vector<std::uint32_t>& field, std::int32_t from);
 
 /// True when both end points and every cell the closed segment ab touches (a
 /// corner crossing touches both side cells) lie in the grid and are passable.

@@ -32,9 +32,8 @@ std::shared_ptr<const Map> Map::build(MapData data, const MapOptions& options) {
   const auto tp = std::chrono::steady_clock::now();
   impl->potential_maps =
       detail::build_potential_maps(impl->data, options, layer, *impl->semantic, *impl->network);
-  impl->grids = std::make_unique<detail::GridCache>(&impl->potential_maps, &impl->crossings,
-                                                    &impl->static_layer, impl->network.get(),
-                                                    options);
+  impl->grids = std::make_unique<detail::GridCache>(
+      &impl->potential_maps, &impl->crossings, &impl->static_layer, impl->network.get(), options);
   const double potential_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - tp).count();
 
@@ -127,6 +126,11 @@ GridView Map::static_layer() const {
 bool Map::in_map(Point2 p) const { return impl_->static_layer.in_bounds(p); }
 StaticCell Map::static_cell(Point2 p) const { return impl_->static_layer.at(p); }
 bool Map::segment_free(Point2 a, Point2 b) const { return impl_->static_layer.segment_free(a, b); }
+
+void Map::prepare_grids() const {
+  for (std::size_t i = 0; i < impl_->crossings.size(); ++i) impl_->grids->fields(i);
+  impl_->grids->fallback_grid();
+}
 
 const std::vector<PotentialMap>& Map::potential_maps() const { return impl_->potential_maps; }
 const PotentialMap* Map::potential_map(const std::string& intersection_id) const {

@@ -99,6 +99,7 @@ std::string plan_to_json(const PlanResult& result, const PathMetrics& metrics,
   out << "  \"message\": " << str(result.message) << ",\n";
   out << "  \"case\": " << str(to_string(result.plan_case)) << ",\n";
   out << "  \"length\": " << num(result.length) << ",\n";
+  out << "  \"cost\": " << num(result.cost) << ",\n";
   out << "  \"metrics\": {\"length\": " << num(metrics.length) << ", \"d_e\": " << num(metrics.d_e)
       << ", \"theta_e\": " << num(metrics.theta_e) << "},\n";
   out << "  \"time_us\": {\"median\": " << num(times.median) << ", \"min\": " << num(times.min)
@@ -121,6 +122,7 @@ std::string plan_to_geojson(const Map& map, const PlanResult& result, const Path
   path_props["message"] = result.message;
   path_props["case"] = to_string(result.plan_case);
   path_props["length"] = finite_or_zero(result.length);
+  path_props["cost"] = finite_or_zero(result.cost);
   path_props["metrics"] = metrics_json(metrics);
   path_props["lanes"] = lane_names(map, result.lanes);
 

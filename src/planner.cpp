@@ -532,7 +532,8 @@ std::vector<Candidate> intersection_candidates(const Map& map, const PlannerOpti
     cand.t = c.t;
     cand.match = c.point;
     cand.field = static_cast<int>(k);
-    cand.grid = f.cost[cell] * unit + centre_offset(pm, cell, p) + centre_offset(pm, f.cell, c.point);
+    cand.grid =
+        f.cost[cell] * unit + centre_offset(pm, cell, p) + centre_offset(pm, f.cell, c.point);
     cand.cut = o.intersection_mode == IntersectionMode::kExact ? cand.grid : 0.0;
     cand.cost = end == End::kStart ? cand.cut + (1 - c.t) * l.length : c.t * l.length + cand.cut;
     out.push_back(cand);
@@ -587,12 +588,12 @@ PlanResult Planner::plan(const Pose2& start, const Pose2& goal) const {
   }
   const double w = map.options().potential_weight;
   const bool exact = options_.intersection_mode == IntersectionMode::kExact;
-  const std::vector<Candidate> S = slot_s >= 0
-                                       ? intersection_candidates(map, options_, ps, slot_s, End::kStart)
-                                       : map_point(map, options_, ps, End::kStart);
-  const std::vector<Candidate> G = slot_g >= 0
-                                       ? intersection_candidates(map, options_, pg, slot_g, End::kGoal)
-                                       : map_point(map, options_, pg, End::kGoal);
+  const std::vector<Candidate> S =
+      slot_s >= 0 ? intersection_candidates(map, options_, ps, slot_s, End::kStart)
+                  : map_point(map, options_, ps, End::kStart);
+  const std::vector<Candidate> G =
+      slot_g >= 0 ? intersection_candidates(map, options_, pg, slot_g, End::kGoal)
+                  : map_point(map, options_, pg, End::kGoal);
   r.timing.mapping_us = us_since(t0);
 
   const auto t1 = Clock::now();

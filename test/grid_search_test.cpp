@@ -148,7 +148,8 @@ TEST(GridSearch, WeightScalesUniformPotentialCost) {
   Sketch zero({"......", "......", "A....."});
   const GridField f0 = grid_dijkstra(zero.map, {zero.at('A')}, {});
   const GridField f1 = grid_dijkstra(s.map, {s.at('A')}, {});
-  for (std::size_t i = 0; i < f0.cost.size(); ++i) EXPECT_NEAR(f1.metres(i), 2 * f0.metres(i), 1e-9);
+  for (std::size_t i = 0; i < f0.cost.size(); ++i)
+    EXPECT_NEAR(f1.metres(i), 2 * f0.metres(i), 1e-9);
 }
 
 TEST(GridSearch, HalfPotentialUsesMeanOfTheTwoCells) {
@@ -306,7 +307,8 @@ TEST(GridSearch, CostsAreSymmetric) {
     for (std::size_t i = 0; i < cells.size(); ++i) {
       for (std::size_t j = 0; j < cells.size(); ++j) {
         // Integer costs: exactly equal both ways.
-        EXPECT_EQ(fields[i].cost[cells[j]], fields[j].cost[cells[i]]) << trial << " " << i << " " << j;
+        EXPECT_EQ(fields[i].cost[cells[j]], fields[j].cost[cells[i]])
+            << trial << " " << i << " " << j;
       }
     }
   }
@@ -337,8 +339,8 @@ std::vector<GridCost> bellman_ford(const PotentialMap& m, const std::vector<std:
             const double sum =
                 static_cast<double>(m.combined[m.index(c, r)]) + m.combined[m.index(nc, nr)];
             const double per_potential = base * w / (2.0 * kPotentialScale);
-            const GridCost step =
-                static_cast<GridCost>(base) + static_cast<GridCost>(std::floor(per_potential * sum + 0.5));
+            const GridCost step = static_cast<GridCost>(base) +
+                                  static_cast<GridCost>(std::floor(per_potential * sum + 0.5));
             const GridCost cand = d[m.index(c, r)] + step;
             if (cand < d[m.index(nc, nr)]) {  // strictly positive steps: terminates
               d[m.index(nc, nr)] = cand;
@@ -379,7 +381,6 @@ TEST(GridSearchOracle, MatchesBellmanFordOnRandomGrids) {
   }
 }
 
-
 TEST(GridSearchOracle, AStarAndStoredFieldsAgreeWithDijkstra) {
   std::mt19937 rng(99);
   for (int trial = 0; trial < 40; ++trial) {
@@ -415,10 +416,10 @@ TEST(GridSearchOracle, AStarAndStoredFieldsAgreeWithDijkstra) {
     expect_valid_path(m, down, b, a);
     GridCost sum = 0;
     for (std::size_t k = 1; k < down.size(); ++k) {
-      const bool diag = down[k] % m.width != down[k - 1] % m.width &&
-                        down[k] / m.width != down[k - 1] / m.width;
-      sum += steps.step(diag, static_cast<std::uint32_t>(m.combined[down[k]]) +
-                                  m.combined[down[k - 1]]);
+      const bool diag =
+          down[k] % m.width != down[k - 1] % m.width && down[k] / m.width != down[k - 1] / m.width;
+      sum += steps.step(diag,
+                        static_cast<std::uint32_t>(m.combined[down[k]]) + m.combined[down[k - 1]]);
     }
     EXPECT_EQ(sum, full.cost[b]) << trial;
   }

@@ -2,6 +2,7 @@
 //
 //   laneplan plan MAP.yaml --start X,Y[,THETA] --goal X,Y[,THETA]
 //                [--format json|geojson|csv] [-o FILE] [--svg FILE] [--repeat N]
+//                [--intersection-mode exact|piecewise] [--no-fallback]
 //   laneplan validate MAP.yaml
 //   laneplan info MAP.yaml [--json]
 //   laneplan render MAP.yaml --layer static|semantic|combined --intersection ID
@@ -154,6 +155,8 @@ struct PlanArgs {
   std::string output;
   std::string svg;
   int repeat = 1;
+  std::string intersection_mode = "exact";
+  bool no_fallback = false;
 };
 
 laneplan::RunTimes summarise(std::vector<double> us) {
@@ -180,7 +183,12 @@ int run_plan(const PlanArgs& args) {
   const laneplan::Pose2 start = parse_pose("--start", args.start);
   const laneplan::Pose2 goal = parse_pose("--goal", args.goal);
   const LoadedMap loaded = load(args.map);
-  const laneplan::Planner planner(loaded.map);
+  laneplan::PlannerOptions options;
+  options.intersection_mode = args.intersection_mode == "piecewise"
+                                  ? laneplan::IntersectionMode::kPiecewise
+                                  : laneplan::IntersectionMode::kExact;
+  options.fallback = !args.no_fallback;
+  const laneplan::Planner planner(loaded.map, options);
 
   // Only plan() is timed: loading and building the map are excluded, and so is
   // freeing the previous run's result.
@@ -375,6 +383,14 @@ int run(int argc, char** argv) {
   plan_cmd->add_option("--svg", plan.svg, "Also draw the map and the path to FILE (SVG)");
   plan_cmd->add_option("--repeat", plan.repeat, "Plan N times and report the times (default 1)")
       ->check(CLI::Range(1, kMaxRepeat));
+  plan_cmd
+      ->add_option("--intersection-mode", plan.intersection_mode,
+                   "exact (default): minimal total over every exit/entry pair; piecewise: the "
+                   "paper's Alg. 3, exit and entry by graph length alone")
+      ->check(CLI::IsMember({"exact", "piecewise"}));
+  plan_cmd->add_flag("--no-fallback", plan.no_fallback,
+                     "Fail instead of planning on the whole-map grid when the road network "
+                     "gives no path");
   plan_cmd->footer(kExitCodes);
 
   std::string validate_map;

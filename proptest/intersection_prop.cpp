@@ -1,0 +1,300 @@
+// Properties of intersections, every start/goal combination and the fallback
+// (issue 3, "Tests"), on random generated garages with some lanes closed, start
+// and goal anywhere in the inflated free space (a share of them inside
+// intersections):
+//  * a path is returned if and only if an independent flood fill of the free
+//    static-layer cells connects start and goal;
+//  * no path point lies in, and no path segment touches, a non-free cell;
+//  * between the two access parts every segment follows its lane's direction;
+//  * the exact mode's cost <= the piecewise mode's; all search modes agree on it;
+//  * the same query twice gives the same path.
+// RapidCheck prints the failing case; keep it in kRegressions below.
+#include <gtest/gtest.h>
+#include <rapidcheck/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <sstream>
+
+#include "laneplan/error.hpp"
+#include "laneplan/garage.hpp"
+#include "laneplan/metrics.hpp"
+#include "laneplan/planner.hpp"
+#include "laneplan/sampling.hpp"
+
+namespace laneplan {
+namespace {
+
+struct Case {
+  GarageSpec spec;
+  double closed_fraction = 0.0;  ///< share of lane features closed at random
+  std::uint64_t seed = 0;        ///< closures and queries
+};
+
+std::string describe(const Case& c) {
+  std::ostringstream out;
+  out << "GarageSpec{width=" << c.spec.width << ", length=" << c.spec.length
+      << ", long=" << c.spec.long_passages << ", cross=" << c.spec.cross_passages
+      << ", occupancy_resolution=" << c.spec.occupancy_resolution << ", seed=" << c.spec.seed
+      << "} closed_fraction=" << c.closed_fraction << " seed=" << c.seed;
+  return out.str();
+}
+
+rc::Gen<Case> gen_case() {
+  return rc::gen::apply(
+      [](int nlong, int ncross, int wcell, int lcell, int occ, std::uint64_t gseed, int closed,
+         std::uint64_t seed) {
+        Case c;
+        c.spec.long_passages = nlong;
+        c.spec.cross_passages = ncross;
+        c.spec.width = nlong * static_cast<double>(wcell);
+        c.spec.length = ncross * static_cast<double>(lcell);
+        c.spec.occupancy_resolution = occ == 0 ? 0.0 : (occ == 1 ? 0.05 : 0.1);
+        c.spec.seed = gseed;
+        c.closed_fraction = closed * 0.1;
+        c.seed = seed;
+        return c;
+      },
+      rc::gen::inRange(2, 4), rc::gen::inRange(2, 4), rc::gen::inRange(17, 24),
+      rc::gen::inRange(20, 35), rc::gen::inRange(0, 3),
+      rc::gen::oneOf(rc::gen::just<std::uint64_t>(0), rc::gen::arbitrary<std::uint64_t>()),
+      rc::gen::inRange(0, 4), rc::gen::arbitrary<std::uint64_t>());
+}
+
+std::shared_ptr<const Map> build_case(const Case& c) {
+  MapData data;
+  try {
+    data = generate_garage(c.spec);
+  } catch (const UsageError&) {
+    return nullptr;
+  }
+  std::mt19937_64 rng(c.seed ^ 0x5eed);
+  std::uniform_real_distribution<double> u01(0, 1);
+  for (LaneData& l : data.lanes)
+    if (u01(rng) < c.closed_fraction) l.closed = true;
+  return Map::build(std::move(data));
+}
+
+/// Free static-layer cells joined 8-connected, a diagonal only where both side
+/// cells are free: written here from the grid alone, not from the library's
+/// search.
+bool flood_connected(const Map& map, Point2 a, Point2 b) {
+  const GridView g = map.static_layer();
+  auto cell = [&](Point2 p, int& c, int& r) {
+    c = static_cast<int>(std::floor((p.x - g.origin.x) / g.resolution));
+    r = static_cast<int>(std::floor((p.y - g.origin.y) / g.resolution));
+    return g.in_bounds(c, r) && g.at(c, r) == kFree;
+  };
+  int ac, ar, bc, br;
+  if (!cell(a, ac, ar) || !cell(b, bc, br)) return false;
+  std::vector<char> seen(static_cast<std::size_t>(g.width) * g.height, 0);
+  std::vector<std::pair<int, int>> stack{{ac, ar}};
+  seen[static_cast<std::size_t>(ar) * g.width + ac] = 1;
+  auto free = [&](int c, int r) { return g.in_bounds(c, r) && g.at(c, r) == kFree; };
+  while (!stack.empty()) {
+    const auto [c, r] = stack.back();
+    stack.pop_back();
+    if (c == bc && r == br) return true;
+    for (int dr = -1; dr <= 1; ++dr)
+      for (int dc = -1; dc <= 1; ++dc) {
+        const int nc = c + dc, nr = r + dr;
+        if ((dc == 0 && dr == 0) || !free(nc, nr)) continue;
+        if (dc != 0 && dr != 0 && (!free(nc, r) || !free(c, nr))) continue;
+        char& s = seen[static_cast<std::size_t>(nr) * g.width + nc];
+        if (!s) {
+          s = 1;
+          stack.push_back({nc, nr});
+        }
+      }
+  }
+  return false;
+}
+
+double seg_dist(Point2 a, Point2 b, double x, double y) {
+  const double dx = b.x - a.x, dy = b.y - a.y;
+  const double len2 = dx * dx + dy * dy;
+  double t = len2 > 0 ? ((x - a.x) * dx + (y - a.y) * dy) / len2 : 0;
+  t = std::clamp(t, 0.0, 1.0);
+  return std::hypot(x - (a.x + t * dx), y - (a.y + t * dy));
+}
+
+/// Start and goal: 40 % inside intersections, 30 % in passages or parking areas,
+/// 30 % anywhere on a free cell (margins between areas included).
+std::vector<Point2> endpoints(const Map& map, std::uint64_t seed, int n) {
+  SampleOptions inter;
+  inter.passages = inter.parkings = false;
+  inter.intersections = true;
+  const auto in_i = sample_free_points(map, static_cast<std::size_t>(n), seed, inter);
+  const auto in_p = sample_free_points(map, static_cast<std::size_t>(n), seed + 1);
+  std::mt19937_64 rng(seed + 2);
+  const GridView g = map.static_layer();
+  std::uniform_real_distribution<double> ux(g.origin.x, g.origin.x + g.width * g.resolution),
+      uy(g.origin.y, g.origin.y + g.height * g.resolution), u01(0, 1);
+  std::vector<Point2> out;
+  for (int k = 0; k < n; ++k) {
+    const double u = u01(rng);
+    if (u < 0.4 && k < static_cast<int>(in_i.size())) {
+      out.push_back(in_i[k]);
+    } else if (u < 0.7 && k < static_cast<int>(in_p.size())) {
+      out.push_back(in_p[k]);
+    } else {
+      for (int tries = 0; tries < 100000; ++tries) {
+        const Point2 p{ux(rng), uy(rng)};
+        if (map.static_cell(p) == kFree) {
+          out.push_back(p);
+          break;
+        }
+      }
+    }
+  }
+  return out;
+}
+
+PlanResult plan_with(const std::shared_ptr<const Map>& map, Point2 s, Point2 g, IntersectionMode im,
+                     SearchMode sm = SearchMode::kMultiSource) {
+  PlannerOptions o;
+  o.intersection_mode = im;
+  o.mode = sm;
+  return Planner(map, o).plan({s.x, s.y, 0.0}, {g.x, g.y, 0.0});
+}
+
+std::string check_query(const std::shared_ptr<const Map>& map_ptr, Point2 s, Point2 g,
+                        PlanCase* out_case) {
+  const Map& map = *map_ptr;
+  std::ostringstream why;
+  const PlanResult r = plan_with(map_ptr, s, g, IntersectionMode::kExact);
+  *out_case = r.plan_case;
+  const bool connected = flood_connected(map, s, g);
+  if (r.ok() != connected) {
+    why << (r.ok() ? "a path" : "no path") << " (" << to_string(r.status) << ": " << r.message
+        << ") but the flood fill says " << (connected ? "connected" : "not connected");
+    return why.str();
+  }
+  if (!r.ok()) return r.path.empty() ? "" : "failed plan with a path";
+  if (r.path.front().x != s.x || r.path.front().y != s.y) return "path does not start at p_s";
+  if (r.path.back().x != g.x || r.path.back().y != g.y) return "path does not end at p_g";
+  if (r.cost < r.length - 1e-6 * std::max(1.0, r.length)) {
+    why << "cost " << r.cost << " below the length " << r.length;
+    return why.str();
+  }
+  // Access part, lanes, access part: kNoLane points only before the first and
+  // after the last lane point.
+  int phase = 0;  // 0 start access, 1 lanes, 2 goal access
+  for (std::size_t i = 0; i < r.path.size(); ++i) {
+    const PathPoint& p = r.path[i];
+    if (map.static_cell({p.x, p.y}) != kFree) {
+      why << "point " << i << " (" << p.x << ", " << p.y << ") is not on a free cell";
+      return why.str();
+    }
+    if (p.lane != kNoLane && phase == 0) phase = 1;
+    if (p.lane == kNoLane && phase == 1) phase = 2;
+    if (p.lane != kNoLane && phase == 2) return "the path leaves the network and comes back";
+    if (i == 0) continue;
+    const PathPoint& a = r.path[i - 1];
+    if (!map.segment_free({a.x, a.y}, {p.x, p.y})) {
+      why << "segment " << i - 1 << " touches a non-free cell";
+      return why.str();
+    }
+    if (std::hypot(p.x - a.x, p.y - a.y) > 0.1 + 1e-9) return "spacing exceeded";
+    if (a.lane == kNoLane) continue;
+    if (r.plan_case == PlanCase::kFallback) return "a fallback point on a lane";
+    const Lane& l = map.lane(a.lane);
+    if (!l.usable()) return "path uses a closed or blocked lane";
+    // Along the lane in its direction, or along a connection gap into it.
+    const double len = std::hypot(p.x - a.x, p.y - a.y);
+    const double heading = std::atan2(p.y - a.y, p.x - a.x);
+    const bool along = seg_dist(l.start, l.end, a.x, a.y) < 1e-7 &&
+                       seg_dist(l.start, l.end, p.x, p.y) < 1e-7 &&
+                       (len < 1e-12 || angle_difference(heading, l.heading) < 1e-6);
+    bool gap = false;
+    for (LaneIndex v : map.predecessors(a.lane)) {
+      const Lane& lv = map.lane(v);
+      if (seg_dist(lv.end, l.start, a.x, a.y) < 1e-7 &&
+          seg_dist(lv.end, l.start, p.x, p.y) < 1e-7 &&
+          (len < 1e-12 || angle_difference(heading, std::atan2(l.start.y - lv.end.y,
+                                                               l.start.x - lv.end.x)) < 1e-6))
+        gap = true;
+    }
+    if (!along && !gap) {
+      why << "segment " << i - 1 << " (" << a.x << ", " << a.y << ") -> (" << p.x << ", " << p.y
+          << ") leaves lane " << l.name << " or runs against it";
+      return why.str();
+    }
+  }
+  // Exact <= piecewise; every search mode gives the exact cost.
+  const PlanResult rp = plan_with(map_ptr, s, g, IntersectionMode::kPiecewise);
+  if (!rp.ok()) return std::string("piecewise fails: ") + rp.message;
+  if (r.plan_case != PlanCase::kFallback && r.cost > rp.cost + 1e-9 * std::max(1.0, rp.cost)) {
+    why << "exact cost " << r.cost << " > piecewise " << rp.cost;
+    return why.str();
+  }
+  for (SearchMode m : {SearchMode::kBranchAndBound, SearchMode::kBruteForce}) {
+    const PlanResult rm = plan_with(map_ptr, s, g, IntersectionMode::kExact, m);
+    if (!rm.ok() || std::abs(rm.cost - r.cost) > 1e-9 * std::max(1.0, r.cost)) {
+      why << "search mode " << static_cast<int>(m) << " costs " << rm.cost << " vs " << r.cost;
+      return why.str();
+    }
+  }
+  const PlanResult again = plan_with(map_ptr, s, g, IntersectionMode::kExact);
+  if (again.path.size() != r.path.size()) return "second run differs";
+  for (std::size_t i = 0; i < r.path.size(); ++i)
+    if (again.path[i].x != r.path[i].x || again.path[i].y != r.path[i].y ||
+        again.path[i].lane != r.path[i].lane)
+      return "second run differs";
+  return "";
+}
+
+constexpr int kQueries = 10;
+
+std::string check_case(const Case& c, bool* skipped, std::vector<PlanCase>* cases) {
+  const auto map = build_case(c);
+  if (!map) {
+    *skipped = true;
+    return "";
+  }
+  const auto pts = endpoints(*map, c.seed, 2 * kQueries);
+  for (std::size_t i = 0; i + 1 < pts.size(); i += 2) {
+    PlanCase pc = PlanCase::kCase1;
+    const Point2 g = pts[i + 1];
+    const std::string why = check_query(map, pts[i], g, &pc);
+    cases->push_back(pc);
+    if (!why.empty()) {
+      std::ostringstream out;
+      out << describe(c) << " start (" << pts[i].x << ", " << pts[i].y << ") goal (" << g.x << ", "
+          << g.y << "): " << why;
+      return out.str();
+    }
+  }
+  return "";
+}
+
+// Failing cases found by RapidCheck, kept so they are checked on every run.
+const Case kRegressions[] = {
+    {GarageSpec{}, 0.0, 3},
+    {GarageSpec{}, 0.3, 4},
+};
+
+TEST(IntersectionProperty, Regressions) {
+  for (const Case& c : kRegressions) {
+    bool skipped = false;
+    std::vector<PlanCase> cases;
+    EXPECT_EQ(check_case(c, &skipped, &cases), "");
+  }
+}
+
+RC_GTEST_PROP(IntersectionProperty, PathIffFloodFillNoLethalLaneDirectionExactBeatsPiecewise, ()) {
+  const Case c = *gen_case();
+  bool skipped = false;
+  std::vector<PlanCase> cases;
+  const std::string why = check_case(c, &skipped, &cases);
+  RC_PRE(!skipped);
+  auto has = [&](PlanCase k) { return std::find(cases.begin(), cases.end(), k) != cases.end(); };
+  RC_TAG(has(PlanCase::kCase2) ? "with case2" : "no case2",
+         has(PlanCase::kSameIntersection) ? "with same_intersection" : "no same_intersection",
+         has(PlanCase::kFallback) ? "with fallback" : "no fallback");
+  RC_ASSERT(why == "");
+}
+
+}  // namespace
+}  // namespace laneplan
