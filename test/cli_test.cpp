@@ -89,9 +89,11 @@ TEST(CliPlan, GoodQueryPrintsTheJsonContract) {
   ASSERT_EQ(r.code, 0) << describe(r);
   const json j = parse(r.out);
   ASSERT_TRUE(j.is_object());
-  EXPECT_EQ(j.size(), 7u);
+  EXPECT_EQ(j.size(), 8u);
   EXPECT_EQ(j["status"], "ok");
   EXPECT_EQ(j["case"], "case1");
+  // Case 1: the cost is the length (no grid part).
+  EXPECT_NEAR(j["cost"].get<double>(), 14.0, 1e-6);
   EXPECT_TRUE(j["message"].is_string());
   // p_s -> cut (0.5) -> lane A (13) -> cut (0.5) -> p_g
   EXPECT_NEAR(j["length"].get<double>(), 14.0, 1e-6);
@@ -443,6 +445,56 @@ TEST(CliGarage, PlansAcrossTheGarageAndDrawsIt) {
   const auto size = fs::file_size(svg);
   EXPECT_GT(size, 10000u);
   EXPECT_LT(size, 5u * 1024 * 1024) << "the SVG should stay a few MB at most";
+}
+
+// A point near the middle of each intersection, read from the file.
+std::vector<std::pair<double, double>> intersection_points() {
+  const json fc = json::parse(slurp(kGarageGeojson));
+  std::vector<std::pair<double, double>> out;
+  for (const json& f : fc["features"]) {
+    if (f["properties"].value("kind", "") != "intersection") continue;
+    const json& ring = f["geometry"]["type"] == "Polygon" ? f["geometry"]["coordinates"][0]
+                                                          : f["geometry"]["coordinates"][0][0];
+    double x = 0, y = 0;
+    for (const json& c : ring) {
+      x += c[0].get<double>();
+      y += c[1].get<double>();
+    }
+    out.push_back({x / ring.size() + 0.4, y / ring.size() + 0.3});
+  }
+  return out;
+}
+
+TEST(CliGarage, EveryCombinationPlansFromTheCli) {
+  if (!fs::exists(kGarage) || !fs::exists(kGarageGeojson)) GTEST_SKIP() << "no " << kGarage;
+  std::pair<double, double> start, goal;
+  ASSERT_TRUE(passage_points(start, goal));
+  const auto inter = intersection_points();
+  ASSERT_GE(inter.size(), 2u);
+  const std::pair<double, double> near{inter.front().first + 1.2, inter.front().second - 1.5};
+  const struct {
+    std::pair<double, double> s, g;
+    const char* want;
+  } queries[] = {
+      {inter.front(), inter.back(), "case2"},
+      {start, inter.back(), "passage_to_intersection"},
+      {inter.front(), goal, "intersection_to_passage"},
+      {inter.front(), near, "same_intersection"},
+  };
+  for (const auto& qy : queries) {
+    for (const char* mode : {"exact", "piecewise"}) {
+      const CliRun r = laneplan("plan " + q(kGarage) + " --start " + pose(qy.s) + " --goal " +
+                                pose(qy.g) + " --intersection-mode " + mode);
+      ASSERT_EQ(r.code, 0) << describe(r);
+      const json j = parse(r.out);
+      EXPECT_EQ(j["case"], qy.want) << mode;
+      EXPECT_GE(j["cost"].get<double>(), j["length"].get<double>() - 1e-6);
+      EXPECT_LT(j["metrics"]["d_e"].get<double>(), 1.0) << qy.want;
+    }
+  }
+  const CliRun bad = laneplan("plan " + q(kGarage) + " --start " + pose(start) + " --goal " +
+                              pose(goal) + " --intersection-mode best");
+  EXPECT_EQ(bad.code, 2) << describe(bad);
 }
 
 TEST(CliGarage, ValidateAndInfo) {

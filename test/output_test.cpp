@@ -81,8 +81,9 @@ TEST(OutputJson, HasExactlyTheContractKeysAndTypes) {
   const RunTimes t{12.5, 10.0, 20.0, 3};
   const json j = json::parse(plan_to_json(r, m, t));
 
-  EXPECT_EQ(keys(j), (std::set<std::string>{"status", "message", "case", "length", "metrics",
-                                            "time_us", "path"}));
+  EXPECT_EQ(keys(j), (std::set<std::string>{"status", "message", "case", "length", "cost",
+                                            "metrics", "time_us", "path"}));
+  EXPECT_TRUE(j["cost"].is_number());
   EXPECT_EQ(j["status"], "ok");
   EXPECT_TRUE(j["message"].is_string());
   EXPECT_EQ(j["case"], "case1");

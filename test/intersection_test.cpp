@@ -1,0 +1,384 @@
+// Start and goal inside intersections (issue 3): every combination on a small
+// generated garage, the exact hybrid total against a brute-force oracle built from
+// query-time grid searches and a plain lane Dijkstra, the piecewise mode, the
+// stored fields against query-time searches, points on lanes inside an
+// intersection and on its boundary, the margin between areas, and smoothing.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <vector>
+
+#include "grid_path.hpp"
+#include "grid_search.hpp"
+#include "laneplan/garage.hpp"
+#include "laneplan/metrics.hpp"
+#include "laneplan/planner.hpp"
+#include "laneplan/sampling.hpp"
+#include "map_impl.hpp"
+#include "test_maps.hpp"
+
+namespace laneplan {
+namespace {
+
+using test::area;
+using test::finish;
+using test::lane;
+using test::rect;
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+/// 2 x 2 passages: four intersections (one of each corner shape), parking rows,
+/// pillars; 0.05 m occupancy.
+std::shared_ptr<const Map> small_garage() {
+  static const std::shared_ptr<const Map> map = [] {
+    GarageSpec spec;
+    spec.width = 40;
+    spec.length = 50;
+    spec.long_passages = 2;
+    spec.cross_passages = 2;
+    return Map::build(generate_garage(spec));
+  }();
+  return map;
+}
+
+PlanResult plan(const std::shared_ptr<const Map>& map, Point2 s, Point2 g,
+                IntersectionMode mode = IntersectionMode::kExact) {
+  PlannerOptions o;
+  o.intersection_mode = mode;
+  return Planner(map, o).plan({s.x, s.y, 0.0}, {g.x, g.y, 0.0});
+}
+
+std::vector<Point2> points_in(const Map& map, bool intersections, std::size_t n,
+                              std::uint64_t seed) {
+  SampleOptions o;
+  o.passages = o.parkings = !intersections;
+  o.intersections = intersections;
+  return sample_free_points(map, n, seed, o);
+}
+
+int area_of(const Map& map, Point2 p) {
+  const auto a = map.locate(p);
+  return a ? static_cast<int>(a->index) : -1;
+}
+
+/// Lane Dijkstra (O(V^2), no Boost.Graph): cost from (lane a at t_a) to (lane b at
+/// t_b) along the network, gaps included, usable lanes only.
+double network_cost(const Map& map, LaneIndex a, double ta, LaneIndex b, double tb) {
+  const std::size_t n = map.lane_count();
+  double best = kInf;
+  if (a == b && ta <= tb) best = (tb - ta) * map.lane(a).length;
+  std::vector<double> d(n, kInf);  // at the end of lane i
+  std::vector<char> done(n, 0);
+  d[a] = (1 - ta) * map.lane(a).length;
+  for (std::size_t it = 0; it < n; ++it) {
+    std::size_t u = n;
+    for (std::size_t i = 0; i < n; ++i)
+      if (!done[i] && d[i] < kInf && (u == n || d[i] < d[u])) u = i;
+    if (u == n) break;
+    done[u] = 1;
+    const Lane& lu = map.lane(static_cast<LaneIndex>(u));
+    for (LaneIndex v : map.successors(lu.index)) {
+      const Lane& lv = map.lane(v);
+      if (!lv.usable() || !map.segment_free(lu.end, lv.start)) continue;
+      const double at_start = d[u] + std::hypot(lv.start.x - lu.end.x, lv.start.y - lu.end.y);
+      if (v == b) best = std::min(best, at_start + tb * lv.length);
+      d[v] = std::min(d[v], at_start + lv.length);
+    }
+  }
+  return best;
+}
+
+/// Grid cost from p to every crossing of its intersection, by a query-time search
+/// from p's cell (not the stored fields), plus the straight bits the planner adds.
+std::vector<double> grid_costs(const Map& map, Point2 p, std::size_t slot) {
+  const Map::Impl& m = map.impl();
+  const PotentialMap& pm = *m.grids->potential_map(slot);
+  detail::GridSearchOptions o;
+  o.weight = map.options().potential_weight;
+  const std::int32_t cell = detail::cell_of(pm, p);
+  const detail::GridField f = detail::grid_dijkstra(pm, {cell}, {}, o);
+  std::vector<double> out;
+  for (const detail::BoundaryCrossing& c : m.crossings[slot].crossings) {
+    const std::int32_t cc = detail::cell_of(pm, c.point);
+    auto centre = [&](std::int32_t i) { return pm.cell_centre(i % pm.width, i / pm.width); };
+    auto d = [](Point2 a, Point2 b) { return std::hypot(a.x - b.x, a.y - b.y); };
+    out.push_back(cc < 0 || f.cost[cc] == detail::kUnreached
+                      ? kInf
+                      : f.metres(cc) + d(p, centre(cell)) + d(centre(cc), c.point));
+  }
+  return out;
+}
+
+std::size_t slot_of(const Map& map, Point2 p) {
+  const int area = area_of(map, p);
+  return static_cast<std::size_t>(map.impl().grids->crossings_of_area(area));
+}
+
+/// min over exits e of the start's intersection and entries f of the goal's:
+/// grid(p_s, e) + network(e, f) + grid(f, p_g).
+double oracle_case2(const Map& map, Point2 ps, Point2 pg) {
+  const std::size_t ss = slot_of(map, ps), sg = slot_of(map, pg);
+  const auto& cs = map.impl().crossings[ss].crossings;
+  const auto& cg = map.impl().crossings[sg].crossings;
+  const std::vector<double> gs = grid_costs(map, ps, ss), gg = grid_costs(map, pg, sg);
+  double best = kInf;
+  for (std::size_t i = 0; i < cs.size(); ++i) {
+    if (cs[i].kind != detail::CrossingKind::kExit || !cs[i].usable || gs[i] == kInf) continue;
+    for (std::size_t j = 0; j < cg.size(); ++j) {
+      if (cg[j].kind != detail::CrossingKind::kEntry || !cg[j].usable || gg[j] == kInf) continue;
+      best = std::min(best,
+                      gs[i] + network_cost(map, cs[i].lane, cs[i].t, cg[j].lane, cg[j].t) + gg[j]);
+    }
+  }
+  return best;
+}
+
+/// Path invariants every combination shares.
+void expect_valid(const Map& map, const PlanResult& r, Point2 s, Point2 g) {
+  ASSERT_TRUE(r.ok()) << r.message;
+  ASSERT_FALSE(r.path.empty());
+  EXPECT_EQ(r.path.front().x, s.x);
+  EXPECT_EQ(r.path.front().y, s.y);
+  EXPECT_EQ(r.path.back().x, g.x);
+  EXPECT_EQ(r.path.back().y, g.y);
+  double len = 0;
+  for (std::size_t i = 0; i < r.path.size(); ++i) {
+    const PathPoint& p = r.path[i];
+    EXPECT_EQ(map.static_cell({p.x, p.y}), kFree) << i;
+    if (i == 0) continue;
+    const PathPoint& a = r.path[i - 1];
+    EXPECT_TRUE(map.segment_free({a.x, a.y}, {p.x, p.y})) << i;
+    len += std::hypot(p.x - a.x, p.y - a.y);
+    EXPECT_LE(std::hypot(p.x - a.x, p.y - a.y), 0.1 + 1e-9);
+    // Headings are the direction of travel.
+    if (std::hypot(p.x - a.x, p.y - a.y) > 1e-9)
+      EXPECT_LT(angle_difference(a.theta, std::atan2(p.y - a.y, p.x - a.x)), 1e-9) << i;
+  }
+  EXPECT_NEAR(len, r.length, 1e-6);
+  EXPECT_GE(r.cost, r.length - 1e-6);
+}
+
+TEST(Intersections, EveryCombinationIsClassifiedAndPlanned) {
+  const auto map = small_garage();
+  const auto inter = points_in(*map, true, 40, 11);
+  const auto pass = points_in(*map, false, 40, 12);
+  ASSERT_EQ(inter.size(), 40u);
+  ASSERT_EQ(pass.size(), 40u);
+  int same = 0, case2 = 0;
+  for (std::size_t i = 0; i + 1 < inter.size(); ++i) {
+    const PlanResult pi = plan(map, pass[i], inter[i]);
+    expect_valid(*map, pi, pass[i], inter[i]);
+    EXPECT_EQ(pi.plan_case, PlanCase::kPassageToIntersection);
+    const PlanResult ip = plan(map, inter[i], pass[i]);
+    expect_valid(*map, ip, inter[i], pass[i]);
+    EXPECT_EQ(ip.plan_case, PlanCase::kIntersectionToPassage);
+    const PlanResult ii = plan(map, inter[i], inter[i + 1]);
+    expect_valid(*map, ii, inter[i], inter[i + 1]);
+    const bool one = area_of(*map, inter[i]) == area_of(*map, inter[i + 1]);
+    EXPECT_EQ(ii.plan_case, one ? PlanCase::kSameIntersection : PlanCase::kCase2);
+    (one ? same : case2) += 1;
+  }
+  EXPECT_GT(same, 0);
+  EXPECT_GT(case2, 0);
+}
+
+TEST(Intersections, Case2TotalIsTheBruteForceOptimum) {
+  const auto map = small_garage();
+  const auto pts = points_in(*map, true, 60, 21);
+  int checked = 0;
+  for (std::size_t i = 0; i + 1 < pts.size(); i += 2) {
+    if (area_of(*map, pts[i]) == area_of(*map, pts[i + 1])) continue;
+    const PlanResult r = plan(map, pts[i], pts[i + 1]);
+    ASSERT_TRUE(r.ok()) << r.message;
+    ASSERT_EQ(r.plan_case, PlanCase::kCase2);
+    const double want = oracle_case2(*map, pts[i], pts[i + 1]);
+    EXPECT_NEAR(r.cost, want, 1e-9 * want) << i;
+    ++checked;
+  }
+  EXPECT_GE(checked, 15);
+}
+
+TEST(Intersections, PiecewiseIsNeverCheaperAndSometimesDearer) {
+  const auto map = small_garage();
+  const auto pts = points_in(*map, true, 200, 31);
+  int dearer = 0;
+  for (std::size_t i = 0; i + 1 < pts.size(); i += 2) {
+    const PlanResult e = plan(map, pts[i], pts[i + 1]);
+    const PlanResult p = plan(map, pts[i], pts[i + 1], IntersectionMode::kPiecewise);
+    ASSERT_TRUE(e.ok() && p.ok());
+    expect_valid(*map, p, pts[i], pts[i + 1]);
+    EXPECT_LE(e.cost, p.cost + 1e-9 * p.cost) << i;
+    if (p.cost > e.cost + 1e-6) ++dearer;
+  }
+  // The paper's choice by graph length alone loses on some queries.
+  EXPECT_GT(dearer, 0);
+}
+
+TEST(Intersections, StoredFieldsEqualQueryTimeSearches) {
+  const auto map = small_garage();
+  const Map::Impl& m = map->impl();
+  const auto pts = points_in(*map, true, 20, 41);
+  for (const Point2& p : pts) {
+    const std::size_t slot = slot_of(*map, p);
+    const PotentialMap& pm = *m.grids->potential_map(slot);
+    const std::int32_t cell = detail::cell_of(pm, p);
+    detail::GridSearchOptions o;
+    const detail::GridField f = detail::grid_dijkstra(pm, {cell}, {}, o);
+    const auto& fields = m.grids->fields(slot).fields;
+    ASSERT_EQ(fields.size(), m.crossings[slot].crossings.size());
+    for (const detail::CrossingField& cf : fields) {
+      ASSERT_FALSE(cf.cost.empty());
+      // Symmetric steps: the crossing's field at p's cell is the cost from p's
+      // cell to the crossing's.
+      EXPECT_EQ(static_cast<detail::GridCost>(cf.cost[cell]), f.cost[cf.cell]);
+    }
+  }
+}
+
+TEST(Intersections, StartOnALaneInsideAndOnTheBoundary) {
+  const auto map = small_garage();
+  const Map::Impl& m = map->impl();
+  // A lane wholly inside an intersection (a turning or through lane).
+  const Lane* inside = nullptr;
+  for (const Lane& l : map->lanes()) {
+    const Point2 mid{0.5 * (l.start.x + l.end.x), 0.5 * (l.start.y + l.end.y)};
+    const auto a = map->locate(mid);
+    if (a && a->kind == AreaKind::kIntersection && l.usable()) {
+      inside = &l;
+      break;
+    }
+  }
+  ASSERT_NE(inside, nullptr);
+  const Point2 on{0.5 * (inside->start.x + inside->end.x), 0.5 * (inside->start.y + inside->end.y)};
+  const auto far = points_in(*map, false, 5, 51);
+  for (const Point2& g : far) {
+    const PlanResult r = plan(map, on, g);
+    expect_valid(*map, r, on, g);
+    EXPECT_EQ(r.plan_case, PlanCase::kIntersectionToPassage);
+    const PlanResult back = plan(map, g, on);
+    expect_valid(*map, back, g, on);
+  }
+  // A boundary crossing point itself: on the polygon edge and on a lane.
+  const detail::BoundaryCrossing& c = m.crossings.front().crossings.front();
+  for (const Point2& g : far) {
+    const PlanResult r = plan(map, c.point, g);
+    expect_valid(*map, r, c.point, g);
+    const PlanResult back = plan(map, g, c.point);
+    expect_valid(*map, back, g, c.point);
+  }
+}
+
+TEST(Intersections, ParkingAndMarginBetweenAreas) {
+  // Two passages either side of an intersection, a U-turn at each far end (a
+  // half circle in 15 degree pieces), a parking area beside passage E.
+  MapData d;
+  d.areas.push_back(area(AreaKind::kPassage, "P", rect(-23, -3, -3, 3)));
+  d.areas.push_back(area(AreaKind::kIntersection, "X", rect(-3, -3, 3, 3)));
+  d.areas.push_back(area(AreaKind::kPassage, "E", rect(3, -3, 23, 3)));
+  d.areas.push_back(area(AreaKind::kParking, "K", rect(3, 3, 20, 8)));
+  d.lanes.push_back(lane("east1", {{-20, -1.5}, {-3, -1.5}}));
+  d.lanes.push_back(lane("eastX", {{-3, -1.5}, {3, -1.5}}));
+  d.lanes.push_back(lane("east2", {{3, -1.5}, {20, -1.5}}));
+  d.lanes.push_back(lane("west2", {{20, 1.5}, {3, 1.5}}));
+  d.lanes.push_back(lane("westX", {{3, 1.5}, {-3, 1.5}}));
+  d.lanes.push_back(lane("west1", {{-3, 1.5}, {-20, 1.5}}));
+  LaneData ue = lane("uturnE", {}), uw = lane("uturnW", {});
+  for (int k = 0; k <= 12; ++k) {
+    const double a = -M_PI / 2 + k * M_PI / 12;  // -90 .. 90 degrees
+    ue.points.push_back({20 + 1.5 * std::cos(a), 1.5 * std::sin(a)});
+    uw.points.push_back({-20 - 1.5 * std::cos(a), -1.5 * std::sin(a)});
+  }
+  d.lanes.push_back(ue);
+  d.lanes.push_back(uw);
+  MapOptions o;
+  o.robot_radius = 0.2;
+  auto map = test::build(finish(d), o);
+  // Parking -> intersection and intersection -> parking.
+  const Point2 park{12, 6}, inx{0.5, 0.5};
+  const PlanResult a = plan(map, park, inx);
+  expect_valid(*map, a, park, inx);
+  EXPECT_EQ(a.plan_case, PlanCase::kPassageToIntersection);
+  const PlanResult b = plan(map, inx, park);
+  expect_valid(*map, b, inx, park);
+  EXPECT_EQ(b.plan_case, PlanCase::kIntersectionToPassage);
+  // On the shared edge of the intersection and passage E (x = 3): classified as in
+  // one of them, planned either way.
+  const Point2 edge{3.0, 0.0};
+  const PlanResult c = plan(map, edge, {-15, -1});
+  expect_valid(*map, c, edge, {-15, -1});
+  // Westbound from inside the intersection to the west passage: leaves by lane west1.
+  const PlanResult w = plan(map, inx, {-15, 2});
+  expect_valid(*map, w, inx, {-15, 2});
+  EXPECT_EQ(map->lane(w.lanes.front()).name.substr(0, 5), "west1");
+}
+
+TEST(Intersections, SameIntersectionPrefersTheDirectGridPath) {
+  const auto map = small_garage();
+  const auto pts = points_in(*map, true, 400, 61);
+  int checked = 0;
+  for (std::size_t i = 0; i + 1 < pts.size() && checked < 20; i += 2) {
+    if (area_of(*map, pts[i]) != area_of(*map, pts[i + 1])) continue;
+    const PlanResult r = plan(map, pts[i], pts[i + 1]);
+    expect_valid(*map, r, pts[i], pts[i + 1]);
+    EXPECT_EQ(r.plan_case, PlanCase::kSameIntersection);
+    // Within one intersection a loop round the block never beats the grid.
+    EXPECT_TRUE(r.lanes.empty()) << i;
+    EXPECT_LT(r.length, 12.0);
+    ++checked;
+  }
+  EXPECT_GE(checked, 5);
+}
+
+TEST(GridPath, SmoothingNeverRaisesTheCostNorEntersALethalCell) {
+  const auto map = small_garage();
+  const Map::Impl& m = map->impl();
+  const PotentialMap& pm = m.potential_maps.front();
+  const auto pts = points_in(*map, true, 400, 71);
+  auto free = [&](Point2 a, Point2 b) { return map->segment_free(a, b); };
+  int checked = 0;
+  for (std::size_t i = 0; i + 1 < pts.size(); i += 2) {
+    const std::int32_t a = detail::cell_of(pm, pts[i]), b = detail::cell_of(pm, pts[i + 1]);
+    if (a < 0 || b < 0) continue;
+    const detail::GridField f = detail::grid_dijkstra(pm, {a}, {b}, {}, true);
+    const std::vector<std::int32_t> cells = detail::extract_cells(f, b);
+    if (cells.empty()) continue;
+    std::vector<Point2> stair{pts[i]};
+    for (std::int32_t c : cells) stair.push_back(pm.cell_centre(c % pm.width, c / pm.width));
+    stair.push_back(pts[i + 1]);
+    const std::vector<Point2> smooth =
+        detail::smooth_cells(pm, cells, pts[i], pts[i + 1], 1.0, free);
+    ASSERT_GE(smooth.size(), 2u);
+    EXPECT_EQ(smooth.front().x, pts[i].x);
+    EXPECT_EQ(smooth.back().y, pts[i + 1].y);
+    EXPECT_LE(detail::polyline_cost(pm, smooth, 1.0), detail::polyline_cost(pm, stair, 1.0) + 1e-9);
+    EXPECT_LT(smooth.size(), stair.size());
+    for (std::size_t k = 1; k < smooth.size(); ++k) {
+      EXPECT_TRUE(detail::segment_passable(pm, smooth[k - 1], smooth[k]));
+      EXPECT_TRUE(map->segment_free(smooth[k - 1], smooth[k]));
+    }
+    ++checked;
+  }
+  EXPECT_GE(checked, 10);
+}
+
+TEST(GridPath, OpenGroundIsOneStraightSegment) {
+  PotentialMap pm;
+  pm.width = 40;
+  pm.height = 30;
+  pm.resolution = 0.1;
+  pm.origin = {0, 0};
+  pm.combined.assign(40 * 30, 0);
+  const Point2 a{0.33, 0.41}, b{3.71, 2.52};
+  const std::int32_t ca = detail::cell_of(pm, a), cb = detail::cell_of(pm, b);
+  const detail::GridField f = detail::grid_dijkstra(pm, {ca}, {cb}, {}, true);
+  const auto poly = detail::smooth_cells(pm, detail::extract_cells(f, cb), a, b, 1.0,
+                                         [](Point2, Point2) { return true; });
+  ASSERT_EQ(poly.size(), 2u);
+  EXPECT_NEAR(detail::polyline_cost(pm, poly, 1.0), std::hypot(b.x - a.x, b.y - a.y), 1e-12);
+}
+
+}  // namespace
+}  // namespace laneplan
