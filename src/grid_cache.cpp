@@ -58,9 +58,16 @@ const IntersectionFields& GridCache::fields(std::size_t i) const {
 }
 
 const PotentialMap& GridCache::fallback_grid() const {
-  std::call_once(fallback_once_,
-                 [&] { fallback_ = build_fallback_grid(*static_layer_, *network_, options_); });
+  std::call_once(fallback_once_, [&] {
+    fallback_ = build_fallback_grid(*static_layer_, *network_, options_);
+    fallback_components_ = label_components(fallback_);
+  });
   return fallback_;
+}
+
+const std::vector<std::uint32_t>& GridCache::fallback_components() const {
+  fallback_grid();
+  return fallback_components_;
 }
 
 PotentialMap build_fallback_grid(const StaticLayer& static_layer, const RoadNetwork& network,
@@ -100,37 +107,38 @@ PotentialMap build_fallback_grid(const StaticLayer& static_layer, const RoadNetw
   return m;
 }
 
-bool grid_connected(const PotentialMap& map, std::int32_t a, std::int32_t b) {
-  const std::int32_t n = static_cast<std::int32_t>(map.combined.size());
-  if (a < 0 || b < 0 || a >= n || b >= n) return false;
+std::vector<std::uint32_t> label_components(const PotentialMap& map) {
+  const std::size_t n = map.combined.size();
   const std::uint16_t* v = map.combined.data();
-  if (v[a] == kLethal || v[b] == kLethal) return false;
-  if (a == b) return true;
-  std::vector<std::uint8_t> seen(map.combined.size(), 0);
-  std::vector<std::int32_t> queue;
-  queue.push_back(a);
-  seen[a] = 1;
+  std::vector<std::uint32_t> label(n, 0);
+  std::vector<std::int32_t> stack;
   const int w = map.width;
-  for (std::size_t head = 0; head < queue.size(); ++head) {
-    const std::int32_t u = queue[head];
-    const int c = u % w, r = u / w;
-    for (int dr = -1; dr <= 1; ++dr) {
-      for (int dc = -1; dc <= 1; ++dc) {
-        if (dr == 0 && dc == 0) continue;
-        const int nc = c + dc, nr = r + dr;
-        if (!map.in_bounds(nc, nr)) continue;
-        const std::int32_t x = static_cast<std::int32_t>(map.index(nc, nr));
-        if (seen[x] || v[x] == kLethal) continue;
-        if (dc != 0 && dr != 0 &&
-            (v[map.index(nc, r)] == kLethal || v[map.index(c, nr)] == kLethal))
-          continue;
-        if (x == b) return true;
-        seen[x] = 1;
-        queue.push_back(x);
+  std::uint32_t next = 0;
+  for (std::size_t start = 0; start < n; ++start) {
+    if (label[start] != 0 || v[start] == kLethal) continue;
+    label[start] = ++next;
+    stack.push_back(static_cast<std::int32_t>(start));
+    while (!stack.empty()) {
+      const std::int32_t u = stack.back();
+      stack.pop_back();
+      const int c = u % w, r = u / w;
+      for (int dr = -1; dr <= 1; ++dr) {
+        for (int dc = -1; dc <= 1; ++dc) {
+          if (dr == 0 && dc == 0) continue;
+          const int nc = c + dc, nr = r + dr;
+          if (!map.in_bounds(nc, nr)) continue;
+          const std::size_t x = map.index(nc, nr);
+          if (label[x] != 0 || v[x] == kLethal) continue;
+          if (dc != 0 && dr != 0 &&
+              (v[map.index(nc, r)] == kLethal || v[map.index(c, nr)] == kLethal))
+            continue;
+          label[x] = next;
+          stack.push_back(static_cast<std::int32_t>(x));
+        }
       }
     }
   }
-  return false;
+  return label;
 }
 
 }  // namespace laneplan::detail

@@ -48,6 +48,9 @@ class GridCache {
   const PotentialMap* potential_map(std::size_t i) const;
   /// The fallback grid (built on first call).
   const PotentialMap& fallback_grid() const;
+  /// Connected components of the fallback grid's passable cells (label_components),
+  /// built with it.
+  const std::vector<std::uint32_t>& fallback_components() const;
   /// Index into crossings of the intersection area `area` (MapData::areas), or -1.
   int crossings_of_area(std::size_t area) const;
 
@@ -62,6 +65,7 @@ class GridCache {
   mutable std::vector<IntersectionFields> fields_;
   mutable std::once_flag fallback_once_;
   mutable PotentialMap fallback_;
+  mutable std::vector<std::uint32_t> fallback_components_;
 };
 
 /// The whole-map grid of the fallback: the geometry of the static layer, combined =
@@ -74,8 +78,10 @@ inline constexpr int kFallbackBlock = 8;
 PotentialMap build_fallback_grid(const StaticLayer& static_layer, const RoadNetwork& network,
                                  const MapOptions& options);
 
-/// True when a 4/8-connected flood fill of the passable cells (diagonals only
-/// where both side cells are passable, as in the grid search) joins a and b.
-bool grid_connected(const PotentialMap& map, std::int32_t a, std::int32_t b);
+/// Connected components of the passable cells under the grid search's moves (8
+/// neighbours, a diagonal only where both side cells are passable): one label
+/// per cell, 0 for lethal cells, 1, 2, ... in order of each component's first cell.
+/// Two cells are joined by a grid path if and only if they share a non-zero label.
+std::vector<std::uint32_t> label_components(const PotentialMap& map);
 
 }  // namespace laneplan::detail

@@ -78,10 +78,14 @@ GridCost octile(int dc, int dr) {
 }
 
 /// The search itself. `cost` and `parent` are sized n and initialised by the
-/// caller (kUnreached, -1); parent may be null.
-void search(const PotentialMap& map, const std::vector<std::int32_t>& sources,
+/// caller (the maximum of Cost, -1); parent may be null. Cost is GridCost, or
+/// uint32_t to halve the memory of a big grid: then a cost that does not fit
+/// stops the search and it returns false.
+template <typename Cost>
+bool search(const PotentialMap& map, const std::vector<std::int32_t>& sources,
             const std::vector<std::int32_t>& targets, const StepCosts& steps, bool astar,
-            GridCost* cost, std::int32_t* parent) {
+            Cost* cost, std::int32_t* parent) {
+  constexpr GridCost kCostMax = std::numeric_limits<Cost>::max();
   const int width = map.width;
   const int height = map.height;
   const std::int32_t n = static_cast<std::int32_t>(map.combined.size());
@@ -104,7 +108,7 @@ void search(const PotentialMap& map, const std::vector<std::int32_t>& sources,
     if (remaining == 0) {
       for (std::int32_t s : sources)
         if (s >= 0 && s < n && value[s] != kLethal) cost[s] = 0;
-      return;
+      return true;
     }
   }
   astar = astar && remaining == 1;
@@ -147,19 +151,23 @@ void search(const PotentialMap& map, const std::vector<std::int32_t>& sources,
       }
       const GridCost d = cu + steps.step(st.diagonal, pu + pv);
       if (d < cost[v]) {
-        cost[v] = d;
+        if (d >= kCostMax) return false;  // only a 32-bit Cost can get here
+        cost[v] = static_cast<Cost>(d);
         if (parent) parent[v] = u;
         heap.push(d + h(v), v);
       }
     }
   }
+  return true;
 }
 
 }  // namespace
 
 StepCosts::StepCosts(double weight) {
+  // weight <= 1000 keeps sum * per_potential below 2^17 * 2^42 = 2^59.
   for (int d = 0; d < 2; ++d)
-    per_potential[d] = base[d] * weight / (2.0 * static_cast<double>(kPotentialScale));
+    per_potential[d] = static_cast<std::uint64_t>(std::llround(
+        base[d] * weight / (2.0 * static_cast<double>(kPotentialScale)) * 4294967296.0));
 }
 
 GridField grid_dijkstra(const PotentialMap& map, const std::vector<std::int32_t>& sources,
@@ -171,8 +179,8 @@ GridField grid_dijkstra(const PotentialMap& map, const std::vector<std::int32_t>
   field.unit = metres_per_unit(map.resolution);
   field.cost.assign(map.combined.size(), kUnreached);
   field.parent.assign(map.combined.size(), -1);
-  search(map, sources, targets, StepCosts(options.weight), astar, field.cost.data(),
-         field.parent.data());
+  search<GridCost>(map, sources, targets, StepCosts(options.weight), astar, field.cost.data(),
+                   field.parent.data());
   return field;
 }
 
@@ -182,12 +190,42 @@ std::vector<std::uint32_t> grid_field32(const PotentialMap& map, std::int32_t so
   check_weight(options.weight);
   const std::int32_t n = static_cast<std::int32_t>(map.combined.size());
   if (source < 0 || source >= n || map.combined[source] == kLethal) return {};
+  constexpr std::uint32_t kMax32 = std::numeric_limits<std::uint32_t>::max();
+  std::vector<std::uint32_t> out(map.combined.size(), kMax32);
+  if (search<std::uint32_t>(map, {source}, {}, StepCosts(options.weight), false, out.data(),
+                            nullptr))
+    return out;
+  // Costs beyond 32 bits (a grid of many thousand cells a side): search wide, saturate.
   std::vector<GridCost> cost(map.combined.size(), kUnreached);
-  search(map, {source}, {}, StepCosts(options.weight), false, cost.data(), nullptr);
-  std::vector<std::uint32_t> out(cost.size());
-  constexpr GridCost kMax32 = std::numeric_limits<std::uint32_t>::max();
+  search<GridCost>(map, {source}, {}, StepCosts(options.weight), false, cost.data(), nullptr);
   for (std::size_t i = 0; i < cost.size(); ++i)
-    out[i] = static_cast<std::uint32_t>(std::min(cost[i], kMax32));
+    out[i] = static_cast<std::uint32_t>(std::min<GridCost>(cost[i], kMax32));
+  return out;
+}
+
+GridPath grid_path(const PotentialMap& map, std::int32_t from, std::int32_t to,
+                   const GridSearchOptions& options) {
+  check_map(map);
+  check_weight(options.weight);
+  GridPath out;
+  const std::int32_t n = static_cast<std::int32_t>(map.combined.size());
+  if (from < 0 || to < 0 || from >= n || to >= n || map.combined[from] == kLethal ||
+      map.combined[to] == kLethal)
+    return out;
+  const StepCosts steps(options.weight);
+  // Costs only, no parents: the path is read back by descending from `to` (cells on
+  // an optimal A* path are settled with exact costs, so the descent finds it).
+  constexpr std::uint32_t kMax32 = std::numeric_limits<std::uint32_t>::max();
+  std::vector<std::uint32_t> cost(map.combined.size(), kMax32);
+  if (search<std::uint32_t>(map, {to}, {from}, steps, true, cost.data(), nullptr)) {
+    if (cost[from] == kMax32) return out;
+    out.cells = descend_field(map, steps, cost, from);
+    out.cost = cost[from];
+    return out;
+  }
+  const GridField wide = grid_dijkstra(map, {from}, {to}, options, true);
+  out.cells = extract_cells(wide, to);
+  out.cost = wide.cost[to];
   return out;
 }
 

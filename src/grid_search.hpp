@@ -40,14 +40,18 @@ struct GridSearchOptions {
   double weight = 1.0;
 };
 
-/// The step costs of one weight, precomputed.
+/// The step costs of one weight, precomputed. The potential part is fixed point:
+/// round(base * w * (p_u + p_v) / (2 S)) computed as
+/// (sum * per_potential + 2^31) >> 32 with per_potential =
+/// llround(base * w / (2 S) * 2^32), all integers (exact, symmetric, and no
+/// floating point in the search's inner loop).
 struct StepCosts {
   std::uint32_t base[2] = {kCostScale, kDiagonalUnits};  ///< orthogonal, diagonal
-  double per_potential[2] = {0.0, 0.0};                  ///< base * w / (2 S)
+  std::uint64_t per_potential[2] = {0, 0};
 
   explicit StepCosts(double weight);
   GridCost step(bool diagonal, std::uint32_t potential_sum) const {
-    return base[diagonal] + static_cast<GridCost>(per_potential[diagonal] * potential_sum + 0.5);
+    return base[diagonal] + ((potential_sum * per_potential[diagonal] + (GridCost{1} << 31)) >> 32);
   }
 };
 
@@ -89,6 +93,19 @@ GridField grid_dijkstra(const PotentialMap& map, const std::vector<std::int32_t>
 /// boundary crossing. Empty if the source is lethal or out of range.
 std::vector<std::uint32_t> grid_field32(const PotentialMap& map, std::int32_t source,
                                         const GridSearchOptions& options = {});
+
+/// A cheapest path between two cells and its cost.
+struct GridPath {
+  std::vector<std::int32_t> cells;  ///< from first to last; empty when unreachable
+  GridCost cost = kUnreached;       ///< units
+};
+
+/// The cheapest path from `from` to `to` by A* (octile heuristic), with 32-bit
+/// costs and no parent array when the costs fit (a third of grid_dijkstra's
+/// memory on a whole-map grid). Same cost as grid_dijkstra(map, {from}, {to});
+/// among equal-cost paths it may pick another.
+GridPath grid_path(const PotentialMap& map, std::int32_t from, std::int32_t to,
+                   const GridSearchOptions& options = {});
 
 /// The index of the cell containing p (cells are half-open, [x, x + res)), or -1
 /// outside the grid (or for a NaN coordinate).

@@ -605,10 +605,11 @@ PlanResult Planner::plan(const Pose2& start, const Pose2& goal) const {
     const std::int32_t a = detail::cell_of(pm, ps), b = detail::cell_of(pm, pg);
     detail::GridSearchOptions gopt;
     gopt.weight = w;
-    const detail::GridField field = detail::grid_dijkstra(pm, {a}, {b}, gopt, true);
-    direct_cells = detail::extract_cells(field, b);
+    const detail::GridPath gp = detail::grid_path(pm, a, b, gopt);
+    direct_cells = gp.cells;
     if (!direct_cells.empty())
-      direct = field.metres(b) + centre_offset(pm, a, ps) + centre_offset(pm, b, pg);
+      direct = static_cast<double>(gp.cost) * detail::metres_per_unit(pm.resolution) +
+               centre_offset(pm, a, ps) + centre_offset(pm, b, pg);
   }
   Route route;
   if (!S.empty() && !G.empty()) {
@@ -623,7 +624,7 @@ PlanResult Planner::plan(const Pose2& start, const Pose2& goal) const {
   }
   r.timing.search_us = us_since(t1);
 
-  const auto t2 = Clock::now();
+  auto t2 = Clock::now();
   std::vector<Piece> pieces;
   if (!route.found && direct < kInf) {
     const PotentialMap& pm = *map.impl().grids->potential_map(static_cast<std::size_t>(slot_s));
@@ -648,23 +649,26 @@ PlanResult Planner::plan(const Pose2& start, const Pose2& goal) const {
     }
     if (!options_.fallback) return fail(std::move(r), why, what, t0);
     // Guaranteed result: the whole-map grid, if the free space connects them.
-    const PotentialMap& fg = map.impl().grids->fallback_grid();
+    const detail::GridCache& grids = *map.impl().grids;
+    const PotentialMap& fg = grids.fallback_grid();
+    const std::vector<std::uint32_t>& component = grids.fallback_components();
     const std::int32_t a = detail::cell_of(fg, ps), b = detail::cell_of(fg, pg);
-    if (!detail::grid_connected(fg, a, b)) {
+    if (a < 0 || b < 0 || component[a] == 0 || component[a] != component[b]) {
       r.timing.search_us = us_since(t1);
       return fail(std::move(r), why,
                   what + "; start and goal are not connected in the inflated free space", t0);
     }
     detail::GridSearchOptions gopt;
     gopt.weight = w;
-    const detail::GridField field = detail::grid_dijkstra(fg, {a}, {b}, gopt, true);
+    const detail::GridPath gp = detail::grid_path(fg, a, b, gopt);
     r.timing.search_us = us_since(t1);
-    const std::vector<Point2> poly =
-        detail::smooth_cells(fg, detail::extract_cells(field, b), ps, pg, w,
-                             [&map](Point2 p, Point2 q) { return map.segment_free(p, q); });
+    t2 = Clock::now();
+    const std::vector<Point2> poly = detail::smooth_cells(
+        fg, gp.cells, ps, pg, w, [&map](Point2 p, Point2 q) { return map.segment_free(p, q); });
     append_polyline(poly, pieces);
     r.plan_case = PlanCase::kFallback;
-    r.cost = field.metres(b) + centre_offset(fg, a, ps) + centre_offset(fg, b, pg);
+    r.cost = static_cast<double>(gp.cost) * detail::metres_per_unit(fg.resolution) +
+             centre_offset(fg, a, ps) + centre_offset(fg, b, pg);
     r.message = what + "; planned on the whole-map grid";
   } else {
     const Candidate& cs = S[route.start];

@@ -138,9 +138,11 @@ TEST(GridSearch, WeightScalesUniformPotentialCost) {
     opt.weight = w;
     const GridField f = grid_dijkstra(s.map, {s.at('A')}, {}, opt);
     EXPECT_NEAR(f.metres(straight), 5 * kRes * (1 + w), 1e-9) << w;
-    // The potential part of a step is rounded to whole units: w = 0.5 gives a
-    // diagonal of 5793 + round(2896.5) units.
-    const double diag_units = kDiagonalUnits + std::floor(kDiagonalUnits * w + 0.5);
+    // The potential part of a step is rounded to whole units (half a unit at most:
+    // w = 0.5 gives a diagonal of 5793 + 2896 or 2897 units).
+
+    const double diag_units = static_cast<double>(StepCosts(w).step(true, 2 * kPotentialScale));
+    EXPECT_NEAR(diag_units, kDiagonalUnits * (1 + w), 0.5 + 1e-6) << w;
     EXPECT_NEAR(f.metres(diag), 2 * diag_units * kRes / kCostScale, 1e-12) << w;
     EXPECT_NEAR(f.metres(diag), 2 * kRes * std::sqrt(2.0) * (1 + w), 1e-4) << w;
   }
