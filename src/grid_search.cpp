@@ -28,7 +28,7 @@ class RadixHeap {
  public:
   bool empty() const { return size_ == 0; }
   void push(GridCost key, std::int32_t cell) {
-    buckets_[bucket(key)].push_back({key, cell});
+    buckets_[bucket(key)].emplace_back(key, cell);
     ++size_;
   }
   std::pair<GridCost, std::int32_t> pop() {

@@ -146,7 +146,7 @@ std::string plan_to_csv(const Map& map, const PlanResult& result) {
   std::string out = "x,y,theta,lane_id\n";
   for (const PathPoint& p : result.path) {
     out += csv_number(p.x) + ',' + csv_number(p.y) + ',' + csv_number(p.theta) + ',';
-    if (p.lane != kNoLane && p.lane >= 0 && static_cast<std::size_t>(p.lane) < map.lane_count()) {
+    if (p.lane >= 0 && static_cast<std::size_t>(p.lane) < map.lane_count()) {
       out += csv_field(map.lane(p.lane).name);
     }
     out += '\n';
