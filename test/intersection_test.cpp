@@ -315,6 +315,49 @@ TEST(Intersections, ParkingAndMarginBetweenAreas) {
   EXPECT_EQ(map->lane(w.lanes.front()).name.substr(0, 5), "west1");
 }
 
+TEST(Intersections, MarginBetweenAreasOnAnOccupancyMap) {
+  // An all-free occupancy grid under a passage and an intersection that leave a
+  // 1 m strip between them and on their outer sides: points there are in no area.
+  //   y = 4..5   strip (no area)
+  //   y = -3..3  passage P (x < -3), intersection X (-3..3), passage E (x > 3)
+  MapData d;
+  d.areas.push_back(area(AreaKind::kPassage, "P", rect(-23, -3, -3.5, 3)));
+  d.areas.push_back(area(AreaKind::kIntersection, "X", rect(-3, -3, 3, 3)));
+  d.areas.push_back(area(AreaKind::kPassage, "E", rect(3, -3, 23, 3)));
+  d.lanes.push_back(lane("east1", {{-20, -1.5}, {-3.5, -1.5}, {-3, -1.5}}));
+  d.lanes.push_back(lane("eastX", {{-3, -1.5}, {3, -1.5}}));
+  d.lanes.push_back(lane("east2", {{3, -1.5}, {20, -1.5}}));
+  OccupancyData occ;
+  occ.resolution = 0.05;
+  occ.origin = {-24, -6};
+  occ.width = 960;
+  occ.height = 240;
+  occ.cells.assign(static_cast<std::size_t>(occ.width) * occ.height, 0);
+  d.occupancy = occ;
+  MapOptions o;
+  o.robot_radius = 0.2;
+  auto map = test::build(finish(d), o);
+  const Point2 gap{-3.25, 0.5}, strip{10, 4.5}, inx{0.5, -1.0}, far{15, -1.0};
+  ASSERT_FALSE(map->locate(gap).has_value());
+  ASSERT_FALSE(map->locate(strip).has_value());
+  const struct {
+    Point2 s, g;
+    PlanCase want;
+  } queries[] = {
+      {gap, far, PlanCase::kCase1},
+      {strip, far, PlanCase::kCase1},
+      {gap, inx, PlanCase::kPassageToIntersection},
+      {inx, strip, PlanCase::kIntersectionToPassage},
+      // Westwards: every lane runs east, so only the free space joins them.
+      {strip, gap, PlanCase::kFallback},
+  };
+  for (const auto& qy : queries) {
+    const PlanResult r = plan(map, qy.s, qy.g);
+    expect_valid(*map, r, qy.s, qy.g);
+    EXPECT_EQ(r.plan_case, qy.want) << qy.s.x << "," << qy.s.y << ": " << r.message;
+  }
+}
+
 TEST(Intersections, SameIntersectionPrefersTheDirectGridPath) {
   const auto map = small_garage();
   const auto pts = points_in(*map, true, 400, 61);
