@@ -22,6 +22,25 @@ std::vector<Point2> smooth_cells(const PotentialMap& map, const std::vector<std:
                                  Point2 from, Point2 to, double weight,
                                  const std::function<bool(Point2, Point2)>& also_free);
 
+/// The polyline smooth_cells starts from: `from`, the cell centres, `to`.
+std::vector<Point2> staircase(const PotentialMap& map, const std::vector<std::int32_t>& cells,
+                              Point2 from, Point2 to);
+
+/// Makes `poly` (ending at the joint C = poly.back()) arrive at C in direction
+/// `dir` (a unit vector: the lane's heading there), so the path joins the lane
+/// without a kink: the stretch of the last `L` metres before C is replaced by a
+/// cubic Bezier curve from the point B at arc length L before C, leaving B along
+/// the polyline and arriving at C along `dir`, sampled every `step` metres. L
+/// starts at min(max_blend, half the polyline) and halves down to 4 * step until
+/// the curve is passable on `map`, passes `also_free` and the whole polyline's
+/// cost (polyline_cost) stays within `budget` (the staircase's cost: smoothing may
+/// never make the path dearer than the grid path). Returns poly unchanged when no
+/// L fits or the joint is already straight (within 1e-3 rad).
+std::vector<Point2> blend_into(const PotentialMap& map, const std::vector<Point2>& poly, Point2 dir,
+                               double weight, double budget,
+                               const std::function<bool(Point2, Point2)>& also_free,
+                               double max_blend = 2.0, double step = 0.05);
+
 /// segment_cost summed over a polyline (+inf if a piece is not passable).
 double polyline_cost(const PotentialMap& map, const std::vector<Point2>& points, double weight);
 

@@ -550,19 +550,28 @@ void append_polyline(const std::vector<Point2>& poly, std::vector<Piece>& pieces
 }
 
 /// The smoothed grid path between p and a crossing of intersection `slot`, in
-/// travel order (p first for a start, the crossing first for a goal).
+/// travel order (p first for a start, the crossing first for a goal), joined to
+/// the lane without a kink where the budget allows (grid_path.hpp).
 std::vector<Point2> access_polyline(const Map& map, Point2 p, int slot, const Candidate& c,
                                     End end) {
   const detail::GridCache& grids = *map.impl().grids;
   const PotentialMap& pm = *grids.potential_map(static_cast<std::size_t>(slot));
   const detail::CrossingField& f = grids.fields(static_cast<std::size_t>(slot)).fields[c.field];
   const double w = map.options().potential_weight;
-  std::vector<std::int32_t> cells =
+  // Cells from p's cell down to the crossing's.
+  const std::vector<std::int32_t> cells =
       detail::descend_field(pm, detail::StepCosts(w), f.cost, detail::cell_of(pm, p));
   auto free = [&map](Point2 a, Point2 b) { return map.segment_free(a, b); };
-  if (end == End::kStart) return detail::smooth_cells(pm, cells, p, c.match, w, free);
-  std::reverse(cells.begin(), cells.end());
-  return detail::smooth_cells(pm, cells, c.match, p, w, free);
+  const Lane& lane = map.lane(c.lane);
+  const Point2 dir{std::cos(lane.heading), std::sin(lane.heading)};
+  // Smoothed and blended from p towards the crossing; a goal's path is the
+  // reverse, arriving at p after leaving the lane: blend against -dir, then turn.
+  const double budget = detail::polyline_cost(pm, detail::staircase(pm, cells, p, c.match), w);
+  std::vector<Point2> poly = detail::smooth_cells(pm, cells, p, c.match, w, free);
+  poly = detail::blend_into(pm, poly, end == End::kStart ? dir : Point2{-dir.x, -dir.y}, w, budget,
+                            free);
+  if (end == End::kGoal) std::reverse(poly.begin(), poly.end());
+  return poly;
 }
 
 }  // namespace

@@ -407,6 +407,63 @@ TEST(GridPath, SmoothingNeverRaisesTheCostNorEntersALethalCell) {
   EXPECT_GE(checked, 10);
 }
 
+TEST(Intersections, AccessPathsJoinTheLaneWithoutAKink) {
+  const auto map = small_garage();
+  const auto s = points_in(*map, true, 120, 81), g = points_in(*map, true, 120, 82);
+  std::vector<double> joints;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const PlanResult r = plan(map, s[i], g[i]);
+    ASSERT_TRUE(r.ok());
+    if (r.plan_case != PlanCase::kCase2) continue;
+    const Path& p = r.path;
+    std::size_t a = 0;
+    while (a < p.size() && p[a].lane == kNoLane) ++a;  // first lane point
+    std::size_t b = p.size() - 1;
+    while (b > 0 && p[b - 1].lane == kNoLane) --b;  // first point after the lanes
+    ASSERT_TRUE(a > 0 && a < p.size() && b > a);
+    joints.push_back(angle_difference(p[a - 1].theta, p[a].theta));
+    joints.push_back(angle_difference(p[b - 1].theta, p[b].theta));
+  }
+  ASSERT_GE(joints.size(), 40u);
+  std::sort(joints.begin(), joints.end());
+  // Unblended, the straight shortcut meets the lane at a median of ~28 degrees on
+  // the demo garage; blended, the median joint is a sampling step's turn.
+  EXPECT_LT(joints[joints.size() / 2], 0.1);
+}
+
+TEST(GridPath, BlendArrivesAlongTheLaneWithinTheBudget) {
+  PotentialMap pm;
+  pm.width = 60;
+  pm.height = 60;
+  pm.resolution = 0.05;
+  pm.origin = {0, 0};
+  pm.combined.assign(60 * 60, 0);
+  const Point2 a{0.2, 0.2}, c{2.5, 1.5};
+  const std::vector<Point2> poly{a, c};
+  const Point2 dir{0.0, 1.0};  // the lane leaves C northwards
+  auto any = [](Point2, Point2) { return true; };
+  const double straight = detail::polyline_cost(pm, poly, 1.0);
+  // A budget with room: the curve is taken and arrives along dir.
+  const auto blended = detail::blend_into(pm, poly, dir, 1.0, 1.2 * straight, any);
+  ASSERT_GT(blended.size(), 2u);
+  EXPECT_EQ(blended.front().x, a.x);
+  EXPECT_EQ(blended.back().x, c.x);
+  EXPECT_EQ(blended.back().y, c.y);
+  const Point2 q = blended[blended.size() - 2];
+  EXPECT_LT(angle_difference(std::atan2(c.y - q.y, c.x - q.x), M_PI / 2), 0.1);
+  EXPECT_LE(detail::polyline_cost(pm, blended, 1.0), 1.2 * straight);
+  // No room in the budget: unchanged.
+  EXPECT_EQ(detail::blend_into(pm, poly, dir, 1.0, straight, any).size(), 2u);
+  // A wall where the curve would run: unchanged rather than through it.
+  PotentialMap walled = pm;
+  for (int r = 0; r < 60; ++r)
+    for (int col = 0; col < 60; ++col)
+      if (col >= 40 && col <= 48 && r <= 26) walled.combined[walled.index(col, r)] = kLethal;
+  const auto around = detail::blend_into(walled, {a, {1.9, 1.5}}, dir, 1.0, 10.0, any);
+  for (std::size_t k = 1; k < around.size(); ++k)
+    EXPECT_TRUE(detail::segment_passable(walled, around[k - 1], around[k]));
+}
+
 TEST(GridPath, OpenGroundIsOneStraightSegment) {
   PotentialMap pm;
   pm.width = 40;
