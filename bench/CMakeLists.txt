@@ -7,3 +7,34 @@ foreach(src ${LANEPLAN_BENCH_SOURCES})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src)
   target_compile_definitions(${name} PRIVATE LANEPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()
+
+# --- Baselines and the experiments of Sec. IV (issue 4) ---------------------------------
+# The baseline planners use only the public headers (include/laneplan/), so they link
+# laneplan::laneplan but do not see src/.
+add_library(laneplan_baselines STATIC
+  baselines/common.cpp
+  baselines/lane_distance.cpp
+  baselines/grid_dijkstra.cpp
+  baselines/dubins.cpp
+  baselines/hybrid_astar.cpp
+  baselines/ours.cpp
+)
+target_include_directories(laneplan_baselines PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(laneplan_baselines PUBLIC laneplan::laneplan)
+target_compile_options(laneplan_baselines PRIVATE -Wall -Wextra)
+
+find_package(CLI11 2.0 REQUIRED CONFIG)
+add_executable(experiments experiments.cpp)
+target_link_libraries(experiments PRIVATE laneplan_baselines CLI11::CLI11)
+target_compile_options(experiments PRIVATE -Wall -Wextra)
+target_compile_definitions(experiments PRIVATE LANEPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+find_package(GTest QUIET)
+if(GTest_FOUND)
+  add_executable(baselines_test baselines_test.cpp)
+  target_link_libraries(baselines_test PRIVATE laneplan_baselines GTest::gtest GTest::gtest_main)
+  target_compile_options(baselines_test PRIVATE -Wall -Wextra)
+  target_compile_definitions(baselines_test PRIVATE LANEPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_test(NAME baselines_test COMMAND baselines_test)
+  set_tests_properties(baselines_test PROPERTIES TIMEOUT 120)
+endif()
