@@ -273,6 +273,19 @@ std::string check_case(const Case& c, bool* skipped, std::vector<PlanCase>* case
 const Case kRegressions[] = {
     {GarageSpec{}, 0.0, 3},
     {GarageSpec{}, 0.3, 4},
+    // A fallback shortcut through the exact corner of an inflated cell: its
+    // densified pieces rounded to the other side (grid walks now treat near-corner
+    // crossings as touching both side cells).
+    {[] {
+       GarageSpec s;
+       s.width = 51;
+       s.length = 96;
+       s.long_passages = 3;
+       s.cross_passages = 3;
+       s.occupancy_resolution = 0;
+       return s;
+     }(),
+     0.1, 142487244950393733ull},
 };
 
 TEST(IntersectionProperty, Regressions) {

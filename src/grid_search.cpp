@@ -9,6 +9,10 @@
 namespace laneplan::detail {
 namespace {
 
+/// Relative distance (in segment parameter) within which a grid walk treats the
+/// crossing of a cell edge pair as a corner crossing.
+constexpr double kCornerSlack = 1e-9;
+
 // The 8 neighbours: orthogonal first (diagonal == false), then diagonal. The order
 // is part of the result: it decides ties between equal-cost parents.
 struct Step {
@@ -325,10 +329,14 @@ bool walk_cells(const PotentialMap& map, Point2 a, Point2 b, Visit&& visit) {
     const double t_next = std::min({tx, ty, 1.0});
     if (!visit(i, (t_next - t_prev) * total)) return false;
     t_prev = t_next;
-    if (tx < ty) {
+    // Within rounding of a cell corner counts as through it (both side cells are
+    // touched): a sub-segment of a segment, whose parameters round differently,
+    // must not pass on the other side of the corner.
+    const bool corner = std::abs(tx - ty) <= kCornerSlack * std::max(1.0, std::min(tx, ty));
+    if (!corner && tx < ty) {
       c += sc;
       tx += tdx;
-    } else if (ty < tx) {
+    } else if (!corner && ty < tx) {
       r += sr;
       ty += tdy;
     } else {

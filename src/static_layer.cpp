@@ -12,6 +12,9 @@ namespace laneplan::detail {
 namespace {
 
 constexpr double kMaxCells = 268435456.0;  // 2^28: 256 MB of cells at one byte
+/// Relative distance (in segment parameter) within which a grid walk treats the
+/// crossing of a cell edge pair as a corner crossing.
+constexpr double kCornerSlack = 1e-9;
 
 bool is_passable(AreaKind kind) { return kind != AreaKind::kObstacle; }
 
@@ -155,10 +158,14 @@ bool StaticLayer::segment_free(Point2 a, Point2 b) const {
     if (c < 0 || r < 0 || c >= grid_.width || r >= grid_.height) return false;
     if (cells_[static_cast<std::size_t>(r) * grid_.width + c] != kFree) return false;
     if (c == ce && r == re) return true;
-    if (tx < ty) {
+    // Within rounding of a cell corner counts as through it (both side cells are
+    // touched): a sub-segment of a segment, whose parameters round differently,
+    // must not pass on the other side of the corner.
+    const bool corner = std::abs(tx - ty) <= kCornerSlack * std::max(1.0, std::min(tx, ty));
+    if (!corner && tx < ty) {
       c += sc;
       tx += tdx;
-    } else if (ty < tx) {
+    } else if (!corner && ty < tx) {
       r += sr;
       ty += tdy;
     } else {

@@ -459,5 +459,22 @@ TEST(GridSearch, SegmentPassableAndCost) {
   EXPECT_FALSE(segment_passable(s.map, pt(0.5, 0.5), pt(std::nan(""), 0.5)));
 }
 
+TEST(GridSearch, SegmentsThroughALethalCornerAreRejectedWhateverTheirEnds) {
+  // Cell (2, 1) lethal, 1 m cells; the line x + y = 3 (origin (1, -2)) touches only
+  // its corner. Every sub-segment through that corner must be rejected like the
+  // whole one, however its end points round.
+  //   . . . .
+  //   . . # .
+  //   . . . .
+  Sketch s({"....", "..#.", "...."}, 1.0);
+  auto pt = [&](double x, double y) { return Point2{1.0 + x, -2.0 + y}; };
+  EXPECT_FALSE(segment_passable(s.map, pt(1.0, 2.0), pt(3.0, 0.0)));
+  for (int k = 1; k < 300; ++k) {
+    const double f = k / 301.0, g = 1.0 - 0.7 * f;
+    const double x0 = 1.0 + 0.9 * f / 3, x1 = 2.0 + g;  // straddle x = 2
+    EXPECT_FALSE(segment_passable(s.map, pt(x0, 3.0 - x0), pt(x1, 3.0 - x1))) << k;
+  }
+}
+
 }  // namespace
 }  // namespace laneplan::detail
