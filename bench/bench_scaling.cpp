@@ -69,6 +69,9 @@ GarageSpec size_spec(int size) {
       s.length = 1408;
       s.long_passages = 44;
       s.cross_passages = 33;
+      // At 0.05 m the static layer would have 465 M cells, over the 2^28-cell
+      // guard of StaticLayer::build (256 MB a layer): 0.1 m cells (116 M) here.
+      s.occupancy_resolution = 0.1;
       break;
   }
   return s;

@@ -9,6 +9,7 @@
 #include <CGAL/version.h>
 
 #include "geometry.hpp"
+#include "lane_buckets.hpp"
 
 namespace laneplan::detail {
 namespace {
@@ -220,6 +221,11 @@ bool side_at_start(const LaneHits& h) {
 std::vector<IntersectionCrossings> build_boundary_crossings(const MapData& data,
                                                             const std::vector<Lane>& lanes) {
   std::vector<IntersectionCrossings> result;
+  // Only lanes whose box meets the intersection's can have hits; the others keep
+  // an empty LaneHits (what lane_hits gives them). hits is shared by all areas and
+  // reset after each, so the work per area is that of its nearby lanes.
+  const LaneBuckets buckets(lanes, 8.0);
+  std::vector<LaneHits> hits(lanes.size());
   for (std::size_t ai = 0; ai < data.areas.size(); ++ai) {
     const AreaData& area = data.areas[ai];
     if (area.kind != AreaKind::kIntersection) continue;
@@ -227,11 +233,19 @@ std::vector<IntersectionCrossings> build_boundary_crossings(const MapData& data,
     ic.area = ai;
     ic.id = area.id;
     const AreaGeometry g = make_geometry(area);
-    std::vector<LaneHits> hits(lanes.size());
-    for (std::size_t i = 0; i < lanes.size(); ++i) hits[i] = lane_hits(g, lanes[i]);
+    const double tol = 2 * kBoundaryTolerance;
+    const std::vector<std::size_t> near = buckets.query(g.box.xmin() - tol, g.box.ymin() - tol,
+                                                        g.box.xmax() + tol, g.box.ymax() + tol);
+    // Their polyline neighbours too: a candidate's side may be read on them.
+    std::vector<std::size_t> touched = near;
+    for (std::size_t i : near) {
+      if (prev_piece(lanes, i) != kNone) touched.push_back(prev_piece(lanes, i));
+      if (next_piece(lanes, i) != kNone) touched.push_back(next_piece(lanes, i));
+    }
+    for (std::size_t i : touched) hits[i] = lane_hits(g, lanes[i]);
     // A lane without candidates has its sides unset; a neighbour may need them.
     auto ensure_sides = [&](std::size_t i) { fill_sides(g, lanes[i], hits[i]); };
-    for (std::size_t i = 0; i < lanes.size(); ++i) {
+    for (std::size_t i : near) {
       const LaneHits& h = hits[i];
       if (h.t.empty() || !h.any_candidate()) continue;
       const std::size_t prev = prev_piece(lanes, i), next = next_piece(lanes, i);
@@ -265,6 +279,7 @@ std::vector<IntersectionCrossings> build_boundary_crossings(const MapData& data,
         ic.crossings.push_back(c);
       }
     }
+    for (std::size_t i : touched) hits[i] = LaneHits{};
     std::sort(ic.crossings.begin(), ic.crossings.end(),
               [](const BoundaryCrossing& x, const BoundaryCrossing& y) {
                 return x.lane != y.lane ? x.lane < y.lane : x.t < y.t;

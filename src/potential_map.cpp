@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "lane_buckets.hpp"
+
 namespace laneplan::detail {
 
 namespace {
@@ -175,6 +177,7 @@ std::vector<PotentialMap> build_potential_maps(const MapData& data, const MapOpt
   const double reach = kSaturationSigmas * sigma;
   std::vector<Segment> near;           // reused across grids
   std::vector<std::uint8_t> passable;  // reused across grids
+  const LaneBuckets buckets(network.lanes(), 8.0);
   for (std::size_t ai = 0; ai < data.areas.size(); ++ai) {
     const AreaData& a = data.areas[ai];
     if (a.kind != AreaKind::kIntersection) continue;
@@ -208,13 +211,14 @@ std::vector<PotentialMap> build_potential_maps(const MapData& data, const MapOpt
 
     // Lanes that can come within 6 sigma of a cell centre: those whose bounding box
     // meets the grid's box grown by 6 sigma (a superset; the exact per-cell distance
-    // decides). A scan of the lanes once per grid is cheap next to the cells, and
-    // RoadNetwork keeps its AABB tree query private.
+    // decides), from a bucket grid of lane boxes (a scan of every lane per grid would
+    // make a garage of 10^5 lanes and 10^3 intersections quadratic).
     const double gx0 = m.origin.x - reach, gy0 = m.origin.y - reach;
     const double gx1 = m.origin.x + m.width * res + reach,
                  gy1 = m.origin.y + m.height * res + reach;
     near.clear();
-    for (const Lane& l : network.lanes()) {
+    for (std::size_t li : buckets.query(gx0, gy0, gx1, gy1)) {
+      const Lane& l = network.lanes()[li];
       if (std::max(l.start.x, l.end.x) < gx0 || std::min(l.start.x, l.end.x) > gx1 ||
           std::max(l.start.y, l.end.y) < gy0 || std::min(l.start.y, l.end.y) > gy1)
         continue;

@@ -1,0 +1,56 @@
+// A uniform bucket grid over lane bounding boxes: which lanes can meet a box, in
+// time proportional to the answer instead of the lane count. Map::build asks it once
+// per intersection (boundary crossings, potential maps), so that building a garage of
+// 10^5 lanes and 10^3 intersections is not a product of the two.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <unordered_map>
+#include <vector>
+
+#include "laneplan/map.hpp"
+
+namespace laneplan::detail {
+
+class LaneBuckets {
+ public:
+  /// `cell`: bucket size in metres (> 0).
+  LaneBuckets(const std::vector<Lane>& lanes, double cell) : cell_(cell) {
+    for (std::size_t i = 0; i < lanes.size(); ++i) {
+      const Lane& l = lanes[i];
+      const long x0 = key(std::min(l.start.x, l.end.x)), x1 = key(std::max(l.start.x, l.end.x));
+      const long y0 = key(std::min(l.start.y, l.end.y)), y1 = key(std::max(l.start.y, l.end.y));
+      for (long x = x0; x <= x1; ++x)
+        for (long y = y0; y <= y1; ++y) buckets_[pack(x, y)].push_back(i);
+    }
+  }
+
+  /// Indices of the lanes whose bounding box may meet [x0, x1] x [y0, y1] (a
+  /// superset: the caller tests exactly), sorted, each once.
+  std::vector<std::size_t> query(double x0, double y0, double x1, double y1) const {
+    std::vector<std::size_t> out;
+    if (!(x0 <= x1 && y0 <= y1)) return out;
+    for (long x = key(x0); x <= key(x1); ++x) {
+      for (long y = key(y0); y <= key(y1); ++y) {
+        const auto it = buckets_.find(pack(x, y));
+        if (it != buckets_.end()) out.insert(out.end(), it->second.begin(), it->second.end());
+      }
+    }
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+    return out;
+  }
+
+ private:
+  long key(double v) const { return static_cast<long>(std::floor(v / cell_)); }
+  static std::int64_t pack(long x, long y) {
+    return (static_cast<std::int64_t>(x) << 32) ^ static_cast<std::uint32_t>(y);
+  }
+  double cell_;
+  std::unordered_map<std::int64_t, std::vector<std::size_t>> buckets_;
+};
+
+}  // namespace laneplan::detail
