@@ -260,7 +260,7 @@ int plot(const std::string& csv, const std::string& svg) {
     std::cerr << "bench_scaling: no rows in " << csv << "\n";
     return 2;
   }
-  const double W = 640, H = 420, L = 70, R = 150, T = 30, B = 50;
+  const double W = 760, H = 420, L = 70, R = 210, T = 30, B = 50;
   const double x0 = 1, x1 = 6, y0 = -3, y1 = 5;  // log10 lanes, log10 ms
   auto X = [&](double lanes) { return L + (std::log10(lanes) - x0) / (x1 - x0) * (W - L - R); };
   auto Y = [&](double ms) {
