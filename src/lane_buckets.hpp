@@ -18,11 +18,17 @@ namespace laneplan::detail {
 class LaneBuckets {
  public:
   /// `cell`: bucket size in metres (> 0).
-  LaneBuckets(const std::vector<Lane>& lanes, double cell) : cell_(cell) {
+  LaneBuckets(const std::vector<Lane>& lanes, double cell) : cell_(cell), lanes_(lanes.size()) {
     for (std::size_t i = 0; i < lanes.size(); ++i) {
       const Lane& l = lanes[i];
       const long x0 = key(std::min(l.start.x, l.end.x)), x1 = key(std::max(l.start.x, l.end.x));
       const long y0 = key(std::min(l.start.y, l.end.y)), y1 = key(std::max(l.start.y, l.end.y));
+      // A lane over many buckets (a long diagonal, an absurd map) goes to a list
+      // every query returns instead: memory stays linear in the lanes.
+      if (static_cast<double>(x1 - x0 + 1) * static_cast<double>(y1 - y0 + 1) > kMaxBuckets) {
+        large_.push_back(i);
+        continue;
+      }
       for (long x = x0; x <= x1; ++x)
         for (long y = y0; y <= y1; ++y) buckets_[pack(x, y)].push_back(i);
     }
@@ -31,8 +37,16 @@ class LaneBuckets {
   /// Indices of the lanes whose bounding box may meet [x0, x1] x [y0, y1] (a
   /// superset: the caller tests exactly), sorted, each once.
   std::vector<std::size_t> query(double x0, double y0, double x1, double y1) const {
-    std::vector<std::size_t> out;
+    std::vector<std::size_t> out = large_;
     if (!(x0 <= x1 && y0 <= y1)) return out;
+    // A box over more buckets than there are filled ones: every lane, in order.
+    const double span =
+        (static_cast<double>(key(x1)) - key(x0) + 1) * (static_cast<double>(key(y1)) - key(y0) + 1);
+    if (span > 4.0 * static_cast<double>(buckets_.size()) + 1024) {
+      out.resize(lanes_);
+      for (std::size_t i = 0; i < lanes_; ++i) out[i] = i;
+      return out;
+    }
     for (long x = key(x0); x <= key(x1); ++x) {
       for (long y = key(y0); y <= key(y1); ++y) {
         const auto it = buckets_.find(pack(x, y));
@@ -45,12 +59,17 @@ class LaneBuckets {
   }
 
  private:
+  static constexpr double kMaxBuckets = 256;
+  /// Map coordinates are validated finite and far below 2^31 buckets of a metre.
   long key(double v) const { return static_cast<long>(std::floor(v / cell_)); }
-  static std::int64_t pack(long x, long y) {
-    return (static_cast<std::int64_t>(x) << 32) ^ static_cast<std::uint32_t>(y);
+  static std::uint64_t pack(long x, long y) {
+    return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(x)) << 32) |
+           static_cast<std::uint32_t>(y);
   }
   double cell_;
-  std::unordered_map<std::int64_t, std::vector<std::size_t>> buckets_;
+  std::size_t lanes_;
+  std::unordered_map<std::uint64_t, std::vector<std::size_t>> buckets_;
+  std::vector<std::size_t> large_;
 };
 
 }  // namespace laneplan::detail
