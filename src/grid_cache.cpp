@@ -20,10 +20,16 @@ GridCache::GridCache(const std::vector<PotentialMap>* maps,
       map_of_(crossings->size(), -1),
       field_once_(new std::once_flag[crossings->size()]),
       fields_(crossings->size()) {
+  // Both indexed by area (MapData::areas) once, so a query's lookups are O(1).
+  std::size_t areas = 0;
+  for (const PotentialMap& m : *maps) areas = std::max(areas, m.area + 1);
+  for (const IntersectionCrossings& c : *crossings) areas = std::max(areas, c.area + 1);
+  std::vector<int> map_of_area(areas, -1);
+  slot_of_area_.assign(areas, -1);
+  for (std::size_t m = 0; m < maps->size(); ++m) map_of_area[(*maps)[m].area] = static_cast<int>(m);
   for (std::size_t i = 0; i < crossings->size(); ++i) {
-    for (std::size_t m = 0; m < maps->size(); ++m) {
-      if ((*maps)[m].area == (*crossings)[i].area) map_of_[i] = static_cast<int>(m);
-    }
+    slot_of_area_[(*crossings)[i].area] = static_cast<int>(i);
+    map_of_[i] = map_of_area[(*crossings)[i].area];
   }
 }
 
@@ -32,9 +38,7 @@ const PotentialMap* GridCache::potential_map(std::size_t i) const {
 }
 
 int GridCache::crossings_of_area(std::size_t area) const {
-  for (std::size_t i = 0; i < crossings_->size(); ++i)
-    if ((*crossings_)[i].area == area) return static_cast<int>(i);
-  return -1;
+  return area < slot_of_area_.size() ? slot_of_area_[area] : -1;
 }
 
 const IntersectionFields& GridCache::fields(std::size_t i) const {

@@ -60,7 +60,8 @@ class GridCache {
   const StaticLayer* static_layer_;
   const RoadNetwork* network_;
   MapOptions options_;
-  std::vector<int> map_of_;
+  std::vector<int> map_of_;        ///< per crossings slot: index into maps, or -1
+  std::vector<int> slot_of_area_;  ///< per area: crossings slot, or -1
   std::unique_ptr<std::once_flag[]> field_once_;
   mutable std::vector<IntersectionFields> fields_;
   mutable std::once_flag fallback_once_;

@@ -6,12 +6,10 @@
 #include <stdexcept>
 #include <utility>
 
+#include "grid_walk.hpp"
+
 namespace laneplan::detail {
 namespace {
-
-/// Relative distance (in segment parameter) within which a grid walk treats the
-/// crossing of a cell edge pair as a corner crossing.
-constexpr double kCornerSlack = 1e-9;
 
 // The 8 neighbours: orthogonal first (diagonal == false), then diagonal. The order
 // is part of the result: it decides ties between equal-cost parents.
@@ -298,60 +296,13 @@ std::vector<std::int32_t> descend_field(const PotentialMap& map, const StepCosts
 
 namespace {
 
-/// Calls visit(cell index, length of ab inside that cell) for every cell the closed
-/// segment ab touches, in order (Amanatides & Woo); a corner crossing also visits
-/// both side cells with length 0. Returns false as soon as visit does, or when the
-/// segment leaves the grid.
+/// walk_segment on a potential map, with cell indices.
 template <typename Visit>
 bool walk_cells(const PotentialMap& map, Point2 a, Point2 b, Visit&& visit) {
-  const double res = map.resolution;
-  const double ax = (a.x - map.origin.x) / res, ay = (a.y - map.origin.y) / res;
-  const double bx = (b.x - map.origin.x) / res, by = (b.y - map.origin.y) / res;
-  if (!(ax >= 0 && ay >= 0 && bx >= 0 && by >= 0 && ax < map.width && bx < map.width &&
-        ay < map.height && by < map.height))
-    return false;
-  int c = static_cast<int>(ax), r = static_cast<int>(ay);
-  const int ce = static_cast<int>(bx), re = static_cast<int>(by);
-  const double dx = bx - ax, dy = by - ay;
-  const double total = std::hypot(dx, dy) * res;
-  const int sc = dx > 0 ? 1 : -1, sr = dy > 0 ? 1 : -1;
-  const double inf = std::numeric_limits<double>::infinity();
-  const double tdx = dx != 0 ? std::abs(1.0 / dx) : inf;
-  const double tdy = dy != 0 ? std::abs(1.0 / dy) : inf;
-  double tx = dx != 0 ? (dx > 0 ? (c + 1 - ax) : (ax - c)) * tdx : inf;
-  double ty = dy != 0 ? (dy > 0 ? (r + 1 - ay) : (ay - r)) * tdy : inf;
-  double t_prev = 0.0;
-  const int max_steps = std::abs(ce - c) + std::abs(re - r) + 2;
-  for (int step = 0; step <= max_steps; ++step) {
-    if (!map.in_bounds(c, r)) return false;
-    const std::int32_t i = static_cast<std::int32_t>(map.index(c, r));
-    if (c == ce && r == re) return visit(i, (1.0 - t_prev) * total);
-    const double t_next = std::min({tx, ty, 1.0});
-    if (!visit(i, (t_next - t_prev) * total)) return false;
-    t_prev = t_next;
-    // Within rounding of a cell corner counts as through it (both side cells are
-    // touched): a sub-segment of a segment, whose parameters round differently,
-    // must not pass on the other side of the corner.
-    const bool corner = std::abs(tx - ty) <= kCornerSlack * std::max(1.0, std::min(tx, ty));
-    if (!corner && tx < ty) {
-      c += sc;
-      tx += tdx;
-    } else if (!corner && ty < tx) {
-      r += sr;
-      ty += tdy;
-    } else {
-      const int nc = c + sc, nr = r + sr;
-      if (!map.in_bounds(nc, r) || !visit(static_cast<std::int32_t>(map.index(nc, r)), 0.0))
-        return false;
-      if (!map.in_bounds(c, nr) || !visit(static_cast<std::int32_t>(map.index(c, nr)), 0.0))
-        return false;
-      c = nc;
-      r = nr;
-      tx += tdx;
-      ty += tdy;
-    }
-  }
-  return true;  // rounding left the walk one cell short of b's cell: all seen were fine
+  return walk_segment(map.width, map.height, map.origin, map.resolution, a, b,
+                      [&](int c, int r, double len) {
+                        return visit(static_cast<std::int32_t>(map.index(c, r)), len);
+                      });
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <limits>
 
 #include <boost/graph/dijkstra_shortest_paths.hpp>
@@ -505,6 +506,11 @@ double centre_offset(const PotentialMap& pm, std::int32_t cell, Point2 p) {
   return dist(p, pm.cell_centre(cell % pm.width, cell / pm.width));
 }
 
+/// The static layer's check every smoothed grid piece must also pass.
+std::function<bool(Point2, Point2)> static_free(const Map& map) {
+  return [&map](Point2 a, Point2 b) { return map.segment_free(a, b); };
+}
+
 /// The exits (start) or entries (goal) of intersection `slot` as candidates, each
 /// with its grid cost read from the crossing's field at p's cell, plus the straight
 /// bits from p to its cell centre and from the crossing's cell centre to the
@@ -561,7 +567,7 @@ std::vector<Point2> access_polyline(const Map& map, Point2 p, int slot, const Ca
   // Cells from p's cell down to the crossing's.
   const std::vector<std::int32_t> cells =
       detail::descend_field(pm, detail::StepCosts(w), f.cost, detail::cell_of(pm, p));
-  auto free = [&map](Point2 a, Point2 b) { return map.segment_free(a, b); };
+  const auto free = static_free(map);
   const Lane& lane = map.lane(c.lane);
   const Point2 dir{std::cos(lane.heading), std::sin(lane.heading)};
   // Smoothed and blended from p towards the crossing; a goal's path is the
@@ -637,8 +643,8 @@ PlanResult Planner::plan(const Pose2& start, const Pose2& goal) const {
   std::vector<Piece> pieces;
   if (!route.found && direct < kInf) {
     const PotentialMap& pm = *map.impl().grids->potential_map(static_cast<std::size_t>(slot_s));
-    const std::vector<Point2> poly = detail::smooth_cells(
-        pm, direct_cells, ps, pg, w, [&map](Point2 a, Point2 b) { return map.segment_free(a, b); });
+    const std::vector<Point2> poly =
+        detail::smooth_cells(pm, direct_cells, ps, pg, w, static_free(map));
     append_polyline(poly, pieces);
     r.start_cut = poly;
     r.cost = direct;
@@ -672,8 +678,8 @@ PlanResult Planner::plan(const Pose2& start, const Pose2& goal) const {
     const detail::GridPath gp = detail::grid_path(fg, a, b, gopt);
     r.timing.search_us = us_since(t1);
     t2 = Clock::now();
-    const std::vector<Point2> poly = detail::smooth_cells(
-        fg, gp.cells, ps, pg, w, [&map](Point2 p, Point2 q) { return map.segment_free(p, q); });
+    const std::vector<Point2> poly =
+        detail::smooth_cells(fg, gp.cells, ps, pg, w, static_free(map));
     append_polyline(poly, pieces);
     r.plan_case = PlanCase::kFallback;
     r.cost = static_cast<double>(gp.cost) * detail::metres_per_unit(fg.resolution) +

@@ -5,6 +5,7 @@
 #include <limits>
 #include <sstream>
 
+#include "grid_walk.hpp"
 #include "laneplan/error.hpp"
 
 namespace laneplan::detail {
@@ -12,9 +13,6 @@ namespace laneplan::detail {
 namespace {
 
 constexpr double kMaxCells = 268435456.0;  // 2^28: 256 MB of cells at one byte
-/// Relative distance (in segment parameter) within which a grid walk treats the
-/// crossing of a cell edge pair as a corner crossing.
-constexpr double kCornerSlack = 1e-9;
 
 bool is_passable(AreaKind kind) { return kind != AreaKind::kObstacle; }
 
@@ -139,51 +137,11 @@ StaticCell StaticLayer::at(Point2 p) const {
 }
 
 bool StaticLayer::segment_free(Point2 a, Point2 b) const {
-  if (at(a) != kFree || at(b) != kFree) return false;
-  // Grid traversal (Amanatides & Woo): visits every cell the segment touches.
-  const double res = grid_.resolution;
-  const double ax = (a.x - grid_.origin.x) / res, ay = (a.y - grid_.origin.y) / res;
-  const double bx = (b.x - grid_.origin.x) / res, by = (b.y - grid_.origin.y) / res;
-  int c = static_cast<int>(ax), r = static_cast<int>(ay);
-  const int ce = static_cast<int>(bx), re = static_cast<int>(by);
-  const double dx = bx - ax, dy = by - ay;
-  const int sc = dx > 0 ? 1 : -1, sr = dy > 0 ? 1 : -1;
-  const double inf = std::numeric_limits<double>::infinity();
-  const double tdx = dx != 0 ? std::abs(1.0 / dx) : inf;
-  const double tdy = dy != 0 ? std::abs(1.0 / dy) : inf;
-  double tx = dx != 0 ? (dx > 0 ? (c + 1 - ax) : (ax - c)) * tdx : inf;
-  double ty = dy != 0 ? (dy > 0 ? (r + 1 - ay) : (ay - r)) * tdy : inf;
-  const int max_steps = std::abs(ce - c) + std::abs(re - r) + 2;
-  for (int step = 0; step <= max_steps; ++step) {
-    if (c < 0 || r < 0 || c >= grid_.width || r >= grid_.height) return false;
-    if (cells_[static_cast<std::size_t>(r) * grid_.width + c] != kFree) return false;
-    if (c == ce && r == re) return true;
-    // Within rounding of a cell corner counts as through it (both side cells are
-    // touched): a sub-segment of a segment, whose parameters round differently,
-    // must not pass on the other side of the corner.
-    const bool corner = std::abs(tx - ty) <= kCornerSlack * std::max(1.0, std::min(tx, ty));
-    if (!corner && tx < ty) {
-      c += sc;
-      tx += tdx;
-    } else if (!corner && ty < tx) {
-      r += sr;
-      ty += tdy;
-    } else {
-      // Exactly through a corner: both neighbours are touched.
-      const int nc = c + sc, nr = r + sr;
-      if (nc >= 0 && nc < grid_.width && r >= 0 && r < grid_.height &&
-          cells_[static_cast<std::size_t>(r) * grid_.width + nc] != kFree)
-        return false;
-      if (c >= 0 && c < grid_.width && nr >= 0 && nr < grid_.height &&
-          cells_[static_cast<std::size_t>(nr) * grid_.width + c] != kFree)
-        return false;
-      c = nc;
-      r = nr;
-      tx += tdx;
-      ty += tdy;
-    }
-  }
-  return true;
+  // Every cell the closed segment touches must be free (grid_walk.hpp).
+  return walk_segment(grid_.width, grid_.height, grid_.origin, grid_.resolution, a, b,
+                      [&](int c, int r, double) {
+                        return cells_[static_cast<std::size_t>(r) * grid_.width + c] == kFree;
+                      });
 }
 
 }  // namespace laneplan::detail
