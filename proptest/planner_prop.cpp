@@ -87,27 +87,72 @@ double seg_dist(const Lane& l, double x, double y) {
   return std::hypot(x - (l.start.x + t * dx), y - (l.start.y + t * dy));
 }
 
-/// An independent oracle for the optimal Case 1 length: the mapping rules from
-/// the public Map API and a plain O(V^2) Dijkstra over lanes (no Boost.Graph, no
-/// bound). Lane i is "entered" at its start and "left" at its end.
-double oracle_length(const Map& map, Point2 ps, Point2 pg) {
+/// Exact distance from p to lane l's segment, written here (not the map's query).
+double lane_dist(const Lane& l, Point2 p) { return seg_dist(l, p.x, p.y); }
+
+/// The lanes of the map sorted by distance to p, by brute force over all lanes.
+std::vector<std::pair<double, LaneIndex>> by_distance(const Map& map, Point2 p) {
+  std::vector<std::pair<double, LaneIndex>> out;
+  for (const Lane& l : map.lanes()) out.push_back({lane_dist(l, p), l.index});
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+/// The closest lanes (all within 1e-6 m of the minimum), or with k > 0 the k
+/// nearest (ties at the k-th kept), or with radius > 0 every lane within it.
+std::vector<LaneIndex> near_lanes(const Map& map, Point2 p, std::size_t k, double radius) {
+  const auto sorted = by_distance(map, p);
+  std::vector<LaneIndex> out;
+  if (sorted.empty()) return out;
+  const double limit = radius > 0 ? radius
+                       : k > 0    ? sorted[std::min(k, sorted.size()) - 1].first + 1e-6
+                                  : sorted.front().first + 1e-6;
+  for (const auto& [d, i] : sorted)
+    if (d <= limit) out.push_back(i);
+  return out;
+}
+
+/// Options of the oracle's mapping: the paper's rules for every lane of Psi, or a
+/// reverse lane only where p projects onto it; plus lanes within cut_radius.
+struct OracleRules {
+  bool projection_only = false;
+  double cut_radius = 0;
+};
+
+/// An independent oracle for the optimal Case 1 length: the mapping rules of
+/// Sec. III-B written here from the lane geometry (closest lanes by brute force,
+/// reverse lanes and successors from the public Map API) and a plain O(V^2)
+/// Dijkstra over lanes (no Boost.Graph, no bound). Lane i is "entered" at its start
+/// and "left" at its end.
+double oracle_length(const Map& map, Point2 ps, Point2 pg, OracleRules rules = {}) {
   const double inf = std::numeric_limits<double>::infinity();
   if (ps.x == pg.x && ps.y == pg.y) return 0;
   struct Hit {
     LaneIndex lane;
     double t, cut;
   };
-  // Psi as (lane, reverse_only): closest lanes and their reverse lanes; a
-  // reverse lane maps only where p projects onto it.
-  auto psi_from = [&](const std::vector<LaneDistance>& near) {
+  // Psi as (lane, reverse_only): the given lanes and their reverse lanes.
+  auto psi_from = [&](const std::vector<LaneIndex>& near) {
     std::vector<std::pair<LaneIndex, bool>> out;
-    for (const auto& d : near) {
-      out.push_back({d.lane, false});
-      for (LaneIndex r : map.reverse_lanes(d.lane)) out.push_back({r, true});
+    for (LaneIndex i : near) {
+      out.push_back({i, false});
+      for (LaneIndex r : map.reverse_lanes(i)) out.push_back({r, true});
     }
     std::sort(out.begin(), out.end());
     std::vector<std::pair<LaneIndex, bool>> uniq;
     for (const auto& e : out)
+      if (uniq.empty() || uniq.back().first != e.first) uniq.push_back(e);
+    return uniq;
+  };
+  auto psi_at = [&](Point2 p) {
+    auto psi = psi_from(near_lanes(map, p, 0, 0));
+    if (rules.cut_radius <= 0) return psi;
+    // Lanes within the radius join Psi as lanes of their own (not their reverse
+    // lanes); one that is also a reverse lane counts as one of its own.
+    for (LaneIndex i : near_lanes(map, p, 0, rules.cut_radius)) psi.push_back({i, false});
+    std::sort(psi.begin(), psi.end());
+    std::vector<std::pair<LaneIndex, bool>> uniq;
+    for (const auto& e : psi)
       if (uniq.empty() || uniq.back().first != e.first) uniq.push_back(e);
     return uniq;
   };
@@ -117,7 +162,7 @@ double oracle_length(const Map& map, Point2 ps, Point2 pg) {
       const Lane& l = map.lane(k);
       const double dx = l.end.x - l.start.x, dy = l.end.y - l.start.y;
       const double t = ((p.x - l.start.x) * dx + (p.y - l.start.y) * dy) / (dx * dx + dy * dy);
-      if (reverse_only && (t < 0 || t > 1)) continue;
+      if (rules.projection_only && reverse_only && (t < 0 || t > 1)) continue;
       auto add = [&](LaneIndex i, double ti) {
         const Lane& li = map.lane(i);
         if (!li.usable()) return;
@@ -141,10 +186,10 @@ double oracle_length(const Map& map, Point2 ps, Point2 pg) {
     }
     return out;
   };
-  auto S = hits(ps, true, psi_from(map.closest_lanes(ps)));
-  if (S.empty()) S = hits(ps, true, psi_from(map.nearest_lanes(ps, 4)));
-  auto G = hits(pg, false, psi_from(map.closest_lanes(pg)));
-  if (G.empty()) G = hits(pg, false, psi_from(map.nearest_lanes(pg, 4)));
+  auto S = hits(ps, true, psi_at(ps));
+  if (S.empty()) S = hits(ps, true, psi_from(near_lanes(map, ps, 4, 0)));
+  auto G = hits(pg, false, psi_at(pg));
+  if (G.empty()) G = hits(pg, false, psi_from(near_lanes(map, pg, 4, 0)));
   double best = inf;
   for (const Hit& s : S)
     for (const Hit& g : G)
@@ -177,13 +222,34 @@ double oracle_length(const Map& map, Point2 ps, Point2 pg) {
 }
 
 /// Every invariant of one query. Returns "" or the first violation.
-std::string check_query(const Map& map, const Pose2& s, const Pose2& g) {
-  std::ostringstream why;
+/// The planner's options and the oracle's rules of one mapping variant.
+struct Variant {
+  const char* name;
+  ReverseMapping reverse_mapping;
+  double cut_radius;
+};
+constexpr Variant kDefault{"paper_rules", ReverseMapping::kPaperRules, 0.0};
+constexpr Variant kVariants[] = {{"projection_only", ReverseMapping::kProjectionOnly, 0.0},
+                                 {"cut_radius 4", ReverseMapping::kPaperRules, 4.0},
+                                 {"cut_radius 8", ReverseMapping::kPaperRules, 8.0}};
+
+PlannerOptions options_of(const Variant& v, SearchMode mode = SearchMode::kMultiSource) {
   PlannerOptions o;
+  o.mode = mode;
   o.fallback = false;  // the oracle is the road network's
+  o.reverse_mapping = v.reverse_mapping;
+  o.cut_radius = v.cut_radius;
+  return o;
+}
+
+std::string check_variant(const Map& map, const Pose2& s, const Pose2& g, const Variant& variant) {
+  std::ostringstream why;
+  const PlannerOptions o = options_of(variant);
   const PlanResult r = Planner(std::shared_ptr<const Map>(&map, [](const Map*) {}), o).plan(s, g);
   const double straight = std::hypot(g.x - s.x, g.y - s.y);
-  const double oracle = oracle_length(map, {s.x, s.y}, {g.x, g.y});
+  const double oracle = oracle_length(
+      map, {s.x, s.y}, {g.x, g.y},
+      {variant.reverse_mapping == ReverseMapping::kProjectionOnly, variant.cut_radius});
   if (!r.ok()) {
     // Statuses are fine only when the oracle agrees there is no road path.
     if (std::isfinite(oracle) && r.status == PlanStatus::kNoPath) {
@@ -250,9 +316,7 @@ std::string check_query(const Map& map, const Pose2& s, const Pose2& g) {
   if (std::abs(poly - r.length) > 1e-6) return "reported length differs from the polyline";
   // The three search modes agree.
   for (SearchMode m : {SearchMode::kBranchAndBound, SearchMode::kBruteForce}) {
-    PlannerOptions om;
-    om.mode = m;
-    om.fallback = false;
+    const PlannerOptions om = options_of(variant, m);
     const PlanResult rm =
         Planner(std::shared_ptr<const Map>(&map, [](const Map*) {}), om).plan(s, g);
     if (!rm.ok() || std::abs(rm.length - r.length) > 1e-9) {
@@ -271,6 +335,13 @@ std::string check_query(const Map& map, const Pose2& s, const Pose2& g) {
   return "";
 }
 
+/// check_variant, its answer prefixed with the variant's name.
+std::string check_query(const Map& map, const Pose2& s, const Pose2& g,
+                        const Variant& variant = kDefault) {
+  const std::string why = check_variant(map, s, g, variant);
+  return why.empty() ? why : std::string("[") + variant.name + "] " + why;
+}
+
 /// All invariants on one garage; "" when they hold. *failed counts queries that
 /// ended in a status other than ok.
 std::string check_case(const Case& c, bool* skipped = nullptr, int* failed = nullptr) {
@@ -279,9 +350,12 @@ std::string check_case(const Case& c, bool* skipped = nullptr, int* failed = nul
     if (skipped) *skipped = true;
     return "";
   }
+  int q = 0;
   for (const auto& [s, g] : queries(*map, c.query_seed, kQueriesPerGarage)) {
     if (failed && !Planner(map).plan(s, g).ok()) ++*failed;
-    const std::string why = check_query(*map, s, g);
+    // Every query under the default rules, and under one other variant in turn.
+    std::string why = check_query(*map, s, g);
+    if (why.empty()) why = check_query(*map, s, g, kVariants[q++ % std::size(kVariants)]);
     if (!why.empty()) {
       std::ostringstream out;
       out << describe(c) << " start (" << s.x << ", " << s.y << ") goal (" << g.x << ", " << g.y

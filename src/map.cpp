@@ -117,6 +117,9 @@ std::vector<LaneDistance> Map::closest_lanes(Point2 p, double tie_tolerance) con
 std::vector<LaneDistance> Map::nearest_lanes(Point2 p, std::size_t k) const {
   return impl_->network->nearest(p, k);
 }
+std::vector<LaneDistance> Map::lanes_within(Point2 p, double radius) const {
+  return impl_->network->within(p, radius);
+}
 double Map::distance_to_network(Point2 p) const { return impl_->network->distance(p); }
 
 GridView Map::static_layer() const {

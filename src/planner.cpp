@@ -65,6 +65,10 @@ const char* to_string(PlanCase plan_case) {
   return "unknown";
 }
 
+const char* to_string(ReverseMapping mapping) {
+  return mapping == ReverseMapping::kPaperRules ? "paper_rules" : "projection_only";
+}
+
 const char* to_string(IntersectionMode mode) {
   return mode == IntersectionMode::kExact ? "exact" : "piecewise";
 }
@@ -76,6 +80,9 @@ void validate(const PlannerOptions& o) {
   if (!(o.tie_tolerance >= 0 && o.tie_tolerance <= 1))
     throw UsageError("planner option tie_tolerance = " + std::to_string(o.tie_tolerance) +
                      " is out of range [0, 1] m");
+  if (!(o.cut_radius >= 0 && o.cut_radius <= 100))
+    throw UsageError("planner option cut_radius = " + std::to_string(o.cut_radius) +
+                     " is out of range [0, 100] m");
   if (o.widen_lanes < 1 || o.widen_lanes > 1000)
     throw UsageError("planner option widen_lanes = " + std::to_string(o.widen_lanes) +
                      " is out of range [1, 1000]");
@@ -128,36 +135,42 @@ struct PsiLane {
   bool reverse_only;  ///< only a reverse lane of the closest ones
 };
 
-/// Psi: the closest lanes (all tied ones) and their reverse lanes, sorted.
-std::vector<PsiLane> psi_of(const Map& map, const std::vector<LaneDistance>& near) {
-  std::vector<PsiLane> psi;
-  for (const LaneDistance& d : near) {
-    psi.push_back({d.lane, false});
-    for (LaneIndex r : map.reverse_lanes(d.lane)) psi.push_back({r, true});
-  }
-  // A lane that is both closest and reverse counts as closest.
+/// Sorts Psi by lane and keeps one entry per lane; a lane that is both closest
+/// and reverse counts as closest.
+void unique_psi(std::vector<PsiLane>& psi) {
   std::sort(psi.begin(), psi.end(), [](const PsiLane& a, const PsiLane& b) {
     return a.lane != b.lane ? a.lane < b.lane : a.reverse_only < b.reverse_only;
   });
   psi.erase(std::unique(psi.begin(), psi.end(),
                         [](const PsiLane& a, const PsiLane& b) { return a.lane == b.lane; }),
             psi.end());
+}
+
+/// Psi: the given lanes (the closest ones, all tied) and their reverse lanes.
+std::vector<PsiLane> psi_of(const Map& map, const std::vector<LaneDistance>& near) {
+  std::vector<PsiLane> psi;
+  for (const LaneDistance& d : near) {
+    psi.push_back({d.lane, false});
+    for (LaneIndex r : map.reverse_lanes(d.lane)) psi.push_back({r, true});
+  }
+  unique_psi(psi);
   return psi;
 }
 
-/// The mapping rules of Sec. III-B 1) and 2), with the goal's "before the start"
-/// rule taken as the predecessors' end nodes (DESIGN.md §3). A reverse lane is in
-/// Psi so that the robot may cross the road to it: it gives a candidate only where
-/// p projects onto it (t in [0, 1]). Otherwise the rules would send the cut along
-/// the road to the node of a neighbouring piece, a long diagonal off the network.
-void add_candidates(const Map& map, Point2 p, const PsiLane& k_in, End end,
+/// The mapping rules of Sec. III-B 1) and 2) for lane k of Psi, with the goal's
+/// "before the start" rule taken as the predecessors' end nodes (docs/design.md).
+/// Under ReverseMapping::kProjectionOnly a reverse lane gives a candidate only
+/// where p projects onto it. Every cut is obstacle-checked; its length is part of
+/// the cost, so a long cut is taken only when it shortens the whole path.
+void add_candidates(const Map& map, const PlannerOptions& o, Point2 p, const PsiLane& k_in, End end,
                     std::vector<Candidate>& out) {
   const LaneIndex k = k_in.lane;
   const Lane& lane = map.lane(k);
   const double dx = lane.end.x - lane.start.x, dy = lane.end.y - lane.start.y;
   const double len2 = dx * dx + dy * dy;
   const double t = len2 > 0 ? ((p.x - lane.start.x) * dx + (p.y - lane.start.y) * dy) / len2 : 0;
-  if (k_in.reverse_only && (t < 0 || t > 1)) return;
+  if (k_in.reverse_only && o.reverse_mapping == ReverseMapping::kProjectionOnly && (t < 0 || t > 1))
+    return;
   auto add = [&](LaneIndex i, double ti) {
     const Lane& l = map.lane(i);
     if (!l.usable()) return;
@@ -189,15 +202,25 @@ void add_candidates(const Map& map, Point2 p, const PsiLane& k_in, End end,
   }
 }
 
+/// Psi of p: the closest lanes, their reverse lanes and, with cut_radius, every
+/// lane within it.
+std::vector<PsiLane> psi_at(const Map& map, const PlannerOptions& o, Point2 p) {
+  std::vector<PsiLane> psi = psi_of(map, map.closest_lanes(p, o.tie_tolerance));
+  if (o.cut_radius > 0) {
+    for (const LaneDistance& d : map.lanes_within(p, o.cut_radius)) psi.push_back({d.lane, false});
+    unique_psi(psi);
+  }
+  return psi;
+}
+
 std::vector<Candidate> map_point(const Map& map, const PlannerOptions& o, Point2 p, End end) {
   std::vector<Candidate> out;
-  for (const PsiLane& k : psi_of(map, map.closest_lanes(p, o.tie_tolerance)))
-    add_candidates(map, p, k, end, out);
+  for (const PsiLane& k : psi_at(map, o, p)) add_candidates(map, o, p, k, end, out);
   if (out.empty()) {
-    // Every cut from the closest lanes crosses an obstacle: widen Psi.
+    // Every cut from Psi crosses an obstacle: widen to the nearest lanes.
     for (const PsiLane& k :
          psi_of(map, map.nearest_lanes(p, static_cast<std::size_t>(o.widen_lanes))))
-      add_candidates(map, p, k, end, out);
+      add_candidates(map, o, p, k, end, out);
   }
   std::sort(out.begin(), out.end(), [](const Candidate& a, const Candidate& b) {
     return a.lane != b.lane ? a.lane < b.lane : (a.t != b.t ? a.t < b.t : a.cost < b.cost);

@@ -287,6 +287,16 @@ std::vector<LaneDistance> RoadNetwork::nearest(Point2 p, std::size_t k) const {
   return out;
 }
 
+std::vector<LaneDistance> RoadNetwork::within(Point2 p, double radius) const {
+  std::vector<LaneDistance> out;
+  if (tree_->empty() || !(radius >= 0)) return out;
+  for (LaneIndex j : candidates(p, radius)) {  // sorted by index
+    const LaneDistance d = distance_to(j, p);
+    if (d.distance <= radius) out.push_back(d);
+  }
+  return out;
+}
+
 double RoadNetwork::distance(Point2 p) const {
   if (tree_->empty()) return std::numeric_limits<double>::infinity();
   // Bounding candidates by the tree's answer keeps this exact under rounding.

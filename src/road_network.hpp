@@ -54,6 +54,7 @@ class RoadNetwork {
 
   std::vector<LaneDistance> closest(Point2 p, double tie_tolerance) const;
   std::vector<LaneDistance> nearest(Point2 p, std::size_t k) const;
+  std::vector<LaneDistance> within(Point2 p, double radius) const;
   double distance(Point2 p) const;
   /// Exact distance and foot of p on lane i.
   LaneDistance distance_to(LaneIndex i, Point2 p) const;

@@ -1,10 +1,12 @@
 // Case 1 planning on hand-drawn maps: the mapping rules of Sec. III-B, the
 // exact searches, and the failures that are statuses.
+#include <algorithm>
 #include <cmath>
 
 #include <gtest/gtest.h>
 
 #include "laneplan/error.hpp"
+#include "laneplan/io.hpp"
 #include "laneplan/metrics.hpp"
 #include "laneplan/planner.hpp"
 #include "test_maps.hpp"
@@ -316,19 +318,142 @@ TEST(Planner, CutThroughObstacleIsNotACandidate) {
 //          s (2,0.5)
 //  With the paper's rules N:0 (g past its end) would give the cut (10,0) -> g,
 //  3.35 m diagonally across the passage.
-TEST(Planner, ReverseLanesMapOnlyWherePointProjects) {
+// Two opposite two-piece lanes: N eastbound at y = 0, S westbound at y = 3. The
+// goal (13, 1.5) is tied between N:1 and S:0; S:0's reverse lanes are N:0 and N:1,
+// and the goal lies past the end of N:0.
+std::shared_ptr<const Map> opposite_lanes_map() {
   MapData d;
   d.areas.push_back(area(AreaKind::kPassage, "P", rect(-1, -1.5, 21, 4.5)));
   d.lanes.push_back(lane("N", {{0, 0}, {10, 0}, {20, 0}}));
   d.lanes.push_back(lane("S", {{20, 3}, {10, 3}, {0, 3}}));
-  auto map = build(finish(d));
-  const LaneIndex s0 = find_lane(*map, "S:0");
-  ASSERT_EQ(map->reverse_lanes(s0).size(), 2u);
+  return build(finish(d));
+}
+
+TEST(Planner, ReverseLanesMapByEveryRule) {
+  auto map = opposite_lanes_map();
+  ASSERT_EQ(map->reverse_lanes(find_lane(*map, "S:0")).size(), 2u);
+  // The paper's rules: past the end of N:0 the goal maps to N:0's end (10, 0), a
+  // diagonal cut that is shorter than driving on to the foot on N:1.
   const PlanResult r = plan(map, {2, 0.5, 0}, {13, 1.5, 0});
+  ASSERT_TRUE(r.ok()) << r.message;
+  EXPECT_NEAR(r.length, 0.5 + 8 + std::hypot(3, 1.5), 1e-9);
+  EXPECT_DOUBLE_EQ(r.goal_cut[0].x, 10);
+  EXPECT_DOUBLE_EQ(r.goal_cut[0].y, 0);
+}
+
+TEST(Planner, ProjectionOnlyReverseMappingKeepsCutsOnTheFoot) {
+  auto map = opposite_lanes_map();
+  PlannerOptions o;
+  o.reverse_mapping = ReverseMapping::kProjectionOnly;
+  const PlanResult r = Planner(map, o).plan({2, 0.5, 0}, {13, 1.5, 0});
   ASSERT_TRUE(r.ok()) << r.message;
   EXPECT_NEAR(r.length, 0.5 + 8 + 3 + 1.5, 1e-9);
   EXPECT_DOUBLE_EQ(r.goal_cut[0].x, 13);
   EXPECT_DOUBLE_EQ(r.goal_cut[0].y, 0);
+}
+
+// A start just before the start of the opposite lane: the paper's rule maps it to
+// that lane's start. Without it the only way out is the wrong direction, round
+// the loop.
+TEST(Planner, StartBeforeTheOppositeLaneMapsToItsStart) {
+  MapData d;
+  d.areas.push_back(area(AreaKind::kPassage, "P", rect(-5, -11, 21, 5)));
+  // W westbound at y = 3 (x 20 -> 0), on round a loop D whose last piece D:4 runs
+  // east at y = 0 from x = 5: it starts east of the start point.
+  d.lanes.push_back(lane("W", {{20, 3}, {0, 3}}));
+  d.lanes.push_back(lane("D", {{0, 3}, {-4, 3}, {-4, -10}, {5, -10}, {5, 0}, {20, 0}}));
+  auto map = build(finish(d));
+  const LaneIndex w = find_lane(*map, "W:0"), e = find_lane(*map, "D:4");
+  ASSERT_EQ(map->reverse_lanes(w), std::vector<LaneIndex>{e});
+  // Start (2, 4): closest is W (foot (2, 3)); it lies before the start of W's
+  // reverse lane D:4. Goal 0.5 m south of D:4 at x = 10.
+  const Pose2 s{2, 4, 0}, g{10, -0.5, 0};
+  const PlanResult r = plan_no_fallback(map, s, g);
+  ASSERT_TRUE(r.ok()) << r.message;
+  EXPECT_NEAR(r.length, 5 + 5 + 0.5, 1e-9);  // cut to (5, 0), 5 m east, goal cut
+  PlannerOptions o;
+  o.fallback = false;
+  o.reverse_mapping = ReverseMapping::kProjectionOnly;
+  const PlanResult old = Planner(map, o).plan(s, g);
+  ASSERT_TRUE(old.ok()) << old.message;
+  EXPECT_NEAR(old.length, 1 + 2 + 36 + 5 + 0.5, 1e-9);  // round the loop
+}
+
+// A westbound lane A at y = 0 and a northbound lane B at x = 12 that starts at
+// y = 1, not connected: from (10, 0.5) only B leads to the goal, and B is not in
+// Psi (not closest, not a reverse lane of A). cut_radius brings it in.
+TEST(Planner, CutRadiusAddsEveryLaneWithinIt) {
+  MapData d;
+  d.areas.push_back(area(AreaKind::kPassage, "P", rect(-1, -1, 21, 21)));
+  d.lanes.push_back(lane("A", {{20, 0}, {0, 0}}));
+  d.lanes.push_back(lane("B", {{12, 1}, {12, 20}}));
+  auto map = build(finish(d));
+  const Pose2 s{10, 0.5, 0}, g{12, 15, 0};
+  PlannerOptions o;
+  o.fallback = false;
+  EXPECT_EQ(Planner(map, o).plan(s, g).status, PlanStatus::kNoPath);
+  o.cut_radius = 2.0;  // B is 2.06 m away
+  EXPECT_EQ(Planner(map, o).plan(s, g).status, PlanStatus::kNoPath);
+  for (SearchMode m :
+       {SearchMode::kMultiSource, SearchMode::kBranchAndBound, SearchMode::kBruteForce}) {
+    o.cut_radius = 4.0;
+    o.mode = m;
+    const PlanResult r = Planner(map, o).plan(s, g);
+    ASSERT_TRUE(r.ok()) << r.message;
+    // The start lies before B's start: the cut goes to (12, 1).
+    EXPECT_NEAR(r.length, std::hypot(2, 0.5) + 14, 1e-9);
+    EXPECT_DOUBLE_EQ(r.start_cut.back().x, 12);
+    EXPECT_DOUBLE_EQ(r.start_cut.back().y, 1);
+  }
+  o.cut_radius = -1;
+  EXPECT_THROW(Planner(map, o), UsageError);
+  o.cut_radius = 101;
+  EXPECT_THROW(Planner(map, o), UsageError);
+}
+
+TEST(Map, LanesWithinAreSortedAndExact) {
+  auto map = build(test::loop_map());
+  const Point2 p{10, 5};
+  for (double radius : {0.0, 1.0, 4.0, 8.0, 100.0}) {
+    const auto got = map->lanes_within(p, radius);
+    std::vector<LaneIndex> want;
+    for (const Lane& l : map->lanes()) {
+      const double dx = l.end.x - l.start.x, dy = l.end.y - l.start.y;
+      const double t = std::clamp(
+          ((p.x - l.start.x) * dx + (p.y - l.start.y) * dy) / (dx * dx + dy * dy), 0.0, 1.0);
+      if (std::hypot(p.x - l.start.x - t * dx, p.y - l.start.y - t * dy) <= radius)
+        want.push_back(l.index);
+    }
+    std::vector<LaneIndex> idx;
+    for (const LaneDistance& d : got) idx.push_back(d.lane);
+    EXPECT_EQ(idx, want) << radius;
+  }
+}
+
+// Starts in parking bays of the demo garage that the projection-only rule sent
+// round a block (the three worst-looking trips): the paper's rules give
+// the short trip, and no mode of the search disagrees.
+TEST(Planner, DemoGarageStartsNextToTheOppositeLaneTakeTheShortTrip) {
+  auto map =
+      Map::build(io::load_map(std::string(LANEPLAN_SOURCE_DIR) + "/data/garage/garage.yaml"));
+  struct Trip {
+    Pose2 s, g;
+    double paper, projection;  // metres, as measured by hand from the rules
+  };
+  const Trip trips[] = {{{8.682, 125.345, 0}, {32.204, 121.194, 0}, 30.40, 144.06},
+                        {{47.770, 2.406, 0}, {55.579, 24.777, 0}, 30.01, 140.68},
+                        {{23.299, 23.509, 0}, {4.520, 3.907, 0}, 40.70, 129.81}};
+  for (const Trip& t : trips) {
+    for (SearchMode m : {SearchMode::kMultiSource, SearchMode::kBruteForce}) {
+      const PlanResult r = plan(map, t.s, t.g, m);
+      ASSERT_TRUE(r.ok()) << r.message;
+      EXPECT_EQ(r.plan_case, PlanCase::kCase1);
+      EXPECT_NEAR(r.length, t.paper, 0.01) << t.s.x << ", " << t.s.y;
+    }
+    PlannerOptions o;
+    o.reverse_mapping = ReverseMapping::kProjectionOnly;
+    EXPECT_NEAR(Planner(map, o).plan(t.s, t.g).length, t.projection, 0.01);
+  }
 }
 
 TEST(Planner, SearchModesAgree) {

@@ -129,6 +129,9 @@ class Map {
   std::vector<LaneDistance> closest_lanes(Point2 p, double tie_tolerance = 1e-6) const;
   /// The k nearest lanes to p (ties at the k-th kept), sorted by distance then index.
   std::vector<LaneDistance> nearest_lanes(Point2 p, std::size_t k) const;
+  /// Every lane whose segment comes within radius of p (all lanes, usable or not),
+  /// sorted by lane index.
+  std::vector<LaneDistance> lanes_within(Point2 p, double radius) const;
   /// Distance from p to the nearest lane; +inf when there is none.
   double distance_to_network(Point2 p) const;
 

@@ -27,6 +27,16 @@ enum class IntersectionMode {
                ///< then the grid paths to them (for comparison; never cheaper)
 };
 
+/// Which lanes of Psi (the closest lanes and their reverse lanes) map a start or
+/// goal by all three rules of Sec. III-B (foot; the lane's start (end) if before
+/// (past) it; the successors' starts (predecessors' ends) past (before) it).
+enum class ReverseMapping {
+  kPaperRules,      ///< every lane of Psi, reverse lanes included (default)
+  kProjectionOnly,  ///< a reverse lane maps only where the point projects onto it:
+                    ///< shorter cuts, but a start just before the opposite lane
+                    ///< may be left with only the wrong way out (detours)
+};
+
 struct PlannerOptions {
   /// Search mode. DEFAULT: kMultiSource
   SearchMode mode = SearchMode::kMultiSource;
@@ -38,6 +48,13 @@ struct PlannerOptions {
   /// When no cut from the closest lanes is obstacle-free, try this many nearest
   /// lanes (and their reverse lanes). Range: [1, 1000]. DEFAULT: 4
   int widen_lanes = 4;
+  /// How the reverse lanes of Psi map a point. DEFAULT: kPaperRules
+  ReverseMapping reverse_mapping = ReverseMapping::kPaperRules;
+  /// Beyond the paper: a start or goal in a passage or parking area also maps,
+  /// by the same three rules, onto every lane within this distance (of its
+  /// segment) whose straight cut is obstacle-free. 0 turns it off.
+  /// Unit: metres. Range: [0, 100]. DEFAULT: 0
+  double cut_radius = 0.0;
   /// Start or goal inside an intersection. DEFAULT: kExact
   IntersectionMode intersection_mode = IntersectionMode::kExact;
   /// When the road network gives no path (disconnected, closed lanes, a point
@@ -71,6 +88,9 @@ enum class PlanCase {
   kSameIntersection,
   kFallback,  ///< planned on the whole-map grid, not the road network
 };
+
+/// "paper_rules", "projection_only".
+const char* to_string(ReverseMapping mapping);
 
 /// "exact", "piecewise".
 const char* to_string(IntersectionMode mode);

@@ -2,7 +2,8 @@
 //
 //   laneplan plan MAP.yaml --start X,Y[,THETA] --goal X,Y[,THETA]
 //                [--format json|geojson|csv] [-o FILE] [--svg FILE] [--repeat N]
-//                [--intersection-mode exact|piecewise] [--no-fallback]
+//                [--intersection-mode exact|piecewise] [--reverse-mapping paper|projection]
+//                [--cut-radius R] [--no-fallback]
 //   laneplan validate MAP.yaml
 //   laneplan info MAP.yaml [--json]
 //   laneplan render MAP.yaml --layer static|semantic|combined --intersection ID
@@ -156,6 +157,8 @@ struct PlanArgs {
   std::string svg;
   int repeat = 1;
   std::string intersection_mode = "exact";
+  std::string reverse_mapping = "paper";
+  double cut_radius = 0.0;
   bool no_fallback = false;
 };
 
@@ -187,6 +190,10 @@ int run_plan(const PlanArgs& args) {
   options.intersection_mode = args.intersection_mode == "piecewise"
                                   ? laneplan::IntersectionMode::kPiecewise
                                   : laneplan::IntersectionMode::kExact;
+  options.reverse_mapping = args.reverse_mapping == "projection"
+                                ? laneplan::ReverseMapping::kProjectionOnly
+                                : laneplan::ReverseMapping::kPaperRules;
+  options.cut_radius = args.cut_radius;
   options.fallback = !args.no_fallback;
   const laneplan::Planner planner(loaded.map, options);
 
@@ -388,6 +395,16 @@ int run(int argc, char** argv) {
                    "exact (default): minimal total over every exit/entry pair; piecewise: the "
                    "paper's Alg. 3, exit and entry by graph length alone")
       ->check(CLI::IsMember({"exact", "piecewise"}));
+  plan_cmd
+      ->add_option("--reverse-mapping", plan.reverse_mapping,
+                   "paper (default): the three mapping rules on every lane of Psi; projection: "
+                   "a reverse lane maps only where the point projects onto it")
+      ->check(CLI::IsMember({"paper", "projection"}));
+  plan_cmd
+      ->add_option("--cut-radius", plan.cut_radius,
+                   "Also map start and goal onto every lane within R metres whose cut is "
+                   "obstacle-free (default 0: off)")
+      ->check(CLI::Range(0.0, 100.0));
   plan_cmd->add_flag("--no-fallback", plan.no_fallback,
                      "Fail instead of planning on the whole-map grid when the road network "
                      "gives no path");
