@@ -38,3 +38,9 @@ if(GTest_FOUND)
   add_test(NAME baselines_test COMMAND baselines_test)
   set_tests_properties(baselines_test PROPERTIES TIMEOUT 120)
 endif()
+
+# Case 1 detours: plan length over the free-space shortest path, per mapping rule.
+add_executable(detour detour.cpp)
+target_link_libraries(detour PRIVATE laneplan_baselines CLI11::CLI11)
+target_compile_options(detour PRIVATE -Wall -Wextra)
+target_compile_definitions(detour PRIVATE LANEPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
