@@ -84,12 +84,12 @@ const Pose2 kGarageGoal{66.0, 100.0, -M_PI / 2};
 // --- an independent oracle: Bellman-Ford on the static layer ------------------------------
 
 /// Distances from cell s by repeated relaxation of every move until nothing changes,
-/// with the move rules written out again (kFree only, no corner cutting).
+/// with the move rules written out again (StaticCell::kFree only, no corner cutting).
 std::vector<double> bellman_ford(const GridView& g, int s) {
   const int n = g.width * g.height;
   std::vector<double> d(n, std::numeric_limits<double>::infinity());
   d[s] = 0.0;
-  auto free_at = [&](int c, int r) { return g.in_bounds(c, r) && g.at(c, r) == kFree; };
+  auto free_at = [&](int c, int r) { return g.in_bounds(c, r) && g.at(c, r) == StaticCell::kFree; };
   bool changed = true;
   while (changed) {
     changed = false;
@@ -124,9 +124,10 @@ double path_length(const Path& p) {
 
 void expect_points_free(const Map& map, const Path& path, const std::string& who) {
   std::size_t bad = 0;
-  for (const PathPoint& p : path) bad += map.static_cell(Point2{p.x, p.y}) != kFree ? 1 : 0;
+  for (const PathPoint& p : path)
+    bad += map.static_cell(Point2{p.x, p.y}) != StaticCell::kFree ? 1 : 0;
   EXPECT_EQ(bad, 0u) << who << ": " << bad << " of " << path.size()
-                     << " points on a cell that is not kFree";
+                     << " points on a cell that is not StaticCell::kFree";
 }
 
 void expect_spacing(const Path& path, const Pose2& start, const Pose2& goal,

@@ -4,9 +4,9 @@
 //   detour [--map MAP.yaml] [--starts N] [--goals M] [--seed S] [--out DIR]
 //
 // Queries: N random starts x M random goals (sample_free_points: passages and parking
-// areas, kFree static-layer cells), every pair with start != goal, so N x M queries
+// areas, StaticCell::kFree static-layer cells), every pair with start != goal, so N x M queries
 // (10^4 by default). The reference is the free-space shortest path: one full grid
-// Dijkstra a start on the static layer (8-connected, kFree cells, no corner cutting:
+// Dijkstra a start on the static layer (8-connected, StaticCell::kFree cells, no corner cutting:
 // the "dijkstra" baseline's grid), read at every goal, plus the straight bits from the
 // points to their cell centres. A grid path is at most ~8 % longer than the true
 // free-space path, so a ratio slightly below 1 is possible.
@@ -91,8 +91,9 @@ std::vector<Query> make_queries(const laneplan::Map& map, const Args& a) {
       if (s.x == g.x && s.y == g.y) continue;
       const std::int64_t cg = grid.cell_of(g);
       const Point2 gc = grid.centre(cg);
-      Query q{s, g, std::hypot(s.x - cc.x, s.y - cc.y) + grid.cost(cg) +
-                        std::hypot(g.x - gc.x, g.y - gc.y)};
+      Query q{
+          s, g,
+          std::hypot(s.x - cc.x, s.y - cc.y) + grid.cost(cg) + std::hypot(g.x - gc.x, g.y - gc.y)};
       if (cs == cg) q.reference = std::hypot(s.x - g.x, s.y - g.y);
       out.push_back(q);
     }
@@ -223,8 +224,8 @@ std::string worst_svg(const laneplan::Map& map, const Summary& s,
     std::string d;
     for (const laneplan::PathPoint& p : o.result.path) d += (d.empty() ? "M" : " L") + pt(p.x, p.y);
     g += "<path stroke=\"" + std::string(colours[k % 5]) + "\" d=\"" + d + "\"><title>#" +
-         std::to_string(k + 1) + ": ratio " + num(o.ratio, 2) + ", " + num(o.length, 1) +
-         " m vs " + num(q.reference, 1) + " m</title></path>\n";
+         std::to_string(k + 1) + ": ratio " + num(o.ratio, 2) + ", " + num(o.length, 1) + " m vs " +
+         num(q.reference, 1) + " m</title></path>\n";
     const std::string c = colours[k % 5];
     g += "<circle cx=\"" + num(fx(q.s.x), 2) + "\" cy=\"" + num(fy(q.s.y), 2) +
          "\" r=\"0.8\" fill=\"" + c + "\"/>\n";
@@ -247,11 +248,12 @@ void write_file(const std::string& path, const std::string& text) {
 int run(const Args& a) {
   const auto map = laneplan::Map::build(laneplan::io::load_map(a.map));
   const std::vector<Query> queries = make_queries(*map, a);
-  std::cout << "detour: " << a.map << ", " << queries.size() << " Case 1 queries ("
-            << a.starts << " starts x " << a.goals << " goals, seed " << a.seed << ")\n";
+  std::cout << "detour: " << a.map << ", " << queries.size() << " Case 1 queries (" << a.starts
+            << " starts x " << a.goals << " goals, seed " << a.seed << ")\n";
   std::vector<Summary> sums;
   const auto vs = variants();
-  for (std::size_t k = 0; k < vs.size(); ++k) sums.push_back(run_variant(map, vs[k], queries, k == 0));
+  for (std::size_t k = 0; k < vs.size(); ++k)
+    sums.push_back(run_variant(map, vs[k], queries, k == 0));
   const std::string md = table(sums, queries.size());
   std::cout << "\nratio = plan length / free-space shortest path (grid Dijkstra, "
             << map->static_layer().resolution << " m cells)\n\n"

@@ -84,14 +84,14 @@ bool flood_connected(const Map& map, Point2 a, Point2 b) {
   auto cell = [&](Point2 p, int& c, int& r) {
     c = static_cast<int>(std::floor((p.x - g.origin.x) / g.resolution));
     r = static_cast<int>(std::floor((p.y - g.origin.y) / g.resolution));
-    return g.in_bounds(c, r) && g.at(c, r) == kFree;
+    return g.in_bounds(c, r) && g.at(c, r) == StaticCell::kFree;
   };
   int ac, ar, bc, br;
   if (!cell(a, ac, ar) || !cell(b, bc, br)) return false;
   std::vector<char> seen(static_cast<std::size_t>(g.width) * g.height, 0);
   std::vector<std::pair<int, int>> stack{{ac, ar}};
   seen[static_cast<std::size_t>(ar) * g.width + ac] = 1;
-  auto free = [&](int c, int r) { return g.in_bounds(c, r) && g.at(c, r) == kFree; };
+  auto free = [&](int c, int r) { return g.in_bounds(c, r) && g.at(c, r) == StaticCell::kFree; };
   while (!stack.empty()) {
     const auto [c, r] = stack.back();
     stack.pop_back();
@@ -141,7 +141,7 @@ std::vector<Point2> endpoints(const Map& map, std::uint64_t seed, int n) {
     } else {
       for (int tries = 0; tries < 100000; ++tries) {
         const Point2 p{ux(rng), uy(rng)};
-        if (map.static_cell(p) == kFree) {
+        if (map.static_cell(p) == StaticCell::kFree) {
           out.push_back(p);
           break;
         }
@@ -183,7 +183,7 @@ std::string check_query(const std::shared_ptr<const Map>& map_ptr, Point2 s, Poi
   int phase = 0;  // 0 start access, 1 lanes, 2 goal access
   for (std::size_t i = 0; i < r.path.size(); ++i) {
     const PathPoint& p = r.path[i];
-    if (map.static_cell({p.x, p.y}) != kFree) {
+    if (map.static_cell({p.x, p.y}) != StaticCell::kFree) {
       why << "point " << i << " (" << p.x << ", " << p.y << ") is not on a free cell";
       return why.str();
     }

@@ -274,7 +274,7 @@ std::string check_variant(const Map& map, const Pose2& s, const Pose2& g, const 
   double poly = 0;
   for (std::size_t i = 0; i < r.path.size(); ++i) {
     const PathPoint& p = r.path[i];
-    if (map.static_cell({p.x, p.y}) != kFree) {
+    if (map.static_cell({p.x, p.y}) != StaticCell::kFree) {
       why << "point " << i << " (" << p.x << ", " << p.y << ") in an inflated obstacle";
       return why.str();
     }
@@ -442,12 +442,12 @@ RC_GTEST_PROP(PlannerProperty, AnyPointGivesAPathOrAStatus, ()) {
     if (r.ok()) {
       ++ok;
       RC_ASSERT(!r.path.empty());
-      RC_ASSERT(map->static_cell({s.x, s.y}) == kFree);
-      RC_ASSERT(map->static_cell({g.x, g.y}) == kFree);
+      RC_ASSERT(map->static_cell({s.x, s.y}) == StaticCell::kFree);
+      RC_ASSERT(map->static_cell({g.x, g.y}) == StaticCell::kFree);
     } else {
       RC_ASSERT(r.path.empty());
       RC_ASSERT(!r.message.empty());
-      const bool start_bad = map->static_cell({s.x, s.y}) != kFree;
+      const bool start_bad = map->static_cell({s.x, s.y}) != StaticCell::kFree;
       if (r.status == PlanStatus::kStartInObstacle || r.status == PlanStatus::kStartOutsideMap)
         RC_ASSERT(start_bad);
     }

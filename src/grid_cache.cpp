@@ -83,8 +83,7 @@ PotentialMap build_fallback_grid(const StaticLayer& static_layer, const RoadNetw
   m.height = g.height;
   m.resolution = g.resolution;
   m.origin = g.origin;
-  const std::vector<std::uint8_t>& cells = static_layer.cells();
-  m.combined.assign(cells.size(), kLethal);
+  m.combined.assign(static_layer.cells().size(), kLethal);
   const double sigma = options.potential_sigma;
   for (int br = 0; br < g.height; br += kFallbackBlock) {
     for (int bc = 0; bc < g.width; bc += kFallbackBlock) {
@@ -93,7 +92,8 @@ PotentialMap build_fallback_grid(const StaticLayer& static_layer, const RoadNetw
       bool any_free = false;
       for (int r = br; r < r1 && !any_free; ++r)
         for (int c = bc; c < c1 && !any_free; ++c)
-          any_free = cells[static_cast<std::size_t>(r) * g.width + c] == kFree;
+          any_free =
+              static_layer.cell(static_cast<std::size_t>(r) * g.width + c) == StaticCell::kFree;
       if (!any_free) continue;  // only lethal cells: no distance query
       const Point2 centre{g.origin.x + 0.5 * (bc + c1) * g.resolution,
                           g.origin.y + 0.5 * (br + r1) * g.resolution};
@@ -103,7 +103,7 @@ PotentialMap build_fallback_grid(const StaticLayer& static_layer, const RoadNetw
       for (int r = br; r < r1; ++r) {
         for (int c = bc; c < c1; ++c) {
           const std::size_t i = static_cast<std::size_t>(r) * g.width + c;
-          if (cells[i] == kFree) m.combined[i] = p;
+          if (static_layer.cell(i) == StaticCell::kFree) m.combined[i] = p;
         }
       }
     }

@@ -70,7 +70,7 @@ class GridCache {
 };
 
 /// The whole-map grid of the fallback: the geometry of the static layer, combined =
-/// kLethal where the static layer is not kFree, else Eq. (4) of the distance to the
+/// kLethal where the static layer is not StaticCell::kFree, else Eq. (4) of the distance to the
 /// nearest lane (every lane, usable or not: the potential describes the road, not
 /// its state), sampled once per block of kFallbackBlock x kFallbackBlock cells at
 /// the block centre (sigma is metres, the cells centimetres: a block of 0.4 m moves

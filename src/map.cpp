@@ -9,6 +9,18 @@
 
 namespace laneplan {
 
+const char* to_string(StaticCell cell) {
+  switch (cell) {
+    case StaticCell::kFree:
+      return "free";
+    case StaticCell::kInflated:
+      return "inflated";
+    case StaticCell::kObstacle:
+      return "obstacle";
+  }
+  return "unknown";
+}
+
 Map::Map(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 Map::~Map() = default;
 

@@ -123,7 +123,7 @@ struct CellRect {
 // Runs of `value` along each row, stacked with identical runs of the rows
 // above into one rectangle: walls and pillars become a handful of rectangles
 // instead of thousands of cells, which keeps the garage's SVG small.
-std::vector<CellRect> merge_cells(const GridView& grid, std::uint8_t value) {
+std::vector<CellRect> merge_cells(const GridView& grid, StaticCell value) {
   std::vector<CellRect> done, open, next;
   for (int row = 0; row < grid.height; ++row) {
     next.clear();
@@ -151,7 +151,7 @@ std::vector<CellRect> merge_cells(const GridView& grid, std::uint8_t value) {
   return done;
 }
 
-void draw_cells(const Frame& f, const GridView& grid, std::uint8_t value, const char* id,
+void draw_cells(const Frame& f, const GridView& grid, StaticCell value, const char* id,
                 const char* fill, const char* extra, std::string& out) {
   if (grid.cells == nullptr || grid.width <= 0 || grid.height <= 0) return;
   const std::vector<CellRect> rects = merge_cells(grid, value);
@@ -322,8 +322,9 @@ std::string render_svg(const Map& map, const PlanResult* result, const SvgOption
   draw_areas_of_kind(f, map, AreaKind::kIntersection, "fill-opacity=\"0.7\"", out);
   if (options.draw_static_layer) {
     const GridView grid = map.static_layer();
-    draw_cells(f, grid, kInflated, "static_inflated", kInflatedFill, "fill-opacity=\"0.6\"", out);
-    draw_cells(f, grid, kObstacle, "static_obstacles", kStaticObstacleFill, "", out);
+    draw_cells(f, grid, StaticCell::kInflated, "static_inflated", kInflatedFill,
+               "fill-opacity=\"0.6\"", out);
+    draw_cells(f, grid, StaticCell::kObstacle, "static_obstacles", kStaticObstacleFill, "", out);
   }
   draw_areas_of_kind(f, map, AreaKind::kObstacle, "stroke=\"#000\" stroke-width=\"0.03\"", out);
   draw_lanes(f, map, out);

@@ -498,9 +498,10 @@ PlanStatus check_point(const Map& map, const Pose2& p, bool is_start, std::strin
     return is_start ? PlanStatus::kStartOutsideMap : PlanStatus::kGoalOutsideMap;
   }
   const StaticCell cell = map.static_cell({p.x, p.y});
-  if (cell != kFree) {
-    message = fmt_point(what, p) +
-              (cell == kObstacle ? " is in an obstacle" : " is within robot_radius of an obstacle");
+  if (cell != StaticCell::kFree) {
+    message = fmt_point(what, p) + (cell == StaticCell::kObstacle
+                                        ? " is in an obstacle"
+                                        : " is within robot_radius of an obstacle");
     return is_start ? PlanStatus::kStartInObstacle : PlanStatus::kGoalInObstacle;
   }
   return PlanStatus::kOk;

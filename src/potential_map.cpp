@@ -232,7 +232,8 @@ std::vector<PotentialMap> build_potential_maps(const MapData& data, const MapOpt
     for (int r = 0; r < m.height; ++r) {
       for (int c = 0; c < m.width; ++c) {
         const std::size_t i = m.index(c, r);
-        const std::uint16_t st = static_layer.at(m.cell_centre(c, r)) != kFree ? kLethal : 0;
+        const std::uint16_t st =
+            static_layer.at(m.cell_centre(c, r)) != StaticCell::kFree ? kLethal : 0;
         m.static_layer[i] = st;
         m.combined[i] = std::max(st, m.semantic_layer[i]);
       }

@@ -33,7 +33,7 @@ std::vector<Point2> sample_free_points(const Map& map, std::size_t n, std::uint6
       const Bounds2& b = boxes[pick(rng)];
       const Point2 p{b.min_x + unit(rng) * (b.max_x - b.min_x),
                      b.min_y + unit(rng) * (b.max_y - b.min_y)};
-      if (map.static_cell(p) != kFree) continue;
+      if (map.static_cell(p) != StaticCell::kFree) continue;
       const auto area = map.locate(p);
       if (!area || !wanted(area->kind)) continue;
       out.push_back(p);

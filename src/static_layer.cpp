@@ -12,6 +12,9 @@ namespace laneplan::detail {
 
 namespace {
 
+/// The byte a cell holds: the layer stores StaticCell values as bytes.
+constexpr std::uint8_t byte(StaticCell c) { return static_cast<std::uint8_t>(c); }
+
 constexpr double kMaxCells = 268435456.0;  // 2^28: 256 MB of cells at one byte
 
 bool is_passable(AreaKind kind) { return kind != AreaKind::kObstacle; }
@@ -55,24 +58,25 @@ StaticLayer StaticLayer::build(const MapData& data, const MapOptions& options) {
     for (std::size_t i = 0; i < occ.cells.size(); ++i) {
       // map_server values: 100 occupied, -1 unknown (an obstacle for us), anything
       // else below occupied_thresh, i.e. free.
-      layer.cells_[i] = (occ.cells[i] >= 100 || occ.cells[i] < 0) ? kObstacle : kFree;
+      layer.cells_[i] = (occ.cells[i] >= 100 || occ.cells[i] < 0) ? byte(StaticCell::kObstacle)
+                                                                  : byte(StaticCell::kFree);
     }
   } else {
     // A margin keeps the inflated rim of the outermost areas on the grid.
     const double margin = options.robot_radius + 2 * options.grid_resolution;
     layer.grid_ = grid_from_areas(data, options.grid_resolution, margin);
     layer.cells_.assign(static_cast<std::size_t>(layer.grid_.width) * layer.grid_.height,
-                        kObstacle);
+                        byte(StaticCell::kObstacle));
     for (const AreaData& area : data.areas) {
       if (!is_passable(area.kind)) continue;
       for (const PolygonData& poly : area.polygons)
-        fill_polygon(poly, layer.grid_, layer.cells_, kFree);
+        fill_polygon(poly, layer.grid_, layer.cells_, byte(StaticCell::kFree));
     }
   }
   for (const AreaData& area : data.areas) {
     if (area.kind != AreaKind::kObstacle) continue;
     for (const PolygonData& poly : area.polygons)
-      fill_polygon(poly, layer.grid_, layer.cells_, kObstacle);
+      fill_polygon(poly, layer.grid_, layer.cells_, byte(StaticCell::kObstacle));
   }
   layer.inflate(options.robot_radius);
   return layer;
@@ -91,7 +95,7 @@ void StaticLayer::inflate(double radius) {
   // so stamping from those boundary cells alone is exact.
   auto obstacle = [&](int c, int r) {
     return c < 0 || r < 0 || c >= w || r >= h ||
-           cells_[static_cast<std::size_t>(r) * w + c] == kObstacle;
+           cells_[static_cast<std::size_t>(r) * w + c] == byte(StaticCell::kObstacle);
   };
   auto stamp = [&](int c, int r) {
     for (int dr = -k; dr <= k; ++dr) {
@@ -101,12 +105,12 @@ void StaticLayer::inflate(double radius) {
       const int c0 = std::max(0, c - hw), c1 = std::min(w - 1, c + hw);
       std::uint8_t* line = cells_.data() + static_cast<std::size_t>(rr) * w;
       for (int cc = c0; cc <= c1; ++cc)
-        if (line[cc] == kFree) line[cc] = kInflated;
+        if (line[cc] == byte(StaticCell::kFree)) line[cc] = byte(StaticCell::kInflated);
     }
   };
   for (int r = 0; r < h; ++r) {
     for (int c = 0; c < w; ++c) {
-      if (cells_[static_cast<std::size_t>(r) * w + c] != kObstacle) continue;
+      if (cells_[static_cast<std::size_t>(r) * w + c] != byte(StaticCell::kObstacle)) continue;
       if (obstacle(c - 1, r) && obstacle(c + 1, r) && obstacle(c, r - 1) && obstacle(c, r + 1))
         continue;
       stamp(c, r);
@@ -130,7 +134,7 @@ bool StaticLayer::in_bounds(Point2 p) const {
 }
 
 StaticCell StaticLayer::at(Point2 p) const {
-  if (!in_bounds(p)) return kObstacle;
+  if (!in_bounds(p)) return StaticCell::kObstacle;
   const int c = static_cast<int>((p.x - grid_.origin.x) / grid_.resolution);
   const int r = static_cast<int>((p.y - grid_.origin.y) / grid_.resolution);
   return static_cast<StaticCell>(cells_[static_cast<std::size_t>(r) * grid_.width + c]);
@@ -138,10 +142,10 @@ StaticCell StaticLayer::at(Point2 p) const {
 
 bool StaticLayer::segment_free(Point2 a, Point2 b) const {
   // Every cell the closed segment touches must be free (grid_walk.hpp).
-  return walk_segment(grid_.width, grid_.height, grid_.origin, grid_.resolution, a, b,
-                      [&](int c, int r, double) {
-                        return cells_[static_cast<std::size_t>(r) * grid_.width + c] == kFree;
-                      });
+  return walk_segment(
+      grid_.width, grid_.height, grid_.origin, grid_.resolution, a, b, [&](int c, int r, double) {
+        return cells_[static_cast<std::size_t>(r) * grid_.width + c] == byte(StaticCell::kFree);
+      });
 }
 
 }  // namespace laneplan::detail

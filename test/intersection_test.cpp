@@ -147,7 +147,7 @@ void expect_valid(const Map& map, const PlanResult& r, Point2 s, Point2 g) {
   double len = 0;
   for (std::size_t i = 0; i < r.path.size(); ++i) {
     const PathPoint& p = r.path[i];
-    EXPECT_EQ(map.static_cell({p.x, p.y}), kFree) << i;
+    EXPECT_EQ(map.static_cell({p.x, p.y}), StaticCell::kFree) << i;
     if (i == 0) continue;
     const PathPoint& a = r.path[i - 1];
     EXPECT_TRUE(map.segment_free({a.x, a.y}, {p.x, p.y})) << i;

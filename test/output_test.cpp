@@ -417,7 +417,8 @@ TEST(OutputSvg, StaticLayerCellsAreMergedIntoFewRectangles) {
   const GridView grid = map->static_layer();
   std::size_t obstacle_cells = 0;
   for (int row = 0; row < grid.height; ++row) {
-    for (int col = 0; col < grid.width; ++col) obstacle_cells += grid.at(col, row) == kObstacle;
+    for (int col = 0; col < grid.width; ++col)
+      obstacle_cells += grid.at(col, row) == StaticCell::kObstacle;
   }
   ASSERT_GE(obstacle_cells, 1600u);
 

@@ -58,7 +58,7 @@ void expect_fallback(const Map& map, const PlanResult& r, Pose2 s, Pose2 g) {
   ASSERT_FALSE(r.path.empty());
   EXPECT_DOUBLE_EQ(r.path.front().x, s.x);
   EXPECT_DOUBLE_EQ(r.path.back().y, g.y);
-  for (const PathPoint& p : r.path) EXPECT_EQ(map.static_cell({p.x, p.y}), kFree);
+  for (const PathPoint& p : r.path) EXPECT_EQ(map.static_cell({p.x, p.y}), StaticCell::kFree);
   for (std::size_t i = 1; i < r.path.size(); ++i) {
     EXPECT_TRUE(map.segment_free({r.path[i - 1].x, r.path[i - 1].y}, {r.path[i].x, r.path[i].y}));
   }
@@ -308,7 +308,7 @@ TEST(Planner, CutThroughObstacleIsNotACandidate) {
   const PlanResult r = plan(map, {10, 3.9, 0}, {15, 5.5, 0});
   ASSERT_TRUE(r.ok()) << r.message;
   EXPECT_NEAR(r.length, 2.1 + 5 + 0.5, 1e-9);
-  for (const PathPoint& p : r.path) EXPECT_EQ(map->static_cell({p.x, p.y}), kFree);
+  for (const PathPoint& p : r.path) EXPECT_EQ(map->static_cell({p.x, p.y}), StaticCell::kFree);
 }
 
 //  A reverse lane maps a point only where the point projects onto it, so the

@@ -108,7 +108,7 @@ TEST(PotentialMap, StaticLayerIsLethalAtInflatedObstacles) {
   // Every cell agrees with the map's static layer at its centre.
   for (int r = 0; r < m.height; ++r)
     for (int c = 0; c < m.width; ++c)
-      ASSERT_EQ(at(c, r), map->static_cell(m.cell_centre(c, r)) != kFree ? kLethal : 0)
+      ASSERT_EQ(at(c, r), map->static_cell(m.cell_centre(c, r)) != StaticCell::kFree ? kLethal : 0)
           << c << "," << r;
 }
 

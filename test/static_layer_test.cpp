@@ -32,13 +32,13 @@ TEST(StaticLayer, WithoutOccupancyAreasAreFreeSpace) {
   o.robot_radius = 0.3;
   o.grid_resolution = 0.1;
   const auto layer = detail::StaticLayer::build(corridor(), o);
-  EXPECT_EQ(layer.at({2, 2}), kFree);
-  EXPECT_EQ(layer.at({5, 2}), kObstacle);     // pillar
-  EXPECT_EQ(layer.at({4.3, 2}), kInflated);   // 0.2 m from the pillar
-  EXPECT_EQ(layer.at({4.1, 2}), kFree);       // 0.4 m from the pillar
-  EXPECT_EQ(layer.at({2, 4.2}), kObstacle);   // outside every area
-  EXPECT_EQ(layer.at({2, 3.85}), kInflated);  // within 0.3 m of the outside
-  EXPECT_EQ(layer.at({-100, 2}), kObstacle);  // off the grid
+  EXPECT_EQ(layer.at({2, 2}), StaticCell::kFree);
+  EXPECT_EQ(layer.at({5, 2}), StaticCell::kObstacle);     // pillar
+  EXPECT_EQ(layer.at({4.3, 2}), StaticCell::kInflated);   // 0.2 m from the pillar
+  EXPECT_EQ(layer.at({4.1, 2}), StaticCell::kFree);       // 0.4 m from the pillar
+  EXPECT_EQ(layer.at({2, 4.2}), StaticCell::kObstacle);   // outside every area
+  EXPECT_EQ(layer.at({2, 3.85}), StaticCell::kInflated);  // within 0.3 m of the outside
+  EXPECT_EQ(layer.at({-100, 2}), StaticCell::kObstacle);  // off the grid
   EXPECT_FALSE(layer.in_bounds({-100, 2}));
 }
 
@@ -69,9 +69,10 @@ TEST(StaticLayer, InflationMatchesBruteForce) {
           if (obst && (rr - row) * (rr - row) + (cc - col) * (cc - col) <= r * r + 1e-9)
             near = true;
         }
-      const auto v = layer.cells()[static_cast<std::size_t>(row) * g.width + col];
+      const StaticCell v = layer.cell(static_cast<std::size_t>(row) * g.width + col);
       const bool obstacle = raw[static_cast<std::size_t>(row) * g.width + col];
-      ASSERT_EQ(v, obstacle ? kObstacle : (near ? kInflated : kFree))
+      ASSERT_EQ(
+          v, obstacle ? StaticCell::kObstacle : (near ? StaticCell::kInflated : StaticCell::kFree))
           << "cell " << col << "," << row;
     }
   }
@@ -110,11 +111,11 @@ TEST(StaticLayer, OccupancyCellsAndUnknownAreObstacles) {
   o.robot_radius = 0;
   const auto layer = detail::StaticLayer::build(d, o);
   EXPECT_EQ(layer.grid().width, 4);
-  EXPECT_EQ(layer.at({0.5, 0.5}), kFree);
-  EXPECT_EQ(layer.at({2.5, 0.5}), kObstacle);
-  EXPECT_EQ(layer.at({1.5, 1.5}), kObstacle);
+  EXPECT_EQ(layer.at({0.5, 0.5}), StaticCell::kFree);
+  EXPECT_EQ(layer.at({2.5, 0.5}), StaticCell::kObstacle);
+  EXPECT_EQ(layer.at({1.5, 1.5}), StaticCell::kObstacle);
   // Outside every area but free in the occupancy grid: free (counts as passage).
-  EXPECT_EQ(layer.at({3.5, 1.5}), kFree);
+  EXPECT_EQ(layer.at({3.5, 1.5}), StaticCell::kFree);
 }
 
 TEST(StaticLayer, AbsurdGridIsRefused) {

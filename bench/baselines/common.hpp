@@ -59,7 +59,8 @@ Path densify(const std::vector<Point2>& polyline, double spacing = 0.1);
 /// (exactly collinear and same direction), e.g. runs of grid cells.
 std::vector<Point2> merge_collinear(const std::vector<Point2>& polyline);
 
-/// True when p lies on a kFree cell of the static layer (kObstacle outside the grid).
-inline bool is_free(const Map& map, Point2 p) { return map.static_cell(p) == kFree; }
+/// True when p lies on a StaticCell::kFree cell of the static layer (StaticCell::kObstacle outside
+/// the grid).
+inline bool is_free(const Map& map, Point2 p) { return map.static_cell(p) == StaticCell::kFree; }
 
 }  // namespace laneplan::baselines

@@ -30,7 +30,8 @@ GridSearch::GridSearch(const GridView& grid, std::vector<float> extra)
     throw std::invalid_argument("GridSearch: extra factors do not match the grid size");
   }
   free_.assign(n, 0);
-  for (std::size_t i = 0; i < n; ++i) free_[i] = grid_.cells[i] == kFree ? 1 : 0;
+  for (std::size_t i = 0; i < n; ++i)
+    free_[i] = static_cast<StaticCell>(grid_.cells[i]) == StaticCell::kFree ? 1 : 0;
   for (int k = 0; k < 8; ++k) {
     offset_[k] = static_cast<std::int64_t>(kDr[k]) * w + kDc[k];
     step_[k] = static_cast<float>(grid_.resolution * (k < 4 ? 1.0 : std::sqrt(2.0)));

@@ -1,7 +1,7 @@
 // The two grid baselines of Sec. IV: "Dijkstra" (free-space grid Dijkstra) and
 // "Dijkstra-in-SS" (the same grid plus a cost for the distance to the road network).
 // Both search the static layer of the map at its own resolution (0.05 m on the demo
-// garage), 8-connected, kFree cells only.
+// garage), 8-connected, StaticCell::kFree cells only.
 #pragma once
 
 #include <cstdint>
@@ -15,7 +15,7 @@
 namespace laneplan::baselines {
 
 /// Dijkstra on the static layer grid: the engine of both grid baselines and of the
-/// obstacle heuristic of hybrid A*. Moves: 8 neighbours; only kFree cells are entered;
+/// obstacle heuristic of hybrid A*. Moves: 8 neighbours; only StaticCell::kFree cells are entered;
 /// a diagonal move needs both orthogonal neighbours free (no corner cutting past a
 /// non-free cell). Step cost = step length x (1 + (f(a) + f(b)) / 2), f = per-cell
 /// extra factor (0 everywhere for plain Dijkstra); averaging the two cells keeps the
@@ -50,7 +50,7 @@ class GridSearch {
 
  private:
   GridView grid_;
-  std::vector<std::uint8_t> free_;   ///< 1 for kFree cells
+  std::vector<std::uint8_t> free_;   ///< 1 for StaticCell::kFree cells
   std::vector<std::uint8_t> moves_;  ///< bit k: move k allowed from this cell
   std::vector<float> extra_;
   std::int64_t offset_[8] = {};
@@ -67,7 +67,7 @@ class DijkstraPlanner : public BaselinePlanner {
   explicit DijkstraPlanner(std::shared_ptr<const Map> map);
   const char* name() const override { return "dijkstra"; }
   /// The cell-centre polyline, with the exact start and goal at its ends, densified
-  /// to 0.1 m. Start or goal not on a kFree cell: kInvalidStart / kInvalidGoal.
+  /// to 0.1 m. Start or goal not on a StaticCell::kFree cell: kInvalidStart / kInvalidGoal.
   PlanOutput plan(const Pose2& start, const Pose2& goal) override;
 
  protected:

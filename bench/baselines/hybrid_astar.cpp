@@ -47,7 +47,7 @@ void check(const HybridAStarOptions& o) {
   if (!(o.heuristic_cell > 0.0)) bad("heuristic_cell");
 }
 
-/// The static layer at a coarser cell size; a coarse cell is kFree when any cell
+/// The static layer at a coarser cell size; a coarse cell is StaticCell::kFree when any cell
 /// whose centre lies in it is, so that the grid distance stays optimistic.
 GridView coarsen(const GridView& fine, double cell, std::vector<std::uint8_t>& cells) {
   GridView g;
@@ -55,13 +55,15 @@ GridView coarsen(const GridView& fine, double cell, std::vector<std::uint8_t>& c
   g.origin = fine.origin;
   g.width = std::max(1, static_cast<int>(std::ceil(fine.width * fine.resolution / cell)));
   g.height = std::max(1, static_cast<int>(std::ceil(fine.height * fine.resolution / cell)));
-  cells.assign(static_cast<std::size_t>(g.width) * g.height, kObstacle);
+  cells.assign(static_cast<std::size_t>(g.width) * g.height,
+               static_cast<std::uint8_t>(StaticCell::kObstacle));
   for (int r = 0; r < fine.height; ++r) {
     const int cr = std::min(g.height - 1, static_cast<int>((r + 0.5) * fine.resolution / cell));
     for (int c = 0; c < fine.width; ++c) {
-      if (fine.at(c, r) != kFree) continue;
+      if (fine.at(c, r) != StaticCell::kFree) continue;
       const int cc = std::min(g.width - 1, static_cast<int>((c + 0.5) * fine.resolution / cell));
-      cells[static_cast<std::size_t>(cr) * g.width + cc] = kFree;
+      cells[static_cast<std::size_t>(cr) * g.width + cc] =
+          static_cast<std::uint8_t>(StaticCell::kFree);
     }
   }
   g.cells = cells.data();
@@ -78,7 +80,7 @@ std::vector<float> coarse_factors(const GridView& fine, const GridView& coarse,
     const int cr = std::min(coarse.height - 1,
                             static_cast<int>((r + 0.5) * fine.resolution / coarse.resolution));
     for (int c = 0; c < fine.width; ++c) {
-      if (fine.at(c, r) != kFree) continue;
+      if (fine.at(c, r) != StaticCell::kFree) continue;
       const int cc = std::min(coarse.width - 1,
                               static_cast<int>((c + 0.5) * fine.resolution / coarse.resolution));
       float& v = f[static_cast<std::size_t>(cr) * coarse.width + cc];
@@ -130,7 +132,7 @@ bool HybridAStarPlanner::pose_free(double x, double y) const {
   const double fc = std::floor((x - grid_.origin.x) / grid_.resolution);
   const double fr = std::floor((y - grid_.origin.y) / grid_.resolution);
   if (!(fc >= 0 && fr >= 0 && fc < grid_.width && fr < grid_.height)) return false;
-  return grid_.at(static_cast<int>(fc), static_cast<int>(fr)) == kFree;
+  return grid_.at(static_cast<int>(fc), static_cast<int>(fr)) == StaticCell::kFree;
 }
 
 double HybridAStarPlanner::deviation_at(double x, double y) const {

@@ -5,7 +5,7 @@
 // heading bin (heading_bins). Each expansion applies three forward motion primitives
 // of a differential-drive robot that keeps a minimum turning radius: straight, left
 // arc, right arc, each `step` metres long. A primitive is kept when every point of it
-// (sampled at half the static layer resolution) lies on a kFree cell of the static
+// (sampled at half the static layer resolution) lies on a StaticCell::kFree cell of the static
 // layer (obstacles there are already inflated by the robot radius).
 //
 // g = path length + c_g x deviation, deviation = integral over the path of the
@@ -15,7 +15,7 @@
 // h = max(length of the obstacle-free Dubins path to the goal pose, 8-connected grid
 // cost to the goal with obstacles): one full grid Dijkstra from the goal per query, on
 // a grid of heuristic_cell (a coarse cell is passable when any static layer cell in it
-// is kFree). With heuristic_deviation (the default) the grid cost includes the
+// is StaticCell::kFree). With heuristic_deviation (the default) the grid cost includes the
 // deviation term as well, per metre 1 + C_G x (the smallest lane distance in the
 // cell): still a lower bound of g's cost per metre, but informed about the road
 // network. Without it (plain grid distance) the search expands every state whose

@@ -48,27 +48,30 @@ struct LaneDistance {
   double t = 0.0;         ///< foot = start + t (end - start), t in [0, 1]
 };
 
+/// Static layer cell values.
+enum class StaticCell : std::uint8_t {
+  kFree = 0,
+  kInflated = 1,  ///< within robot_radius of an obstacle
+  kObstacle = 2,  ///< occupied, unknown, semantic obstacle, or outside all areas
+};
+
+/// "free", "inflated", "obstacle".
+const char* to_string(StaticCell cell);
+
 /// A read-only view of a grid layer.
 struct GridView {
   int width = 0;
   int height = 0;
   double resolution = 0.0;              ///< metres per cell
   Point2 origin;                        ///< lower-left corner of cell (0, 0)
-  const std::uint8_t* cells = nullptr;  ///< row-major, bottom row first
+  const std::uint8_t* cells = nullptr;  ///< StaticCell values, row-major, bottom row first
 
   bool in_bounds(int col, int row) const {
     return col >= 0 && row >= 0 && col < width && row < height;
   }
-  std::uint8_t at(int col, int row) const {
-    return cells[static_cast<std::size_t>(row) * width + col];
+  StaticCell at(int col, int row) const {
+    return static_cast<StaticCell>(cells[static_cast<std::size_t>(row) * width + col]);
   }
-};
-
-/// Static layer cell values.
-enum StaticCell : std::uint8_t {
-  kFree = 0,
-  kInflated = 1,  ///< within robot_radius of an obstacle
-  kObstacle = 2,  ///< occupied, unknown, semantic obstacle, or outside all areas
 };
 
 /// Counts and timings of a built map (laneplan info).
@@ -139,7 +142,7 @@ class Map {
   GridView static_layer() const;
   /// True when p lies on the static layer grid.
   bool in_map(Point2 p) const;
-  /// Cell value at p; kObstacle outside the grid.
+  /// Cell value at p; StaticCell::kObstacle outside the grid.
   StaticCell static_cell(Point2 p) const;
   /// True when no point of segment ab lies in a lethal (inflated or obstacle) cell.
   bool segment_free(Point2 a, Point2 b) const;

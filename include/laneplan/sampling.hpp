@@ -19,7 +19,8 @@ struct SampleOptions {
 };
 
 /// n points, uniform over the chosen areas (by their bounding boxes, rejection
-/// sampled), each on a kFree static-layer cell and located in a chosen area kind.
+/// sampled), each on a free static-layer cell (StaticCell::kFree) and located in a chosen area
+/// kind.
 /// Deterministic for a seed. Fewer than n when the areas have (almost) no free cell.
 std::vector<Point2> sample_free_points(const Map& map, std::size_t n, std::uint64_t seed,
                                        const SampleOptions& options = {});
