@@ -1,11 +1,13 @@
-cmake_minimum_required(VERSION 3.18)
+cmake_minimum_required(VERSION 3.21)
 project(laneplan VERSION 0.1.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
-if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+# A build type only when laneplan is the top-level project: as a subproject it
+# builds the way its parent does.
+if(PROJECT_IS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
 endif()
 
@@ -59,8 +61,11 @@ add_library(laneplan
   src/sampling.cpp
 )
 add_library(laneplan::laneplan ALIAS laneplan)
+# include/laneplan/version.hpp, from the project version.
+configure_file(cmake/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/include/laneplan/version.hpp @ONLY)
 target_include_directories(laneplan
-  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+         $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include> $<INSTALL_INTERFACE:include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(laneplan PRIVATE CGAL::CGAL Boost::graph Eigen3::Eigen
                                        nlohmann_json::nlohmann_json yaml-cpp)
@@ -83,6 +88,8 @@ install(TARGETS laneplan laneplan_cli EXPORT laneplanTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/laneplan DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/include/laneplan/version.hpp
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/laneplan)
 install(EXPORT laneplanTargets NAMESPACE laneplan:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/laneplan)
 include(CMakePackageConfigHelpers)
 configure_package_config_file(cmake/laneplanConfig.cmake.in

@@ -19,9 +19,13 @@ std::string feature_field(long index, const std::string& id) {
 
 }  // namespace
 
+const char* to_string(Severity severity) {
+  return severity == Severity::kError ? "error" : "warning";
+}
+
 std::string Diagnostic::format() const {
   const std::string where = file.empty() ? std::string("<memory>") : file;
-  const char* level = severity == Severity::kError ? "error" : "warning";
+  const char* level = to_string(severity);
   return where + ":" + feature_field(feature_index, feature_id) + ":" + level + ": " + message;
 }
 

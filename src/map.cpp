@@ -114,6 +114,18 @@ const Lane& Map::lane(LaneIndex i) const {
   return impl_->network->lanes()[i];
 }
 const std::vector<Lane>& Map::lanes() const { return impl_->network->lanes(); }
+std::vector<LaneIndex> Map::lanes_of(const std::string& feature_id) const {
+  // Pieces of one feature are consecutive lanes, in piece order (road_network.cpp).
+  std::vector<LaneIndex> out;
+  const std::vector<LaneData>& features = impl_->data.lanes;
+  for (const Lane& l : lanes()) {
+    const LaneData& f = features[l.source];
+    const bool match =
+        f.id.empty() ? feature_id == "#" + std::to_string(f.feature_index) : feature_id == f.id;
+    if (match) out.push_back(l.index);
+  }
+  return out;
+}
 const std::vector<LaneIndex>& Map::successors(LaneIndex i) const {
   return impl_->network->successors(lane(i).index);
 }

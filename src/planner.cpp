@@ -65,6 +65,18 @@ const char* to_string(PlanCase plan_case) {
   return "unknown";
 }
 
+const char* to_string(SearchMode mode) {
+  switch (mode) {
+    case SearchMode::kMultiSource:
+      return "multi_source";
+    case SearchMode::kBranchAndBound:
+      return "branch_and_bound";
+    case SearchMode::kBruteForce:
+      return "brute_force";
+  }
+  return "unknown";
+}
+
 const char* to_string(ReverseMapping mapping) {
   return mapping == ReverseMapping::kPaperRules ? "paper_rules" : "projection_only";
 }

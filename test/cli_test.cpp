@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_run.hpp"
+#include "laneplan/version.hpp"
 
 namespace {
 
@@ -108,6 +109,29 @@ TEST(CliPlan, GoodQueryPrintsTheJsonContract) {
   EXPECT_NEAR(path.back()[0].get<double>(), 16.0, 1e-6);
   EXPECT_NEAR(path.back()[1].get<double>(), 1.0, 1e-6);
   for (const json& p : path) ASSERT_EQ(p.size(), 3u);
+}
+
+TEST(Cli, VersionPrintsTheProjectVersion) {
+  const CliRun r = laneplan("--version");
+  ASSERT_EQ(r.code, 0) << describe(r);
+  EXPECT_EQ(r.out, std::string("laneplan ") + laneplan::kVersion + "\n");
+}
+
+// The demo garage trip that the projection-only rule sends round a block.
+TEST(CliPlan, ReverseMappingAndCutRadiusOptions) {
+  const std::string garage = std::string(LANEPLAN_SOURCE_DIR) + "/data/garage/garage.yaml";
+  const std::string query = "plan " + q(garage) + " --start 8.682,125.345 --goal 32.204,121.194";
+  const CliRun paper = laneplan(query);
+  ASSERT_EQ(paper.code, 0) << describe(paper);
+  EXPECT_NEAR(parse(paper.out)["length"].get<double>(), 30.40, 0.01);
+  const CliRun projection = laneplan(query + " --reverse-mapping projection");
+  ASSERT_EQ(projection.code, 0) << describe(projection);
+  EXPECT_NEAR(parse(projection.out)["length"].get<double>(), 144.06, 0.01);
+  const CliRun radius = laneplan(query + " --cut-radius 8");
+  ASSERT_EQ(radius.code, 0) << describe(radius);
+  EXPECT_LE(parse(radius.out)["length"].get<double>(), 30.40 + 0.01);
+  EXPECT_EQ(laneplan(query + " --cut-radius -1").code, 2);
+  EXPECT_EQ(laneplan(query + " --reverse-mapping sideways").code, 2);
 }
 
 TEST(CliPlan, RepeatTimesEveryRun) {

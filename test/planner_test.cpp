@@ -411,6 +411,30 @@ TEST(Planner, CutRadiusAddsEveryLaneWithinIt) {
   EXPECT_THROW(Planner(map, o), UsageError);
 }
 
+TEST(Map, LanesOfAFeatureIdInPieceOrder) {
+  auto map = opposite_lanes_map();
+  const std::vector<LaneIndex> n = map->lanes_of("N");
+  ASSERT_EQ(n.size(), 2u);
+  EXPECT_EQ(map->lane(n[0]).name, "N:0");
+  EXPECT_EQ(map->lane(n[1]).name, "N:1");
+  EXPECT_EQ(map->lanes_of("S").size(), 2u);
+  EXPECT_TRUE(map->lanes_of("nope").empty());
+  EXPECT_TRUE(map->lanes_of("").empty());
+}
+
+TEST(Planner, EnumsHaveNames) {
+  EXPECT_STREQ(to_string(SearchMode::kMultiSource), "multi_source");
+  EXPECT_STREQ(to_string(SearchMode::kBranchAndBound), "branch_and_bound");
+  EXPECT_STREQ(to_string(SearchMode::kBruteForce), "brute_force");
+  EXPECT_STREQ(to_string(ReverseMapping::kPaperRules), "paper_rules");
+  EXPECT_STREQ(to_string(ReverseMapping::kProjectionOnly), "projection_only");
+  EXPECT_STREQ(to_string(StaticCell::kFree), "free");
+  EXPECT_STREQ(to_string(StaticCell::kInflated), "inflated");
+  EXPECT_STREQ(to_string(StaticCell::kObstacle), "obstacle");
+  EXPECT_STREQ(io::to_string(io::Severity::kError), "error");
+  EXPECT_STREQ(io::to_string(io::Severity::kWarning), "warning");
+}
+
 TEST(Map, LanesWithinAreSortedAndExact) {
   auto map = build(test::loop_map());
   const Point2 p{10, 5};

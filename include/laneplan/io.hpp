@@ -14,6 +14,9 @@ namespace laneplan::io {
 
 enum class Severity { kError, kWarning };
 
+/// "error", "warning".
+const char* to_string(Severity severity);
+
 /// One problem found in a map file.
 struct Diagnostic {
   Severity severity = Severity::kError;

@@ -124,6 +124,10 @@ class Map {
   std::size_t lane_count() const;
   const Lane& lane(LaneIndex i) const;
   const std::vector<Lane>& lanes() const;
+  /// The two-node lanes of the lane feature with this id (properties.id, or
+  /// "#<index>" for a feature without one), in piece order; empty when no lane
+  /// feature has it.
+  std::vector<LaneIndex> lanes_of(const std::string& feature_id) const;
   const std::vector<LaneIndex>& successors(LaneIndex i) const;
   const std::vector<LaneIndex>& predecessors(LaneIndex i) const;
   const std::vector<LaneIndex>& reverse_lanes(LaneIndex i) const;

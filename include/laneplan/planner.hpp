@@ -1,4 +1,12 @@
-// Planner: global paths on a Map (Case 1 of the paper and its extensions).
+// Planner: global paths on a Map.
+//
+// laneplan implements, and departs from where docs/design.md says, the paper
+//   Yong Li and Hui Cheng, "Unidirectional-Road-Network-Based Global Path Planning
+//   for Cleaning Robots in Semi-Structured Environments".
+// Every "Eq.", "Alg.", "Sec.", "Fig." and "Case" in this code refers to that paper:
+// Case 1 = start and goal in passages or parking areas (Sec. III-B 1, 2), Case 2 =
+// both in intersections (Sec. III-B 3, Alg. 3), Eq. (2) = lane connection, Alg. 1 =
+// reverse lanes, Eq. (4) = the potential of the semantic layer.
 #pragma once
 
 #include <memory>
@@ -18,6 +26,9 @@ enum class SearchMode {
   kBranchAndBound,  ///< the paper's pair loop, with the exact bound
   kBruteForce,      ///< every start/goal pair, full search, no bound (tests)
 };
+
+/// "multi_source", "branch_and_bound", "brute_force".
+const char* to_string(SearchMode mode);
 
 /// How a start or goal inside an intersection is joined to the road network.
 enum class IntersectionMode {

@@ -43,6 +43,7 @@
 #include "laneplan/output.hpp"
 #include "laneplan/planner.hpp"
 #include "laneplan/validate.hpp"
+#include "laneplan/version.hpp"
 
 namespace {
 
@@ -377,6 +378,7 @@ constexpr const char* kExitCodes =
 int run(int argc, char** argv) {
   CLI::App app{"laneplan: global path planning on a unidirectional road network.", "laneplan"};
   app.footer(kExitCodes);
+  app.set_version_flag("--version", std::string("laneplan ") + laneplan::kVersion);
   app.require_subcommand(0, 1);
 
   PlanArgs plan;
@@ -445,6 +447,8 @@ int run(int argc, char** argv) {
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     std::cerr << "laneplan: " << e.what() << "\nRun with --help for more information.\n";
