@@ -11,54 +11,67 @@ if(PROJECT_IS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYP
   set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
 endif()
 
-option(LANEPLAN_BUILD_TESTS "Build unit and property tests" ON)
-option(LANEPLAN_BUILD_BENCH "Build benchmarks" ON)
+# Tests and benchmarks are on for the project itself and off for a parent project.
+option(LANEPLAN_BUILD_TESTS "Build unit and property tests" ${PROJECT_IS_TOP_LEVEL})
+option(LANEPLAN_BUILD_BENCH "Build benchmarks" ${PROJECT_IS_TOP_LEVEL})
 option(LANEPLAN_BUILD_FUZZERS "Build libFuzzer targets (clang only)" OFF)
 option(LANEPLAN_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
+option(LANEPLAN_WERROR "Treat compiler warnings as errors (CI turns it on)" OFF)
 
 if(LANEPLAN_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# The project's warnings on one of its own targets (never on a consumer's).
+function(laneplan_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow
+                                           $<$<BOOL:${LANEPLAN_WERROR}>:-Werror>)
+endfunction()
+
 # CGAL's target adds -frounding-math. CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE keeps
 # the asan/debug presets quiet.
 set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
 find_package(CGAL REQUIRED)
 find_package(Boost 1.70 REQUIRED COMPONENTS graph)
-find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.9 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 
+# The library, by stage; each folder includes only the ones before it:
+# core <- io <- map <- grid <- plan <- output.
 add_library(laneplan
-  src/types.cpp
-  src/error.cpp
-  src/map_options.cpp
-  src/io_diagnostics.cpp
-  src/io_manifest.cpp
-  src/io_semantic.cpp
-  src/io_occupancy.cpp
-  src/io_load.cpp
-  src/io_write.cpp
-  src/raster.cpp
-  src/geometry_check.cpp
-  src/semantic_map.cpp
-  src/road_network.cpp
-  src/static_layer.cpp
-  src/potential_map.cpp
-  src/boundary_crossings.cpp
-  src/map.cpp
-  src/planner.cpp
-  src/metrics.cpp
-  src/grid_search.cpp
-  src/grid_cache.cpp
-  src/grid_path.cpp
-  src/garage.cpp
-  src/output_json.cpp
-  src/output_svg.cpp
-  src/output_image.cpp
-  src/validate.cpp
-  src/sampling.cpp
+  src/core/types.cpp
+  src/core/error.cpp
+  src/io/diagnostics.cpp
+  src/io/manifest.cpp
+  src/io/semantic.cpp
+  src/io/pgm.cpp
+  src/io/map_server.cpp
+  src/io/geometry_check.cpp
+  src/io/load.cpp
+  src/io/write.cpp
+  src/map/map_options.cpp
+  src/map/raster.cpp
+  src/map/semantic_map.cpp
+  src/map/road_network.cpp
+  src/map/static_layer.cpp
+  src/map/potential_map.cpp
+  src/map/boundary_crossings.cpp
+  src/map/map.cpp
+  src/map/validate.cpp
+  src/grid/grid_search.cpp
+  src/grid/grid_path.cpp
+  src/grid/grid_cache.cpp
+  src/plan/candidates.cpp
+  src/plan/intersection_access.cpp
+  src/plan/lane_search.cpp
+  src/plan/fallback.cpp
+  src/plan/assembly.cpp
+  src/plan/planner.cpp
+  src/plan/metrics.cpp
+  src/output/json.cpp
+  src/output/svg.cpp
+  src/output/image.cpp
 )
 add_library(laneplan::laneplan ALIAS laneplan)
 # include/laneplan/version.hpp, from the project version.
@@ -67,23 +80,37 @@ target_include_directories(laneplan
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
          $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include> $<INSTALL_INTERFACE:include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(laneplan PRIVATE CGAL::CGAL Boost::graph Eigen3::Eigen
-                                       nlohmann_json::nlohmann_json yaml-cpp)
-target_compile_options(laneplan PRIVATE -Wall -Wextra)
+target_link_libraries(laneplan PRIVATE CGAL::CGAL Boost::graph nlohmann_json::nlohmann_json
+                                       yaml-cpp)
+laneplan_warnings(laneplan)
 set_target_properties(laneplan PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# The demo garage generator and random query points: for the demo, tests,
+# benchmarks and users who want a test map; laneplan::laneplan does not need it.
+add_library(laneplan_demo
+  src/garage.cpp
+  src/sampling.cpp
+)
+add_library(laneplan::demo ALIAS laneplan_demo)
+target_include_directories(laneplan_demo PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(laneplan_demo PUBLIC laneplan::laneplan)
+laneplan_warnings(laneplan_demo)
+set_target_properties(laneplan_demo PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME demo)
 
 find_package(CLI11 2.0 REQUIRED CONFIG)
 add_executable(laneplan_cli src/cli/main.cpp)
 set_target_properties(laneplan_cli PROPERTIES OUTPUT_NAME laneplan)
+target_include_directories(laneplan_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(laneplan_cli PRIVATE laneplan::laneplan CLI11::CLI11 nlohmann_json::nlohmann_json)
-target_compile_options(laneplan_cli PRIVATE -Wall -Wextra)
+laneplan_warnings(laneplan_cli)
 
 # Tools that make data/ (the demo garage); not installed.
 add_executable(laneplan_make_garage src/tools/make_garage.cpp)
-target_link_libraries(laneplan_make_garage PRIVATE laneplan::laneplan)
+target_link_libraries(laneplan_make_garage PRIVATE laneplan::demo)
+laneplan_warnings(laneplan_make_garage)
 
 include(GNUInstallDirs)
-install(TARGETS laneplan laneplan_cli EXPORT laneplanTargets
+install(TARGETS laneplan laneplan_demo laneplan_cli EXPORT laneplanTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -26,12 +26,12 @@
 #include <vector>
 
 #include "bench_common.hpp"
-#include "grid_cache.hpp"
+#include "grid/grid_cache.hpp"
 #include "laneplan/garage.hpp"
 #include "laneplan/io.hpp"
 #include "laneplan/map.hpp"
-#include "map_impl.hpp"
-#include "potential_map.hpp"
+#include "map/map_impl.hpp"
+#include "map/potential_map.hpp"
 
 namespace {
 
@@ -149,7 +149,7 @@ void BM_MapBuildScaling(benchmark::State& state) {
 void BM_PotentialMaps(benchmark::State& state) {
   const Demo& d = demo();
   const std::shared_ptr<const Map> map = Map::build(d.data);
-  const Map::Impl& m = map->impl();
+  const laneplan::detail::MapImpl& m = laneplan::detail::impl_of(*map);
   std::vector<laneplan::PotentialMap> maps;
   for (auto _ : state) {
     maps = laneplan::detail::build_potential_maps(m.data, m.options, m.static_layer, *m.semantic,
@@ -167,14 +167,13 @@ void BM_PotentialMaps(benchmark::State& state) {
 void BM_CrossingFields(benchmark::State& state) {
   const Demo& d = demo();
   const std::shared_ptr<const Map> map = Map::build(d.data);
-  const Map::Impl& m = map->impl();
+  const laneplan::detail::MapImpl& m = laneplan::detail::impl_of(*map);
   std::size_t fields = 0, bytes = 0;
   for (auto _ : state) {
     // A fresh cache each time: fields are built once per map.
-    const laneplan::detail::GridCache cache(&m.potential_maps, &m.crossings, &m.static_layer,
-                                            m.network.get(), m.options);
+    const laneplan::detail::GridCache cache(m.intersections, m.static_layer, *m.network, m.options);
     fields = bytes = 0;
-    for (std::size_t i = 0; i < m.crossings.size(); ++i) {
+    for (std::size_t i = 0; i < m.intersections.size(); ++i) {
       for (const auto& f : cache.fields(i).fields) {
         fields += f.cost.empty() ? 0 : 1;
         bytes += f.cost.size() * sizeof(std::uint32_t);
@@ -189,7 +188,7 @@ void BM_CrossingFields(benchmark::State& state) {
 void BM_FallbackGrid(benchmark::State& state) {
   const Demo& d = demo();
   const std::shared_ptr<const Map> map = Map::build(d.data);
-  const Map::Impl& m = map->impl();
+  const laneplan::detail::MapImpl& m = laneplan::detail::impl_of(*map);
   laneplan::PotentialMap grid;
   for (auto _ : state) {
     grid = laneplan::detail::build_fallback_grid(m.static_layer, *m.network, m.options);

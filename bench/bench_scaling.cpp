@@ -30,7 +30,7 @@
 #include "laneplan/map.hpp"
 #include "laneplan/planner.hpp"
 #include "laneplan/sampling.hpp"
-#include "map_impl.hpp"
+#include "map/map_impl.hpp"
 
 namespace {
 
@@ -134,6 +134,7 @@ struct Floor {
           g, s,
           boost::predecessor_map(boost::make_iterator_property_map(pred.begin(), index))
               .distance_map(boost::make_iterator_property_map(dist.begin(), index))
+              .weight_map(boost::get(&laneplan::detail::LaneEdge::weight, g))
               .visitor(vis));
     } catch (const Found&) {
     }
@@ -207,7 +208,7 @@ Row run_size(int size, std::size_t queries) {
   });
   row.case2_ok = n2 ? static_cast<double>(ok2) / n2 : 0;
   // The floor on the Case 1 queries' closest lanes.
-  Floor floor(map->impl().network->graph());
+  Floor floor(laneplan::detail::impl_of(*map).network->graph());
   std::vector<std::pair<laneplan::detail::GraphVertex, laneplan::detail::GraphVertex>> pairs;
   for (std::size_t i = 0; i < n1; ++i) {
     const auto a = map->closest_lanes(s1[i]), b = map->closest_lanes(g1[i]);

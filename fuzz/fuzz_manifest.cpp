@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <string_view>
 
+#include "io/parts.hpp"
 #include "laneplan/error.hpp"
 #include "laneplan/io.hpp"
 

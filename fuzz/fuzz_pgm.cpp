@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <string_view>
 
+#include "io/parts.hpp"
 #include "laneplan/error.hpp"
 #include "laneplan/io.hpp"
 

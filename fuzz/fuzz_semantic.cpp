@@ -5,7 +5,8 @@
 #include <cstdlib>
 #include <string_view>
 
-#include "geometry_check.hpp"
+#include "io/geometry_check.hpp"
+#include "io/parts.hpp"
 #include "laneplan/io.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -15,9 +15,10 @@ foreach(src ${LANEPLAN_PROPTEST_SOURCES})
   endif()
   set(target laneplan_${key}_proptests)
   add_executable(${target} ${src})
-  target_link_libraries(${target} PRIVATE laneplan::laneplan GTest::gtest GTest::gtest_main
+  target_link_libraries(${target} PRIVATE laneplan::demo GTest::gtest GTest::gtest_main
                                           rapidcheck)
   target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  laneplan_warnings(${target})
   target_compile_definitions(${target} PRIVATE LANEPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60
                        PROPERTIES TIMEOUT 1500 LABELS property ENVIRONMENT "RC_PARAMS=max_success=${success}")

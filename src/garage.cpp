@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "laneplan/error.hpp"
-#include "raster.hpp"
+#include "map/raster.hpp"
 
 namespace laneplan {
 namespace {

@@ -12,11 +12,12 @@ if(NOT LANEPLAN_TEST_SOURCES)
   return()
 endif()
 add_executable(laneplan_tests ${LANEPLAN_TEST_SOURCES})
-target_link_libraries(laneplan_tests PRIVATE laneplan::laneplan GTest::gtest GTest::gtest_main
+target_link_libraries(laneplan_tests PRIVATE laneplan::demo GTest::gtest GTest::gtest_main
                                              nlohmann_json::nlohmann_json)
 target_include_directories(laneplan_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(laneplan_tests PRIVATE
   LANEPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   LANEPLAN_CLI="$<TARGET_FILE:laneplan_cli>")
 add_dependencies(laneplan_tests laneplan_cli)
+laneplan_warnings(laneplan_tests)
 gtest_discover_tests(laneplan_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

@@ -10,10 +10,10 @@
 #include <tuple>
 #include <vector>
 
-#include "boundary_crossings.hpp"
 #include "laneplan/io.hpp"
 #include "laneplan/map.hpp"
-#include "map_impl.hpp"
+#include "map/boundary_crossings.hpp"
+#include "map/map_impl.hpp"
 #include "test_maps.hpp"
 
 namespace laneplan {
@@ -47,9 +47,17 @@ MapData square_map(std::vector<LaneData> lanes, PolygonData x = rect(0, 0, 10, 1
 }
 
 const IntersectionCrossings& only(const Map& map) {
-  const auto& all = map.impl().crossings;
+  const auto& all = detail::impl_of(map).intersections;
   EXPECT_EQ(all.size(), 1U);
-  return all.front();
+  return all.front().crossings;
+}
+
+/// The crossings of every intersection, in MapData::areas order.
+std::vector<IntersectionCrossings> all_crossings(const Map& map) {
+  std::vector<IntersectionCrossings> out;
+  for (const detail::Intersection& x : detail::impl_of(map).intersections)
+    out.push_back(x.crossings);
+  return out;
 }
 
 void expect_crossing(const BoundaryCrossing& c, LaneIndex lane, double t, Point2 p,
@@ -296,7 +304,7 @@ std::size_t arms(const std::string& id) {
 
 TEST(BoundaryCrossingsGarage, EveryArmHasOneEntryAndOneExit) {
   auto map = Map::build(io::load_map(kGarage));
-  const auto& all = map->impl().crossings;
+  const auto all = all_crossings(*map);
   ASSERT_EQ(all.size(), 12U);
   std::size_t total = 0;
   for (const IntersectionCrossings& x : all) {
@@ -325,7 +333,7 @@ using PointKinds = std::vector<std::tuple<double, double, CrossingKind>>;
 
 std::map<std::string, PointKinds> point_kinds(const Map& map) {
   std::map<std::string, PointKinds> out;
-  for (const IntersectionCrossings& x : map.impl().crossings) {
+  for (const IntersectionCrossings& x : all_crossings(map)) {
     PointKinds& v = out[x.id];
     for (const BoundaryCrossing& c : x.crossings) v.emplace_back(c.point.x, c.point.y, c.kind);
     std::sort(v.begin(), v.end());

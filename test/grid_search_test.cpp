@@ -1,7 +1,7 @@
 // The grid search inside an intersection (DESIGN.md §3 "Case 2"): exact costs on
 // hand-made maps, walls and gaps, corner cutting, unreachable cells, several
 // sources, early stop, symmetry, and a Bellman-Ford oracle on random grids.
-#include "grid_search.hpp"
+#include "grid/grid_search.hpp"
 
 #include <gtest/gtest.h>
 

@@ -11,13 +11,14 @@
 #include <memory>
 #include <vector>
 
-#include "grid_path.hpp"
-#include "grid_search.hpp"
+#include "grid/grid_cache.hpp"
+#include "grid/grid_path.hpp"
+#include "grid/grid_search.hpp"
 #include "laneplan/garage.hpp"
 #include "laneplan/metrics.hpp"
 #include "laneplan/planner.hpp"
 #include "laneplan/sampling.hpp"
-#include "map_impl.hpp"
+#include "map/map_impl.hpp"
 #include "test_maps.hpp"
 
 namespace laneplan {
@@ -94,14 +95,14 @@ double network_cost(const Map& map, LaneIndex a, double ta, LaneIndex b, double 
 /// Grid cost from p to every crossing of its intersection, by a query-time search
 /// from p's cell (not the stored fields), plus the straight bits the planner adds.
 std::vector<double> grid_costs(const Map& map, Point2 p, std::size_t slot) {
-  const Map::Impl& m = map.impl();
-  const PotentialMap& pm = *m.grids->potential_map(slot);
+  const detail::Intersection& x = detail::impl_of(map).intersections[slot];
+  const PotentialMap& pm = *x.potential;
   detail::GridSearchOptions o;
   o.weight = map.options().potential_weight;
   const std::int32_t cell = detail::cell_of(pm, p);
   const detail::GridField f = detail::grid_dijkstra(pm, {cell}, {}, o);
   std::vector<double> out;
-  for (const detail::BoundaryCrossing& c : m.crossings[slot].crossings) {
+  for (const detail::BoundaryCrossing& c : x.crossings.crossings) {
     const std::int32_t cc = detail::cell_of(pm, c.point);
     auto centre = [&](std::int32_t i) { return pm.cell_centre(i % pm.width, i / pm.width); };
     auto d = [](Point2 a, Point2 b) { return std::hypot(a.x - b.x, a.y - b.y); };
@@ -114,15 +115,16 @@ std::vector<double> grid_costs(const Map& map, Point2 p, std::size_t slot) {
 
 std::size_t slot_of(const Map& map, Point2 p) {
   const int area = area_of(map, p);
-  return static_cast<std::size_t>(map.impl().grids->crossings_of_area(area));
+  return static_cast<std::size_t>(
+      detail::impl_of(map).intersection_of_area[static_cast<std::size_t>(area)]);
 }
 
 /// min over exits e of the start's intersection and entries f of the goal's:
 /// grid(p_s, e) + network(e, f) + grid(f, p_g).
 double oracle_case2(const Map& map, Point2 ps, Point2 pg) {
   const std::size_t ss = slot_of(map, ps), sg = slot_of(map, pg);
-  const auto& cs = map.impl().crossings[ss].crossings;
-  const auto& cg = map.impl().crossings[sg].crossings;
+  const auto& cs = detail::impl_of(map).intersections[ss].crossings.crossings;
+  const auto& cg = detail::impl_of(map).intersections[sg].crossings.crossings;
   const std::vector<double> gs = grid_costs(map, ps, ss), gg = grid_costs(map, pg, sg);
   double best = kInf;
   for (std::size_t i = 0; i < cs.size(); ++i) {
@@ -154,8 +156,9 @@ void expect_valid(const Map& map, const PlanResult& r, Point2 s, Point2 g) {
     len += std::hypot(p.x - a.x, p.y - a.y);
     EXPECT_LE(std::hypot(p.x - a.x, p.y - a.y), 0.1 + 1e-9);
     // Headings are the direction of travel.
-    if (std::hypot(p.x - a.x, p.y - a.y) > 1e-9)
+    if (std::hypot(p.x - a.x, p.y - a.y) > 1e-9) {
       EXPECT_LT(angle_difference(a.theta, std::atan2(p.y - a.y, p.x - a.x)), 1e-9) << i;
+    }
   }
   EXPECT_NEAR(len, r.length, 1e-6);
   EXPECT_GE(r.cost, r.length - 1e-6);
@@ -219,16 +222,16 @@ TEST(Intersections, PiecewiseIsNeverCheaperAndSometimesDearer) {
 
 TEST(Intersections, StoredFieldsEqualQueryTimeSearches) {
   const auto map = small_garage();
-  const Map::Impl& m = map->impl();
+  const detail::MapImpl& m = detail::impl_of(*map);
   const auto pts = points_in(*map, true, 20, 41);
   for (const Point2& p : pts) {
     const std::size_t slot = slot_of(*map, p);
-    const PotentialMap& pm = *m.grids->potential_map(slot);
+    const PotentialMap& pm = *m.intersections[slot].potential;
     const std::int32_t cell = detail::cell_of(pm, p);
     detail::GridSearchOptions o;
     const detail::GridField f = detail::grid_dijkstra(pm, {cell}, {}, o);
-    const auto& fields = m.grids->fields(slot).fields;
-    ASSERT_EQ(fields.size(), m.crossings[slot].crossings.size());
+    const auto& fields = detail::grids_of(*map).fields(slot).fields;
+    ASSERT_EQ(fields.size(), m.intersections[slot].crossings.crossings.size());
     for (const detail::CrossingField& cf : fields) {
       ASSERT_FALSE(cf.cost.empty());
       // Symmetric steps: the crossing's field at p's cell is the cost from p's
@@ -240,7 +243,7 @@ TEST(Intersections, StoredFieldsEqualQueryTimeSearches) {
 
 TEST(Intersections, StartOnALaneInsideAndOnTheBoundary) {
   const auto map = small_garage();
-  const Map::Impl& m = map->impl();
+  const detail::MapImpl& m = detail::impl_of(*map);
   // A lane wholly inside an intersection (a turning or through lane).
   const Lane* inside = nullptr;
   for (const Lane& l : map->lanes()) {
@@ -262,7 +265,7 @@ TEST(Intersections, StartOnALaneInsideAndOnTheBoundary) {
     expect_valid(*map, back, g, on);
   }
   // A boundary crossing point itself: on the polygon edge and on a lane.
-  const detail::BoundaryCrossing& c = m.crossings.front().crossings.front();
+  const detail::BoundaryCrossing& c = m.intersections.front().crossings.crossings.front();
   for (const Point2& g : far) {
     const PlanResult r = plan(map, c.point, g);
     expect_valid(*map, r, c.point, g);
@@ -377,7 +380,7 @@ TEST(Intersections, SameIntersectionPrefersTheDirectGridPath) {
 
 TEST(GridPath, SmoothingNeverRaisesTheCostNorEntersALethalCell) {
   const auto map = small_garage();
-  const Map::Impl& m = map->impl();
+  const detail::MapImpl& m = detail::impl_of(*map);
   const PotentialMap& pm = m.potential_maps.front();
   const auto pts = points_in(*map, true, 400, 71);
   auto free = [&](Point2 a, Point2 b) { return map->segment_free(a, b); };

@@ -10,7 +10,8 @@
 #include <random>
 #include <string>
 
-#include "geometry_check.hpp"
+#include "io/geometry_check.hpp"
+#include "io/parts.hpp"
 #include "laneplan/error.hpp"
 #include "laneplan/io.hpp"
 #include "temp_dir.hpp"

@@ -5,6 +5,7 @@
 #include <sstream>
 #include <string>
 
+#include "io/parts.hpp"
 #include "laneplan/io.hpp"
 #include "laneplan/map_options.hpp"
 

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "io/parts.hpp"
 #include "laneplan/error.hpp"
 #include "laneplan/io.hpp"
 #include "temp_dir.hpp"

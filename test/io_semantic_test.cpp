@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "io/parts.hpp"
 #include "laneplan/io.hpp"
 
 namespace laneplan::io {

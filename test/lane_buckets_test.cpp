@@ -1,7 +1,7 @@
 // The bucket grid Map::build uses to find the lanes near each intersection: the
 // answer always contains every lane whose bounding box meets the query box (it may
 // contain more), whatever the signs and sizes involved.
-#include "lane_buckets.hpp"
+#include "map/lane_buckets.hpp"
 
 #include <gtest/gtest.h>
 

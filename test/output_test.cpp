@@ -14,6 +14,7 @@
 #include "laneplan/error.hpp"
 #include "laneplan/map.hpp"
 #include "laneplan/output.hpp"
+#include "output/json.hpp"
 #include "test_maps.hpp"
 
 namespace laneplan {
@@ -78,8 +79,8 @@ std::set<std::string> keys(const json& j) {
 TEST(OutputJson, HasExactlyTheContractKeysAndTypes) {
   const PlanResult r = straight_result();
   const PathMetrics m{14.0, 0.1, 0.25, 5};
-  const RunTimes t{12.5, 10.0, 20.0, 3};
-  const json j = json::parse(plan_to_json(r, m, t));
+  const detail::RunTimes t{12.5, 10.0, 20.0, 3};
+  const json j = json::parse(detail::plan_to_json(r, m, t));
 
   EXPECT_EQ(keys(j), (std::set<std::string>{"status", "message", "case", "length", "cost",
                                             "metrics", "time_us", "path"}));
@@ -119,7 +120,7 @@ TEST(OutputJson, FailedPlanKeepsReasonAndHasEmptyPath) {
   PlanResult r;
   r.status = PlanStatus::kStartInObstacle;
   r.message = "start (1, 2) is in \"pillar\"\nline two\\";
-  const json j = json::parse(plan_to_json(r, PathMetrics{}, RunTimes{5, 5, 5, 1}));
+  const json j = json::parse(detail::plan_to_json(r, PathMetrics{}, detail::RunTimes{5, 5, 5, 1}));
   EXPECT_EQ(j["status"], "start_in_obstacle");
   EXPECT_EQ(j["message"], r.message);  // escaped and read back unchanged
   EXPECT_TRUE(j["path"].is_array());
@@ -131,7 +132,7 @@ TEST(OutputJson, NonFiniteNumbersStayNumbers) {
   PlanResult r = straight_result();
   r.length = std::numeric_limits<double>::infinity();
   r.path[0].theta = std::nan("");
-  const json j = json::parse(plan_to_json(r, PathMetrics{}, RunTimes{}));
+  const json j = json::parse(detail::plan_to_json(r, PathMetrics{}, detail::RunTimes{}));
   EXPECT_TRUE(j["length"].is_number());
   EXPECT_TRUE(j["path"][0][2].is_number());
 }

@@ -4,8 +4,8 @@
 #include <gtest/gtest.h>
 
 #include "laneplan/error.hpp"
-#include "raster.hpp"
-#include "static_layer.hpp"
+#include "map/raster.hpp"
+#include "map/static_layer.hpp"
 #include "test_maps.hpp"
 
 namespace laneplan {

@@ -17,6 +17,10 @@
 
 namespace laneplan {
 
+namespace detail {
+struct MapAccess;
+}
+
 /// One two-node lane (a piece of a lane polyline).
 struct Lane {
   LaneIndex index = kNoLane;
@@ -163,11 +167,9 @@ class Map {
   /// The potential map of the intersection with this id, or nullptr.
   const PotentialMap* potential_map(const std::string& intersection_id) const;
 
-  /// Internal: the implementation (src/map_impl.hpp).
-  struct Impl;
-  const Impl& impl() const { return *impl_; }
-
  private:
+  struct Impl;  // src/map/map_impl.hpp
+  friend struct detail::MapAccess;
   explicit Map(std::unique_ptr<Impl> impl);
   std::unique_ptr<Impl> impl_;
 };

@@ -11,15 +11,9 @@
 
 namespace laneplan {
 
-/// Planning times of repeated runs, microseconds.
-struct RunTimes {
-  double median = 0.0, min = 0.0, max = 0.0;
-  int runs = 0;
-};
-
-/// The CLI's JSON object: status, message, case, length, metrics, time_us, path.
-std::string plan_to_json(const PlanResult& result, const PathMetrics& metrics,
-                         const RunTimes& times);
+/// The CLI's JSON object: status, message, case, length, cost, metrics, time_us
+/// (this one run's result.timing.total_us) and path.
+std::string plan_to_json(const PlanResult& result, const PathMetrics& metrics);
 /// FeatureCollection: the path LineString (status, case, length, metrics) and the
 /// two cut segments.
 std::string plan_to_geojson(const Map& map, const PlanResult& result, const PathMetrics& metrics);

@@ -42,12 +42,4 @@ struct PotentialMap {
   }
 };
 
-/// Options of the potential maps, from MapOptions (potential_sigma, potential_max,
-/// grid_resolution) plus the margin around each intersection polygon.
-struct PotentialMapOptions {
-  /// Grid margin around the intersection polygon's bounding box. Unit: metres.
-  /// DEFAULT: 1
-  double margin = 1.0;
-};
-
 }  // namespace laneplan

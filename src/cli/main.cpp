@@ -44,6 +44,7 @@
 #include "laneplan/planner.hpp"
 #include "laneplan/validate.hpp"
 #include "laneplan/version.hpp"
+#include "output/json.hpp"
 
 namespace {
 
@@ -163,8 +164,8 @@ struct PlanArgs {
   bool no_fallback = false;
 };
 
-laneplan::RunTimes summarise(std::vector<double> us) {
-  laneplan::RunTimes t;
+laneplan::detail::RunTimes summarise(std::vector<double> us) {
+  laneplan::detail::RunTimes t;
   t.runs = static_cast<int>(us.size());
   if (us.empty()) return t;
   std::sort(us.begin(), us.end());
@@ -176,11 +177,12 @@ laneplan::RunTimes summarise(std::vector<double> us) {
 }
 
 std::string format_result(const std::string& format, const laneplan::Map& map,
-                          const laneplan::PlanResult& result, const laneplan::RunTimes& times) {
+                          const laneplan::PlanResult& result,
+                          const laneplan::detail::RunTimes& times) {
   if (format == "csv") return laneplan::plan_to_csv(map, result);
   const laneplan::PathMetrics metrics = laneplan::compute_metrics(map, result.path);
   if (format == "geojson") return laneplan::plan_to_geojson(map, result, metrics);
-  return laneplan::plan_to_json(result, metrics, times);
+  return laneplan::detail::plan_to_json(result, metrics, times);
 }
 
 int run_plan(const PlanArgs& args) {
@@ -209,7 +211,7 @@ int run_plan(const PlanArgs& args) {
     us.push_back(1000.0 * ms_since(t0));
     result = std::move(run);
   }
-  const laneplan::RunTimes times = summarise(std::move(us));
+  const laneplan::detail::RunTimes times = summarise(std::move(us));
 
   write_output(args.output, format_result(args.format, *loaded.map, result, times));
   if (!args.svg.empty()) write_output(args.svg, laneplan::render_svg(*loaded.map, &result));

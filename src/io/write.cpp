@@ -1,0 +1,247 @@
+// Writing map format v1: the manifest, the semantic GeoJSON and a map_server
+// occupancy pair (YAML + P5 PGM).
+//
+// Numbers are written by nlohmann_json's dump() (Grisu2): text that always reads
+// back to the same double and is almost always the shortest such text. So any
+// MapData round-trips bit for bit (a fixed 6-decimal form would not), and the
+// generator's millimetre coordinates stay short ("8.3", not
+// "8.3000000000000007" as %.17g would print).
+#include <cctype>
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "io/parts.hpp"
+#include "laneplan/error.hpp"
+#include "laneplan/io.hpp"
+
+namespace laneplan::io {
+namespace {
+
+using Json = nlohmann::ordered_json;  // keeps "type", "properties", "geometry" order
+
+/// The thresholds written with every occupancy YAML. free_thresh is ROS 1
+/// map_saver's 0.196, not Nav2's 0.25: unknown cells are grey 205, which map_server
+/// reads as occupancy (255 - 205) / 255 = 0.19608, and only a free threshold below
+/// that keeps them unknown (with 0.25 they come back free; slam_toolbox#587).
+constexpr double kOccupiedThresh = 0.65;
+constexpr double kFreeThresh = 0.196;
+constexpr unsigned char kFreeGrey = 254, kOccupiedGrey = 0, kUnknownGrey = 205;
+
+[[noreturn]] void fail_feature(long index, const std::string& id, const std::string& what) {
+  throw Error("semantic_to_geojson: " + describe_feature(index, id) + ": " + what);
+}
+
+Json point_json(const Point2& p, long index, const std::string& id) {
+  if (!std::isfinite(p.x) || !std::isfinite(p.y)) fail_feature(index, id, "non-finite coordinate");
+  return Json::array({p.x, p.y});
+}
+
+/// GeoJSON rings are closed: the first vertex is repeated at the end.
+Json ring_json(const Ring& ring, long index, const std::string& id) {
+  if (ring.size() < 3) fail_feature(index, id, "a ring needs at least 3 vertices");
+  Json out = Json::array();
+  for (const Point2& p : ring) out.push_back(point_json(p, index, id));
+  if (ring.front() != ring.back()) out.push_back(point_json(ring.front(), index, id));
+  return out;
+}
+
+Json polygon_json(const PolygonData& polygon, long index, const std::string& id) {
+  Json rings = Json::array({ring_json(polygon.outer, index, id)});
+  for (const Ring& hole : polygon.holes) rings.push_back(ring_json(hole, index, id));
+  return rings;
+}
+
+Json area_feature(const AreaData& area, long index) {
+  if (area.polygons.empty()) fail_feature(index, area.id, "area without a polygon");
+  Json geometry;
+  if (area.polygons.size() == 1) {
+    geometry["type"] = "Polygon";
+    geometry["coordinates"] = polygon_json(area.polygons[0], index, area.id);
+  } else {
+    geometry["type"] = "MultiPolygon";
+    geometry["coordinates"] = Json::array();
+    for (const PolygonData& p : area.polygons) {
+      geometry["coordinates"].push_back(polygon_json(p, index, area.id));
+    }
+  }
+  Json feature;
+  feature["type"] = "Feature";
+  feature["properties"]["kind"] = to_string(area.kind);
+  if (!area.id.empty()) feature["properties"]["id"] = area.id;
+  feature["geometry"] = std::move(geometry);
+  return feature;
+}
+
+Json lane_feature(const LaneData& lane, long index) {
+  if (lane.points.size() < 2) fail_feature(index, lane.id, "a lane needs at least 2 vertices");
+  Json feature;
+  feature["type"] = "Feature";
+  feature["properties"]["kind"] = "lane";
+  if (!lane.id.empty()) feature["properties"]["id"] = lane.id;
+  if (lane.closed) feature["properties"]["closed"] = true;
+  if (lane.speed_limit) {
+    if (!std::isfinite(*lane.speed_limit)) fail_feature(index, lane.id, "non-finite speed_limit");
+    feature["properties"]["speed_limit"] = *lane.speed_limit;
+  }
+  feature["geometry"]["type"] = "LineString";
+  feature["geometry"]["coordinates"] = Json::array();
+  for (const Point2& p : lane.points) {
+    feature["geometry"]["coordinates"].push_back(point_json(p, index, lane.id));
+  }
+  return feature;
+}
+
+/// A YAML scalar: plain when it cannot be misread (as a number, bool, null or
+/// syntax), else a JSON string, which is a valid YAML double-quoted scalar.
+std::string yaml_scalar(const std::string& text) {
+  static const char* const kReserved[] = {"true", "false", "yes", "no", "on", "off", "null", "~"};
+  bool plain = !text.empty() && (std::isalpha(static_cast<unsigned char>(text[0])) ||
+                                 text[0] == '_' || text[0] == '/');
+  for (char ch : text) {
+    const bool ok = std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-' ||
+                    ch == '.' || ch == '/';
+    plain = plain && ok;
+  }
+  for (const char* word : kReserved) {
+    std::string lower = text;
+    for (char& ch : lower) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+    plain = plain && lower != word;
+  }
+  return plain ? text : Json(text).dump();
+}
+
+std::string number(double value) { return Json(value).dump(); }
+
+void write_file(const std::filesystem::path& path, const std::string& bytes) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  if (!out) throw Error("cannot write " + path.string() + ": " + std::strerror(errno));
+  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  out.close();
+  if (!out) throw Error("cannot write " + path.string() + ": write failed");
+}
+
+std::string manifest_text(const MapData& data, const std::string& stem, bool with_occupancy) {
+  std::ostringstream out;
+  out << "# laneplan map (format 1), written by laneplan::io::write_map\n"
+      << "laneplan_map: 1\n"
+      << "name: " << yaml_scalar(data.name.empty() ? stem : data.name) << "\n"
+      << "semantic: " << yaml_scalar(stem + ".geojson") << "\n";
+  if (with_occupancy) out << "occupancy: " << yaml_scalar(stem + "_occupancy.yaml") << "\n";
+  out << "parameters:\n";
+  for (const MapParameterSpec& spec : map_parameter_specs()) {
+    out << "  " << spec.key << ": " << number(data.parameters.*spec.field) << "  # "
+        << range_text(spec) << ": " << spec.meaning << "\n";
+  }
+  return out.str();
+}
+
+void check_occupancy(const OccupancyData& occ) {
+  const bool ok = occ.width > 0 && occ.height > 0 &&
+                  occ.cells.size() == static_cast<std::size_t>(occ.width) * occ.height &&
+                  std::isfinite(occ.resolution) && occ.resolution > 0.0 &&
+                  std::isfinite(occ.origin.x) && std::isfinite(occ.origin.y);
+  if (!ok) {
+    std::ostringstream out;
+    out << "write_map: bad occupancy grid (" << occ.width << " x " << occ.height << " cells, "
+        << occ.cells.size() << " values, resolution " << occ.resolution << " m)";
+    throw Error(out.str());
+  }
+}
+
+std::string occupancy_yaml_text(const OccupancyData& occ, const std::string& image) {
+  std::ostringstream out;
+  out << "image: " << yaml_scalar(image) << "\n"
+      << "mode: trinary\n"
+      << "resolution: " << number(occ.resolution) << "\n"
+      << "origin: [" << number(occ.origin.x) << ", " << number(occ.origin.y) << ", 0]\n"
+      << "negate: 0\n"
+      << "occupied_thresh: " << number(kOccupiedThresh) << "\n"
+      << "free_thresh: " << number(kFreeThresh) << "\n";
+  return out.str();
+}
+
+/// The grey map_server (trinary, negate 0) reads back as the class of value:
+/// occupancy above occupied_thresh is occupied, below free_thresh free, else unknown.
+unsigned char grey(std::int8_t value, int col, int row) {
+  if (value == -1) return kUnknownGrey;
+  if (value < 0 || value > 100) {
+    std::ostringstream out;
+    out << "write_map: occupancy cell (" << col << ", " << row << ") has value "
+        << static_cast<int>(value) << ", not -1 or 0..100";
+    throw Error(out.str());
+  }
+  const double p = value / 100.0;
+  if (p > kOccupiedThresh) return kOccupiedGrey;
+  if (p < kFreeThresh) return kFreeGrey;
+  return kUnknownGrey;
+}
+
+/// P5, maxval 255; the first image line is the grid's top row.
+std::string pgm_bytes(const OccupancyData& occ) {
+  std::string header =
+      "P5\n" + std::to_string(occ.width) + " " + std::to_string(occ.height) + "\n255\n";
+  std::string bytes = header;
+  bytes.reserve(header.size() + occ.cells.size());
+  for (int row = occ.height - 1; row >= 0; --row) {
+    for (int col = 0; col < occ.width; ++col) {
+      bytes.push_back(static_cast<char>(grey(occ.at(col, row), col, row)));
+    }
+  }
+  return bytes;
+}
+
+bool plain_file_name(const std::string& stem) {
+  return !stem.empty() && stem != "." && stem != ".." && stem.find('/') == std::string::npos &&
+         stem.find('\\') == std::string::npos;
+}
+
+}  // namespace
+
+std::string semantic_to_geojson(const MapData& data) {
+  // One feature per line: readable, and a change shows up as a small diff.
+  std::string out = "{\"type\":\"FeatureCollection\",\"features\":[\n";
+  long index = 0;
+  auto append = [&](const Json& feature) {
+    if (index > 0) out += ",\n";
+    out += feature.dump();
+    ++index;
+  };
+  for (const AreaData& area : data.areas) append(area_feature(area, index));
+  for (const LaneData& lane : data.lanes) append(lane_feature(lane, index));
+  out += "\n]}\n";
+  return out;
+}
+
+void write_map(const MapData& data, const std::string& dir, const std::string& stem) {
+  if (!plain_file_name(stem))
+    throw UsageError("write_map: stem \"" + stem + "\" is not a file name");
+  const std::filesystem::path folder(dir.empty() ? "." : dir);
+  std::error_code ec;
+  std::filesystem::create_directories(folder, ec);
+  if (ec) throw Error("cannot create directory " + folder.string() + ": " + ec.message());
+  // Everything is formatted before the first byte is written, so a bad MapData
+  // leaves no files behind; the manifest goes last, after the files it names.
+  const std::string geojson = semantic_to_geojson(data);
+  std::string occ_yaml, pgm;
+  if (data.occupancy) {
+    check_occupancy(*data.occupancy);
+    occ_yaml = occupancy_yaml_text(*data.occupancy, stem + "_occupancy.pgm");
+    pgm = pgm_bytes(*data.occupancy);
+  }
+  const std::string manifest = manifest_text(data, stem, data.occupancy.has_value());
+  write_file(folder / (stem + ".geojson"), geojson);
+  if (data.occupancy) {
+    write_file(folder / (stem + "_occupancy.pgm"), pgm);
+    write_file(folder / (stem + "_occupancy.yaml"), occ_yaml);
+  }
+  write_file(folder / (stem + ".yaml"), manifest);
+}
+
+}  // namespace laneplan::io

@@ -1,0 +1,185 @@
+#include "laneplan/map.hpp"
+
+#include <chrono>
+
+#include "laneplan/error.hpp"
+#include "map/map_impl.hpp"
+#include "map/potential_map.hpp"
+
+namespace laneplan {
+
+const char* to_string(StaticCell cell) {
+  switch (cell) {
+    case StaticCell::kFree:
+      return "free";
+    case StaticCell::kInflated:
+      return "inflated";
+    case StaticCell::kObstacle:
+      return "obstacle";
+  }
+  return "unknown";
+}
+
+namespace {
+
+/// One record per intersection: its crossings (one entry per intersection area,
+/// in areas order) with its potential map, and the area -> record table.
+void index_intersections(detail::MapImpl& impl,
+                         std::vector<detail::IntersectionCrossings> crossings) {
+  impl.intersection_of_area.assign(impl.data.areas.size(), -1);
+  std::vector<const PotentialMap*> potential_of_area(impl.data.areas.size(), nullptr);
+  for (const PotentialMap& m : impl.potential_maps) potential_of_area[m.area] = &m;
+  for (detail::IntersectionCrossings& c : crossings) {
+    impl.intersection_of_area[c.area] = static_cast<int>(impl.intersections.size());
+    detail::Intersection x;
+    x.area = c.area;
+    x.potential = potential_of_area[c.area];
+    x.crossings = std::move(c);
+    impl.intersections.push_back(std::move(x));
+  }
+}
+
+}  // namespace
+
+Map::Map(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+Map::~Map() = default;
+
+std::shared_ptr<const Map> Map::build(MapData data) {
+  const MapOptions options = data.parameters;
+  return build(std::move(data), options);
+}
+
+std::shared_ptr<const Map> Map::build(MapData data, const MapOptions& options) {
+  validate(options);
+  const auto t0 = std::chrono::steady_clock::now();
+  auto impl = std::make_unique<Impl>();
+  impl->options = options;
+  impl->data = std::move(data);
+  impl->semantic = std::make_unique<detail::SemanticMap>(impl->data);
+  impl->static_layer = detail::StaticLayer::build(impl->data, options);
+  const detail::StaticLayer& layer = impl->static_layer;
+  impl->network = std::make_unique<detail::RoadNetwork>(
+      impl->data, options, [&layer](Point2 a, Point2 b) { return layer.segment_free(a, b); });
+  std::vector<detail::IntersectionCrossings> crossings =
+      detail::build_boundary_crossings(impl->data, impl->network->lanes());
+  const auto tp = std::chrono::steady_clock::now();
+  impl->potential_maps =
+      detail::build_potential_maps(impl->data, options, layer, *impl->semantic, *impl->network);
+  index_intersections(*impl, std::move(crossings));
+  const double potential_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - tp).count();
+
+  MapStats& s = impl->stats;
+  for (const AreaData& a : impl->data.areas) {
+    switch (a.kind) {
+      case AreaKind::kPassage:
+        ++s.passages;
+        break;
+      case AreaKind::kIntersection:
+        ++s.intersections;
+        break;
+      case AreaKind::kParking:
+        ++s.parkings;
+        break;
+      case AreaKind::kObstacle:
+        ++s.obstacles;
+        break;
+    }
+  }
+  s.lane_features = impl->data.lanes.size();
+  s.lanes = impl->network->lanes().size();
+  s.connections = impl->network->connection_count();
+  s.reverse_pairs = impl->network->reverse_pair_count();
+  for (const Lane& l : impl->network->lanes()) {
+    s.closed_lanes += l.closed ? 1 : 0;
+    s.blocked_lanes += l.blocked ? 1 : 0;
+    s.bounds.extend(l.start);
+    s.bounds.extend(l.end);
+  }
+  const Bounds2 sb = impl->semantic->bounds();
+  if (!sb.empty()) {
+    s.bounds.extend({sb.min_x, sb.min_y});
+    s.bounds.extend({sb.max_x, sb.max_y});
+  }
+  const detail::GridSpec& g = layer.grid();
+  if (g.width > 0) {
+    s.bounds.extend(g.origin);
+    s.bounds.extend({g.origin.x + g.width * g.resolution, g.origin.y + g.height * g.resolution});
+  }
+  s.grid_width = g.width;
+  s.grid_height = g.height;
+  s.grid_resolution = g.resolution;
+  s.potential_maps = impl->potential_maps.size();
+  for (const auto& x : impl->intersections) s.boundary_crossings += x.crossings.crossings.size();
+  s.potential_build_ms = potential_ms;
+  for (const PotentialMap& m : impl->potential_maps) s.potential_cells += m.combined.size();
+  s.build_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  return std::shared_ptr<const Map>(new Map(std::move(impl)));
+}
+
+const MapData& Map::data() const { return impl_->data; }
+const MapOptions& Map::options() const { return impl_->options; }
+const MapStats& Map::stats() const { return impl_->stats; }
+Bounds2 Map::bounds() const { return impl_->stats.bounds; }
+
+std::optional<AreaRef> Map::locate(Point2 p) const { return impl_->semantic->locate(p); }
+std::vector<AreaRef> Map::locate_all(Point2 p) const { return impl_->semantic->locate_all(p); }
+bool Map::in_semantic_obstacle(Point2 p) const { return impl_->semantic->in_obstacle(p); }
+
+std::size_t Map::lane_count() const { return impl_->network->lanes().size(); }
+const Lane& Map::lane(LaneIndex i) const {
+  if (i < 0 || static_cast<std::size_t>(i) >= lane_count())
+    throw UsageError("lane index " + std::to_string(i) + " out of range");
+  return impl_->network->lanes()[i];
+}
+const std::vector<Lane>& Map::lanes() const { return impl_->network->lanes(); }
+std::vector<LaneIndex> Map::lanes_of(const std::string& feature_id) const {
+  // Pieces of one feature are consecutive lanes, in piece order (road_network.cpp).
+  std::vector<LaneIndex> out;
+  const std::vector<LaneData>& features = impl_->data.lanes;
+  for (const Lane& l : lanes()) {
+    const LaneData& f = features[l.source];
+    const bool match =
+        f.id.empty() ? feature_id == "#" + std::to_string(f.feature_index) : feature_id == f.id;
+    if (match) out.push_back(l.index);
+  }
+  return out;
+}
+const std::vector<LaneIndex>& Map::successors(LaneIndex i) const {
+  return impl_->network->successors(lane(i).index);
+}
+const std::vector<LaneIndex>& Map::predecessors(LaneIndex i) const {
+  return impl_->network->predecessors(lane(i).index);
+}
+const std::vector<LaneIndex>& Map::reverse_lanes(LaneIndex i) const {
+  return impl_->network->reverse(lane(i).index);
+}
+std::vector<LaneDistance> Map::closest_lanes(Point2 p, double tie_tolerance) const {
+  return impl_->network->closest(p, tie_tolerance);
+}
+std::vector<LaneDistance> Map::nearest_lanes(Point2 p, std::size_t k) const {
+  return impl_->network->nearest(p, k);
+}
+std::vector<LaneDistance> Map::lanes_within(Point2 p, double radius) const {
+  return impl_->network->within(p, radius);
+}
+double Map::distance_to_network(Point2 p) const { return impl_->network->distance(p); }
+
+GridView Map::static_layer() const {
+  const detail::GridSpec& g = impl_->static_layer.grid();
+  return GridView{g.width, g.height, g.resolution, g.origin, impl_->static_layer.cells().data()};
+}
+bool Map::in_map(Point2 p) const { return impl_->static_layer.in_bounds(p); }
+StaticCell Map::static_cell(Point2 p) const { return impl_->static_layer.at(p); }
+bool Map::segment_free(Point2 a, Point2 b) const { return impl_->static_layer.segment_free(a, b); }
+
+const std::vector<PotentialMap>& Map::potential_maps() const { return impl_->potential_maps; }
+const PotentialMap* Map::potential_map(const std::string& intersection_id) const {
+  // A dozen maps per garage: a linear scan beats keeping an index in sync.
+  for (const PotentialMap& m : impl_->potential_maps)
+    if (m.id == intersection_id) return &m;
+  return nullptr;
+}
+
+}  // namespace laneplan

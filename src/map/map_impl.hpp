@@ -1,0 +1,71 @@
+// Map::Impl: what a built Map holds, and detail::impl_of(map) to reach it from the
+// library's later stages (grid, plan, output), its tests and its benchmarks. The
+// CGAL types stay behind SemanticMap and RoadNetwork.
+#pragma once
+
+#include <memory>
+#include <mutex>
+#include <vector>
+
+#include "laneplan/map.hpp"
+#include "laneplan/potential_map.hpp"
+#include "map/boundary_crossings.hpp"
+#include "map/road_network.hpp"
+#include "map/semantic_map.hpp"
+#include "map/static_layer.hpp"
+
+namespace laneplan {
+
+namespace detail {
+
+class GridCache;  // grid/grid_cache.hpp: built on first use, not by Map::build
+
+/// One intersection of the map: its area, its potential map and the lanes that
+/// cross its boundary. Records are in MapData::areas order.
+struct Intersection {
+  std::size_t area = 0;  ///< index into MapData::areas
+  /// Into Map::Impl::potential_maps (fixed once built); null when it has none.
+  const PotentialMap* potential = nullptr;
+  IntersectionCrossings crossings;
+};
+
+}  // namespace detail
+
+struct Map::Impl {
+  MapData data;
+  MapOptions options;
+  MapStats stats;
+  detail::StaticLayer static_layer;
+  std::unique_ptr<detail::SemanticMap> semantic;
+  std::unique_ptr<detail::RoadNetwork> network;
+  /// One per intersection, in MapData::areas order (map/potential_map.hpp).
+  std::vector<PotentialMap> potential_maps;
+  std::vector<detail::Intersection> intersections;
+  /// Per area (MapData::areas): index into intersections, or -1.
+  std::vector<int> intersection_of_area;
+  /// Crossing fields and the fallback grid: made by the first query that needs
+  /// them (grid/grid_cache.hpp), under the flag, so a Map stays const and shared.
+  mutable std::once_flag grids_once;
+  mutable std::shared_ptr<const detail::GridCache> grids;
+
+  /// The intersection record of area `area`, or null.
+  const detail::Intersection* intersection_at(std::size_t area) const {
+    if (area >= intersection_of_area.size() || intersection_of_area[area] < 0) return nullptr;
+    return &intersections[static_cast<std::size_t>(intersection_of_area[area])];
+  }
+};
+
+namespace detail {
+
+/// The only door to a Map's insides (a friend of Map).
+struct MapAccess {
+  using Impl = Map::Impl;
+  static const Impl& impl(const Map& map) { return *map.impl_; }
+};
+
+using MapImpl = MapAccess::Impl;
+inline const MapImpl& impl_of(const Map& map) { return MapAccess::impl(map); }
+
+}  // namespace detail
+
+}  // namespace laneplan

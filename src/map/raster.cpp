@@ -1,0 +1,57 @@
+#include "map/raster.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace laneplan::detail {
+
+void fill_polygon(const PolygonData& polygon, const GridSpec& grid, std::vector<std::uint8_t>& mask,
+                  std::uint8_t value) {
+  if (grid.width <= 0 || grid.height <= 0 || polygon.outer.size() < 3) return;
+  // Collect the edges of every ring once; even-odd over all rings makes holes.
+  struct Edge {
+    double x0, y0, x1, y1;
+  };
+  std::vector<Edge> edges;
+  double min_y = polygon.outer[0].y, max_y = min_y;
+  auto add_ring = [&](const Ring& ring) {
+    for (std::size_t i = 0; i < ring.size(); ++i) {
+      const Point2& a = ring[i];
+      const Point2& b = ring[(i + 1) % ring.size()];
+      edges.push_back({a.x, a.y, b.x, b.y});
+      min_y = std::min(min_y, std::min(a.y, b.y));
+      max_y = std::max(max_y, std::max(a.y, b.y));
+    }
+  };
+  add_ring(polygon.outer);
+  for (const Ring& hole : polygon.holes) add_ring(hole);
+
+  const double res = grid.resolution;
+  const int row_lo = std::max(0, static_cast<int>(std::floor((min_y - grid.origin.y) / res - 0.5)));
+  const int row_hi =
+      std::min(grid.height - 1, static_cast<int>(std::ceil((max_y - grid.origin.y) / res - 0.5)));
+  std::vector<double> xs;
+  for (int row = row_lo; row <= row_hi; ++row) {
+    const double yc = grid.origin.y + (row + 0.5) * res;
+    xs.clear();
+    for (const Edge& e : edges) {
+      // Half-open rule in y so a vertex on the scan line is counted once.
+      const bool up = e.y0 <= yc && e.y1 > yc;
+      const bool down = e.y1 <= yc && e.y0 > yc;
+      if (!up && !down) continue;
+      const double t = (yc - e.y0) / (e.y1 - e.y0);
+      xs.push_back(e.x0 + t * (e.x1 - e.x0));
+    }
+    std::sort(xs.begin(), xs.end());
+    for (std::size_t k = 0; k + 1 < xs.size(); k += 2) {
+      // Cells whose centre x lies in [xs[k], xs[k+1]].
+      const int c0 = std::max(0, static_cast<int>(std::ceil((xs[k] - grid.origin.x) / res - 0.5)));
+      const int c1 = std::min(
+          grid.width - 1, static_cast<int>(std::floor((xs[k + 1] - grid.origin.x) / res - 0.5)));
+      std::uint8_t* line = mask.data() + static_cast<std::size_t>(row) * grid.width;
+      for (int c = c0; c <= c1; ++c) line[c] = value;
+    }
+  }
+}
+
+}  // namespace laneplan::detail

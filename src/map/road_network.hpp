@@ -1,0 +1,89 @@
+// RoadNetwork: two-node lanes, Eq. (2) connections, Alg. 1 reverse lanes (with
+// the corrections of DESIGN.md §3), the lane graph (Boost.Graph) and an AABB
+// tree of lane segments (CGAL, hidden in road_network.cpp).
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include <boost/graph/adjacency_list.hpp>
+
+#include "laneplan/map.hpp"
+#include "laneplan/map_data.hpp"
+
+namespace laneplan::detail {
+
+/// Vertices 2i and 2i+1 are the start and end node of lane i. Edges: lane
+/// start -> end (usable lanes only, weight = length) and lane end -> successor
+/// start (weight = gap length).
+/// What an edge of the lane graph stands for.
+enum class EdgeKind : std::uint8_t {
+  kLane,  ///< start(i) -> end(i): along lane i
+  kGap,   ///< end(i) -> start(j): the connection gap into successor j (Eq. 2)
+};
+
+struct LaneEdge {
+  double weight = 0.0;  ///< metres
+  EdgeKind kind = EdgeKind::kLane;
+};
+
+using LaneGraph =
+    boost::adjacency_list<boost::vecS, boost::vecS, boost::directedS, boost::no_property, LaneEdge>;
+using GraphVertex = boost::graph_traits<LaneGraph>::vertex_descriptor;
+
+inline GraphVertex start_vertex(LaneIndex i) { return 2 * static_cast<GraphVertex>(i); }
+inline GraphVertex end_vertex(LaneIndex i) { return 2 * static_cast<GraphVertex>(i) + 1; }
+inline LaneIndex lane_of(GraphVertex v) { return static_cast<LaneIndex>(v / 2); }
+inline bool is_end_vertex(GraphVertex v) { return (v & 1U) != 0; }
+
+class LaneTree;  // CGAL AABB tree of lane segments
+
+/// True when the straight segment is clear of lethal cells.
+using SegmentFree = std::function<bool(Point2, Point2)>;
+
+class RoadNetwork {
+ public:
+  /// Throws MapError for a lane with fewer than 2 distinct vertices.
+  RoadNetwork(const MapData& data, const MapOptions& options, const SegmentFree& segment_free);
+  ~RoadNetwork();
+  // Held behind a pointer by Map; not copied or moved (Boost.Graph's
+  // adjacency_list copies on assignment).
+  RoadNetwork(const RoadNetwork&) = delete;
+  RoadNetwork& operator=(const RoadNetwork&) = delete;
+
+  const std::vector<Lane>& lanes() const { return lanes_; }
+  const std::vector<LaneIndex>& successors(LaneIndex i) const { return successors_[i]; }
+  const std::vector<LaneIndex>& predecessors(LaneIndex i) const { return predecessors_[i]; }
+  const std::vector<LaneIndex>& reverse(LaneIndex i) const { return reverse_[i]; }
+  const LaneGraph& graph() const { return graph_; }
+  /// Position of every graph vertex (lane start and end nodes), by vertex id.
+  const std::vector<Point2>& vertex_points() const { return vertex_points_; }
+  std::size_t connection_count() const { return connections_; }
+  std::size_t reverse_pair_count() const { return reverse_pairs_; }
+
+  std::vector<LaneDistance> closest(Point2 p, double tie_tolerance) const;
+  std::vector<LaneDistance> nearest(Point2 p, std::size_t k) const;
+  std::vector<LaneDistance> within(Point2 p, double radius) const;
+  double distance(Point2 p) const;
+  /// Exact distance and foot of p on lane i.
+  LaneDistance distance_to(LaneIndex i, Point2 p) const;
+
+ private:
+  void make_lanes(const MapData& data, const SegmentFree& segment_free);
+  void connect(const MapOptions& options);
+  void find_reverse(const MapOptions& options);
+  void make_graph(const SegmentFree& segment_free);
+  /// Lanes whose segment comes within radius of p (a superset, from the AABB tree).
+  std::vector<LaneIndex> candidates(Point2 p, double radius) const;
+
+  std::vector<Lane> lanes_;
+  std::vector<std::vector<LaneIndex>> successors_, predecessors_, reverse_;
+  LaneGraph graph_;
+  std::vector<Point2> vertex_points_;
+  std::unique_ptr<LaneTree> tree_;
+  std::size_t connections_ = 0;
+  std::size_t reverse_pairs_ = 0;
+};
+
+}  // namespace laneplan::detail

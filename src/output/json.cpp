@@ -1,0 +1,167 @@
+// Text writers of plan results: the CLI's JSON object, GeoJSON and CSV.
+// Values go through nlohmann_json so that strings are escaped and numbers are
+// printed in their shortest round-trip form; the layout is written by hand so
+// that a long path stays one point a line instead of five.
+#include <charconv>
+#include <cmath>
+#include <sstream>
+#include <string>
+#include <system_error>
+
+#include <nlohmann/json.hpp>
+
+#include "laneplan/output.hpp"
+#include "output/json.hpp"
+
+namespace laneplan {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+// JSON has no NaN or infinity; nlohmann would write null there, which breaks the
+// "number" type of the contract. A non-finite value is a bug upstream, but the
+// output must stay parseable with the promised types, so it is written as 0.
+double finite_or_zero(double v) { return std::isfinite(v) ? v : 0.0; }
+
+std::string num(double v) { return Json(finite_or_zero(v)).dump(); }
+
+// Strings come from user files (ids in messages); invalid UTF-8 is replaced
+// rather than thrown on, so a writer never fails on its input.
+std::string dump(const Json& j) { return j.dump(-1, ' ', false, Json::error_handler_t::replace); }
+
+std::string str(const std::string& s) { return dump(Json(s)); }
+
+Json metrics_json(const PathMetrics& metrics) {
+  Json j;
+  j["length"] = finite_or_zero(metrics.length);
+  j["d_e"] = finite_or_zero(metrics.d_e);
+  j["theta_e"] = finite_or_zero(metrics.theta_e);
+  return j;
+}
+
+Json position(double x, double y) { return Json::array({finite_or_zero(x), finite_or_zero(y)}); }
+
+// A LineString needs two positions: a one-point line (start == goal, or a start
+// exactly on its lane) is written as that point twice, an empty one as null.
+Json line_geometry(const std::vector<Point2>& points) {
+  if (points.empty()) return nullptr;
+  Json coords = Json::array();
+  for (const Point2& p : points) coords.push_back(position(p.x, p.y));
+  if (points.size() == 1) coords.push_back(coords.front());
+  return Json{{"type", "LineString"}, {"coordinates", coords}};
+}
+
+std::vector<Point2> path_points(const Path& path) {
+  std::vector<Point2> out;
+  out.reserve(path.size());
+  for (const PathPoint& p : path) out.push_back({p.x, p.y});
+  return out;
+}
+
+Json lane_names(const Map& map, const std::vector<LaneIndex>& lanes) {
+  Json names = Json::array();
+  for (LaneIndex i : lanes) {
+    if (i >= 0 && static_cast<std::size_t>(i) < map.lane_count()) names.push_back(map.lane(i).name);
+  }
+  return names;
+}
+
+Json feature(Json geometry, Json properties) {
+  return Json{{"type", "Feature"}, {"properties", std::move(properties)}, {"geometry", geometry}};
+}
+
+// Shortest text that reads back to the same double (std::to_chars), so CSV
+// values round-trip like the JSON ones.
+std::string csv_number(double v) {
+  char buf[64];
+  const auto res = std::to_chars(buf, buf + sizeof buf, finite_or_zero(v));
+  return res.ec == std::errc() ? std::string(buf, res.ptr) : std::string("0");
+}
+
+// RFC 4180: a field with a comma, quote or line break is quoted, quotes doubled.
+// Lane names come from user ids, so they can contain any of these.
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\r\n") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"') out += '"';
+    out += c;
+  }
+  return out + '"';
+}
+
+}  // namespace
+
+namespace detail {
+
+std::string plan_to_json(const PlanResult& result, const PathMetrics& metrics,
+                         const RunTimes& times) {
+  std::ostringstream out;
+  out << "{\n";
+  out << "  \"status\": " << str(to_string(result.status)) << ",\n";
+  out << "  \"message\": " << str(result.message) << ",\n";
+  out << "  \"case\": " << str(to_string(result.plan_case)) << ",\n";
+  out << "  \"length\": " << num(result.length) << ",\n";
+  out << "  \"cost\": " << num(result.cost) << ",\n";
+  out << "  \"metrics\": {\"length\": " << num(metrics.length) << ", \"d_e\": " << num(metrics.d_e)
+      << ", \"theta_e\": " << num(metrics.theta_e) << "},\n";
+  out << "  \"time_us\": {\"median\": " << num(times.median) << ", \"min\": " << num(times.min)
+      << ", \"max\": " << num(times.max) << ", \"runs\": " << times.runs << "},\n";
+  out << "  \"path\": [";
+  for (std::size_t i = 0; i < result.path.size(); ++i) {
+    const PathPoint& p = result.path[i];
+    out << (i == 0 ? "\n    [" : ",\n    [") << num(p.x) << ", " << num(p.y) << ", " << num(p.theta)
+        << "]";
+  }
+  out << (result.path.empty() ? "]\n" : "\n  ]\n");
+  out << "}\n";
+  return out.str();
+}
+
+}  // namespace detail
+
+std::string plan_to_json(const PlanResult& result, const PathMetrics& metrics) {
+  const double us = result.timing.total_us;
+  return detail::plan_to_json(result, metrics, detail::RunTimes{us, us, us, 1});
+}
+
+std::string plan_to_geojson(const Map& map, const PlanResult& result, const PathMetrics& metrics) {
+  Json path_props;
+  path_props["role"] = "path";
+  path_props["status"] = to_string(result.status);
+  path_props["message"] = result.message;
+  path_props["case"] = to_string(result.plan_case);
+  path_props["length"] = finite_or_zero(result.length);
+  path_props["cost"] = finite_or_zero(result.cost);
+  path_props["metrics"] = metrics_json(metrics);
+  path_props["lanes"] = lane_names(map, result.lanes);
+
+  // A failed plan still yields its path feature (geometry null) so that the
+  // status and reason are in the file the user asked for.
+  std::vector<Json> features;
+  features.push_back(feature(line_geometry(path_points(result.path)), path_props));
+  features.push_back(feature(line_geometry(result.start_cut), Json{{"role", "start_cut"}}));
+  features.push_back(feature(line_geometry(result.goal_cut), Json{{"role", "goal_cut"}}));
+
+  std::string out = "{\"type\": \"FeatureCollection\", \"features\": [\n";
+  for (std::size_t i = 0; i < features.size(); ++i) {
+    out += dump(features[i]);
+    out += i + 1 < features.size() ? ",\n" : "\n";
+  }
+  out += "]}\n";
+  return out;
+}
+
+std::string plan_to_csv(const Map& map, const PlanResult& result) {
+  std::string out = "x,y,theta,lane_id\n";
+  for (const PathPoint& p : result.path) {
+    out += csv_number(p.x) + ',' + csv_number(p.y) + ',' + csv_number(p.theta) + ',';
+    if (p.lane >= 0 && static_cast<std::size_t>(p.lane) < map.lane_count()) {
+      out += csv_field(map.lane(p.lane).name);
+    }
+    out += '\n';
+  }
+  return out;
+}
+
+}  // namespace laneplan

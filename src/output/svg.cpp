@@ -1,0 +1,337 @@
+// SVG drawing of a map and a planned path, in the spirit of the paper's Fig. 3
+// and Fig. 6: areas coloured by kind, the static layer's obstacles, lanes with
+// direction arrows, the path with its cuts, and a title with the result.
+//
+// The drawing works in metres: the viewBox is the map (plus a margin and a
+// header band) and width/height are that times SvgOptions::scale. Coordinates
+// are flipped here (map y up, SVG y down) rather than with a transform, so that
+// text stays upright.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "laneplan/error.hpp"
+#include "laneplan/output.hpp"
+#include "output/svg_text.hpp"
+
+namespace laneplan {
+namespace {
+
+// Colours. Passages take a light tone of the paper's chocolate so that the
+// chocolate lanes on top of them stay readable.
+constexpr const char* kPassageFill = "#F5D9BF";
+constexpr const char* kIntersectionFill = "#9400D3";
+constexpr const char* kParkingFill = "#90EE90";
+constexpr const char* kObstacleFill = "#4A4A4A";
+constexpr const char* kStaticObstacleFill = "#2F2F2F";
+constexpr const char* kInflatedFill = "#BDBDBD";
+constexpr const char* kLaneColour = "#D2691E";
+constexpr const char* kClosedLaneColour = "#808080";
+constexpr const char* kBlockedLaneColour = "#D00000";
+constexpr const char* kPathColour = "#1565C0";
+constexpr const char* kCutColour = "#FF8F00";
+constexpr const char* kStartColour = "#2E7D32";
+constexpr const char* kGoalColour = "#C62828";
+
+// Sizes in pixels; divided by the scale they become metres in the drawing, so
+// text and the header look the same whatever the size of the map.
+constexpr double kHeaderPx = 48.0;
+constexpr double kTitleFontPx = 15.0;
+constexpr double kLegendFontPx = 12.0;
+constexpr double kMinWidthPx = 720.0;
+
+std::string fmt(double v) { return detail::svg_number(v); }
+
+using detail::xml_escape;
+
+/// Map frame -> drawing frame (metres, y down).
+struct Frame {
+  Bounds2 bounds;
+  double margin = 1.0;
+  double header = 0.0;  ///< metres above the map for the title and legend
+  double width = 0.0;   ///< viewBox size, metres
+  double height = 0.0;
+
+  double x(double mx) const { return mx - bounds.min_x + margin; }
+  double y(double my) const { return header + margin + (bounds.max_y - my); }
+  std::string pt(double mx, double my) const { return fmt(x(mx)) + "," + fmt(y(my)); }
+};
+
+Frame make_frame(const Map& map, double scale) {
+  Frame f;
+  f.bounds = map.bounds();
+  if (f.bounds.empty()) f.bounds = Bounds2{0.0, 0.0, 1.0, 1.0};
+  const double w = f.bounds.max_x - f.bounds.min_x;
+  const double h = f.bounds.max_y - f.bounds.min_y;
+  f.margin = std::max(1.0, 0.01 * std::max(w, h));
+  f.header = kHeaderPx / scale;
+  f.width = std::max(w + 2.0 * f.margin, kMinWidthPx / scale);
+  f.height = h + 2.0 * f.margin + f.header;
+  return f;
+}
+
+void append_ring(const Frame& f, const Ring& ring, std::string& d) {
+  for (std::size_t i = 0; i < ring.size(); ++i) {
+    d += i == 0 ? 'M' : 'L';
+    d += f.pt(ring[i].x, ring[i].y);
+  }
+  if (!ring.empty()) d += 'Z';
+}
+
+const char* area_fill(AreaKind kind) {
+  switch (kind) {
+    case AreaKind::kPassage:
+      return kPassageFill;
+    case AreaKind::kIntersection:
+      return kIntersectionFill;
+    case AreaKind::kParking:
+      return kParkingFill;
+    case AreaKind::kObstacle:
+      return kObstacleFill;
+  }
+  return kPassageFill;
+}
+
+// One <path> a feature; holes cut out by the even-odd rule over all its rings.
+void draw_areas_of_kind(const Frame& f, const Map& map, AreaKind kind, const char* extra,
+                        std::string& out) {
+  out += "<g id=\"" + std::string(to_string(kind)) + "\" fill=\"" + area_fill(kind) +
+         "\" fill-rule=\"evenodd\" " + extra + ">\n";
+  for (const AreaData& area : map.data().areas) {
+    if (area.kind != kind) continue;
+    std::string d;
+    for (const PolygonData& polygon : area.polygons) {
+      append_ring(f, polygon.outer, d);
+      for (const Ring& hole : polygon.holes) append_ring(f, hole, d);
+    }
+    if (d.empty()) continue;
+    out += "<path d=\"" + d + "\"><title>" +
+           xml_escape(std::string(to_string(kind)) + " " +
+                      describe_feature(area.feature_index, area.id)) +
+           "</title></path>\n";
+  }
+  out += "</g>\n";
+}
+
+/// A rectangle of grid cells: columns [c0, c1), rows [r0, r1).
+struct CellRect {
+  int c0, c1, r0, r1;
+};
+
+// Runs of `value` along each row, stacked with identical runs of the rows
+// above into one rectangle: walls and pillars become a handful of rectangles
+// instead of thousands of cells, which keeps the garage's SVG small.
+std::vector<CellRect> merge_cells(const GridView& grid, StaticCell value) {
+  std::vector<CellRect> done, open, next;
+  for (int row = 0; row < grid.height; ++row) {
+    next.clear();
+    std::size_t k = 0;  // walks `open`, sorted by c0 like the runs of this row
+    int col = 0;
+    while (col < grid.width) {
+      if (grid.at(col, row) != value) {
+        ++col;
+        continue;
+      }
+      const int c0 = col;
+      while (col < grid.width && grid.at(col, row) == value) ++col;
+      while (k < open.size() && open[k].c0 < c0) done.push_back(open[k++]);
+      if (k < open.size() && open[k].c0 == c0 && open[k].c1 == col) {
+        next.push_back(open[k++]);
+        next.back().r1 = row + 1;
+      } else {
+        next.push_back({c0, col, row, row + 1});
+      }
+    }
+    while (k < open.size()) done.push_back(open[k++]);
+    open.swap(next);
+  }
+  done.insert(done.end(), open.begin(), open.end());
+  return done;
+}
+
+void draw_cells(const Frame& f, const GridView& grid, StaticCell value, const char* id,
+                const char* fill, const char* extra, std::string& out) {
+  if (grid.cells == nullptr || grid.width <= 0 || grid.height <= 0) return;
+  const std::vector<CellRect> rects = merge_cells(grid, value);
+  if (rects.empty()) return;
+  std::string d;
+  d.reserve(rects.size() * 40);
+  const double res = grid.resolution;
+  for (const CellRect& r : rects) {
+    const double x0 = grid.origin.x + r.c0 * res;
+    const double y1 = grid.origin.y + r.r1 * res;  // top edge in the map frame
+    const double w = (r.c1 - r.c0) * res;
+    d += 'M' + f.pt(x0, y1) + 'h' + fmt(w) + 'v' + fmt((r.r1 - r.r0) * res) + 'h' + fmt(-w) + 'z';
+  }
+  out += std::string("<path id=\"") + id + "\" fill=\"" + fill + "\" " + extra + " d=\"" + d +
+         "\"/>\n";
+}
+
+std::string arrow_marker(const char* id, const char* colour) {
+  // markerUnits=strokeWidth: the arrow scales with the lane's stroke width.
+  return std::string("<marker id=\"") + id +
+         "\" viewBox=\"0 0 10 10\" refX=\"5\" refY=\"5\" markerWidth=\"5\" markerHeight=\"5\" "
+         "orient=\"auto\" markerUnits=\"strokeWidth\"><path d=\"M0,1L10,5L0,9z\" fill=\"" +
+         colour + "\"/></marker>\n";
+}
+
+// Lanes as three-point polylines so that marker-mid puts one arrow in the
+// middle of each lane, pointing along its direction of travel.
+void draw_lanes(const Frame& f, const Map& map, std::string& out) {
+  out += "<g id=\"lanes\" fill=\"none\" stroke-width=\"0.1\">\n";
+  for (const Lane& lane : map.lanes()) {
+    const char* colour = kLaneColour;
+    const char* marker = "arrow";
+    std::string dash;
+    if (lane.blocked) {
+      colour = kBlockedLaneColour;
+      marker = "arrow-blocked";
+      dash = " stroke-dasharray=\"0.4,0.25\"";
+    } else if (lane.closed) {
+      colour = kClosedLaneColour;
+      marker = "arrow-closed";
+      dash = " stroke-dasharray=\"0.4,0.25\"";
+    }
+    const double mx = 0.5 * (lane.start.x + lane.end.x);
+    const double my = 0.5 * (lane.start.y + lane.end.y);
+    out += "<polyline points=\"" + f.pt(lane.start.x, lane.start.y) + ' ' + f.pt(mx, my) + ' ' +
+           f.pt(lane.end.x, lane.end.y) + "\" stroke=\"" + colour + "\" marker-mid=\"url(#" +
+           marker + ")\"" + dash + "><title>lane " + xml_escape(lane.name) +
+           "</title></polyline>\n";
+  }
+  out += "</g>\n";
+}
+
+void draw_polyline(const Frame& f, const std::vector<Point2>& points, const char* id,
+                   const char* colour, double width, std::string& out) {
+  if (points.size() < 2) return;
+  std::string pts;
+  pts.reserve(points.size() * 16);
+  for (const Point2& p : points) {
+    if (!pts.empty()) pts += ' ';
+    pts += f.pt(p.x, p.y);
+  }
+  out += std::string("<polyline id=\"") + id + "\" points=\"" + pts + "\" fill=\"none\" stroke=\"" +
+         colour + "\" stroke-width=\"" + fmt(width) +
+         "\" stroke-linejoin=\"round\" stroke-linecap=\"round\"/>\n";
+}
+
+void draw_result(const Frame& f, const PlanResult& result, std::string& out) {
+  if (!result.ok() || result.path.empty()) return;
+  std::vector<Point2> points;
+  points.reserve(result.path.size());
+  for (const PathPoint& p : result.path) points.push_back({p.x, p.y});
+  out += "<g id=\"result\">\n";
+  draw_polyline(f, points, "path", kPathColour, 0.25, out);
+  draw_polyline(f, result.start_cut, "start_cut", kCutColour, 0.25, out);
+  draw_polyline(f, result.goal_cut, "goal_cut", kCutColour, 0.25, out);
+  const Point2 s = points.front(), g = points.back();
+  out += "<circle id=\"start\" cx=\"" + fmt(f.x(s.x)) + "\" cy=\"" + fmt(f.y(s.y)) +
+         "\" r=\"0.5\" fill=\"" + kStartColour + "\" stroke=\"white\" stroke-width=\"0.1\"/>\n";
+  out += "<circle id=\"goal\" cx=\"" + fmt(f.x(g.x)) + "\" cy=\"" + fmt(f.y(g.y)) +
+         "\" r=\"0.5\" fill=\"" + kGoalColour + "\" stroke=\"white\" stroke-width=\"0.1\"/>\n";
+  out += "</g>\n";
+}
+
+std::string title_text(const Map& map, const PlanResult* result) {
+  std::string text = "laneplan";
+  if (!map.data().name.empty()) text += " \u2014 " + map.data().name;
+  if (result == nullptr) return text;
+  char length[64];
+  std::snprintf(length, sizeof length, "%.2f m", result->length);
+  text += ": status " + std::string(to_string(result->status));
+  // A failed query has no meaningful case (it may have failed before the
+  // classification), so only its reason is shown.
+  if (result->ok()) {
+    text += ", " + std::string(to_string(result->plan_case)) + ", length " + length;
+  } else if (!result->message.empty()) {
+    text += " (" + result->message + ")";
+  }
+  return text;
+}
+
+// A swatch and a label; returns the x after it (in metres).
+double legend_item(double x, double y, double px, const char* colour, const char* label, bool line,
+                   std::string& out) {
+  if (line) {
+    out += "<line x1=\"" + fmt(x) + "\" y1=\"" + fmt(y - 4 * px) + "\" x2=\"" + fmt(x + 14 * px) +
+           "\" y2=\"" + fmt(y - 4 * px) + "\" stroke=\"" + colour + "\" stroke-width=\"" +
+           fmt(3 * px) + "\"/>\n";
+  } else {
+    out += "<rect x=\"" + fmt(x) + "\" y=\"" + fmt(y - 10 * px) + "\" width=\"" + fmt(14 * px) +
+           "\" height=\"" + fmt(10 * px) + "\" fill=\"" + colour +
+           "\" stroke=\"#333\" stroke-width=\"" + fmt(0.5 * px) + "\"/>\n";
+  }
+  out += "<text x=\"" + fmt(x + 18 * px) + "\" y=\"" + fmt(y) + "\">" + label + "</text>\n";
+  // About 0.6 em a character for a sans-serif font, plus a gap.
+  return x + (18.0 + 0.6 * kLegendFontPx * std::string(label).size() + 14.0) * px;
+}
+
+void draw_header(const Frame& f, const Map& map, const PlanResult* result, double scale,
+                 std::string& out) {
+  const double px = 1.0 / scale;
+  out += "<g id=\"header\" font-family=\"sans-serif\" fill=\"#111\">\n";
+  out += "<text x=\"" + fmt(8 * px) + "\" y=\"" + fmt(19 * px) + "\" font-size=\"" +
+         fmt(kTitleFontPx * px) + "\" font-weight=\"bold\">" + xml_escape(title_text(map, result)) +
+         "</text>\n";
+  out += "<g font-size=\"" + fmt(kLegendFontPx * px) + "\">\n";
+  const double y = 40 * px;
+  double x = 8 * px;
+  x = legend_item(x, y, px, kPassageFill, "passage", false, out);
+  x = legend_item(x, y, px, kIntersectionFill, "intersection", false, out);
+  x = legend_item(x, y, px, kParkingFill, "parking", false, out);
+  x = legend_item(x, y, px, kObstacleFill, "obstacle", false, out);
+  x = legend_item(x, y, px, kLaneColour, "lane", true, out);
+  x = legend_item(x, y, px, kClosedLaneColour, "closed", true, out);
+  x = legend_item(x, y, px, kBlockedLaneColour, "blocked", true, out);
+  x = legend_item(x, y, px, kPathColour, "path", true, out);
+  legend_item(x, y, px, kCutColour, "cut", true, out);
+  out += "</g>\n</g>\n";
+  out += "<line x1=\"0\" y1=\"" + fmt(f.header) + "\" x2=\"" + fmt(f.width) + "\" y2=\"" +
+         fmt(f.header) + "\" stroke=\"#999\" stroke-width=\"" + fmt(px) + "\"/>\n";
+}
+
+void check(const SvgOptions& options) {
+  if (!(options.scale > 0.0 && options.scale <= 1000.0)) {
+    throw UsageError("render_svg: scale " + fmt(options.scale) +
+                     " pixels per metre is out of range (0, 1000]");
+  }
+}
+
+}  // namespace
+
+std::string render_svg(const Map& map, const PlanResult* result, const SvgOptions& options) {
+  check(options);
+  const Frame f = make_frame(map, options.scale);
+  std::string out;
+  out.reserve(1 << 20);
+  out += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+  out += "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"" +
+         fmt(f.width * options.scale) + "\" height=\"" + fmt(f.height * options.scale) +
+         "\" viewBox=\"0 0 " + fmt(f.width) + ' ' + fmt(f.height) + "\">\n";
+  out += "<title>" + xml_escape(title_text(map, result)) + "</title>\n";
+  out += "<defs>\n" + arrow_marker("arrow", kLaneColour) +
+         arrow_marker("arrow-closed", kClosedLaneColour) +
+         arrow_marker("arrow-blocked", kBlockedLaneColour) + "</defs>\n";
+  out += "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  // Intersections go over passages (they usually overlap them), obstacles last.
+  draw_areas_of_kind(f, map, AreaKind::kPassage, "", out);
+  draw_areas_of_kind(f, map, AreaKind::kParking, "", out);
+  draw_areas_of_kind(f, map, AreaKind::kIntersection, "fill-opacity=\"0.7\"", out);
+  if (options.draw_static_layer) {
+    const GridView grid = map.static_layer();
+    draw_cells(f, grid, StaticCell::kInflated, "static_inflated", kInflatedFill,
+               "fill-opacity=\"0.6\"", out);
+    draw_cells(f, grid, StaticCell::kObstacle, "static_obstacles", kStaticObstacleFill, "", out);
+  }
+  draw_areas_of_kind(f, map, AreaKind::kObstacle, "stroke=\"#000\" stroke-width=\"0.03\"", out);
+  draw_lanes(f, map, out);
+  if (result != nullptr) draw_result(f, *result, out);
+  draw_header(f, map, result, options.scale, out);
+  out += "</svg>\n";
+  return out;
+}
+
+}  // namespace laneplan

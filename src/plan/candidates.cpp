@@ -1,0 +1,125 @@
+// Case 1 mapping (Sec. III-B 1 and 2): Psi, the three rules per lane, the
+// obstacle check of every cut and the widening when no cut is free.
+#include "plan/candidates.hpp"
+
+#include <algorithm>
+
+#include "core/geometry.hpp"
+
+namespace laneplan::detail {
+
+namespace {
+
+Point2 at(const Lane& l, double t) {
+  if (t <= 0) return l.start;
+  if (t >= 1) return l.end;
+  return lerp(l.start, l.end, t);
+}
+
+/// A member of Psi: a closest lane, or a reverse lane of one.
+struct PsiLane {
+  LaneIndex lane;
+  bool reverse_only;  ///< only a reverse lane of the closest ones
+};
+
+/// Sorts Psi by lane and keeps one entry per lane; a lane that is both closest
+/// and reverse counts as closest.
+void unique_psi(std::vector<PsiLane>& psi) {
+  std::sort(psi.begin(), psi.end(), [](const PsiLane& a, const PsiLane& b) {
+    return a.lane != b.lane ? a.lane < b.lane : a.reverse_only < b.reverse_only;
+  });
+  psi.erase(std::unique(psi.begin(), psi.end(),
+                        [](const PsiLane& a, const PsiLane& b) { return a.lane == b.lane; }),
+            psi.end());
+}
+
+/// Psi: the given lanes (the closest ones, all tied) and their reverse lanes.
+std::vector<PsiLane> psi_of(const Map& map, const std::vector<LaneDistance>& near) {
+  std::vector<PsiLane> psi;
+  for (const LaneDistance& d : near) {
+    psi.push_back({d.lane, false});
+    for (LaneIndex r : map.reverse_lanes(d.lane)) psi.push_back({r, true});
+  }
+  unique_psi(psi);
+  return psi;
+}
+
+/// The mapping rules of Sec. III-B 1) and 2) for lane k of Psi, with the goal's
+/// "before the start" rule taken as the predecessors' end nodes (docs/design.md).
+/// Under ReverseMapping::kProjectionOnly a reverse lane gives a candidate only
+/// where p projects onto it. Every cut is obstacle-checked; its length is part of
+/// the cost, so a long cut is taken only when it shortens the whole path.
+void add_candidates(const Map& map, const PlannerOptions& o, Point2 p, const PsiLane& k_in, End end,
+                    std::vector<Candidate>& out) {
+  const LaneIndex k = k_in.lane;
+  const Lane& lane = map.lane(k);
+  const double dx = lane.end.x - lane.start.x, dy = lane.end.y - lane.start.y;
+  const double len2 = dx * dx + dy * dy;
+  const double t = len2 > 0 ? ((p.x - lane.start.x) * dx + (p.y - lane.start.y) * dy) / len2 : 0;
+  if (k_in.reverse_only && o.reverse_mapping == ReverseMapping::kProjectionOnly && (t < 0 || t > 1))
+    return;
+  auto add = [&](LaneIndex i, double ti) {
+    const Lane& l = map.lane(i);
+    if (!l.usable()) return;
+    Candidate c;
+    c.lane = i;
+    c.t = ti;
+    c.match = at(l, ti);
+    c.cut = distance(p, c.match);
+    const bool clear =
+        end == End::kStart ? map.segment_free(p, c.match) : map.segment_free(c.match, p);
+    if (!clear) return;
+    c.cost = end == End::kStart ? c.cut + (1 - ti) * l.length : ti * l.length + c.cut;
+    out.push_back(c);
+  };
+  if (t > 0 && t < 1) {
+    add(k, t);
+  } else if (end == End::kStart) {
+    if (t <= 0) {
+      add(k, 0);
+    } else {
+      for (LaneIndex u : map.successors(k)) add(u, 0);
+    }
+  } else {
+    if (t >= 1) {
+      add(k, 1);
+    } else {
+      for (LaneIndex v : map.predecessors(k)) add(v, 1);
+    }
+  }
+}
+
+/// Psi of p: the closest lanes, their reverse lanes and, with cut_radius, every
+/// lane within it.
+std::vector<PsiLane> psi_at(const Map& map, const PlannerOptions& o, Point2 p) {
+  std::vector<PsiLane> psi = psi_of(map, map.closest_lanes(p, o.tie_tolerance));
+  if (o.cut_radius > 0) {
+    for (const LaneDistance& d : map.lanes_within(p, o.cut_radius)) psi.push_back({d.lane, false});
+    unique_psi(psi);
+  }
+  return psi;
+}
+
+}  // namespace
+
+std::vector<Candidate> map_point(const Map& map, const PlannerOptions& o, Point2 p, End end) {
+  std::vector<Candidate> out;
+  for (const PsiLane& k : psi_at(map, o, p)) add_candidates(map, o, p, k, end, out);
+  if (out.empty()) {
+    // Every cut from Psi crosses an obstacle: widen to the nearest lanes.
+    for (const PsiLane& k :
+         psi_of(map, map.nearest_lanes(p, static_cast<std::size_t>(o.widen_lanes))))
+      add_candidates(map, o, p, k, end, out);
+  }
+  std::sort(out.begin(), out.end(), [](const Candidate& a, const Candidate& b) {
+    return a.lane != b.lane ? a.lane < b.lane : (a.t != b.t ? a.t < b.t : a.cost < b.cost);
+  });
+  out.erase(std::unique(out.begin(), out.end(),
+                        [](const Candidate& a, const Candidate& b) {
+                          return a.lane == b.lane && a.t == b.t;
+                        }),
+            out.end());
+  return out;
+}
+
+}  // namespace laneplan::detail

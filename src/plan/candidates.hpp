@@ -1,0 +1,38 @@
+// Where a start or goal joins the road network: the candidates of Sec. III-B.
+// A point in a passage or parking area maps onto lanes through straight cuts
+// (candidates.cpp); a point inside an intersection through grid paths to the
+// crossings of its boundary (intersection_access.cpp).
+#pragma once
+
+#include <vector>
+
+#include "laneplan/map.hpp"
+#include "laneplan/planner.hpp"
+
+namespace laneplan::detail {
+
+enum class End { kStart, kGoal };
+
+/// Where an access (a cut or a grid path) meets the network: lane `lane` at
+/// parameter t (0 its start, 1 its end).
+struct Candidate {
+  LaneIndex lane = kNoLane;
+  double t = 0.0;
+  Point2 match;
+  double cut = 0.0;   ///< access cost the search counts: the cut's length, or the
+                      ///< grid cost (0 in piecewise mode)
+  double cost = 0.0;  ///< start: seed at end(lane); goal: tail from start(lane)
+  int field = -1;     ///< crossing index of a grid access, -1 for a straight cut
+  double grid = 0.0;  ///< grid access cost (weighted metres), when field >= 0
+};
+
+/// The access cost a candidate really has (the objective's share).
+inline double access_cost(const Candidate& c) { return c.field >= 0 ? c.grid : c.cut; }
+
+/// The candidates of a point p in a passage or parking area (Case 1 mapping):
+/// the mapping rules on every lane of Psi (the closest lanes, their reverse lanes,
+/// and with cut_radius every lane within it), each cut obstacle-free; when none
+/// is, the same on the widen_lanes nearest lanes. Sorted by (lane, t), one each.
+std::vector<Candidate> map_point(const Map& map, const PlannerOptions& o, Point2 p, End end);
+
+}  // namespace laneplan::detail

@@ -1,0 +1,112 @@
+// Access inside an intersection: candidates from the crossing fields, their grid
+// paths, and the direct path between two points of one intersection.
+#include "plan/intersection_access.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "core/geometry.hpp"
+#include "grid/grid_cache.hpp"
+#include "grid/grid_path.hpp"
+#include "grid/grid_search.hpp"
+#include "map/map_impl.hpp"
+
+namespace laneplan::detail {
+
+int intersection_index(const Map& map, Point2 p) {
+  const auto a = map.locate(p);
+  if (!a || a->kind != AreaKind::kIntersection) return -1;
+  const MapImpl& m = impl_of(map);
+  const Intersection* x = m.intersection_at(a->index);
+  if (!x || !x->potential) return -1;
+  return static_cast<int>(x - m.intersections.data());
+}
+
+double centre_offset(const PotentialMap& pm, std::int32_t cell, Point2 p) {
+  return distance(p, pm.cell_centre(cell % pm.width, cell / pm.width));
+}
+
+/// The static layer's check every smoothed grid piece must also pass.
+std::function<bool(Point2, Point2)> static_free(const Map& map) {
+  return [&map](Point2 a, Point2 b) { return map.segment_free(a, b); };
+}
+
+/// The exits (start) or entries (goal) of intersection `slot` as candidates, each
+/// with its grid cost read from the crossing's field at p's cell, plus the straight
+/// bits from p to its cell centre and from the crossing's cell centre to the
+/// crossing.
+std::vector<Candidate> intersection_candidates(const Map& map, const PlannerOptions& o, Point2 p,
+                                               int x, End end) {
+  std::vector<Candidate> out;
+  const Intersection& record = impl_of(map).intersections[static_cast<std::size_t>(x)];
+  const PotentialMap& pm = *record.potential;
+  const std::int32_t cell = cell_of(pm, p);
+  if (cell < 0 || pm.combined[cell] == kLethal) return out;
+  const IntersectionCrossings& ic = record.crossings;
+  const IntersectionFields& fields = grids_of(map).fields(static_cast<std::size_t>(x));
+  const double unit = metres_per_unit(pm.resolution);
+  const CrossingKind want = end == End::kStart ? CrossingKind::kExit : CrossingKind::kEntry;
+  constexpr std::uint32_t kMax32 = std::numeric_limits<std::uint32_t>::max();
+  for (std::size_t k = 0; k < ic.crossings.size(); ++k) {
+    const BoundaryCrossing& c = ic.crossings[k];
+    const CrossingField& f = fields.fields[k];
+    if (c.kind != want || !c.usable || f.cost.empty() || f.cost[cell] == kMax32) continue;
+    const Lane& l = map.lane(c.lane);
+    Candidate cand;
+    cand.lane = c.lane;
+    cand.t = c.t;
+    cand.match = c.point;
+    cand.field = static_cast<int>(k);
+    cand.grid =
+        f.cost[cell] * unit + centre_offset(pm, cell, p) + centre_offset(pm, f.cell, c.point);
+    cand.cut = o.intersection_mode == IntersectionMode::kExact ? cand.grid : 0.0;
+    cand.cost = end == End::kStart ? cand.cut + (1 - c.t) * l.length : c.t * l.length + cand.cut;
+    out.push_back(cand);
+  }
+  return out;
+}
+
+/// The smoothed grid path between p and a crossing of intersection `slot`, in
+/// travel order (p first for a start, the crossing first for a goal), joined to
+/// the lane without a kink where the budget allows (grid_path.hpp).
+std::vector<Point2> access_polyline(const Map& map, Point2 p, int x, const Candidate& c, End end) {
+  const std::size_t i = static_cast<std::size_t>(x);
+  const PotentialMap& pm = *impl_of(map).intersections[i].potential;
+  const CrossingField& f = grids_of(map).fields(i).fields[c.field];
+  const double w = map.options().potential_weight;
+  // Cells from p's cell down to the crossing's.
+  const std::vector<std::int32_t> cells = descend_field(pm, StepCosts(w), f.cost, cell_of(pm, p));
+  const auto free = static_free(map);
+  const Lane& lane = map.lane(c.lane);
+  const Point2 dir{std::cos(lane.heading), std::sin(lane.heading)};
+  // Smoothed and blended from p towards the crossing; a goal's path is the
+  // reverse, arriving at p after leaving the lane: blend against -dir, then turn.
+  const double budget = polyline_cost(pm, staircase(pm, cells, p, c.match), w);
+  std::vector<Point2> poly = smooth_cells(pm, cells, p, c.match, w, free);
+  poly = blend_into(pm, poly, end == End::kStart ? dir : Point2{-dir.x, -dir.y}, w, budget, free);
+  if (end == End::kGoal) std::reverse(poly.begin(), poly.end());
+  return poly;
+}
+
+DirectPath direct_path(const Map& map, int x, Point2 a, Point2 b) {
+  const PotentialMap& pm = *impl_of(map).intersections[static_cast<std::size_t>(x)].potential;
+  const std::int32_t ca = cell_of(pm, a), cb = cell_of(pm, b);
+  GridSearchOptions gopt;
+  gopt.weight = map.options().potential_weight;
+  GridPath gp = grid_path(pm, ca, cb, gopt);
+  DirectPath out;
+  out.cells = std::move(gp.cells);
+  if (!out.cells.empty())
+    out.cost = static_cast<double>(gp.cost) * metres_per_unit(pm.resolution) +
+               centre_offset(pm, ca, a) + centre_offset(pm, cb, b);
+  return out;
+}
+
+std::vector<Point2> direct_polyline(const Map& map, int x, const DirectPath& path, Point2 a,
+                                    Point2 b) {
+  const PotentialMap& pm = *impl_of(map).intersections[static_cast<std::size_t>(x)].potential;
+  return smooth_cells(pm, path.cells, a, b, map.options().potential_weight, static_free(map));
+}
+
+}  // namespace laneplan::detail

@@ -1,0 +1,267 @@
+// Searches of the lane graph with Boost.Graph's dijkstra_shortest_paths_no_init on
+// per-thread buffers: one multi-source A* (default), or the pair loops of the
+// paper's branch and bound (exact bound) and of brute force.
+#include "plan/lane_search.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+
+#include <boost/graph/dijkstra_shortest_paths.hpp>
+#include <boost/property_map/function_property_map.hpp>
+
+#include "map/map_impl.hpp"
+
+namespace laneplan::detail {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+/// Per-thread search buffers, so a query neither allocates them nor clears the
+/// whole graph: only the vertices the last search touched are reset.
+struct Workspace {
+  std::vector<double> dist;
+  std::vector<GraphVertex> pred;
+  std::vector<boost::default_color_type> color;
+  std::vector<double> tail;
+  std::vector<int> tail_of;  ///< goal candidate index per vertex, -1 none
+  std::vector<int> seed_of;  ///< start candidate index per vertex, -1 none
+  std::vector<GraphVertex> sources;
+  std::vector<GraphVertex> touched;  ///< every vertex whose entries changed
+
+  void reset(std::size_t n) {
+    if (dist.size() != n) {
+      dist.assign(n, kInf);
+      pred.resize(n);
+      for (std::size_t v = 0; v < n; ++v) pred[v] = v;
+      color.assign(n, boost::white_color);
+      tail.assign(n, kInf);
+      tail_of.assign(n, -1);
+      seed_of.assign(n, -1);
+    } else {
+      for (GraphVertex v : touched) {
+        dist[v] = kInf;
+        pred[v] = v;
+        color[v] = boost::white_color;
+        tail[v] = kInf;
+        tail_of[v] = -1;
+        seed_of[v] = -1;
+      }
+    }
+    touched.clear();
+    sources.clear();
+  }
+};
+
+/// Relaxations that cannot beat the bound become +inf, so the queue drains
+/// without growing: a bounded Dijkstra without exceptions.
+struct BoundedPlus {
+  const double* bound;
+  double operator()(double d, double w) const {
+    const double s = d + w;
+    return s >= *bound ? kInf : s;
+  }
+};
+
+/// Straight-line distance without hypot's overflow care (coordinates are < 1e6).
+double fast_dist(Point2 a, Point2 b) {
+  const double dx = a.x - b.x, dy = a.y - b.y;
+  return std::sqrt(dx * dx + dy * dy);
+}
+
+/// One search from the seeds in ws.sources. For every settled vertex with a
+/// finite tail, total = cost + tail; best keeps the minimum.
+///
+/// heuristic_goal == nullptr: Dijkstra; with `bounded`, relaxations at or above
+/// best - min_tail are cut (no later vertex can beat best).
+/// heuristic_goal != nullptr: A* as Dijkstra on reduced costs w + h(v) - h(u),
+/// h = straight-line distance to the goal, which no lane path plus goal cut can
+/// beat (admissible and consistent), so the first bound best stays exact. Then
+/// ws.dist holds cost + h and seeds must include h.
+void run_search(const LaneGraph& g, const std::vector<Point2>& points, Workspace& ws, double& best,
+                GraphVertex& best_vertex, double min_tail, bool bounded,
+                const Point2* heuristic_goal) {
+  double bound = !bounded ? kInf : (heuristic_goal ? best : best - min_tail);
+  auto h = [&](GraphVertex v) {
+    if (!heuristic_goal) return 0.0;
+    return fast_dist(points[v], *heuristic_goal);
+  };
+  struct Vis : boost::default_dijkstra_visitor {
+    Workspace* ws;
+    double* best;
+    GraphVertex* best_vertex;
+    double* bound;
+    double min_tail;
+    bool bounded;
+    bool astar;
+    const decltype(h)* hf;
+    void discover_vertex(GraphVertex u, const LaneGraph&) const { ws->touched.push_back(u); }
+    void examine_vertex(GraphVertex u, const LaneGraph&) const {
+      if (ws->tail[u] == kInf) return;
+      const double total = ws->dist[u] - (*hf)(u) + ws->tail[u];
+      if (total < *best) {
+        *best = total;
+        *best_vertex = u;
+        if (bounded) *bound = astar ? *best : *best - min_tail;
+      }
+    }
+  } vis;
+  vis.ws = &ws;
+  vis.best = &best;
+  vis.best_vertex = &best_vertex;
+  vis.bound = &bound;
+  vis.min_tail = min_tail;
+  vis.bounded = bounded;
+  vis.astar = heuristic_goal != nullptr;
+  vis.hf = &h;
+  const auto index = boost::get(boost::vertex_index, g);
+  const auto weight = boost::get(&LaneEdge::weight, g);
+  // Reduced costs; rounding may make an edge straight at the goal a hair
+  // negative, so clamp at zero.
+  auto reduced = boost::make_function_property_map<LaneGraph::edge_descriptor, double>(
+      [&](const LaneGraph::edge_descriptor& e) {
+        const double w = boost::get(weight, e);
+        if (!heuristic_goal) return w;
+        return std::max(0.0, w + h(boost::target(e, g)) - h(boost::source(e, g)));
+      });
+  boost::dijkstra_shortest_paths_no_init(
+      g, ws.sources.begin(), ws.sources.end(),
+      boost::make_iterator_property_map(ws.pred.begin(), index),
+      boost::make_iterator_property_map(ws.dist.begin(), index), reduced, index,
+      std::less<double>(), BoundedPlus{&bound}, 0.0, vis,
+      boost::make_iterator_property_map(ws.color.begin(), index));
+}
+
+/// One query's search state: the candidates, the route found so far and the
+/// thread's buffers.
+class LaneSearch {
+ public:
+  LaneSearch(const Map& map, const std::vector<Candidate>& S, const std::vector<Candidate>& G,
+             Point2 goal, double bound)
+      : map_(map),
+        g_(impl_of(map).network->graph()),
+        points_(impl_of(map).network->vertex_points()),
+        S_(S),
+        G_(G),
+        goal_(goal) {
+    route_.cost = bound;
+  }
+
+  /// The goal lies ahead on the start's own lane: no graph search needed.
+  void direct() {
+    for (std::size_t i = 0; i < S_.size(); ++i) {
+      for (std::size_t j = 0; j < G_.size(); ++j) {
+        if (S_[i].lane != G_[j].lane || S_[i].t > G_[j].t) continue;
+        const double c = S_[i].cut + (G_[j].t - S_[i].t) * map_.lane(S_[i].lane).length + G_[j].cut;
+        if (c < route_.cost) route_ = Route{true, c, static_cast<int>(i), static_cast<int>(j), {}};
+      }
+    }
+  }
+
+  /// One search seeded with every start candidate, ended by every goal candidate.
+  void multi_source(bool astar) {
+    ws().reset(boost::num_vertices(g_));
+    for (int i = 0; i < static_cast<int>(S_.size()); ++i) seed(i, astar);
+    double min_tail = kInf;
+    for (int j = 0; j < static_cast<int>(G_.size()); ++j) {
+      target(j);
+      min_tail = std::min(min_tail, G_[j].cost);
+    }
+    double best = route_.cost;
+    GraphVertex best_vertex = 0;
+    run_search(g_, points_, ws(), best, best_vertex, min_tail, true, astar ? &goal_ : nullptr);
+    if (best < route_.cost) extract(best_vertex, best);
+  }
+
+  /// Every (start, goal) pair on its own: branch and bound (bound = best so far)
+  /// or brute force (no bound).
+  void pair_loops(bool bounded) {
+    for (int i = 0; i < static_cast<int>(S_.size()); ++i) {
+      for (int j = 0; j < static_cast<int>(G_.size()); ++j) {
+        ws().reset(boost::num_vertices(g_));
+        seed(i, false);
+        target(j);
+        double best = bounded ? route_.cost : kInf;
+        GraphVertex best_vertex = 0;
+        run_search(g_, points_, ws(), best, best_vertex, G_[j].cost, bounded, nullptr);
+        if (best < route_.cost) extract(best_vertex, best);
+      }
+    }
+  }
+
+  Route take() { return std::move(route_); }
+
+ private:
+  static Workspace& ws() {
+    static thread_local Workspace w;
+    return w;
+  }
+
+  /// Start candidate i seeds end(lane) with its cost (plus h in A* mode, where
+  /// ws.dist holds cost + h).
+  void seed(int i, bool astar) {
+    Workspace& w = ws();
+    const GraphVertex v = end_vertex(S_[i].lane);
+    const double d = S_[i].cost + (astar ? fast_dist(points_[v], goal_) : 0.0);
+    if (d < w.dist[v]) {
+      if (w.dist[v] == kInf) {
+        w.sources.push_back(v);
+        w.touched.push_back(v);
+      }
+      w.dist[v] = d;
+      w.seed_of[v] = i;
+    }
+  }
+
+  /// Goal candidate j ends the route at start(lane) with its tail.
+  void target(int j) {
+    Workspace& w = ws();
+    const GraphVertex v = start_vertex(G_[j].lane);
+    if (G_[j].cost < w.tail[v]) {
+      w.tail[v] = G_[j].cost;
+      w.tail_of[v] = j;
+      w.touched.push_back(v);
+    }
+  }
+
+  void extract(GraphVertex target_vertex, double cost) {
+    const Workspace& w = ws();
+    route_.found = true;
+    route_.cost = cost;
+    route_.goal = w.tail_of[target_vertex];
+    route_.vertices.clear();
+    GraphVertex v = target_vertex;
+    while (w.pred[v] != v) {
+      route_.vertices.push_back(v);
+      v = w.pred[v];
+    }
+    route_.vertices.push_back(v);
+    std::reverse(route_.vertices.begin(), route_.vertices.end());
+    route_.start = w.seed_of[v];
+  }
+
+  const Map& map_;
+  const LaneGraph& g_;
+  const std::vector<Point2>& points_;
+  const std::vector<Candidate>& S_;
+  const std::vector<Candidate>& G_;
+  Point2 goal_;
+  Route route_;
+};
+
+}  // namespace
+
+Route search_lanes(const Map& map, const PlannerOptions& o, const std::vector<Candidate>& S,
+                   const std::vector<Candidate>& G, Point2 goal, double bound, bool astar) {
+  LaneSearch search(map, S, G, goal, bound);
+  search.direct();
+  if (o.mode == SearchMode::kMultiSource) {
+    search.multi_source(astar);
+  } else {
+    search.pair_loops(o.mode == SearchMode::kBranchAndBound);
+  }
+  return search.take();
+}
+
+}  // namespace laneplan::detail

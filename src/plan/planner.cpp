@@ -1,0 +1,295 @@
+// Planner::plan in stages (docs/planning.md): check and classify start and goal,
+// their candidates (plan/candidates.cpp, plan/intersection_access.cpp), the search
+// (plan/lane_search.cpp, and the direct grid path inside one intersection), the
+// failure and fallback (plan/fallback.cpp), the assembly of the pieces and the
+// densified output (plan/assembly.cpp).
+#include "laneplan/planner.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "laneplan/error.hpp"
+#include "plan/assembly.hpp"
+#include "plan/candidates.hpp"
+#include "plan/fallback.hpp"
+#include "plan/intersection_access.hpp"
+#include "plan/lane_search.hpp"
+
+namespace laneplan {
+
+const char* to_string(PlanStatus status) {
+  switch (status) {
+    case PlanStatus::kOk:
+      return "ok";
+    case PlanStatus::kStartOutsideMap:
+      return "start_outside_map";
+    case PlanStatus::kGoalOutsideMap:
+      return "goal_outside_map";
+    case PlanStatus::kStartInObstacle:
+      return "start_in_obstacle";
+    case PlanStatus::kGoalInObstacle:
+      return "goal_in_obstacle";
+    case PlanStatus::kStartNotMappable:
+      return "start_not_mappable";
+    case PlanStatus::kGoalNotMappable:
+      return "goal_not_mappable";
+    case PlanStatus::kNoPath:
+      return "no_path";
+  }
+  return "unknown";
+}
+
+const char* to_string(PlanCase plan_case) {
+  switch (plan_case) {
+    case PlanCase::kCase1:
+      return "case1";
+    case PlanCase::kCase2:
+      return "case2";
+    case PlanCase::kPassageToIntersection:
+      return "passage_to_intersection";
+    case PlanCase::kIntersectionToPassage:
+      return "intersection_to_passage";
+    case PlanCase::kSameIntersection:
+      return "same_intersection";
+    case PlanCase::kFallback:
+      return "fallback";
+  }
+  return "unknown";
+}
+
+const char* to_string(SearchMode mode) {
+  switch (mode) {
+    case SearchMode::kMultiSource:
+      return "multi_source";
+    case SearchMode::kBranchAndBound:
+      return "branch_and_bound";
+    case SearchMode::kBruteForce:
+      return "brute_force";
+  }
+  return "unknown";
+}
+
+const char* to_string(ReverseMapping mapping) {
+  return mapping == ReverseMapping::kPaperRules ? "paper_rules" : "projection_only";
+}
+
+const char* to_string(IntersectionMode mode) {
+  return mode == IntersectionMode::kExact ? "exact" : "piecewise";
+}
+
+void validate(const PlannerOptions& o) {
+  if (!(o.spacing > 0 && o.spacing <= 100))
+    throw UsageError("planner option spacing = " + std::to_string(o.spacing) +
+                     " is out of range (0, 100] m");
+  if (!(o.tie_tolerance >= 0 && o.tie_tolerance <= 1))
+    throw UsageError("planner option tie_tolerance = " + std::to_string(o.tie_tolerance) +
+                     " is out of range [0, 1] m");
+  if (!(o.cut_radius >= 0 && o.cut_radius <= 100))
+    throw UsageError("planner option cut_radius = " + std::to_string(o.cut_radius) +
+                     " is out of range [0, 100] m");
+  if (o.widen_lanes < 1 || o.widen_lanes > 1000)
+    throw UsageError("planner option widen_lanes = " + std::to_string(o.widen_lanes) +
+                     " is out of range [1, 1000]");
+}
+
+Planner::Planner(std::shared_ptr<const Map> map, PlannerOptions options)
+    : map_(std::move(map)), options_(options) {
+  if (!map_) throw UsageError("Planner needs a map (got a null pointer)");
+  validate(options_);
+}
+
+namespace {
+
+using detail::Candidate;
+using detail::End;
+using detail::Piece;
+using detail::Route;
+using Clock = std::chrono::steady_clock;
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+double us_since(Clock::time_point t0) {
+  return std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
+}
+
+PlanResult fail(PlanResult r, PlanStatus s, std::string message, Clock::time_point t0) {
+  r.status = s;
+  r.message = std::move(message);
+  r.path.clear();
+  r.timing.total_us = us_since(t0);
+  return r;
+}
+
+std::string fmt_point(const char* what, const Pose2& p) {
+  char buf[128];
+  std::snprintf(buf, sizeof buf, "%s (%.3f, %.3f)", what, p.x, p.y);
+  return buf;
+}
+
+/// Checks start or goal; returns a failure status or kOk.
+PlanStatus check_point(const Map& map, const Pose2& p, bool is_start, std::string& message) {
+  const char* what = is_start ? "start" : "goal";
+  if (!std::isfinite(p.x) || !std::isfinite(p.y)) {
+    message = std::string(what) + " is not a finite point";
+    return is_start ? PlanStatus::kStartOutsideMap : PlanStatus::kGoalOutsideMap;
+  }
+  if (!map.in_map({p.x, p.y})) {
+    message = fmt_point(what, p) + " is outside the map";
+    return is_start ? PlanStatus::kStartOutsideMap : PlanStatus::kGoalOutsideMap;
+  }
+  const StaticCell cell = map.static_cell({p.x, p.y});
+  if (cell != StaticCell::kFree) {
+    message = fmt_point(what, p) + (cell == StaticCell::kObstacle
+                                        ? " is in an obstacle"
+                                        : " is within robot_radius of an obstacle");
+    return is_start ? PlanStatus::kStartInObstacle : PlanStatus::kGoalInObstacle;
+  }
+  return PlanStatus::kOk;
+}
+
+/// Start and goal as the stages see them: points and their intersections (-1: none).
+struct Ends {
+  Point2 ps, pg;
+  int xs = -1, xg = -1;
+};
+
+PlanCase classify(const Ends& e) {
+  if (e.xs >= 0 && e.xg >= 0) return e.xs == e.xg ? PlanCase::kSameIntersection : PlanCase::kCase2;
+  if (e.xs >= 0) return PlanCase::kIntersectionToPassage;
+  if (e.xg >= 0) return PlanCase::kPassageToIntersection;
+  return PlanCase::kCase1;
+}
+
+std::vector<Candidate> candidates_of(const Map& map, const PlannerOptions& o, Point2 p, int x,
+                                     End end) {
+  return x >= 0 ? detail::intersection_candidates(map, o, p, x, end)
+                : detail::map_point(map, o, p, end);
+}
+
+/// What the search stage found: a route on the network and, in one intersection,
+/// the direct grid path; the direct path wins when the route is not found.
+struct Found {
+  Route route;
+  detail::DirectPath direct;
+};
+
+Found search_stage(const Map& map, const PlannerOptions& o, const Ends& e,
+                   const std::vector<Candidate>& S, const std::vector<Candidate>& G) {
+  Found f;
+  const bool exact = o.intersection_mode == IntersectionMode::kExact;
+  if (e.xs >= 0 && e.xs == e.xg) f.direct = detail::direct_path(map, e.xs, e.ps, e.pg);
+  if (S.empty() || G.empty()) return f;
+  f.route = detail::search_lanes(map, o, S, G, e.pg, exact ? f.direct.cost : kInf, exact);
+  // Piecewise: the route was chosen by graph length; its real total decides
+  // against the direct path.
+  if (f.route.found && !exact && f.direct.cost < kInf) {
+    const Route& r = f.route;
+    const double total = r.cost - S[r.start].cut - G[r.goal].cut + detail::access_cost(S[r.start]) +
+                         detail::access_cost(G[r.goal]);
+    if (f.direct.cost <= total) f.route = Route{};
+  }
+  return f;
+}
+
+/// Why the network gave no route, as a status and a message.
+PlanStatus why_no_route(const Ends& e, const Pose2& start, const Pose2& goal,
+                        const std::vector<Candidate>& S, const std::vector<Candidate>& G,
+                        std::string& what) {
+  if (S.empty()) {
+    what = fmt_point("start", start) +
+           (e.xs >= 0 ? ": no exit of its intersection is reachable on the grid"
+                      : ": no obstacle-free cut to a usable lane");
+    return PlanStatus::kStartNotMappable;
+  }
+  if (G.empty()) {
+    what = fmt_point("goal", goal) + (e.xg >= 0
+                                          ? ": no entry of its intersection reaches it on the grid"
+                                          : ": no obstacle-free cut from a usable lane");
+    return PlanStatus::kGoalNotMappable;
+  }
+  what = "goal is not reachable from start on the road network";
+  return PlanStatus::kNoPath;
+}
+
+/// The pieces of a found route: start access, lanes and gaps, goal access.
+void assemble_route(const Map& map, const Ends& e, const std::vector<Candidate>& S,
+                    const std::vector<Candidate>& G, const Route& route, PlanResult& r,
+                    std::vector<Piece>& pieces) {
+  const Candidate& cs = S[route.start];
+  const Candidate& cg = G[route.goal];
+  r.cost = route.cost - cs.cut - cg.cut + detail::access_cost(cs) + detail::access_cost(cg);
+  r.start_cut = cs.field >= 0 ? detail::access_polyline(map, e.ps, e.xs, cs, End::kStart)
+                              : std::vector<Point2>{e.ps, cs.match};
+  r.goal_cut = cg.field >= 0 ? detail::access_polyline(map, e.pg, e.xg, cg, End::kGoal)
+                             : std::vector<Point2>{cg.match, e.pg};
+  detail::append_polyline(r.start_cut, pieces);
+  detail::append_route(map, route, cs, cg, pieces, r.lanes);
+  detail::append_polyline(r.goal_cut, pieces);
+}
+
+}  // namespace
+
+PlanResult Planner::plan(const Pose2& start, const Pose2& goal) const {
+  const auto t0 = Clock::now();
+  PlanResult r;
+  const Map& map = *map_;
+  std::string message;
+  PlanStatus s = check_point(map, start, true, message);
+  if (s != PlanStatus::kOk) return fail(std::move(r), s, message, t0);
+  s = check_point(map, goal, false, message);
+  if (s != PlanStatus::kOk) return fail(std::move(r), s, message, t0);
+
+  Ends e{{start.x, start.y}, {goal.x, goal.y}};
+  e.xs = detail::intersection_index(map, e.ps);
+  e.xg = detail::intersection_index(map, e.pg);
+  r.plan_case = classify(e);
+  if (e.ps == e.pg) {
+    r.status = PlanStatus::kOk;
+    r.path.push_back({e.ps.x, e.ps.y, start.theta, kNoLane});
+    r.timing.total_us = us_since(t0);
+    return r;
+  }
+  const std::vector<Candidate> S = candidates_of(map, options_, e.ps, e.xs, End::kStart);
+  const std::vector<Candidate> G = candidates_of(map, options_, e.pg, e.xg, End::kGoal);
+  r.timing.mapping_us = us_since(t0);
+
+  auto t1 = Clock::now();
+  const Found found = search_stage(map, options_, e, S, G);
+  r.timing.search_us = us_since(t1);
+
+  auto t2 = Clock::now();
+  std::vector<Piece> pieces;
+  if (found.route.found) {
+    assemble_route(map, e, S, G, found.route, r, pieces);
+  } else if (found.direct.cost < kInf) {
+    r.start_cut = detail::direct_polyline(map, e.xs, found.direct, e.ps, e.pg);
+    detail::append_polyline(r.start_cut, pieces);
+    r.cost = found.direct.cost;
+  } else {
+    std::string what;
+    const PlanStatus why = why_no_route(e, start, goal, S, G, what);
+    if (!options_.fallback) return fail(std::move(r), why, what, t0);
+    // Guaranteed result: the whole-map grid, if the free space connects them.
+    detail::FallbackPath fb;
+    const bool connected = detail::fallback_path(map, e.ps, e.pg, fb);
+    r.timing.search_us = us_since(t1);
+    if (!connected)
+      return fail(std::move(r), why,
+                  what + "; start and goal are not connected in the inflated free space", t0);
+    t2 = Clock::now();
+    detail::append_polyline(fb.polyline, pieces);
+    r.plan_case = PlanCase::kFallback;
+    r.cost = fb.cost;
+    r.message = what + "; planned on the whole-map grid";
+  }
+  detail::densify(pieces, options_.spacing, start.theta, r.path);
+  r.length = detail::length_of(pieces);
+  r.status = PlanStatus::kOk;
+  r.timing.path_us = us_since(t2);
+  r.timing.total_us = us_since(t0);
+  return r;
+}
+
+}  // namespace laneplan
