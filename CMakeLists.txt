@@ -71,7 +71,9 @@ add_library(laneplan
   src/plan/metrics.cpp
   src/output/json.cpp
   src/output/svg.cpp
+  src/output/png.cpp
   src/output/image.cpp
+  src/output/picture.cpp
 )
 add_library(laneplan::laneplan ALIAS laneplan)
 # include/laneplan/version.hpp, from the project version.

@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
@@ -16,7 +17,9 @@
 
 #include "cli_run.hpp"
 #include "laneplan/error.hpp"
+#include "laneplan/io.hpp"
 #include "laneplan/output.hpp"
+#include "laneplan/planner.hpp"
 #include "laneplan/potential_map.hpp"
 #include "test_maps.hpp"
 
@@ -112,7 +115,7 @@ struct DecodedPng {
 DecodedPng decode_png(const std::string& png) {
   DecodedPng d;
   EXPECT_EQ(png.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
-  std::string idat;
+  std::string idat, plte;
   std::size_t pos = 8;
   while (pos + 12 <= png.size()) {
     const std::uint32_t length = be32(png, pos);
@@ -130,6 +133,9 @@ DecodedPng decode_png(const std::string& png) {
       EXPECT_EQ(data.substr(10, 3), std::string(3, '\0')) << "compression, filter, interlace";
     } else if (type == "IDAT") {
       idat += data;
+    } else if (type == "PLTE") {
+      EXPECT_EQ(length % 3, 0u);
+      plte = data;
     }
     pos += 12 + length;
   }
@@ -171,14 +177,24 @@ DecodedPng decode_png(const std::string& png) {
   }
 
   EXPECT_EQ(d.bit_depth, 8);
-  EXPECT_EQ(d.colour_type, 2);
-  const std::size_t row = 1 + 3 * static_cast<std::size_t>(d.width);
+  EXPECT_TRUE(d.colour_type == 2 || d.colour_type == 3) << d.colour_type;
+  const bool palette = d.colour_type == 3;
+  EXPECT_EQ(palette, !plte.empty()) << "a palette image needs PLTE, an RGB one has none";
+  const std::size_t row = 1 + (palette ? 1 : 3) * static_cast<std::size_t>(d.width);
   EXPECT_EQ(raw.size(), row * d.height);
   if (raw.size() != row * d.height) return d;
   for (std::uint32_t y = 0; y < d.height; ++y) {
     EXPECT_EQ(raw[y * row], '\0') << "filter type of row " << y;
-    for (std::size_t i = 1; i < row; ++i)
-      d.rgb.push_back(static_cast<std::uint8_t>(raw[y * row + i]));
+    for (std::size_t i = 1; i < row; ++i) {
+      const auto v = static_cast<std::uint8_t>(raw[y * row + i]);
+      if (!palette) {
+        d.rgb.push_back(v);
+        continue;
+      }
+      EXPECT_LT(3u * v + 2, plte.size()) << "palette index " << int{v};
+      if (3u * v + 2 >= plte.size()) return d;
+      for (int k = 0; k < 3; ++k) d.rgb.push_back(static_cast<std::uint8_t>(plte[3u * v + k]));
+    }
   }
   return d;
 }
@@ -523,6 +539,50 @@ TEST(RenderCli, Help) {
   EXPECT_NE(r.out.find("--intersection"), std::string::npos) << describe(r);
   const CliRun all = laneplan("--help");
   EXPECT_NE(all.out.find("render"), std::string::npos) << describe(all);
+}
+
+}  // namespace
+}  // namespace laneplan
+
+namespace laneplan {
+namespace {
+
+// --- the map picture (laneplan plan --png) -------------------------------------------------
+
+TEST(RenderPng, MapPictureShowsThePathFromStartToGoal) {
+  auto map =
+      Map::build(io::load_map(std::string(LANEPLAN_SOURCE_DIR) + "/data/garage/garage.yaml"));
+  const Pose2 s{8.3, 20.0, 0}, g{66.7, 105.0, 0};
+  const PlanResult r = Planner(map).plan(s, g);
+  ASSERT_TRUE(r.ok()) << r.message;
+  PngOptions o;
+  o.scale = 2.0;
+  const DecodedPng d = decode_png(render_png(*map, &r, o));
+  const Bounds2 b = map->bounds();
+  EXPECT_EQ(d.width, static_cast<std::uint32_t>(std::ceil((b.max_x - b.min_x) * 2)));
+  EXPECT_EQ(d.height, static_cast<std::uint32_t>(std::ceil((b.max_y - b.min_y) * 2)));
+  ASSERT_EQ(d.rgb.size(), 3u * d.width * d.height);
+  auto pixel = [&](Point2 p) {
+    return d.at(static_cast<int>((p.x - b.min_x) * 2), static_cast<int>((b.max_y - p.y) * 2));
+  };
+  EXPECT_EQ(pixel({s.x, s.y}), (std::vector<std::uint8_t>{44, 160, 44}));  // start: green
+  EXPECT_EQ(pixel({g.x, g.y}), (std::vector<std::uint8_t>{148, 0, 211}));  // goal: violet
+  // Every path point far from both ends is drawn in the path's red.
+  int red = 0, far = 0;
+  for (const PathPoint& p : r.path) {
+    if (std::hypot(p.x - s.x, p.y - s.y) < 3 || std::hypot(p.x - g.x, p.y - g.y) < 3) continue;
+    ++far;
+    red += pixel({p.x, p.y}) == std::vector<std::uint8_t>{214, 39, 40};
+  }
+  EXPECT_EQ(red, far);
+  // Without a result: no path colour anywhere.
+  const DecodedPng plain = decode_png(render_png(*map, nullptr, o));
+  for (std::size_t i = 0; i + 2 < plain.rgb.size(); i += 3)
+    ASSERT_FALSE(plain.rgb[i] == 214 && plain.rgb[i + 1] == 39 && plain.rgb[i + 2] == 40) << i;
+  o.scale = 0;
+  EXPECT_THROW(render_png(*map, &r, o), UsageError);
+  o.scale = 101;
+  EXPECT_THROW(render_png(*map, &r, o), UsageError);
 }
 
 }  // namespace

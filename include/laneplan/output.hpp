@@ -31,6 +31,17 @@ struct SvgOptions {
 /// result is given and ok, the path with its cuts.
 std::string render_svg(const Map& map, const PlanResult* result, const SvgOptions& options = {});
 
+struct PngOptions {
+  /// Pixels per metre. Range: (0, 100]. DEFAULT: 4
+  double scale = 4.0;
+};
+
+/// A PNG of the map, north up: areas by kind, the static layer's obstacles and
+/// inflated cells, lanes, and, when result is given and ok, the path with its start
+/// (green) and goal (violet). Throws UsageError for a scale out of range or a
+/// picture of more than 64 M pixels.
+std::string render_png(const Map& map, const PlanResult* result, const PngOptions& options = {});
+
 // --- pictures of an intersection's potential map (laneplan render, Fig. 5) ---------------
 
 /// Which grid of a PotentialMap to draw.

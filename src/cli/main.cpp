@@ -1,7 +1,7 @@
 // laneplan: the command-line tool.
 //
 //   laneplan plan MAP.yaml --start X,Y[,THETA] --goal X,Y[,THETA]
-//                [--format json|geojson|csv] [-o FILE] [--svg FILE] [--repeat N]
+//                [--format json|geojson|csv] [-o FILE] [--svg FILE] [--png FILE] [--repeat N]
 //                [--intersection-mode exact|piecewise] [--reverse-mapping paper|projection]
 //                [--cut-radius R] [--no-fallback]
 //   laneplan validate MAP.yaml
@@ -157,6 +157,7 @@ struct PlanArgs {
   std::string format = "json";
   std::string output;
   std::string svg;
+  std::string png;
   int repeat = 1;
   std::string intersection_mode = "exact";
   std::string reverse_mapping = "paper";
@@ -215,6 +216,7 @@ int run_plan(const PlanArgs& args) {
 
   write_output(args.output, format_result(args.format, *loaded.map, result, times));
   if (!args.svg.empty()) write_output(args.svg, laneplan::render_svg(*loaded.map, &result));
+  if (!args.png.empty()) write_output(args.png, laneplan::render_png(*loaded.map, &result));
   if (result.ok()) return kExitOk;
   std::cerr << "laneplan: no path: " << laneplan::to_string(result.status)
             << (result.message.empty() ? "" : ": " + result.message) << "\n";
@@ -377,6 +379,51 @@ constexpr const char* kExitCodes =
     "Exit codes: 0 path found / map valid / picture written, 1 no path, 2 bad map, bad "
     "arguments, unknown intersection or a file that cannot be read or written.";
 
+void add_plan(CLI::App& app, PlanArgs& plan, CLI::App*& cmd) {
+  cmd = app.add_subcommand("plan", "Plan a path from --start to --goal on a map.");
+  cmd->add_option("map", plan.map, "Map manifest (YAML)")->required();
+  cmd->add_option("--start", plan.start, "Start X,Y[,THETA] (metres, radians)")->required();
+  cmd->add_option("--goal", plan.goal, "Goal X,Y[,THETA] (metres, radians)")->required();
+  cmd->add_option("--format", plan.format, "Output format (default json)")
+      ->check(CLI::IsMember({"json", "geojson", "csv"}));
+  cmd->add_option("-o,--output", plan.output, "Write the output to FILE instead of stdout");
+  cmd->add_option("--svg", plan.svg, "Also draw the map and the path to FILE (SVG)");
+  cmd->add_option("--png", plan.png, "Also draw the map and the path to FILE (PNG, 4 px/m)");
+  cmd->add_option("--repeat", plan.repeat, "Plan N times and report the times (default 1)")
+      ->check(CLI::Range(1, kMaxRepeat));
+  cmd->add_option("--intersection-mode", plan.intersection_mode,
+                  "exact (default): minimal total over every exit/entry pair; piecewise: the "
+                  "paper's Alg. 3, exit and entry by graph length alone")
+      ->check(CLI::IsMember({"exact", "piecewise"}));
+  cmd->add_option("--reverse-mapping", plan.reverse_mapping,
+                  "paper (default): the three mapping rules on every lane of Psi; projection: "
+                  "a reverse lane maps only where the point projects onto it")
+      ->check(CLI::IsMember({"paper", "projection"}));
+  cmd->add_option("--cut-radius", plan.cut_radius,
+                  "Also map start and goal onto every lane within R metres whose cut is "
+                  "obstacle-free (default 0: off)")
+      ->check(CLI::Range(0.0, 100.0));
+  cmd->add_flag("--no-fallback", plan.no_fallback,
+                "Fail instead of planning on the whole-map grid when the road network "
+                "gives no path");
+  cmd->footer(kExitCodes);
+}
+
+void add_render(CLI::App& app, RenderArgs& render, CLI::App*& cmd) {
+  cmd = app.add_subcommand(
+      "render", "Draw a layer of one intersection's potential map (like the paper's Fig. 5).");
+  cmd->add_option("map", render.map, "Map manifest (YAML)")->required();
+  cmd->add_option("--layer", render.layer, "static, semantic or combined (default combined)")
+      ->check(CLI::IsMember({"static", "semantic", "combined"}));
+  cmd->add_option("--intersection", render.intersection, "Id of the intersection")->required();
+  cmd->add_option("-o,--output", render.output,
+                  "Picture file; its extension (.png, .pgm, .svg) chooses the format")
+      ->required();
+  cmd->add_option("--scale", render.scale, "SVG pixels per metre (default 50)")
+      ->check(CLI::Range(1.0, 1000.0));
+  cmd->footer(kExitCodes);
+}
+
 int run(int argc, char** argv) {
   CLI::App app{"laneplan: global path planning on a unidirectional road network.", "laneplan"};
   app.footer(kExitCodes);
@@ -384,35 +431,8 @@ int run(int argc, char** argv) {
   app.require_subcommand(0, 1);
 
   PlanArgs plan;
-  CLI::App* plan_cmd = app.add_subcommand("plan", "Plan a path from --start to --goal on a map.");
-  plan_cmd->add_option("map", plan.map, "Map manifest (YAML)")->required();
-  plan_cmd->add_option("--start", plan.start, "Start X,Y[,THETA] (metres, radians)")->required();
-  plan_cmd->add_option("--goal", plan.goal, "Goal X,Y[,THETA] (metres, radians)")->required();
-  plan_cmd->add_option("--format", plan.format, "Output format (default json)")
-      ->check(CLI::IsMember({"json", "geojson", "csv"}));
-  plan_cmd->add_option("-o,--output", plan.output, "Write the output to FILE instead of stdout");
-  plan_cmd->add_option("--svg", plan.svg, "Also draw the map and the path to FILE (SVG)");
-  plan_cmd->add_option("--repeat", plan.repeat, "Plan N times and report the times (default 1)")
-      ->check(CLI::Range(1, kMaxRepeat));
-  plan_cmd
-      ->add_option("--intersection-mode", plan.intersection_mode,
-                   "exact (default): minimal total over every exit/entry pair; piecewise: the "
-                   "paper's Alg. 3, exit and entry by graph length alone")
-      ->check(CLI::IsMember({"exact", "piecewise"}));
-  plan_cmd
-      ->add_option("--reverse-mapping", plan.reverse_mapping,
-                   "paper (default): the three mapping rules on every lane of Psi; projection: "
-                   "a reverse lane maps only where the point projects onto it")
-      ->check(CLI::IsMember({"paper", "projection"}));
-  plan_cmd
-      ->add_option("--cut-radius", plan.cut_radius,
-                   "Also map start and goal onto every lane within R metres whose cut is "
-                   "obstacle-free (default 0: off)")
-      ->check(CLI::Range(0.0, 100.0));
-  plan_cmd->add_flag("--no-fallback", plan.no_fallback,
-                     "Fail instead of planning on the whole-map grid when the road network "
-                     "gives no path");
-  plan_cmd->footer(kExitCodes);
+  CLI::App* plan_cmd = nullptr;
+  add_plan(app, plan, plan_cmd);
 
   std::string validate_map;
   CLI::App* validate_cmd =
@@ -429,20 +449,8 @@ int run(int argc, char** argv) {
   info_cmd->footer(kExitCodes);
 
   RenderArgs render;
-  CLI::App* render_cmd = app.add_subcommand(
-      "render", "Draw a layer of one intersection's potential map (like the paper's Fig. 5).");
-  render_cmd->add_option("map", render.map, "Map manifest (YAML)")->required();
-  render_cmd->add_option("--layer", render.layer, "static, semantic or combined (default combined)")
-      ->check(CLI::IsMember({"static", "semantic", "combined"}));
-  render_cmd->add_option("--intersection", render.intersection, "Id of the intersection")
-      ->required();
-  render_cmd
-      ->add_option("-o,--output", render.output,
-                   "Picture file; its extension (.png, .pgm, .svg) chooses the format")
-      ->required();
-  render_cmd->add_option("--scale", render.scale, "SVG pixels per metre (default 50)")
-      ->check(CLI::Range(1.0, 1000.0));
-  render_cmd->footer(kExitCodes);
+  CLI::App* render_cmd = nullptr;
+  add_render(app, render, render_cmd);
 
   try {
     app.parse(argc, argv);

@@ -1,11 +1,6 @@
 // Pictures of one intersection's two-layer potential map (the paper's Fig. 5):
 // PGM and PNG rasters, one pixel a cell, and an SVG that puts the raster under
-// the lanes and the intersection outline, in metres.
-//
-// The PNG is written by hand, with zlib "stored" (uncompressed) deflate blocks:
-// an intersection grid is a few hundred cells a side, so compression would
-// save little, and a hand-written encoder keeps zlib/libpng out of the
-// dependencies of a library meant for small ARM boards.
+// the lanes and the intersection outline, in metres. The PNG encoder is png.cpp.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -16,6 +11,7 @@
 
 #include "laneplan/error.hpp"
 #include "laneplan/output.hpp"
+#include "output/png.hpp"
 #include "output/svg_text.hpp"
 
 namespace laneplan {
@@ -29,9 +25,7 @@ constexpr int kGreyAtMax = 32;
 // any more and the sizes would overflow the 32-bit fields of PNG and zlib.
 constexpr std::size_t kMaxImageBytes = std::size_t{1} << 30;
 
-struct Rgb {
-  std::uint8_t r, g, b;
-};
+using detail::Rgb;
 
 /// The layer's cells after checking their count: a PotentialMap filled by hand
 /// (or a future bug) must not make us read past the vector.
@@ -89,126 +83,6 @@ Rgb pixel(PotentialLayer layer, std::uint16_t v) {
     return {g, g, g};
   }
   return colour(v);
-}
-
-// --- PNG ---------------------------------------------------------------------------------
-
-std::uint32_t crc32(const unsigned char* data, std::size_t n, std::uint32_t crc = 0) {
-  static const std::array<std::uint32_t, 256> kTable = [] {
-    std::array<std::uint32_t, 256> t{};
-    for (std::uint32_t i = 0; i < 256; ++i) {
-      std::uint32_t c = i;
-      for (int k = 0; k < 8; ++k) c = (c & 1u) ? 0xEDB88320u ^ (c >> 1) : c >> 1;
-      t[i] = c;
-    }
-    return t;
-  }();
-  crc = ~crc;
-  for (std::size_t i = 0; i < n; ++i) crc = kTable[(crc ^ data[i]) & 0xFFu] ^ (crc >> 8);
-  return ~crc;
-}
-
-std::uint32_t adler32(const std::string& data) {
-  constexpr std::uint32_t kMod = 65521;
-  std::uint32_t a = 1, b = 0;
-  // 5552 bytes is the most that can be summed before b may overflow 32 bits.
-  std::size_t i = 0;
-  while (i < data.size()) {
-    const std::size_t end = std::min(data.size(), i + 5552);
-    for (; i < end; ++i) {
-      a += static_cast<unsigned char>(data[i]);
-      b += a;
-    }
-    a %= kMod;
-    b %= kMod;
-  }
-  return (b << 16) | a;
-}
-
-void put_u32_be(std::string& out, std::uint32_t v) {
-  out += static_cast<char>(v >> 24);
-  out += static_cast<char>((v >> 16) & 0xFFu);
-  out += static_cast<char>((v >> 8) & 0xFFu);
-  out += static_cast<char>(v & 0xFFu);
-}
-
-void put_u16_le(std::string& out, std::uint16_t v) {
-  out += static_cast<char>(v & 0xFFu);
-  out += static_cast<char>(v >> 8);
-}
-
-/// Length, type, data, CRC-32 of type + data.
-void put_chunk(std::string& out, const char type[4], const std::string& data) {
-  put_u32_be(out, static_cast<std::uint32_t>(data.size()));
-  const std::size_t start = out.size();
-  out.append(type, 4);
-  out += data;
-  put_u32_be(out,
-             crc32(reinterpret_cast<const unsigned char*>(out.data() + start), out.size() - start));
-}
-
-/// A zlib stream of stored deflate blocks (RFC 1950 / 1951 BTYPE 00).
-std::string zlib_stored(const std::string& raw) {
-  constexpr std::size_t kBlock = 65535;  // LEN is 16 bits
-  std::string z;
-  z.reserve(raw.size() + raw.size() / kBlock * 5 + 16);
-  // CMF 0x78: deflate, 32 K window; FLG 0x01 makes CMF*256+FLG a multiple of 31.
-  z += static_cast<char>(0x78);
-  z += static_cast<char>(0x01);
-  std::size_t pos = 0;
-  do {
-    const std::size_t n = std::min(kBlock, raw.size() - pos);
-    const bool final_block = pos + n == raw.size();
-    z += static_cast<char>(final_block ? 1 : 0);  // BFINAL, BTYPE = 00
-    put_u16_le(z, static_cast<std::uint16_t>(n));
-    put_u16_le(z, static_cast<std::uint16_t>(~n & 0xFFFFu));
-    z.append(raw, pos, n);
-    pos += n;
-  } while (pos < raw.size());
-  put_u32_be(z, adler32(raw));
-  return z;
-}
-
-std::string encode_png(int width, int height, const std::string& rgb_rows) {
-  std::string png("\x89PNG\r\n\x1a\n", 8);
-  std::string ihdr;
-  put_u32_be(ihdr, static_cast<std::uint32_t>(width));
-  put_u32_be(ihdr, static_cast<std::uint32_t>(height));
-  ihdr += static_cast<char>(8);  // bit depth
-  ihdr += static_cast<char>(2);  // colour type: RGB
-  ihdr += static_cast<char>(0);  // compression: deflate
-  ihdr += static_cast<char>(0);  // filter method 0
-  ihdr += static_cast<char>(0);  // no interlace
-  put_chunk(png, "IHDR", ihdr);
-  put_chunk(png, "IDAT", zlib_stored(rgb_rows));
-  put_chunk(png, "IEND", "");
-  return png;
-}
-
-std::string base64(const std::string& data) {
-  static constexpr char kDigits[] =
-      "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out;
-  out.reserve((data.size() + 2) / 3 * 4);
-  std::size_t i = 0;
-  for (; i + 2 < data.size(); i += 3) {
-    const std::uint32_t v = static_cast<unsigned char>(data[i]) << 16 |
-                            static_cast<unsigned char>(data[i + 1]) << 8 |
-                            static_cast<unsigned char>(data[i + 2]);
-    out += kDigits[v >> 18];
-    out += kDigits[(v >> 12) & 63u];
-    out += kDigits[(v >> 6) & 63u];
-    out += kDigits[v & 63u];
-  }
-  if (i < data.size()) {
-    std::uint32_t v = static_cast<unsigned char>(data[i]) << 16;
-    if (i + 1 < data.size()) v |= static_cast<unsigned char>(data[i + 1]) << 8;
-    out += kDigits[v >> 18];
-    out += kDigits[(v >> 12) & 63u];
-    out += i + 1 < data.size() ? kDigits[(v >> 6) & 63u] : '=';
-    out += '=';
-  }
-  return out;
 }
 
 // --- SVG ---------------------------------------------------------------------------------
@@ -287,7 +161,7 @@ std::string render_layer_png(const PotentialMap& map, PotentialLayer layer) {
       raw[k++] = static_cast<char>(p.b);
     }
   }
-  return encode_png(map.width, map.height, raw);
+  return detail::encode_png_rgb(map.width, map.height, raw);
 }
 
 std::string render_layer_svg(const Map& map, const PotentialMap& potential, PotentialLayer layer,
@@ -325,7 +199,7 @@ std::string render_layer_svg(const Map& map, const PotentialMap& potential, Pote
       std::string(kLaneColour) + "\"/></marker></defs>\n";
   // Both href spellings: SVG 2 viewers read href, older ones only xlink:href.
   // Pixelated, because each pixel is a cell and smoothing would invent values.
-  const std::string uri = "data:image/png;base64," + base64(png);
+  const std::string uri = "data:image/png;base64," + detail::base64(png);
   out += "<image id=\"layer\" x=\"0\" y=\"0\" width=\"" + fmt(w) + "\" height=\"" + fmt(h) +
          "\" preserveAspectRatio=\"none\" style=\"image-rendering:pixelated\" href=\"" + uri +
          "\" xlink:href=\"" + uri + "\"/>\n";

@@ -1,0 +1,131 @@
+// A PNG picture of a map and a planned path (the README's picture, `laneplan plan
+// --png`): areas by kind, the static layer's obstacles, lanes, and the path.
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "laneplan/error.hpp"
+#include "laneplan/output.hpp"
+#include "output/png.hpp"
+
+namespace laneplan {
+namespace {
+
+enum Colour : std::uint8_t {
+  kBackground,
+  kPassage,
+  kIntersection,
+  kParking,
+  kInflated,
+  kObstacle,
+  kLane,
+  kPath,
+  kStart,
+  kGoal,
+};
+
+const std::vector<detail::Rgb> kPalette = {
+    {255, 255, 255},  // background
+    {232, 232, 232},  // passage
+    {204, 224, 245},  // intersection
+    {226, 239, 214},  // parking
+    {176, 176, 176},  // inflated
+    {48, 48, 48},     // obstacle
+    {31, 95, 168},    // lane
+    {214, 39, 40},    // path
+    {44, 160, 44},    // start
+    {148, 0, 211},    // goal
+};
+
+// 64 M pixels: far past a useful picture, and inside PNG's 32-bit sizes.
+constexpr double kMaxPixels = 64.0 * 1024 * 1024;
+
+/// The picture's pixels and how map coordinates land on them (north up).
+struct Canvas {
+  Bounds2 b;
+  double scale = 4.0;
+  int width = 0, height = 0;
+  std::vector<std::uint8_t> px;
+
+  Point2 centre(int c, int r) const {
+    return {b.min_x + (c + 0.5) / scale, b.max_y - (r + 0.5) / scale};
+  }
+  void dot(Point2 p, double radius_px, std::uint8_t colour) {
+    const double cx = (p.x - b.min_x) * scale, cy = (b.max_y - p.y) * scale;
+    const int r0 = static_cast<int>(std::floor(cy - radius_px));
+    const int c0 = static_cast<int>(std::floor(cx - radius_px));
+    for (int r = std::max(0, r0); r <= std::min(height - 1, r0 + 2 * int(radius_px) + 1); ++r)
+      for (int c = std::max(0, c0); c <= std::min(width - 1, c0 + 2 * int(radius_px) + 1); ++c)
+        if (std::hypot(c + 0.5 - cx, r + 0.5 - cy) <= radius_px + 0.5)
+          px[static_cast<std::size_t>(r) * width + c] = colour;
+  }
+  void line(Point2 a, Point2 q, double radius_px, std::uint8_t colour) {
+    const double len_px = std::hypot(q.x - a.x, q.y - a.y) * scale;
+    const int steps = std::max(1, static_cast<int>(std::ceil(len_px * 2)));
+    for (int s = 0; s <= steps; ++s) {
+      const double f = static_cast<double>(s) / steps;
+      dot({a.x + f * (q.x - a.x), a.y + f * (q.y - a.y)}, radius_px, colour);
+    }
+  }
+};
+
+std::uint8_t ground(const Map& map, Point2 p) {
+  const StaticCell cell = map.static_cell(p);
+  if (cell == StaticCell::kObstacle) return map.locate(p) ? kObstacle : kBackground;
+  if (cell == StaticCell::kInflated) return kInflated;
+  const auto area = map.locate(p);
+  if (!area) return kPassage;  // free space outside every area counts as passage
+  switch (area->kind) {
+    case AreaKind::kIntersection:
+      return kIntersection;
+    case AreaKind::kParking:
+      return kParking;
+    default:
+      return kPassage;
+  }
+}
+
+}  // namespace
+
+std::string render_png(const Map& map, const PlanResult* result, const PngOptions& options) {
+  if (!(options.scale > 0 && options.scale <= 100))
+    throw UsageError("render_png: scale = " + std::to_string(options.scale) +
+                     " is out of range (0, 100] pixels per metre");
+  Canvas cv;
+  cv.b = map.bounds();
+  if (cv.b.empty()) cv.b = Bounds2{0, 0, 1, 1};
+  cv.scale = options.scale;
+  const double w = std::ceil((cv.b.max_x - cv.b.min_x) * cv.scale);
+  const double h = std::ceil((cv.b.max_y - cv.b.min_y) * cv.scale);
+  if (w * h > kMaxPixels)
+    throw UsageError("render_png: the picture would have " + std::to_string(w * h) +
+                     " pixels; choose a smaller scale");
+  cv.width = std::max(1, static_cast<int>(w));
+  cv.height = std::max(1, static_cast<int>(h));
+  cv.px.assign(static_cast<std::size_t>(cv.width) * cv.height, kBackground);
+  for (int r = 0; r < cv.height; ++r)
+    for (int c = 0; c < cv.width; ++c)
+      cv.px[static_cast<std::size_t>(r) * cv.width + c] = ground(map, cv.centre(c, r));
+  for (const Lane& l : map.lanes()) cv.line(l.start, l.end, 0.0, kLane);
+  if (result && result->ok() && !result->path.empty()) {
+    for (std::size_t i = 1; i < result->path.size(); ++i) {
+      const PathPoint& a = result->path[i - 1];
+      const PathPoint& q = result->path[i];
+      cv.line({a.x, a.y}, {q.x, q.y}, 1.0, kPath);
+    }
+    cv.dot({result->path.front().x, result->path.front().y}, 3.0, kStart);
+    cv.dot({result->path.back().x, result->path.back().y}, 3.0, kGoal);
+  }
+  std::string rows;
+  rows.reserve((1 + static_cast<std::size_t>(cv.width)) * cv.height);
+  for (int r = 0; r < cv.height; ++r) {
+    rows += '\0';  // filter type None
+    rows.append(
+        reinterpret_cast<const char*>(cv.px.data()) + static_cast<std::size_t>(r) * cv.width,
+        static_cast<std::size_t>(cv.width));
+  }
+  return detail::encode_png_indexed(cv.width, cv.height, kPalette, rows);
+}
+
+}  // namespace laneplan
