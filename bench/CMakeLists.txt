@@ -9,7 +9,7 @@ foreach(src ${LANEPLAN_BENCH_SOURCES})
   target_compile_definitions(${name} PRIVATE LANEPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()
 
-# --- Baselines and the experiments of Sec. IV (issue 4) ---------------------------------
+# --- Baselines and the experiments of Sec. IV ---------------------------------
 # The baseline planners use only the public headers (include/laneplan/), so they link
 # laneplan::laneplan but do not see src/.
 add_library(laneplan_baselines STATIC

@@ -1,10 +1,10 @@
-// Map loading and building benchmarks (issue 2, "Performance"; see bench/README.md).
+// Map loading and building benchmarks (see bench/README.md).
 //
 //   BM_MapBuild            Map::build from a pre-loaded MapData (copied, untimed)
 //   BM_LoadMap             io::load_map: manifest YAML + GeoJSON + occupancy YAML + PGM
 //   BM_LoadAndBuild        both, what `laneplan info` / a robot does at start-up
 //   BM_MapBuildScaling/<k> Map::build of a generated garage k times wider and longer
-//   BM_PotentialMaps       build_potential_maps alone (issue 3: all of the demo's <= 300 ms)
+//   BM_PotentialMaps       build_potential_maps alone (the demo's <= 300 ms target)
 //   BM_CrossingFields      the cost field of every boundary crossing (what the first
 //                          query in each intersection builds, or Map::prepare_grids)
 //   BM_FallbackGrid        the whole-map fallback grid (built by the first fallback query)

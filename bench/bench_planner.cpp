@@ -1,4 +1,4 @@
-// Case 1 query benchmarks (issue 2, "Performance"; see bench/README.md).
+// Case 1 query benchmarks (see bench/README.md).
 //
 //   BM_Case1Query/<mode>              plan() round robin over 1000 fixed random
 //                                     queries; time per query = mean
@@ -8,7 +8,7 @@
 //                                     longer (k = 1, 2, 4)
 //   BM_CombinationDistribution/<combination>/<exact|piecewise>
 //                                     1000 queries with start and/or goal inside
-//                                     intersections (issue 3): case2,
+//                                     intersections: case2,
 //                                     passage_to_intersection, intersection_to_passage,
 //                                     same_intersection; grids prepared beforehand
 //                                     (Map::prepare_grids, timed in bench_map)

@@ -1,4 +1,4 @@
-// Scaling benchmark (issue 4, "Scaling"): generated garages of about 10^2, 10^3,
+// Scaling benchmark: generated garages of about 10^2, 10^3,
 // 10^4 and 10^5 lanes; per size the build time, the peak memory, the Case 1 and
 // Case 2 query medians and, as the floor, a plain Boost.Graph Dijkstra on the same
 // lane graph between the same lanes.

@@ -198,7 +198,7 @@ std::vector<std::size_t> worst(const Summary& s, std::size_t k) {
 }
 
 /// The map by laneplan's own writer, with the worst paths drawn over it in the
-/// writer's frame (src/output/svg: x = mx - min_x + margin, y = vh - margin -
+/// writer's frame (src/output/svg.cpp: x = mx - min_x + margin, y = vh - margin -
 /// (my - min_y), the margin 1 % of the larger side, >= 1 m).
 std::string worst_svg(const laneplan::Map& map, const Summary& s,
                       const std::vector<std::size_t>& idx, const std::vector<Query>& queries) {

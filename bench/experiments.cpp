@@ -1,4 +1,4 @@
-// experiments: the comparison of Sec. IV of the paper on the demo garage (issue 4).
+// experiments: the comparison of Sec. IV of the paper on the demo garage.
 //
 //   experiments [--map MAP.yaml] [--experiment1 CSV] [--experiment2 CSV] [--cycles N]
 //               [--random N] [--seed S] [--out DIR] [--planners LIST] ...
@@ -309,7 +309,7 @@ std::string svg_experiment(const laneplan::Map& map, const std::string& title, c
     throw std::runtime_error("unexpected output of laneplan::render_svg");
   }
   const std::string content = map_svg.substr(open_end + 1, close - open_end - 1);
-  // The writer's frame (src/output_svg.cpp): x = mx - min_x + margin,
+  // The writer's frame (src/output/svg.cpp): x = mx - min_x + margin,
   // y = vh - margin - (my - min_y); the margin is 1 % of the larger side, >= 1 m.
   const laneplan::Bounds2 b = map.bounds();
   const double margin = std::max(1.0, 0.01 * std::max(b.max_x - b.min_x, b.max_y - b.min_y));

@@ -1,5 +1,5 @@
 // Properties of intersections, every start/goal combination and the fallback
-// (issue 3, "Tests"), on random generated garages with some lanes closed, start
+// on random generated garages with some lanes closed, start
 // and goal anywhere in the inflated free space (a share of them inside
 // intersections):
 //  * a path is returned if and only if an independent flood fill of the free

@@ -1,5 +1,5 @@
 // Properties of Case 1 planning on random generated garages, with random start
-// and goal in passages and parking areas (issue: core library, "Tests").
+// and goal in passages and parking areas.
 //
 // RapidCheck prints the failing spec and query seed; keep each one in
 // kRegressions below so it is checked on every run. Reproduce a RapidCheck run
@@ -299,7 +299,10 @@ std::string check_variant(const Map& map, const Pose2& s, const Pose2& g, const 
                       lv.end,
                       l.start,
                       0,
-                      std::atan2(l.start.y - lv.end.y, l.start.x - lv.end.x)};
+                      std::atan2(l.start.y - lv.end.y, l.start.x - lv.end.x),
+                      false,
+                      false,
+                      ""};
       if (std::hypot(l.start.x - lv.end.x, l.start.y - lv.end.y) < map.options().connect_distance &&
           seg_dist(link, a.x, a.y) < 1e-7 && seg_dist(link, p.x, p.y) < 1e-7 &&
           (len < 1e-12 || angle_difference(std::atan2(p.y - a.y, p.x - a.x), link.heading) < 1e-6))

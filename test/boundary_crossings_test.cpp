@@ -1,5 +1,5 @@
-// Boundary crossings of the lanes with the intersection polygons (issue 3,
-// "Boundary crossings"; rule in src/boundary_crossings.hpp).
+// Boundary crossings of the lanes with the intersection polygons (the rule is in
+// src/map/boundary_crossings.hpp).
 #include <gtest/gtest.h>
 
 #include <algorithm>

@@ -216,7 +216,7 @@ TEST(CliPlan, OutputAndSvgFiles) {
 
 TEST(CliPlan, UnwritableOutputExitsTwoNamingTheFile) {
   const std::string bad = (scratch() / "no_such_dir" / "out.json").string();
-  for (const std::string& flag : {"-o", "--svg"}) {
+  for (const char* flag : {"-o", "--svg"}) {
     const CliRun r =
         laneplan("plan " + q(tiny()) + " --start 3,1 --goal 16,1 " + flag + " " + q(bad));
     EXPECT_EQ(r.code, 2) << flag << "\n" << describe(r);
@@ -242,8 +242,8 @@ TEST(CliPlan, BadMapExitsTwoNamingFileAndFeature) {
 }
 
 TEST(CliPlan, BadStartOrGoalExitsTwo) {
-  for (const std::string& pose : {"1", "1,x", "1,2,3,4", "nan,1", "1,inf", "1,,2", "1,2,", " ", "",
-                                  "1e999,0", "3;1", "0x1p3,2"}) {
+  for (const char* pose : {"1", "1,x", "1,2,3,4", "nan,1", "1,inf", "1,,2", "1,2,", " ", "",
+                           "1e999,0", "3;1", "0x1p3,2"}) {
     const CliRun r = laneplan("plan " + q(tiny()) + " --start " + q(pose) + " --goal 16,1");
     EXPECT_EQ(r.code, 2) << pose << "\n" << describe(r);
     EXPECT_NE(r.err.find("--start"), std::string::npos) << pose << "\n" << describe(r);
@@ -260,9 +260,8 @@ TEST(CliPlan, ThetaIsAccepted) {
 
 TEST(CliPlan, BadOptionsExitTwo) {
   const std::string base = "plan " + q(tiny()) + " --start 3,1 --goal 16,1 ";
-  for (const std::string& extra :
-       {"--format xml", "--repeat 0", "--repeat -3", "--repeat 1000000000", "--repeat many",
-        "--no-such-option", "extra_positional"}) {
+  for (const char* extra : {"--format xml", "--repeat 0", "--repeat -3", "--repeat 1000000000",
+                            "--repeat many", "--no-such-option", "extra_positional"}) {
     const CliRun r = laneplan(base + extra);
     EXPECT_EQ(r.code, 2) << extra << "\n" << describe(r);
     EXPECT_EQ(r.err.rfind("laneplan: ", 0), 0u) << extra << "\n" << describe(r);
@@ -275,7 +274,7 @@ TEST(CliPlan, BadOptionsExitTwo) {
 // --- help, subcommands -----------------------------------------------------------------
 
 TEST(CliHelp, EverySubcommandHasHelp) {
-  for (const std::string& cmd : {"--help", "-h", "plan --help", "validate --help", "info --help"}) {
+  for (const char* cmd : {"--help", "-h", "plan --help", "validate --help", "info --help"}) {
     const CliRun r = laneplan(cmd);
     EXPECT_EQ(r.code, 0) << cmd << "\n" << describe(r);
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << cmd << "\n" << describe(r);

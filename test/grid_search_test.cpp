@@ -1,4 +1,4 @@
-// The grid search inside an intersection (DESIGN.md §3 "Case 2"): exact costs on
+// The grid search inside an intersection (docs/design.md §3.7): exact costs on
 // hand-made maps, walls and gaps, corner cutting, unreachable cells, several
 // sources, early stop, symmetry, and a Bellman-Ford oracle on random grids.
 #include "grid/grid_search.hpp"
@@ -31,7 +31,7 @@ struct Sketch {
   std::vector<std::string> rows;
   PotentialMap map;
 
-  explicit Sketch(std::vector<std::string> r, double res = kRes) : rows(std::move(r)) {
+  explicit Sketch(std::vector<std::string> lines, double res = kRes) : rows(std::move(lines)) {
     map.height = static_cast<int>(rows.size());
     map.width = static_cast<int>(rows.front().size());
     map.resolution = res;
@@ -87,7 +87,9 @@ void expect_valid_path(const PotentialMap& m, const std::vector<std::int32_t>& p
   EXPECT_EQ(path.back(), to);
   for (std::size_t i = 0; i < path.size(); ++i) {
     EXPECT_NE(m.combined[path[i]], kLethal) << "path cell " << path[i] << " is lethal";
-    if (i > 0) EXPECT_TRUE(is_neighbour(m, path[i - 1], path[i]));
+    if (i > 0) {
+      EXPECT_TRUE(is_neighbour(m, path[i - 1], path[i]));
+    }
   }
 }
 

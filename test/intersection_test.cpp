@@ -1,4 +1,4 @@
-// Start and goal inside intersections (issue 3): every combination on a small
+// Start and goal inside intersections: every combination on a small
 // generated garage, the exact hybrid total against a brute-force oracle built from
 // query-time grid searches and a plain lane Dijkstra, the piecewise mode, the
 // stored fields against query-time searches, points on lanes inside an

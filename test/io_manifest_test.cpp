@@ -1,4 +1,4 @@
-// Map manifest parsing (DESIGN.md §2): one test per class of bad input, each
+// Map manifest parsing (docs/design.md §2): one test per class of bad input, each
 // checking that the diagnostic names the file, the key and what is wrong.
 #include <gtest/gtest.h>
 

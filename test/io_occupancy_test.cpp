@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstdint>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -399,7 +400,14 @@ TEST(IoOccupancy, BadImageNamesTheImage) {
 
 // --- the real Nav2 maps --------------------------------------------------------------
 
-const fs::path kNav2 = "/work/shared/data/nav2";
+// Nav2's sample maps (Apache-2.0) are not part of this repository: the tests look
+// for them in $LANEPLAN_NAV2_MAPS, else in shared/data/nav2 beside the source
+// folder, and skip, saying where they looked, when they are absent.
+fs::path nav2_dir() {
+  if (const char* env = std::getenv("LANEPLAN_NAV2_MAPS")) return env;
+  return fs::path(LANEPLAN_SOURCE_DIR).parent_path() / "shared" / "data" / "nav2";
+}
+const fs::path kNav2 = nav2_dir();
 
 std::array<int, 3> histogram(const OccupancyData& grid) {  // free, occupied, unknown
   std::array<int, 3> counts{0, 0, 0};
@@ -408,7 +416,8 @@ std::array<int, 3> histogram(const OccupancyData& grid) {  // free, occupied, un
 }
 
 TEST(IoOccupancy, LoadsNav2Depot) {
-  if (!fs::exists(kNav2 / "depot.yaml")) GTEST_SKIP() << kNav2 << " is absent";
+  if (!fs::exists(kNav2 / "depot.yaml"))
+    GTEST_SKIP() << "Nav2 sample maps not found in " << kNav2 << " (set LANEPLAN_NAV2_MAPS)";
   const OccupancyData grid = load_occupancy((kNav2 / "depot.yaml").string());
   EXPECT_EQ(grid.width, 604);
   EXPECT_EQ(grid.height, 307);
@@ -423,7 +432,8 @@ TEST(IoOccupancy, LoadsNav2Depot) {
 }
 
 TEST(IoOccupancy, LoadsNav2Warehouse) {
-  if (!fs::exists(kNav2 / "warehouse.yaml")) GTEST_SKIP() << kNav2 << " is absent";
+  if (!fs::exists(kNav2 / "warehouse.yaml"))
+    GTEST_SKIP() << "Nav2 sample maps not found in " << kNav2 << " (set LANEPLAN_NAV2_MAPS)";
   const OccupancyData grid = load_occupancy((kNav2 / "warehouse.yaml").string());
   EXPECT_EQ(grid.width, 1006);
   EXPECT_EQ(grid.height, 1674);

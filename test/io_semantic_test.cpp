@@ -1,4 +1,4 @@
-// Semantic GeoJSON parsing (DESIGN.md §2): good features in every form the format
+// Semantic GeoJSON parsing (docs/design.md §2): good features in every form the format
 // allows, and one test per class of bad input, each checking that the error
 // names the file, the feature index and id, and what is wrong.
 #include <gtest/gtest.h>

@@ -43,8 +43,9 @@ TEST(LaneBuckets, ContainsEveryLaneWhoseBoxMeetsTheQuery) {
     EXPECT_TRUE(std::is_sorted(got.begin(), got.end()));
     EXPECT_EQ(std::adjacent_find(got.begin(), got.end()), got.end());
     for (std::size_t i = 0; i < lanes.size(); ++i) {
-      if (box_meets(lanes[i], x0, y0, x1, y1))
+      if (box_meets(lanes[i], x0, y0, x1, y1)) {
         EXPECT_TRUE(std::binary_search(got.begin(), got.end(), i)) << q << " lane " << i;
+      }
     }
   }
   // A box far larger than the filled buckets: every lane.

@@ -1,4 +1,4 @@
-// Metrics of DESIGN.md §4 against hand-computed values.
+// Metrics of docs/design.md §3.12 against hand-computed values.
 #include <cmath>
 
 #include <gtest/gtest.h>

@@ -172,7 +172,7 @@ TEST(Planner, MappingBeforeStartAndPastEnd) {
 }
 
 //  Mapping rule "past the end" for a start: successors' start nodes.
-//  Goal "before the start": predecessors' end nodes (DESIGN.md §3).
+//  Goal "before the start": predecessors' end nodes (docs/design.md §3).
 //            s (4.1,1)
 //    A: (0,0) --> (4,0)   B: (4.4,0) ------------> (20,0)
 //                  g2 (4.25,-1.5)

@@ -1,4 +1,4 @@
-// Potential maps (issue 3, "Two-layer potential map"): Eq. (4) against hand-computed
+// Potential maps ("Two-layer potential map"): Eq. (4) against hand-computed
 // values, the static layer, combined = max, grid geometry, the accessors, and a
 // brute-force oracle on random maps.
 #include <gtest/gtest.h>

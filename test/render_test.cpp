@@ -1,6 +1,6 @@
 // Tests of the pictures of a potential map (render_layer_pgm / _png / _svg) and of
 // `laneplan render`. The PNG is decoded here with a CRC-32, an Adler-32 and a
-// stored-block inflater written independently of src/output_image.cpp, so that
+// stored-block inflater written independently of src/output/png.cpp, so that
 // one shared mistake cannot make the encoder and the check agree.
 #include <gtest/gtest.h>
 #include <sys/wait.h>

@@ -1,5 +1,5 @@
 // Road network: Eq. (2) connections and Alg. 1 reverse lanes, with every
-// correction of DESIGN.md §3, on hand-drawn maps.
+// correction of docs/design.md §3, on hand-drawn maps.
 #include <algorithm>
 #include <cmath>
 #include <random>

@@ -337,10 +337,10 @@ void HybridAStarPlanner::build_path(std::int32_t last, const std::vector<Pose2>&
   thin.reserve(path.size());
   double since = 0.0;
   for (std::size_t i = 0; i < path.size(); ++i) {
-    const bool last = i + 1 == path.size();
+    const bool is_last = i + 1 == path.size();
     const double next =
-        last ? 0.0 : std::hypot(path[i + 1].x - path[i].x, path[i + 1].y - path[i].y);
-    if (i == 0 || last || since + next > 0.1 + 1e-9) {
+        is_last ? 0.0 : std::hypot(path[i + 1].x - path[i].x, path[i + 1].y - path[i].y);
+    if (i == 0 || is_last || since + next > 0.1 + 1e-9) {
       PathPoint p = path[i];
       p.theta = std::atan2(std::sin(p.theta), std::cos(p.theta));
       thin.push_back(p);

@@ -3,6 +3,7 @@
 
 #include <laneplan/map.hpp>
 #include <laneplan/planner.hpp>
+#include <laneplan/version.hpp>
 
 int main() {
   laneplan::MapData data;
@@ -19,7 +20,7 @@ int main() {
   data.lanes = {east, west};
   const auto map = laneplan::Map::build(data);
   const laneplan::PlanResult r = laneplan::Planner(map).plan({3, 2, 0}, {15, 4, 0});
-  std::printf("consumer: status=%s length=%.3f points=%zu\n", laneplan::to_string(r.status),
-              r.length, r.path.size());
+  std::printf("consumer of laneplan %s: status=%s length=%.3f points=%zu\n", laneplan::kVersion,
+              laneplan::to_string(r.status), r.length, r.path.size());
   return r.ok() ? 0 : 1;
 }

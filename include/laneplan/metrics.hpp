@@ -1,4 +1,4 @@
-// Path metrics of Sec. IV (DESIGN.md §4): the same code scores every planner.
+// Path metrics of Sec. IV (docs/design.md §3.12): the same code scores every planner.
 #pragma once
 
 #include <vector>

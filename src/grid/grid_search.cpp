@@ -74,7 +74,7 @@ void check_weight(double w) {
 
 /// Octile distance in cost units, a lower bound of every path's cost.
 GridCost octile(int dc, int dr) {
-  const GridCost a = static_cast<GridCost>(std::abs(dc)), b = static_cast<GridCost>(std::abs(dr));
+  const auto a = static_cast<GridCost>(std::abs(dc)), b = static_cast<GridCost>(std::abs(dr));
   const GridCost lo = std::min(a, b), hi = std::max(a, b);
   return (hi - lo) * kCostScale + lo * kDiagonalUnits;
 }
@@ -90,7 +90,7 @@ bool search(const PotentialMap& map, const std::vector<std::int32_t>& sources,
   constexpr GridCost kCostMax = std::numeric_limits<Cost>::max();
   const int width = map.width;
   const int height = map.height;
-  const std::int32_t n = static_cast<std::int32_t>(map.combined.size());
+  const auto n = static_cast<std::int32_t>(map.combined.size());
   const std::uint16_t* const value = map.combined.data();
   std::int32_t offset[8];
   for (int s = 0; s < 8; ++s) offset[s] = kSteps[s].dr * width + kSteps[s].dc;
@@ -190,7 +190,7 @@ std::vector<std::uint32_t> grid_field32(const PotentialMap& map, std::int32_t so
                                         const GridSearchOptions& options) {
   check_map(map);
   check_weight(options.weight);
-  const std::int32_t n = static_cast<std::int32_t>(map.combined.size());
+  const auto n = static_cast<std::int32_t>(map.combined.size());
   if (source < 0 || source >= n || map.combined[source] == kLethal) return {};
   constexpr std::uint32_t kMax32 = std::numeric_limits<std::uint32_t>::max();
   std::vector<std::uint32_t> out(map.combined.size(), kMax32);
@@ -210,7 +210,7 @@ GridPath grid_path(const PotentialMap& map, std::int32_t from, std::int32_t to,
   check_map(map);
   check_weight(options.weight);
   GridPath out;
-  const std::int32_t n = static_cast<std::int32_t>(map.combined.size());
+  const auto n = static_cast<std::int32_t>(map.combined.size());
   if (from < 0 || to < 0 || from >= n || to >= n || map.combined[from] == kLethal ||
       map.combined[to] == kLethal)
     return out;
@@ -242,7 +242,7 @@ std::int32_t cell_of(const PotentialMap& map, Point2 p) {
 
 std::vector<std::int32_t> extract_cells(const GridField& field, std::int32_t target) {
   std::vector<std::int32_t> path;
-  const std::int32_t n = static_cast<std::int32_t>(field.cost.size());
+  const auto n = static_cast<std::int32_t>(field.cost.size());
   if (target < 0 || target >= n || field.parent.size() != field.cost.size() ||
       field.cost[target] == kUnreached) {
     return path;
@@ -261,7 +261,7 @@ std::vector<std::int32_t> descend_field(const PotentialMap& map, const StepCosts
                                         const std::vector<std::uint32_t>& field,
                                         std::int32_t from) {
   constexpr std::uint32_t kMax32 = std::numeric_limits<std::uint32_t>::max();
-  const std::int32_t n = static_cast<std::int32_t>(map.combined.size());
+  const auto n = static_cast<std::int32_t>(map.combined.size());
   std::vector<std::int32_t> path;
   if (field.size() != map.combined.size() || from < 0 || from >= n || field[from] == kMax32)
     return path;
@@ -276,7 +276,7 @@ std::vector<std::int32_t> descend_field(const PotentialMap& map, const StepCosts
     for (const Step& st : kSteps) {
       const int nc = c + st.dc, nr = r + st.dr;
       if (!map.in_bounds(nc, nr)) continue;
-      const std::int32_t v = static_cast<std::int32_t>(map.index(nc, nr));
+      const auto v = static_cast<std::int32_t>(map.index(nc, nr));
       if (value[v] == kLethal || field[v] == kMax32) continue;
       if (st.diagonal && (value[map.index(nc, r)] == kLethal || value[map.index(c, nr)] == kLethal))
         continue;

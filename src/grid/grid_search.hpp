@@ -1,8 +1,8 @@
-// Grid search on a PotentialMap (DESIGN.md §3 "Case 2", issue 3): an 8-connected
+// Grid search on a PotentialMap (docs/design.md §3.7): an 8-connected
 // Dijkstra (or A*) over the combined layer, on integer costs.
 //
 // Costs are integers in units of resolution / kCostScale, so that a search is
-// exact and fast (a radix heap instead of a binary heap, DESIGN.md §7), and a
+// exact and fast (a radix heap instead of a binary heap, docs/design.md §3.9), and a
 // path can be read back from a stored field by comparing integers. The step
 // cost between neighbouring passable cells u, v is
 //   base + round(base * w * (p_u + p_v) / (2 * kPotentialScale))
@@ -12,7 +12,7 @@
 // above it on a diagonal. It depends on u and v only through the step kind and
 // p_u + p_v, so cost(u -> v) == cost(v -> u) exactly: a field computed from a
 // cell A gives the exact cost *to* A from every cell, which lets Map::build
-// store one field per boundary crossing (DESIGN.md §7).
+// store one field per boundary crossing (docs/design.md §3.9).
 //
 // A diagonal step may not cut the corner of a lethal cell: both orthogonal
 // neighbours it passes must be passable (the same rule as Map::segment_free).

@@ -1,4 +1,4 @@
-// The map manifest (DESIGN.md §2): a small YAML file that names the semantic and
+// The map manifest (docs/design.md §2): a small YAML file that names the semantic and
 // occupancy files and sets the build parameters. Every problem becomes a
 // Diagnostic; no yaml-cpp exception leaves this file.
 #include <yaml-cpp/yaml.h>
@@ -92,7 +92,10 @@ std::vector<std::pair<std::string, YAML::Node>> mapping_entries(const YAML::Node
     }
     const std::string key = item.first.Scalar();
     if (seen[key]++ > 0) {
-      report.error(at_line(item.first) + where + " key " + key + " appears more than once");
+      std::string message = at_line(item.first);
+      message += where;
+      message += " key " + key + " appears more than once";
+      report.error(message);
       continue;
     }
     entries.emplace_back(key, item.second);

@@ -1,4 +1,4 @@
-// The semantic GeoJSON file (DESIGN.md §2): areas (Polygon / MultiPolygon) and
+// The semantic GeoJSON file (docs/design.md §2): areas (Polygon / MultiPolygon) and
 // lanes (LineString). Every bad feature is reported with its index and id and
 // left out; the caller refuses the map when any error was reported.
 #include <nlohmann/json.hpp>

@@ -1,5 +1,5 @@
 // Boundary crossings: where the two-node lanes cross or reach the boundary of
-// each intersection area (DESIGN.md §3, Case 2). Computed once in Map::build;
+// each intersection area (docs/design.md §3.7). Computed once in Map::build;
 // the planner takes the exits as candidates for a start inside an
 // intersection and the entries for a goal. The CGAL types stay in the .cpp.
 //

@@ -142,7 +142,7 @@ void fill_passable_mask(const PotentialMap& m, const SemanticMap& semantic,
     }
     std::sort(xs.begin(), xs.end());
     std::size_t k = 0;  // crossings left of the current centre (by more than kTol)
-    std::size_t run = static_cast<std::size_t>(-1);
+    auto run = static_cast<std::size_t>(-1);
     std::uint8_t state = 0;
     for (int c = 0; c < m.width; ++c) {
       const Point2 p = m.cell_centre(c, r);

@@ -169,7 +169,7 @@ void RoadNetwork::find_reverse(const MapOptions& options) {
         if (len <= 0) continue;
         const double p0x = p.x - lj.start.x, p0y = p.y - lj.start.y;
         const double p1x = p.x - lj.end.x, p1y = p.y - lj.end.y;
-        // Foot of the perpendicular inside L_j, closed interval (DESIGN.md §3).
+        // Foot of the perpendicular inside L_j, closed interval (docs/design.md §3.2).
         if (!(px * p0x + py * p0y >= 0 && px * p1x + py * p1y <= 0)) continue;
         const double d = std::abs(p0x * py - p0y * px) / len;
         if (!(d < dthr)) continue;

@@ -1,5 +1,5 @@
 // RoadNetwork: two-node lanes, Eq. (2) connections, Alg. 1 reverse lanes (with
-// the corrections of DESIGN.md §3), the lane graph (Boost.Graph) and an AABB
+// the corrections of docs/design.md §3.2), the lane graph (Boost.Graph) and an AABB
 // tree of lane segments (CGAL, hidden in road_network.cpp).
 #pragma once
 

@@ -141,7 +141,7 @@ StaticCell StaticLayer::at(Point2 p) const {
 }
 
 bool StaticLayer::segment_free(Point2 a, Point2 b) const {
-  // Every cell the closed segment touches must be free (grid_walk.hpp).
+  // Every cell the closed segment touches must be free (core/grid_walk.hpp).
   return walk_segment(
       grid_.width, grid_.height, grid_.origin, grid_.resolution, a, b, [&](int c, int r, double) {
         return cells_[static_cast<std::size_t>(r) * grid_.width + c] == byte(StaticCell::kFree);

@@ -57,7 +57,7 @@ std::vector<int> strong_components(const Map& map, int& count) {
   count = 0;
   for (int root = 0; root < n; ++root) {
     if (index[root] != kUnvisited) continue;
-    frames.push_back({root, 0});
+    frames.emplace_back(root, 0);
     index[root] = low[root] = next_index++;
     stack.push_back(root);
     on_stack[root] = 1;
@@ -71,7 +71,7 @@ std::vector<int> strong_components(const Map& map, int& count) {
           index[w] = low[w] = next_index++;
           stack.push_back(w);
           on_stack[w] = 1;
-          frames.push_back({w, 0});  // invalidates v and pos; they are not used again
+          frames.emplace_back(w, 0);  // invalidates v and pos; they are not used again
         } else if (on_stack[w]) {
           low[v] = std::min(low[v], index[w]);
         }

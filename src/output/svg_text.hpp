@@ -1,4 +1,4 @@
-// Text pieces shared by the SVG writers (output_svg.cpp, output_image.cpp).
+// Text pieces shared by the SVG writers (svg.cpp, image.cpp).
 #pragma once
 
 #include <cstdio>

@@ -69,9 +69,9 @@ std::vector<Candidate> intersection_candidates(const Map& map, const PlannerOpti
 
 /// The smoothed grid path between p and a crossing of intersection `slot`, in
 /// travel order (p first for a start, the crossing first for a goal), joined to
-/// the lane without a kink where the budget allows (grid_path.hpp).
+/// the lane without a kink where the budget allows (grid/grid_path.hpp).
 std::vector<Point2> access_polyline(const Map& map, Point2 p, int x, const Candidate& c, End end) {
-  const std::size_t i = static_cast<std::size_t>(x);
+  const auto i = static_cast<std::size_t>(x);
   const PotentialMap& pm = *impl_of(map).intersections[i].potential;
   const CrossingField& f = grids_of(map).fields(i).fields[c.field];
   const double w = map.options().potential_weight;

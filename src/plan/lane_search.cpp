@@ -128,9 +128,8 @@ void run_search(const LaneGraph& g, const std::vector<Point2>& points, Workspace
   boost::dijkstra_shortest_paths_no_init(
       g, ws.sources.begin(), ws.sources.end(),
       boost::make_iterator_property_map(ws.pred.begin(), index),
-      boost::make_iterator_property_map(ws.dist.begin(), index), reduced, index,
-      std::less<double>(), BoundedPlus{&bound}, 0.0, vis,
-      boost::make_iterator_property_map(ws.color.begin(), index));
+      boost::make_iterator_property_map(ws.dist.begin(), index), reduced, index, std::less<>(),
+      BoundedPlus{&bound}, 0.0, vis, boost::make_iterator_property_map(ws.color.begin(), index));
 }
 
 /// One query's search state: the candidates, the route found so far and the
