@@ -3,20 +3,24 @@
 // same with the cross passages. A passage x passage cell is an intersection, a
 // passage x inner-gap cell a passage segment, everything else parking. Sharing the
 // same cell edges (rounded to millimetres once) makes the passable areas tile the
-// inside of the walls exactly.
+// inside of the walls exactly. Parked cars (GarageSpec::parked_fraction) are
+// obstacle rectangles in stalls along the passage side of the parking areas.
 #include "laneplan/garage.hpp"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <map>
+#include <memory>
 #include <random>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "laneplan/error.hpp"
+#include "map/lane_buckets.hpp"
 #include "map/raster.hpp"
 
 namespace laneplan {
@@ -66,7 +70,7 @@ Point2 mm(Point2 p) { return {mm(p.x), mm(p.y)}; }
 double clearance() { return MapOptions{}.robot_radius + kClearanceMargin; }
 
 void check_finite(const GarageSpec& s) {
-  const std::array<std::pair<const char*, double>, 10> fields = {{
+  const std::array<std::pair<const char*, double>, 15> fields = {{
       {"width", s.width},
       {"length", s.length},
       {"passage_width", s.passage_width},
@@ -77,6 +81,11 @@ void check_finite(const GarageSpec& s) {
       {"pillar_spacing", s.pillar_spacing},
       {"lane_piece_length", s.lane_piece_length},
       {"occupancy_resolution", s.occupancy_resolution},
+      {"parked_fraction", s.parked_fraction},
+      {"car_width", s.car_width},
+      {"car_length", s.car_length},
+      {"stall_width", s.stall_width},
+      {"car_margin", s.car_margin},
   }};
   for (const auto& [name, value] : fields) {
     if (!std::isfinite(value)) bad_spec(name, value, "must be finite");
@@ -136,6 +145,18 @@ void check_spec(const GarageSpec& s) {
   if (!(s.lane_piece_length >= kMinPieceLength)) {
     bad_spec("lane_piece_length", s.lane_piece_length, "must be >= 0.1 m");
   }
+  if (!(s.parked_fraction >= 0.0 && s.parked_fraction <= 1.0)) {
+    bad_spec("parked_fraction", s.parked_fraction, "must be in [0, 1]");
+  }
+  if (!(s.car_width > 0.0)) bad_spec("car_width", s.car_width, "must be > 0 m");
+  if (!(s.car_length > 0.0)) bad_spec("car_length", s.car_length, "must be > 0 m");
+  if (!(s.stall_width >= s.car_width)) {
+    bad_spec("stall_width", s.stall_width, "must be >= car_width");
+  }
+  if (!(s.car_margin >= MapOptions{}.robot_radius)) {
+    bad_spec("car_margin", s.car_margin,
+             "must be >= robot_radius 0.35 m, or inflated cars reach into the passages");
+  }
   check_fit(s, "width", s.width, "long_passages", s.long_passages);
   check_fit(s, "length", s.length, "cross_passages", s.cross_passages);
   if (s.occupancy_resolution > 0.0) {
@@ -159,6 +180,7 @@ std::vector<double> passage_centres(const GarageSpec& s, double extent, int coun
   const double first = s.wall_thickness + s.parking_depth + s.passage_width / 2.0;
   const double last = extent - first;
   std::vector<double> centres;
+  centres.reserve(static_cast<std::size_t>(count));
   for (int i = 0; i < count; ++i) centres.push_back(mm(first + (last - first) * i / (count - 1)));
   return centres;
 }
@@ -576,6 +598,222 @@ void apply_variations(const GarageSpec& s, MapData& map) {
   add_extra_pillars(rng, s, map);
 }
 
+// --- parked cars ---------------------------------------------------------------------
+
+/// Uniform in [0, n), n >= 1, from the raw engine output by integer rejection: the
+/// 2^64 mod n lowest outputs are redrawn, so every value is equally likely and no
+/// floating point or std distribution (which differ between libraries) is involved.
+std::uint64_t draw_below(std::mt19937_64& rng, std::uint64_t n) {
+  const std::uint64_t reject_under = (0 - n) % n;  // 2^64 mod n
+  for (;;) {
+    const std::uint64_t r = rng();
+    if (r >= reject_under) return r % n;
+  }
+}
+
+/// An axis-aligned box; every area the generator makes is a rect() ring.
+struct Box {
+  double x0 = 0.0, y0 = 0.0, x1 = 0.0, y1 = 0.0;
+};
+
+Box bounding_box(const Ring& ring) {
+  Box b{ring[0].x, ring[0].y, ring[0].x, ring[0].y};
+  for (const Point2& p : ring) {
+    b.x0 = std::min(b.x0, p.x);
+    b.y0 = std::min(b.y0, p.y);
+    b.x1 = std::max(b.x1, p.x);
+    b.y1 = std::max(b.y1, p.y);
+  }
+  return b;
+}
+
+bool in_box(const Box& b, Point2 p) {
+  return p.x >= b.x0 && p.x <= b.x1 && p.y >= b.y0 && p.y <= b.y1;
+}
+
+double orient(Point2 o, Point2 a, Point2 b) {
+  return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
+}
+
+/// Distance from segment pq to the solid box b: 0 when it touches or enters it.
+double box_segment_distance(const Box& b, Point2 p, Point2 q) {
+  if (in_box(b, p) || in_box(b, q)) return 0.0;
+  const std::array<Point2, 4> c = {{{b.x0, b.y0}, {b.x1, b.y0}, {b.x1, b.y1}, {b.x0, b.y1}}};
+  double best = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < 4; ++k) {
+    const Point2 a = c[k], e = c[(k + 1) % 4];
+    if (orient(p, q, a) * orient(p, q, e) < 0.0 && orient(a, e, p) * orient(a, e, q) < 0.0) {
+      return 0.0;
+    }
+    best = std::min(
+        {best, segment_distance(p, a, e), segment_distance(q, a, e), segment_distance(a, p, q)});
+  }
+  return best;
+}
+
+/// Everything a car must keep clear of, as segments: the edges of passages,
+/// intersections and obstacles (car_margin) and the lane pieces (the lanes'
+/// clearance()), bucketed so each car looks only at its neighbourhood.
+class Keepouts {
+ public:
+  Keepouts(const GarageSpec& s, const MapData& map) {
+    auto add_ring = [&](const Ring& ring, double need) {
+      for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++)
+        add(ring[j], ring[i], need);
+    };
+    for (const AreaData& area : map.areas) {
+      if (area.kind == AreaKind::kParking) continue;
+      for (const PolygonData& poly : area.polygons) {
+        add_ring(poly.outer, s.car_margin);
+        for (const Ring& hole : poly.holes) add_ring(hole, s.car_margin);
+      }
+    }
+    for (const LaneData& lane : map.lanes) {
+      for (std::size_t k = 0; k + 1 < lane.points.size(); ++k) {
+        add(lane.points[k], lane.points[k + 1], clearance());
+      }
+    }
+    reach_ = std::max(s.car_margin, clearance());
+    buckets_ = std::make_unique<detail::LaneBuckets>(segments_, kBucketSize);
+  }
+
+  /// Does the car keep every required distance?
+  bool clear(const Box& car) const {
+    for (std::size_t k :
+         buckets_->query(car.x0 - reach_, car.y0 - reach_, car.x1 + reach_, car.y1 + reach_)) {
+      const Lane& seg = segments_[k];
+      // The tolerance absorbs millimetre rounding (11.7 - 11.3 < 0.4 in doubles).
+      if (box_segment_distance(car, seg.start, seg.end) < need_[k] - kTolerance) return false;
+    }
+    return true;
+  }
+
+ private:
+  static constexpr double kBucketSize = 4.0;  // metres
+  static constexpr double kTolerance = 1e-9;  // metres
+  void add(Point2 a, Point2 b, double need) {
+    Lane seg;
+    seg.start = a;
+    seg.end = b;
+    segments_.push_back(seg);
+    need_.push_back(need);
+  }
+  std::vector<Lane> segments_;
+  std::vector<double> need_;
+  double reach_ = 0.0;
+  std::unique_ptr<detail::LaneBuckets> buckets_;
+};
+
+/// Passages by the coordinate of each of their four edges, to find the passages a
+/// parking side faces (shared edges are bit-identical: both come from cell_edges).
+struct PassageEdges {
+  std::array<std::multimap<double, Box>, 4> by_side;  ///< by Dir: the edge on that side
+
+  explicit PassageEdges(const MapData& map) {
+    for (const AreaData& area : map.areas) {
+      if (area.kind != AreaKind::kPassage) continue;
+      const Box b = bounding_box(area.polygons[0].outer);
+      by_side[kNorth].emplace(b.y1, b);
+      by_side[kEast].emplace(b.x1, b);
+      by_side[kSouth].emplace(b.y0, b);
+      by_side[kWest].emplace(b.x0, b);
+    }
+  }
+
+  /// How long side d of parking box p runs along passages on its other side.
+  double facing_length(const Box& p, Dir d) const {
+    const bool vertical = d == kEast || d == kWest;  // the side runs along y
+    const double at = d == kNorth ? p.y1 : d == kEast ? p.x1 : d == kSouth ? p.y0 : p.x0;
+    const auto range = by_side[opposite(d)].equal_range(at);
+    double length = 0.0;
+    for (auto it = range.first; it != range.second; ++it) {
+      const Box& q = it->second;
+      const double lo = vertical ? std::max(p.y0, q.y0) : std::max(p.x0, q.x0);
+      const double hi = vertical ? std::min(p.y1, q.y1) : std::min(p.x1, q.x1);
+      length += std::max(0.0, hi - lo);
+    }
+    return length;
+  }
+};
+
+struct Stall {
+  std::size_t parking = 0;  ///< index into MapData::areas
+  int number = 0;           ///< 1-based from the south or west end of its row
+  Box car;
+};
+
+/// The stalls of one parking box: side by side along the side that faces passages
+/// over the greatest length (ties: the first of N, E, S, W), each car car_margin in
+/// from that side with its length across the row, the row centred on the side and
+/// car_margin from its ends; only the stalls whose car fits and keeps clear.
+void add_row(const GarageSpec& s, std::size_t parking, const Box& p, const PassageEdges& edges,
+             const Keepouts& keepouts, std::vector<Stall>& out) {
+  Dir side = kNorth;
+  double best = 0.0;
+  for (Dir d : {kNorth, kEast, kSouth, kWest}) {
+    const double length = edges.facing_length(p, d);
+    if (length > best) {
+      best = length;
+      side = d;
+    }
+  }
+  if (best <= 0.0) return;
+  const bool along_y = side == kEast || side == kWest;  // the row runs along y
+  const double lo = along_y ? p.y0 : p.x0, hi = along_y ? p.y1 : p.x1;
+  const double room = hi - lo - 2.0 * s.car_margin - s.car_width;
+  if (room < 0.0) return;
+  const int count = static_cast<int>(std::floor(room / s.stall_width + 1e-9)) + 1;
+  // Across the row: from the passage side inwards. Each coordinate is rounded to the
+  // millimetre from one rounded edge, so every car is car_width x car_length and
+  // neighbours stall_width - car_width apart (for sizes in whole millimetres).
+  const bool high_side = side == kNorth || side == kEast;  // the passage is north or east
+  const double edge = along_y ? (high_side ? p.x1 : p.x0) : (high_side ? p.y1 : p.y0);
+  const double front = mm(high_side ? edge - s.car_margin : edge + s.car_margin);
+  const double d0 = high_side ? mm(front - s.car_length) : front;
+  const double d1 = high_side ? front : mm(front + s.car_length);
+  // Along the row: centred on the side.
+  const double first = mm((lo + hi) / 2.0 - ((count - 1) * s.stall_width + s.car_width) / 2.0);
+  for (int k = 0; k < count; ++k) {
+    const double a0 = mm(first + k * s.stall_width), a1 = mm(a0 + s.car_width);
+    const Box car = along_y ? Box{d0, a0, d1, a1} : Box{a0, d0, a1, d1};
+    if (car.x0 < p.x0 || car.y0 < p.y0 || car.x1 > p.x1 || car.y1 > p.y1) continue;
+    if (!keepouts.clear(car)) continue;
+    out.push_back(Stall{parking, k + 1, car});
+  }
+}
+
+std::vector<Stall> stalls(const GarageSpec& s, const MapData& map) {
+  const PassageEdges edges(map);
+  const Keepouts keepouts(s, map);
+  std::vector<Stall> out;
+  for (std::size_t k = 0; k < map.areas.size(); ++k) {
+    if (map.areas[k].kind != AreaKind::kParking) continue;
+    add_row(s, k, bounding_box(map.areas[k].polygons[0].outer), edges, keepouts, out);
+  }
+  return out;
+}
+
+/// round(parked_fraction x stalls) cars, the stalls drawn by a partial Fisher-Yates
+/// shuffle, added in stall order.
+void add_parked_cars(const GarageSpec& s, MapData& map) {
+  const std::vector<Stall> all = stalls(s, map);
+  const auto taken = static_cast<std::size_t>(std::llround(s.parked_fraction * all.size()));
+  std::vector<std::size_t> order(all.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::mt19937_64 rng(s.parked_seed);
+  for (std::size_t c = 0; c < taken; ++c) {
+    std::swap(order[c], order[c + draw_below(rng, order.size() - c)]);
+  }
+  order.resize(taken);
+  std::sort(order.begin(), order.end());
+  for (std::size_t k : order) {
+    const Stall& st = all[k];
+    std::string id = "O-CAR-" + map.areas[st.parking].id + "-" + num(st.number);
+    add_area(map, AreaKind::kObstacle, std::move(id),
+             rect(st.car.x0, st.car.y0, st.car.x1, st.car.y1));
+  }
+}
+
 // --- occupancy -----------------------------------------------------------------------
 
 /// 100 outside the passable areas and inside obstacles, 0 elsewhere, judged at
@@ -611,6 +849,9 @@ MapData generate_garage(const GarageSpec& spec) {
   const Layout layout = make_layout(spec);
   MapData map;
   map.name = spec.seed == 0 ? "garage" : "garage-seed-" + std::to_string(spec.seed);
+  if (spec.parked_fraction > 0.0) {
+    map.name += "-parked-" + std::to_string(std::lround(100.0 * spec.parked_fraction));
+  }
   map.parameters = MapOptions{};
   add_passages(layout, map);
   add_intersections(layout, map);
@@ -618,6 +859,7 @@ MapData generate_garage(const GarageSpec& spec) {
   add_obstacles(layout, map);
   add_lanes(layout, map);
   if (spec.seed != 0) apply_variations(spec, map);
+  if (spec.parked_fraction > 0.0) add_parked_cars(spec, map);
   // The indices the features get in the GeoJSON: areas first, then lanes.
   long index = 0;
   for (AreaData& area : map.areas) area.feature_index = index++;

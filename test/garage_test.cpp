@@ -1,7 +1,9 @@
 // Tests of the garage generator (garage.hpp). Every property is computed here
 // from the generated MapData alone (point-in-polygon, Eq. (2) by brute force),
 // not through the library's own geometry, so the tests also hold the map to what
-// the loader and the road network will assume.
+// the loader and the road network will assume. Only the parked-car tests also
+// build the map (Map::build, network_diagnostics) to see that every lane stays
+// usable, as the planner will.
 //
 // The default garage, seen from above (not to scale; # wall, = passage, X
 // intersection, . parking, o pillar on the midline of back-to-back rows):
@@ -20,14 +22,20 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <map>
 #include <set>
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include "laneplan/error.hpp"
 #include "laneplan/garage.hpp"
 #include "laneplan/io.hpp"
+#include "laneplan/map.hpp"
+#include "laneplan/validate.hpp"
+#include "temp_dir.hpp"
 
 namespace laneplan {
 namespace {
@@ -112,8 +120,6 @@ double angle_between(double a, double b) {
   double d = std::fmod(std::abs(a - b), 2 * kPi);
   return d > kPi ? 2 * kPi - d : d;
 }
-
-double degrees(double rad) { return rad * 180.0 / kPi; }
 
 // --- helpers over MapData --------------------------------------------------------------
 
@@ -498,6 +504,275 @@ TEST(GarageTest, OtherSpecsKeepTheInvariants) {
   }
 }
 
+// --- parked cars -----------------------------------------------------------------------
+
+/// The bundled "garage in use" (data/garage_in_use/): 70 % of the stalls taken.
+GarageSpec in_use() {
+  GarageSpec spec;
+  spec.parked_fraction = 0.7;
+  return spec;
+}
+
+bool is_car(const AreaData& area) { return area.id.rfind("O-CAR-", 0) == 0; }
+
+std::vector<const AreaData*> cars_of(const MapData& map) {
+  std::vector<const AreaData*> out;
+  for (const AreaData& area : map.areas) {
+    if (is_car(area)) out.push_back(&area);
+  }
+  return out;
+}
+
+struct Box {
+  double x0, y0, x1, y1;
+};
+
+Box box_of(const Ring& ring) {
+  Box b{ring[0].x, ring[0].y, ring[0].x, ring[0].y};
+  for (const Point2& p : ring) {
+    b.x0 = std::min(b.x0, p.x);
+    b.y0 = std::min(b.y0, p.y);
+    b.x1 = std::max(b.x1, p.x);
+    b.y1 = std::max(b.y1, p.y);
+  }
+  return b;
+}
+
+/// Distance between a car (a convex ring) and a solid area: the least distance of
+/// a car edge to the area (0 when it touches or enters it), or 0 when the area
+/// reaches inside the car.
+double car_distance(const AreaData& car, const AreaData& area) {
+  const Ring& ring = car.polygons[0].outer;
+  double best = 1e300;
+  for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) {
+    best = std::min(best, distance_to_area(ring[j], ring[i], area));
+  }
+  for (const PolygonData& polygon : area.polygons) {
+    for (const Point2& p : polygon.outer) {
+      if (locate(p, car) == Where::kInside) return 0.0;
+    }
+  }
+  return best;
+}
+
+/// Every property a parked car must have, from the MapData alone: a car_width x
+/// car_length rectangle inside one parking area (named in its id), its length
+/// across the row (perpendicular to the passage it faces, car_margin away), at
+/// least car_margin (>= robot_radius) from every passage, intersection, wall and
+/// pillar, stall_width - car_width or more from every other car, and clear of the
+/// lanes like every obstacle.
+void expect_cars_parked_well(const MapData& map, const GarageSpec& spec) {
+  ASSERT_GE(spec.car_margin, map.parameters.robot_radius);
+  const std::vector<const AreaData*> cars = cars_of(map);
+  for (const AreaData* car : cars) {
+    SCOPED_TRACE(car->id);
+    EXPECT_EQ(car->kind, AreaKind::kObstacle);
+    ASSERT_EQ(car->polygons.size(), 1u);
+    ASSERT_EQ(car->polygons[0].outer.size(), 4u);
+    EXPECT_TRUE(car->polygons[0].holes.empty());
+    const Box c = box_of(car->polygons[0].outer);
+    const double w = c.x1 - c.x0, h = c.y1 - c.y0;
+    const bool long_x = w > h;
+    EXPECT_NEAR(long_x ? w : h, spec.car_length, 1e-6);
+    EXPECT_NEAR(long_x ? h : w, spec.car_width, 1e-6);
+    for (const Point2& p : car->polygons[0].outer) {  // an axis-aligned rectangle
+      EXPECT_TRUE((p.x == c.x0 || p.x == c.x1) && (p.y == c.y0 || p.y == c.y1));
+    }
+    // Inside exactly one parking area, the one its id names.
+    const Point2 centre{(c.x0 + c.x1) / 2, (c.y0 + c.y1) / 2};
+    int parkings = 0;
+    for (const AreaData& area : map.areas) {
+      if (area.kind != AreaKind::kParking || locate(centre, area) != Where::kInside) continue;
+      ++parkings;
+      EXPECT_EQ(car->id.rfind("O-CAR-" + area.id + "-", 0), 0u) << area.id;
+      for (const Point2& p : car->polygons[0].outer) EXPECT_NE(locate(p, area), Where::kOutside);
+    }
+    EXPECT_EQ(parkings, 1);
+    std::vector<std::pair<double, Box>> passages;  // distance, box
+    for (const AreaData& area : map.areas) {
+      if (&area == car || area.kind == AreaKind::kParking) continue;
+      const double d = car_distance(*car, area);
+      if (area.kind == AreaKind::kPassage) passages.push_back({d, box_of(area.polygons[0].outer)});
+      if (is_car(area)) {
+        EXPECT_GE(d, spec.stall_width - spec.car_width - 1e-6) << area.id;
+      } else {
+        EXPECT_GE(d, spec.car_margin - 1e-6) << area.id;
+        EXPECT_GE(d, map.parameters.robot_radius - 1e-6) << area.id;
+      }
+    }
+    // The passage it faces (the nearest; one of them on a tie) lies off one of its
+    // short sides: the car stands perpendicular to it.
+    double to_passage = 1e300;
+    for (const auto& [d, q] : passages) to_passage = std::min(to_passage, d);
+    const bool perpendicular =
+        std::any_of(passages.begin(), passages.end(), [&](const std::pair<double, Box>& p) {
+          const Box& q = p.second;
+          return p.first < to_passage + 1e-6 && (q.x1 <= c.x0 || q.x0 >= c.x1) == long_x;
+        });
+    EXPECT_TRUE(perpendicular);
+    EXPECT_NEAR(to_passage, spec.car_margin, 1e-6) << "not at the passage edge";
+  }
+  expect_lanes_clear(map);
+}
+
+int stall_count(GarageSpec spec) {
+  spec.parked_fraction = 1.0;
+  spec.occupancy_resolution = 0.0;
+  return static_cast<int>(cars_of(generate_garage(spec)).size());
+}
+
+TEST(GarageTest, NoParkedCarsIsTheDemoGarageWhateverTheCarFields) {
+  GarageSpec spec;
+  spec.parked_seed = 12345;
+  spec.car_width = 1.7;
+  spec.car_length = 4.2;
+  spec.stall_width = 2.8;
+  spec.car_margin = 0.6;
+  const MapData a = generate_garage(spec), b = generate_garage(GarageSpec{});
+  EXPECT_TRUE(same_map(a, b));
+  EXPECT_EQ(io::semantic_to_geojson(a), io::semantic_to_geojson(b));
+  EXPECT_TRUE(cars_of(a).empty());
+}
+
+TEST(GarageTest, ParkedCarsTakeSeventyPercentOfTheStalls) {
+  const MapData all = generate_garage(without_grid([] {
+    GarageSpec s;
+    s.parked_fraction = 1.0;
+    return s;
+  }()));
+  const MapData some = generate_garage(without_grid(in_use()));
+  const int stalls = static_cast<int>(cars_of(all).size());
+  const int cars = static_cast<int>(cars_of(some).size());
+  // 12 back-to-back half rows of 19 stalls along the long passages; the 5 m rows
+  // along the walls are too shallow for a 4.8 m car 0.4 m off the passage.
+  EXPECT_EQ(stalls, 228);
+  EXPECT_EQ(cars, 160);  // round(0.7 x 228)
+  EXPECT_EQ(cars, std::lround(0.7 * stalls));
+  // The taken stalls are stalls: same id, same rectangle.
+  std::map<std::string, Ring> stall_rings;
+  for (const AreaData* car : cars_of(all)) stall_rings[car->id] = car->polygons[0].outer;
+  for (const AreaData* car : cars_of(some)) {
+    ASSERT_EQ(stall_rings.count(car->id), 1u) << car->id;
+    EXPECT_EQ(stall_rings[car->id], car->polygons[0].outer) << car->id;
+  }
+  // Only obstacles are added, after the pillars, before nothing else.
+  EXPECT_EQ(count_kind(some, AreaKind::kObstacle),
+            count_kind(generate_garage(without_grid(GarageSpec{})), AreaKind::kObstacle) + cars);
+  EXPECT_TRUE(is_car(some.areas.back()));
+  EXPECT_EQ(some.name, "garage-parked-70");
+  // Every row has cars and free stalls (a robot can reach the aisle behind).
+  std::map<std::string, int> per_row;
+  for (const AreaData* car : cars_of(some)) {
+    ++per_row[car->id.substr(0, car->id.rfind('-'))];
+  }
+  EXPECT_EQ(per_row.size(), 12u);
+  for (const auto& [row, n] : per_row) {
+    EXPECT_GT(n, 0) << row;
+    EXPECT_LT(n, 19) << row;
+  }
+}
+
+TEST(GarageTest, ParkedCarsKeepTheirStallsAndTheRoadsClear) {
+  const GarageSpec spec = in_use();
+  const MapData map = generate_garage(without_grid(spec));
+  expect_cars_parked_well(map, spec);
+  expect_connected(map);
+  expect_vertices_in_areas(map);
+  expect_tiling(map, spec, 0.25);
+}
+
+TEST(GarageTest, ParkedCarsAreDeterministicAndSeeded) {
+  const MapData a = generate_garage(without_grid(in_use()));
+  const MapData b = generate_garage(without_grid(in_use()));
+  EXPECT_TRUE(same_map(a, b));
+  EXPECT_EQ(io::semantic_to_geojson(a), io::semantic_to_geojson(b));
+  GarageSpec other = without_grid(in_use());
+  other.parked_seed = 2;
+  const MapData c = generate_garage(other);
+  EXPECT_EQ(cars_of(c).size(), cars_of(a).size());
+  EXPECT_FALSE(same_map(a, c));
+  // A fixed draw: the stalls mt19937_64(1) picks must not change with the platform
+  // or the standard library (the committed data/garage_in_use/ depends on it).
+  std::string row;
+  for (const AreaData* car : cars_of(a)) {
+    if (car->id.rfind("O-CAR-K-3-3-W-", 0) == 0) row += car->id.substr(14) + " ";
+  }
+  EXPECT_EQ(row, "1 2 3 4 5 7 11 12 14 15 16 17 19 ");
+}
+
+TEST(GarageTest, EveryLaneStaysUsableWithParkedCars) {
+  // With the occupancy grid, as the committed files are loaded.
+  GarageSpec spec = in_use();
+  spec.occupancy_resolution = 0.1;
+  const MapData data = generate_garage(spec);
+  const auto map = Map::build(data);
+  EXPECT_EQ(map->stats().blocked_lanes, 0u);
+  EXPECT_EQ(map->stats().closed_lanes, 0u);
+  EXPECT_EQ(map->stats().obstacles, 37u + cars_of(data).size());
+  for (const io::Diagnostic& d : network_diagnostics(*map)) ADD_FAILURE() << d.format();
+  // Each car is occupied in the grid; the margin between car and passage is free.
+  const OccupancyData& occ = *data.occupancy;
+  auto cell = [&](Point2 p) {
+    return occ.at(static_cast<int>(p.x / occ.resolution), static_cast<int>(p.y / occ.resolution));
+  };
+  for (const AreaData* car : cars_of(data)) {
+    const Box c = box_of(car->polygons[0].outer);
+    EXPECT_EQ(cell({(c.x0 + c.x1) / 2, (c.y0 + c.y1) / 2}), 100) << car->id;
+    const bool long_x = c.x1 - c.x0 > c.y1 - c.y0;
+    const double ym = (c.y0 + c.y1) / 2, xm = (c.x0 + c.x1) / 2;
+    // Just outside both short ends: one faces the passage, the other the aisle.
+    const Point2 a = long_x ? Point2{c.x0 - 0.15, ym} : Point2{xm, c.y0 - 0.15};
+    const Point2 b = long_x ? Point2{c.x1 + 0.15, ym} : Point2{xm, c.y1 + 0.15};
+    EXPECT_EQ(cell(a), 0) << car->id;
+    EXPECT_EQ(cell(b), 0) << car->id;
+  }
+}
+
+TEST(GarageTest, ParkedCarsOnOtherSpecs) {
+  std::vector<GarageSpec> specs(5);
+  specs[0].long_passages = 2;
+  specs[0].cross_passages = 2;
+  specs[0].width = 40;
+  specs[0].length = 40;
+  specs[1].long_passages = 3;
+  specs[1].cross_passages = 7;   // blocks wider than long: rows along the cross passages
+  specs[1].seed = 99;            // closed lanes, dropped turns, extra pillars
+  specs[2].parking_depth = 6.0;  // the wall rows take cars too
+  specs[2].width = 77;
+  specs[2].length = 130;
+  specs[3].seed = 4;
+  specs[3].stall_width = 1.9;  // bumper to bumper
+  specs[3].car_margin = 0.35;
+  specs[4].passage_width = 4.0;
+  specs[4].lane_offset = 1.0;
+  specs[4].car_length = 5.5;
+  specs[4].parked_seed = 77;
+  for (GarageSpec spec : specs) {
+    spec = without_grid(spec);
+    for (double fraction : {0.3, 1.0}) {
+      spec.parked_fraction = fraction;
+      SCOPED_TRACE(::testing::Message()
+                   << spec.long_passages << "x" << spec.cross_passages << " parked " << fraction);
+      const MapData map = generate_garage(spec);
+      const int stalls = stall_count(spec);
+      EXPECT_GT(stalls, 0);
+      EXPECT_EQ(static_cast<long>(cars_of(map).size()), std::lround(fraction * stalls));
+      expect_cars_parked_well(map, spec);
+      expect_connected(map);
+      expect_vertices_in_areas(map);
+      EXPECT_EQ(Map::build(map)->stats().blocked_lanes, 0u);
+    }
+  }
+  // The wall rows of specs[2] hold cars: some car lies in a row along a wall.
+  GarageSpec deep = without_grid(specs[2]);
+  deep.parked_fraction = 1.0;
+  const MapData map = generate_garage(deep);
+  const bool wall_row = std::any_of(map.areas.begin(), map.areas.end(), [&](const AreaData& a) {
+    return is_car(a) && box_of(a.polygons[0].outer).y0 < deep.wall_thickness + deep.parking_depth;
+  });
+  EXPECT_TRUE(wall_row);
+}
+
 void expect_usage_error(const GarageSpec& spec, const std::string& field) {
   try {
     generate_garage(spec);
@@ -544,6 +819,27 @@ TEST(GarageTest, BadSpecsThrowUsageErrorNamingTheField) {
   s = GarageSpec{};
   s.occupancy_resolution = 1e-4;
   expect_usage_error(s, "occupancy_resolution");
+  s = GarageSpec{};
+  s.parked_fraction = 1.5;
+  expect_usage_error(s, "parked_fraction = 1.5");
+  s = GarageSpec{};
+  s.parked_fraction = -0.1;
+  expect_usage_error(s, "parked_fraction = -0.1");
+  s = GarageSpec{};
+  s.parked_fraction = std::nan("");
+  expect_usage_error(s, "parked_fraction = nan");
+  s = GarageSpec{};
+  s.car_width = 0;
+  expect_usage_error(s, "car_width = 0");
+  s = GarageSpec{};
+  s.car_length = -4.8;
+  expect_usage_error(s, "car_length = -4.8");
+  s = GarageSpec{};
+  s.stall_width = 1.5;  // narrower than a car
+  expect_usage_error(s, "stall_width = 1.5");
+  s = GarageSpec{};
+  s.car_margin = 0.3;  // the inflated car would reach into the passage
+  expect_usage_error(s, "car_margin = 0.3");
 }
 
 TEST(GarageTest, ManifestParametersAreTheDefaults) {
@@ -551,6 +847,30 @@ TEST(GarageTest, ManifestParametersAreTheDefaults) {
   const MapOptions defaults;
   for (const MapParameterSpec& p : map_parameter_specs()) {
     EXPECT_EQ(map.parameters.*p.field, defaults.*p.field) << p.key;
+  }
+}
+
+// data/garage_in_use/ must always equal what the generator writes now (regenerate
+// with the command in data/garage_in_use/README.md), and validate without a warning.
+TEST(GarageDataTest, CommittedInUseFilesMatchTheGenerator) {
+  namespace fs = std::filesystem;
+  test::TempDir dir("in_use");
+  io::write_map(generate_garage(in_use()), dir.root().string(), "garage_in_use");
+  const fs::path data = fs::path(LANEPLAN_SOURCE_DIR) / "data" / "garage_in_use";
+  auto slurp = [](const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream out;
+    out << in.rdbuf();
+    return out.str();
+  };
+  for (const char* name : {"garage_in_use.yaml", "garage_in_use.geojson",
+                           "garage_in_use_occupancy.yaml", "garage_in_use_occupancy.pgm"}) {
+    ASSERT_TRUE(fs::exists(data / name)) << (data / name);
+    EXPECT_TRUE(slurp(data / name) == slurp(dir.root() / name))
+        << (data / name) << " is stale: regenerate it (see data/garage_in_use/README.md)";
+  }
+  for (const io::Diagnostic& d : validate_map((data / "garage_in_use.yaml").string())) {
+    ADD_FAILURE() << d.format();
   }
 }
 

@@ -1,7 +1,8 @@
 // A deterministic generator of garages like the paper's Fig. 3: right-hand
 // traffic, long and cross passages with two opposite lanes each, intersections
 // with through and turning lanes, parking rows, pillars and walls.
-// Used for data/garage/, the property tests and the benchmarks.
+// Used for data/garage/ and data/garage_in_use/ (with parked cars), the property
+// tests and the benchmarks.
 #pragma once
 
 #include <cstdint>
@@ -33,6 +34,33 @@ struct GarageSpec {
   /// 0: the regular garage. Otherwise a seed for random variations (closed lanes,
   /// missing turns, extra pillars) used by property tests.
   std::uint64_t seed = 0;
+
+  // Parked cars ("garage in use", data/garage_in_use/). Every parking area that
+  // faces a passage along one side gets a row of stalls side by side along that
+  // side, each stall perpendicular to the passage (the car's length across the row);
+  // a stall exists only where its car fits inside the parking area, car_margin from
+  // every passage, intersection, wall and pillar and robot_radius + 0.3 m from every
+  // lane. round(parked_fraction x stalls) of them hold a car: an `obstacle` area
+  // "O-CAR-<parking id>-<stall>" (stalls numbered from the south or west end of the
+  // row, 1-based), in the semantic map and so in the occupancy grid.
+  /// Share of the stalls taken. 0 leaves every parking area empty (the demo garage,
+  /// byte for byte). Unit: dimensionless. Range: [0, 1]. DEFAULT: 0
+  double parked_fraction = 0.0;
+  /// Car footprint: width along the row, length across it. Unit: metres.
+  /// Range: > 0. DEFAULT: 1.9 x 4.8
+  double car_width = 1.9;
+  double car_length = 4.8;
+  /// Stall width along the row; stall_width - car_width is the gap between two
+  /// parked neighbours. Unit: metres. Range: >= car_width. DEFAULT: 2.5
+  double stall_width = 2.5;
+  /// Least gap between a car and a passage, an intersection, a wall or a pillar, so
+  /// the inflated car (robot_radius 0.35 m) leaves the passages free. Unit: metres.
+  /// Range: >= 0.35 (MapOptions' default robot_radius). DEFAULT: 0.4
+  double car_margin = 0.4;
+  /// Seed of the std::mt19937_64 (seeded with this value as is) that draws which
+  /// stalls are taken, by integer arithmetic on its raw output, so the garage is
+  /// the same with every standard library. Unit: none. Range: any. DEFAULT: 1
+  std::uint64_t parked_seed = 1;
 };
 
 /// Builds the map. Throws UsageError when the spec does not fit (too small, etc.).

@@ -3,6 +3,10 @@
 //
 //   laneplan_make_garage OUTDIR [--stem garage] [--width W] [--length L]
 //                        [--long N] [--cross M] [--seed S] [--resolution R]
+//                        [--parked F] [--parked-seed S]
+//
+// data/garage_in_use/ is `laneplan_make_garage data/garage_in_use --stem garage_in_use
+// --parked 0.7`.
 #include <cstdint>
 #include <cstdlib>
 #include <iostream>
@@ -30,7 +34,10 @@ const char* const kUsage =
     "  --cross M          passages along x (default 3)\n"
     "  --seed S           0: regular garage; else random closed lanes, missing turns,\n"
     "                     extra pillars (default 0)\n"
-    "  --resolution R     occupancy cell size, metres; <= 0 writes none (default 0.05)\n";
+    "  --resolution R     occupancy cell size, metres; <= 0 writes none (default 0.05)\n"
+    "  --parked F         share of the parking stalls taken by parked cars, [0, 1]\n"
+    "                     (default 0: empty parking; data/garage_in_use/ is 0.7)\n"
+    "  --parked-seed S    seed of which stalls are taken (default 1)\n";
 
 /// Strict number parsing: the whole argument must be the number.
 double parse_double(const std::string& flag, const std::string& text) {
@@ -105,6 +112,12 @@ Args parse_args(int argc, char** argv) {
       const long long seed = parse_integer(arg, value);
       if (seed < 0) throw laneplan::UsageError("--seed must be >= 0");
       args.spec.seed = static_cast<std::uint64_t>(seed);
+    } else if (arg == "--parked") {
+      args.spec.parked_fraction = parse_double(arg, value);
+    } else if (arg == "--parked-seed") {
+      const long long seed = parse_integer(arg, value);
+      if (seed < 0) throw laneplan::UsageError("--parked-seed must be >= 0");
+      args.spec.parked_seed = static_cast<std::uint64_t>(seed);
     } else if (arg == "--resolution") {
       args.spec.occupancy_resolution = parse_double(arg, value);
     } else {
@@ -113,6 +126,12 @@ Args parse_args(int argc, char** argv) {
   }
   if (args.out_dir.empty()) throw laneplan::UsageError("missing OUTDIR");
   return args;
+}
+
+std::size_t parked_cars(const laneplan::MapData& map) {
+  std::size_t cars = 0;
+  for (const auto& area : map.areas) cars += area.id.rfind("O-CAR-", 0) == 0;
+  return cars;
 }
 
 void print_summary(const laneplan::MapData& map, const Args& args) {
@@ -124,6 +143,14 @@ void print_summary(const laneplan::MapData& map, const Args& args) {
             << " passages, " << counts[1] << " intersections, " << counts[2] << " parking areas, "
             << counts[3] << " obstacles, " << map.lanes.size() << " lane features (" << pieces
             << " two-node lanes)";
+  if (args.spec.parked_fraction > 0.0) {
+    // Every stall taken gives the stall count.
+    laneplan::GarageSpec all = args.spec;
+    all.parked_fraction = 1.0;
+    all.occupancy_resolution = 0.0;
+    std::cout << ", " << parked_cars(map) << " parked cars in "
+              << parked_cars(laneplan::generate_garage(all)) << " stalls";
+  }
   if (map.occupancy) {
     std::cout << ", occupancy " << map.occupancy->width << " x " << map.occupancy->height
               << " cells";
