@@ -101,6 +101,12 @@ std::vector<Query> make_queries(const laneplan::Map& map, const Args& a) {
   return out;
 }
 
+/// Quantiles of the ratios of a set of queries.
+struct Ratios {
+  std::size_t n = 0;
+  double p50 = 0, p90 = 0, p99 = 0, max = 0;
+};
+
 double quantile(std::vector<double> v, double q) {
   if (v.empty()) return std::nan("");
   std::sort(v.begin(), v.end());
@@ -108,6 +114,16 @@ double quantile(std::vector<double> v, double q) {
   const std::size_t i = static_cast<std::size_t>(pos);
   const double f = pos - i;
   return i + 1 < v.size() ? v[i] * (1 - f) + v[i + 1] * f : v[i];
+}
+
+Ratios ratios_of(const std::vector<double>& v) {
+  Ratios r;
+  r.n = v.size();
+  r.p50 = quantile(v, 0.5);
+  r.p90 = quantile(v, 0.9);
+  r.p99 = quantile(v, 0.99);
+  r.max = v.empty() ? std::nan("") : *std::max_element(v.begin(), v.end());
+  return r;
 }
 
 std::string num(double v, int digits) {
@@ -121,23 +137,27 @@ struct Outcome {
   double ratio = std::nan("");
   std::string status;
   std::string plan_case;
-  laneplan::PlanResult result;  ///< kept for the worst ones of the default only
 };
+
+/// Trips at least this long in free space form the second table: below it the
+/// cuts to and from the lanes dominate any ratio. Unit: metres.
+constexpr double kLongTrip = 10.0;
 
 struct Summary {
   std::string name;
   std::vector<Outcome> outcomes;
-  double p50 = 0, p90 = 0, p99 = 0, max = 0, mean_length = 0;
+  Ratios all, longer;
+  double mean_length = 0;
   int ok = 0, fallback = 0, failed = 0, above_1_5 = 0, above_2 = 0;
   double seconds = 0;
 };
 
 Summary run_variant(const std::shared_ptr<const laneplan::Map>& map, const Variant& v,
-                    const std::vector<Query>& queries, bool keep) {
+                    const std::vector<Query>& queries) {
   Summary s;
   s.name = v.name;
   const laneplan::Planner planner(map, v.options);
-  std::vector<double> ratios;
+  std::vector<double> ratios, long_ratios;
   double total = 0;
   const auto t0 = std::chrono::steady_clock::now();
   for (const Query& q : queries) {
@@ -153,20 +173,18 @@ Summary run_variant(const std::shared_ptr<const laneplan::Map>& map, const Varia
       if (std::isfinite(q.reference) && q.reference > 0) {
         o.ratio = r.length / q.reference;
         ratios.push_back(o.ratio);
+        if (q.reference >= kLongTrip) long_ratios.push_back(o.ratio);
         s.above_1_5 += o.ratio > 1.5;
         s.above_2 += o.ratio > 2.0;
       }
-      if (keep) o.result = std::move(r);
     } else {
       ++s.failed;
     }
     s.outcomes.push_back(std::move(o));
   }
   s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  s.p50 = quantile(ratios, 0.5);
-  s.p90 = quantile(ratios, 0.9);
-  s.p99 = quantile(ratios, 0.99);
-  s.max = ratios.empty() ? std::nan("") : *std::max_element(ratios.begin(), ratios.end());
+  s.all = ratios_of(ratios);
+  s.longer = ratios_of(long_ratios);
   s.mean_length = s.ok ? total / s.ok : std::nan("");
   return s;
 }
@@ -177,10 +195,15 @@ std::string table(const std::vector<Summary>& sums, std::size_t n) {
        "them fallback | failed | plan time, all queries (s) |\n"
     << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const Summary& s : sums)
-    t << "| " << s.name << " | " << num(s.p50, 3) << " | " << num(s.p90, 3) << " | "
-      << num(s.p99, 3) << " | " << num(s.max, 3) << " | " << s.above_1_5 << " | " << s.above_2
-      << " | " << num(s.mean_length, 2) << " | " << s.ok << " / " << n << " | " << s.fallback
-      << " | " << s.failed << " | " << num(s.seconds, 2) << " |\n";
+    t << "| " << s.name << " | " << num(s.all.p50, 3) << " | " << num(s.all.p90, 3) << " | "
+      << num(s.all.p99, 3) << " | " << num(s.all.max, 3) << " | " << s.above_1_5 << " | "
+      << s.above_2 << " | " << num(s.mean_length, 2) << " | " << s.ok << " / " << n << " | "
+      << s.fallback << " | " << s.failed << " | " << num(s.seconds, 2) << " |\n";
+  t << "\nTrips of " << kLongTrip << " m or more in free space (" << sums.front().longer.n
+    << " queries):\n\n| mapping | p50 | p90 | p99 | max |\n|---|---|---|---|---|\n";
+  for (const Summary& s : sums)
+    t << "| " << s.name << " | " << num(s.longer.p50, 3) << " | " << num(s.longer.p90, 3) << " | "
+      << num(s.longer.p99, 3) << " | " << num(s.longer.max, 3) << " |\n";
   return t.str();
 }
 
@@ -200,18 +223,18 @@ std::vector<std::size_t> worst(const Summary& s, std::size_t k) {
 /// The map by laneplan's own writer, with the worst paths drawn over it in the
 /// writer's frame (src/output/svg.cpp: x = mx - min_x + margin, y = vh - margin -
 /// (my - min_y), the margin 1 % of the larger side, >= 1 m).
-std::string worst_svg(const laneplan::Map& map, const Summary& s,
+std::string worst_svg(const std::shared_ptr<const laneplan::Map>& map, const Summary& s,
                       const std::vector<std::size_t>& idx, const std::vector<Query>& queries) {
   laneplan::SvgOptions options;
   options.scale = 8.0;
-  std::string svg = laneplan::render_svg(map, nullptr, options);
+  std::string svg = laneplan::render_svg(*map, nullptr, options);
   double vw = 0, vh = 0;
   const std::size_t vb = svg.find("viewBox=\"");
   const std::size_t close = svg.rfind("</svg>");
   if (vb == std::string::npos || close == std::string::npos ||
       std::sscanf(svg.c_str() + vb, "viewBox=\"0 0 %lf %lf\"", &vw, &vh) != 2)
     throw std::runtime_error("unexpected output of laneplan::render_svg");
-  const laneplan::Bounds2 b = map.bounds();
+  const laneplan::Bounds2 b = map->bounds();
   const double margin = std::max(1.0, 0.01 * std::max(b.max_x - b.min_x, b.max_y - b.min_y));
   auto fx = [&](double x) { return x - b.min_x + margin; };
   auto fy = [&](double y) { return vh - margin - (y - b.min_y); };
@@ -222,7 +245,10 @@ std::string worst_svg(const laneplan::Map& map, const Summary& s,
     const Outcome& o = s.outcomes[idx[k]];
     const Query& q = queries[idx[k]];
     std::string d;
-    for (const laneplan::PathPoint& p : o.result.path) d += (d.empty() ? "M" : " L") + pt(p.x, p.y);
+    // Planned again: keeping 10^4 paths would cost the timed loop their memory.
+    const laneplan::PlanResult r =
+        laneplan::Planner(map).plan({q.s.x, q.s.y, 0}, {q.g.x, q.g.y, 0});
+    for (const laneplan::PathPoint& p : r.path) d += (d.empty() ? "M" : " L") + pt(p.x, p.y);
     g += "<path stroke=\"" + std::string(colours[k % 5]) + "\" d=\"" + d + "\"><title>#" +
          std::to_string(k + 1) + ": ratio " + num(o.ratio, 2) + ", " + num(o.length, 1) + " m vs " +
          num(q.reference, 1) + " m</title></path>\n";
@@ -250,10 +276,13 @@ int run(const Args& a) {
   const std::vector<Query> queries = make_queries(*map, a);
   std::cout << "detour: " << a.map << ", " << queries.size() << " Case 1 queries (" << a.starts
             << " starts x " << a.goals << " goals, seed " << a.seed << ")\n";
+  // One untimed pass first: the first queries on a fresh map pay for caches and
+  // buffers that every later variant would get for free.
+  const laneplan::Planner warm(map);
+  for (const Query& q : queries) warm.plan({q.s.x, q.s.y, 0}, {q.g.x, q.g.y, 0});
   std::vector<Summary> sums;
   const auto vs = variants();
-  for (std::size_t k = 0; k < vs.size(); ++k)
-    sums.push_back(run_variant(map, vs[k], queries, k == 0));
+  for (const Variant& v : vs) sums.push_back(run_variant(map, v, queries));
   const std::string md = table(sums, queries.size());
   std::cout << "\nratio = plan length / free-space shortest path (grid Dijkstra, "
             << map->static_layer().resolution << " m cells)\n\n"
@@ -287,7 +316,7 @@ int run(const Args& a) {
     csv << "\n";
   }
   write_file(a.out + "/detour.csv", csv.str());
-  write_file(a.out + "/detour_worst.svg", worst_svg(*map, sums[0], w, queries));
+  write_file(a.out + "/detour_worst.svg", worst_svg(map, sums[0], w, queries));
   std::cout << "\nwrote " << a.out << "/detour.{md,csv} and detour_worst.svg\n";
   return 0;
 }

@@ -144,18 +144,6 @@ double oracle_length(const Map& map, Point2 ps, Point2 pg, OracleRules rules = {
       if (uniq.empty() || uniq.back().first != e.first) uniq.push_back(e);
     return uniq;
   };
-  auto psi_at = [&](Point2 p) {
-    auto psi = psi_from(near_lanes(map, p, 0, 0));
-    if (rules.cut_radius <= 0) return psi;
-    // Lanes within the radius join Psi as lanes of their own (not their reverse
-    // lanes); one that is also a reverse lane counts as one of its own.
-    for (LaneIndex i : near_lanes(map, p, 0, rules.cut_radius)) psi.push_back({i, false});
-    std::sort(psi.begin(), psi.end());
-    std::vector<std::pair<LaneIndex, bool>> uniq;
-    for (const auto& e : psi)
-      if (uniq.empty() || uniq.back().first != e.first) uniq.push_back(e);
-    return uniq;
-  };
   auto hits = [&](Point2 p, bool start, const std::vector<std::pair<LaneIndex, bool>>& lanes) {
     std::vector<Hit> out;
     for (const auto& [k, reverse_only] : lanes) {
@@ -186,10 +174,20 @@ double oracle_length(const Map& map, Point2 ps, Point2 pg, OracleRules rules = {
     }
     return out;
   };
-  auto S = hits(ps, true, psi_at(ps));
-  if (S.empty()) S = hits(ps, true, psi_from(near_lanes(map, ps, 4, 0)));
-  auto G = hits(pg, false, psi_at(pg));
-  if (G.empty()) G = hits(pg, false, psi_from(near_lanes(map, pg, 4, 0)));
+  // Psi's candidates, else the widened ones; then, with a radius, every lane
+  // within it as a lane of its own (all three rules, not its reverse lanes).
+  auto candidates = [&](Point2 p, bool start) {
+    auto out = hits(p, start, psi_from(near_lanes(map, p, 0, 0)));
+    if (out.empty()) out = hits(p, start, psi_from(near_lanes(map, p, 4, 0)));
+    if (rules.cut_radius > 0) {
+      std::vector<std::pair<LaneIndex, bool>> within;
+      for (LaneIndex i : near_lanes(map, p, 0, rules.cut_radius)) within.push_back({i, false});
+      for (const Hit& h : hits(p, start, within)) out.push_back(h);
+    }
+    return out;
+  };
+  const auto S = candidates(ps, true);
+  const auto G = candidates(pg, false);
   double best = inf;
   for (const Hit& s : S)
     for (const Hit& g : G)
@@ -341,7 +339,16 @@ std::string check_variant(const Map& map, const Pose2& s, const Pose2& g, const 
 /// check_variant, its answer prefixed with the variant's name.
 std::string check_query(const Map& map, const Pose2& s, const Pose2& g,
                         const Variant& variant = kDefault) {
-  const std::string why = check_variant(map, s, g, variant);
+  std::string why = check_variant(map, s, g, variant);
+  if (why.empty() && variant.cut_radius > 0) {
+    // A radius only adds candidates: never a longer path, never a lost one.
+    const auto shared = std::shared_ptr<const Map>(&map, [](const Map*) {});
+    const PlanResult base = Planner(shared, options_of(kDefault)).plan(s, g);
+    const PlanResult more = Planner(shared, options_of(variant)).plan(s, g);
+    if (base.ok() && (!more.ok() || more.length > base.length + 1e-9))
+      why = "cut_radius plan " + std::to_string(more.length) + " (" + to_string(more.status) +
+            ") is worse than the default's " + std::to_string(base.length);
+  }
   return why.empty() ? why : std::string("[") + variant.name + "] " + why;
 }
 

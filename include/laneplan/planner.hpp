@@ -63,7 +63,8 @@ struct PlannerOptions {
   ReverseMapping reverse_mapping = ReverseMapping::kPaperRules;
   /// Beyond the paper: a start or goal in a passage or parking area also maps,
   /// by the same three rules, onto every lane within this distance (of its
-  /// segment) whose straight cut is obstacle-free. 0 turns it off.
+  /// segment) whose straight cut is obstacle-free, on top of the candidates the
+  /// rules (and their widening) give: a radius never removes one. 0 turns it off.
   /// Unit: metres. Range: [0, 100]. DEFAULT: 0
   double cut_radius = 0.0;
   /// Start or goal inside an intersection. DEFAULT: kExact

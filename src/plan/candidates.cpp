@@ -89,27 +89,23 @@ void add_candidates(const Map& map, const PlannerOptions& o, Point2 p, const Psi
   }
 }
 
-/// Psi of p: the closest lanes, their reverse lanes and, with cut_radius, every
-/// lane within it.
-std::vector<PsiLane> psi_at(const Map& map, const PlannerOptions& o, Point2 p) {
-  std::vector<PsiLane> psi = psi_of(map, map.closest_lanes(p, o.tie_tolerance));
-  if (o.cut_radius > 0) {
-    for (const LaneDistance& d : map.lanes_within(p, o.cut_radius)) psi.push_back({d.lane, false});
-    unique_psi(psi);
-  }
-  return psi;
-}
-
 }  // namespace
 
 std::vector<Candidate> map_point(const Map& map, const PlannerOptions& o, Point2 p, End end) {
   std::vector<Candidate> out;
-  for (const PsiLane& k : psi_at(map, o, p)) add_candidates(map, o, p, k, end, out);
+  for (const PsiLane& k : psi_of(map, map.closest_lanes(p, o.tie_tolerance)))
+    add_candidates(map, o, p, k, end, out);
   if (out.empty()) {
     // Every cut from Psi crosses an obstacle: widen to the nearest lanes.
     for (const PsiLane& k :
          psi_of(map, map.nearest_lanes(p, static_cast<std::size_t>(o.widen_lanes))))
       add_candidates(map, o, p, k, end, out);
+  }
+  // Beyond the paper: every lane within cut_radius, on top of what the rules gave,
+  // so a radius never removes a candidate (nor the widening).
+  if (o.cut_radius > 0) {
+    for (const LaneDistance& d : map.lanes_within(p, o.cut_radius))
+      add_candidates(map, o, p, PsiLane{d.lane, false}, end, out);
   }
   std::sort(out.begin(), out.end(), [](const Candidate& a, const Candidate& b) {
     return a.lane != b.lane ? a.lane < b.lane : (a.t != b.t ? a.t < b.t : a.cost < b.cost);

@@ -30,9 +30,10 @@ struct Candidate {
 inline double access_cost(const Candidate& c) { return c.field >= 0 ? c.grid : c.cut; }
 
 /// The candidates of a point p in a passage or parking area (Case 1 mapping):
-/// the mapping rules on every lane of Psi (the closest lanes, their reverse lanes,
-/// and with cut_radius every lane within it), each cut obstacle-free; when none
-/// is, the same on the widen_lanes nearest lanes. Sorted by (lane, t), one each.
+/// the mapping rules on every lane of Psi (the closest lanes and their reverse
+/// lanes), each cut obstacle-free; when none is, the same on the widen_lanes
+/// nearest lanes; with cut_radius, also on every lane within it. Sorted by
+/// (lane, t), one each.
 std::vector<Candidate> map_point(const Map& map, const PlannerOptions& o, Point2 p, End end);
 
 }  // namespace laneplan::detail
