@@ -90,8 +90,8 @@ set_target_properties(laneplan PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # The demo garage generator and random query points: for the demo, tests,
 # benchmarks and users who want a test map; laneplan::laneplan does not need it.
 add_library(laneplan_demo
-  src/garage.cpp
-  src/sampling.cpp
+  src/demo/garage.cpp
+  src/demo/sampling.cpp
 )
 add_library(laneplan::demo ALIAS laneplan_demo)
 target_include_directories(laneplan_demo PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

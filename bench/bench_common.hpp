@@ -2,7 +2,7 @@
 // garages of the scaling benchmarks.
 #pragma once
 
-#include "laneplan/garage.hpp"
+#include "laneplan/demo/garage.hpp"
 
 namespace laneplan::bench {
 

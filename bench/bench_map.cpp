@@ -27,7 +27,7 @@
 
 #include "bench_common.hpp"
 #include "grid/grid_cache.hpp"
-#include "laneplan/garage.hpp"
+#include "laneplan/demo/garage.hpp"
 #include "laneplan/io.hpp"
 #include "laneplan/map.hpp"
 #include "map/map_impl.hpp"

@@ -33,11 +33,11 @@
 #include <vector>
 
 #include "bench_common.hpp"
-#include "laneplan/garage.hpp"
+#include "laneplan/demo/garage.hpp"
+#include "laneplan/demo/sampling.hpp"
 #include "laneplan/io.hpp"
 #include "laneplan/map.hpp"
 #include "laneplan/planner.hpp"
-#include "laneplan/sampling.hpp"
 
 namespace {
 

@@ -26,10 +26,10 @@
 
 #include <boost/graph/dijkstra_shortest_paths.hpp>
 
-#include "laneplan/garage.hpp"
+#include "laneplan/demo/garage.hpp"
+#include "laneplan/demo/sampling.hpp"
 #include "laneplan/map.hpp"
 #include "laneplan/planner.hpp"
-#include "laneplan/sampling.hpp"
 #include "map/map_impl.hpp"
 
 namespace {

@@ -34,12 +34,12 @@
 #include <CLI/CLI.hpp>
 
 #include "baselines/grid_dijkstra.hpp"
+#include "laneplan/demo/sampling.hpp"
 #include "laneplan/error.hpp"
 #include "laneplan/io.hpp"
 #include "laneplan/map.hpp"
 #include "laneplan/output.hpp"
 #include "laneplan/planner.hpp"
-#include "laneplan/sampling.hpp"
 
 namespace {
 

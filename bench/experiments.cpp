@@ -34,12 +34,12 @@
 #include "baselines/hybrid_astar.hpp"
 #include "baselines/lane_distance.hpp"
 #include "baselines/ours.hpp"
+#include "laneplan/demo/sampling.hpp"
 #include "laneplan/error.hpp"
 #include "laneplan/io.hpp"
 #include "laneplan/map.hpp"
 #include "laneplan/metrics.hpp"
 #include "laneplan/output.hpp"
-#include "laneplan/sampling.hpp"
 
 namespace {
 

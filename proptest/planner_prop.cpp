@@ -14,11 +14,11 @@
 #include <random>
 #include <sstream>
 
+#include "laneplan/demo/garage.hpp"
+#include "laneplan/demo/sampling.hpp"
 #include "laneplan/error.hpp"
-#include "laneplan/garage.hpp"
 #include "laneplan/metrics.hpp"
 #include "laneplan/planner.hpp"
-#include "laneplan/sampling.hpp"
 
 namespace laneplan {
 namespace {

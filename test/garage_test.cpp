@@ -1,4 +1,4 @@
-// Tests of the garage generator (garage.hpp). Every property is computed here
+// Tests of the garage generator (laneplan/demo/garage.hpp). Every property is computed here
 // from the generated MapData alone (point-in-polygon, Eq. (2) by brute force),
 // not through the library's own geometry, so the tests also hold the map to what
 // the loader and the road network will assume. Only the parked-car tests also
@@ -30,8 +30,8 @@
 #include <string>
 #include <vector>
 
+#include "laneplan/demo/garage.hpp"
 #include "laneplan/error.hpp"
-#include "laneplan/garage.hpp"
 #include "laneplan/io.hpp"
 #include "laneplan/map.hpp"
 #include "laneplan/validate.hpp"

@@ -14,10 +14,10 @@
 #include "grid/grid_cache.hpp"
 #include "grid/grid_path.hpp"
 #include "grid/grid_search.hpp"
-#include "laneplan/garage.hpp"
+#include "laneplan/demo/garage.hpp"
+#include "laneplan/demo/sampling.hpp"
 #include "laneplan/metrics.hpp"
 #include "laneplan/planner.hpp"
-#include "laneplan/sampling.hpp"
 #include "map/map_impl.hpp"
 #include "test_maps.hpp"
 

@@ -12,8 +12,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "laneplan/demo/garage.hpp"
 #include "laneplan/error.hpp"
-#include "laneplan/garage.hpp"
 #include "laneplan/io.hpp"
 
 namespace laneplan {

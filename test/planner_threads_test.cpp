@@ -5,9 +5,9 @@
 
 #include <gtest/gtest.h>
 
-#include "laneplan/garage.hpp"
+#include "laneplan/demo/garage.hpp"
+#include "laneplan/demo/sampling.hpp"
 #include "laneplan/planner.hpp"
-#include "laneplan/sampling.hpp"
 
 namespace laneplan {
 namespace {

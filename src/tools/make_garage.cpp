@@ -14,8 +14,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "laneplan/demo/garage.hpp"
 #include "laneplan/error.hpp"
-#include "laneplan/garage.hpp"
 #include "laneplan/io.hpp"
 
 namespace {

@@ -1,11 +1,11 @@
-// The demo-garage generator (garage.hpp). The garage is a grid of cells: along x
+// The demo-garage generator (laneplan/demo/garage.hpp). The garage is a grid of cells: along x
 // the cells alternate gap, long passage, gap, ..., long passage, gap; along y the
 // same with the cross passages. A passage x passage cell is an intersection, a
 // passage x inner-gap cell a passage segment, everything else parking. Sharing the
 // same cell edges (rounded to millimetres once) makes the passable areas tile the
 // inside of the walls exactly. Parked cars (GarageSpec::parked_fraction) are
 // obstacle rectangles in stalls along the passage side of the parking areas.
-#include "laneplan/garage.hpp"
+#include "laneplan/demo/garage.hpp"
 
 #include <algorithm>
 #include <array>

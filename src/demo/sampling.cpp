@@ -1,4 +1,4 @@
-#include "laneplan/sampling.hpp"
+#include "laneplan/demo/sampling.hpp"
 
 #include <random>
 
