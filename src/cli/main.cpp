@@ -296,7 +296,7 @@ std::string info_text(const std::string& path, const LoadedMap& loaded, double m
   line("blocked lanes:   %zu\n", s.blocked_lanes);
   line("build time:      %.1f ms\n", loaded.build_ms);
   if (b.empty()) {
-    line("bounds:          (empty)\n");
+    out += "bounds:          (empty)\n";
   } else {
     line("bounds:          [%g, %g] - [%g, %g] m (%g x %g m)\n", b.min_x, b.min_y, b.max_x, b.max_y,
          b.max_x - b.min_x, b.max_y - b.min_y);

@@ -17,12 +17,7 @@ namespace laneplan::io {
 
 namespace {
 
-// 2^28 cells is an 819 m x 819 m map at 5 cm (256 MB as int8): anything bigger is a
-// corrupt header, not a map, and must not reach the allocator.
-constexpr std::uint64_t kMaxCells = std::uint64_t{1} << 28;
-// Header numbers beyond this cannot be a valid width, height or maxval; stopping
-// early keeps the parser free of overflow.
-constexpr std::uint64_t kMaxHeaderNumber = 1'000'000'000;
+// Origins farther out than this are not a map's (the semantic map's limit too).
 constexpr double kMaxCoordinate = 1e6;
 
 // --- map_server YAML ----------------------------------------------------------------

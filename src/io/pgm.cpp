@@ -18,7 +18,6 @@ constexpr std::uint64_t kMaxCells = std::uint64_t{1} << 28;
 // Header numbers beyond this cannot be a valid width, height or maxval; stopping
 // early keeps the parser free of overflow.
 constexpr std::uint64_t kMaxHeaderNumber = 1'000'000'000;
-constexpr double kMaxCoordinate = 1e6;
 
 // --- PGM --------------------------------------------------------------------------
 
