@@ -555,12 +555,32 @@ double car_distance(const AreaData& car, const AreaData& area) {
   return best;
 }
 
+/// Where the stalls of parking box p, opening towards the passage box q, really end
+/// (the coordinate across the row): p's edge away from q, or the face of the
+/// deepest non-car obstacle without a hole (a pillar) standing across that edge.
+double stall_back(const MapData& map, const Box& p, const Box& q, bool long_x) {
+  const bool passage_high = long_x ? q.x0 >= p.x1 : q.y0 >= p.y1;
+  double back = long_x ? (passage_high ? p.x0 : p.x1) : (passage_high ? p.y0 : p.y1);
+  const double edge = back;
+  for (const AreaData& area : map.areas) {
+    if (area.kind != AreaKind::kObstacle || is_car(area)) continue;
+    if (!area.polygons[0].holes.empty()) continue;  // the walls
+    const Box b = box_of(area.polygons[0].outer);
+    const double lo = long_x ? b.x0 : b.y0, hi = long_x ? b.x1 : b.y1;
+    const bool overlaps = long_x ? b.y0 < p.y1 && b.y1 > p.y0 : b.x0 < p.x1 && b.x1 > p.x0;
+    if (!overlaps || !(lo < edge && edge < hi)) continue;
+    back = passage_high ? std::max(back, hi) : std::min(back, lo);
+  }
+  return back;
+}
+
 /// Every property a parked car must have, from the MapData alone: a car_width x
 /// car_length rectangle inside one parking area (named in its id), its length
-/// across the row (perpendicular to the passage it faces, car_margin away), at
-/// least car_margin (>= robot_radius) from every passage, intersection, wall and
-/// pillar, stall_width - car_width or more from every other car, and clear of the
-/// lanes like every obstacle.
+/// across the row (perpendicular to the passage it faces), nose-in at the back of
+/// its stall (its far end car_margin from the parking area's back edge or from the
+/// pillars standing across it), at least car_margin (>= robot_radius) from every
+/// passage, intersection, wall and pillar, stall_width - car_width or more from
+/// every other car, and clear of the lanes like every obstacle.
 void expect_cars_parked_well(const MapData& map, const GarageSpec& spec) {
   ASSERT_GE(spec.car_margin, map.parameters.robot_radius);
   const std::vector<const AreaData*> cars = cars_of(map);
@@ -581,9 +601,11 @@ void expect_cars_parked_well(const MapData& map, const GarageSpec& spec) {
     // Inside exactly one parking area, the one its id names.
     const Point2 centre{(c.x0 + c.x1) / 2, (c.y0 + c.y1) / 2};
     int parkings = 0;
+    Box parking{};
     for (const AreaData& area : map.areas) {
       if (area.kind != AreaKind::kParking || locate(centre, area) != Where::kInside) continue;
       ++parkings;
+      parking = box_of(area.polygons[0].outer);
       EXPECT_EQ(car->id.rfind("O-CAR-" + area.id + "-", 0), 0u) << area.id;
       for (const Point2& p : car->polygons[0].outer) EXPECT_NE(locate(p, area), Where::kOutside);
     }
@@ -600,17 +622,24 @@ void expect_cars_parked_well(const MapData& map, const GarageSpec& spec) {
         EXPECT_GE(d, map.parameters.robot_radius - 1e-6) << area.id;
       }
     }
-    // The passage it faces (the nearest; one of them on a tie) lies off one of its
-    // short sides: the car stands perpendicular to it.
-    double to_passage = 1e300;
-    for (const auto& [d, q] : passages) to_passage = std::min(to_passage, d);
-    const bool perpendicular =
-        std::any_of(passages.begin(), passages.end(), [&](const std::pair<double, Box>& p) {
-          const Box& q = p.second;
-          return p.first < to_passage + 1e-6 && (q.x1 <= c.x0 || q.x0 >= c.x1) == long_x;
-        });
-    EXPECT_TRUE(perpendicular);
-    EXPECT_NEAR(to_passage, spec.car_margin, 1e-6) << "not at the passage edge";
+    // The passage it faces (the nearest straight off one of its short sides) exists:
+    // the car stands perpendicular to it.
+    const std::pair<double, Box>* faced = nullptr;
+    for (const auto& passage : passages) {
+      const Box& q = passage.second;
+      const bool ahead = long_x ? (q.x1 <= c.x0 || q.x0 >= c.x1) && q.y0 < c.y1 && q.y1 > c.y0
+                                : (q.y1 <= c.y0 || q.y0 >= c.y1) && q.x0 < c.x1 && q.x1 > c.x0;
+      if (ahead && (faced == nullptr || passage.first < faced->first)) faced = &passage;
+    }
+    ASSERT_TRUE(faced != nullptr) << "not perpendicular to a passage";
+    // Nose-in at the back: the far end (away from the passage) car_margin from the
+    // back of the stall, the near end no closer to the passage than car_margin.
+    const Box& q = faced->second;
+    const bool passage_high = long_x ? q.x0 >= c.x1 : q.y0 >= c.y1;
+    const double far_end = long_x ? (passage_high ? c.x0 : c.x1) : (passage_high ? c.y0 : c.y1);
+    const double back = stall_back(map, parking, q, long_x);
+    EXPECT_NEAR(std::abs(far_end - back), spec.car_margin, 1e-6) << "not at the back of the stall";
+    EXPECT_GE(faced->first, spec.car_margin - 1e-6);
   }
   expect_lanes_clear(map);
 }
@@ -644,7 +673,8 @@ TEST(GarageTest, ParkedCarsTakeSeventyPercentOfTheStalls) {
   const int stalls = static_cast<int>(cars_of(all).size());
   const int cars = static_cast<int>(cars_of(some).size());
   // 12 back-to-back half rows of 19 stalls along the long passages; the 5 m rows
-  // along the walls are too shallow for a 4.8 m car 0.4 m off the passage.
+  // along the walls are too shallow for a 4.8 m car 0.4 m off the wall and 0.4 m
+  // off the passage.
   EXPECT_EQ(stalls, 228);
   EXPECT_EQ(cars, 160);  // round(0.7 x 228)
   EXPECT_EQ(cars, std::lround(0.7 * stalls));
@@ -660,7 +690,7 @@ TEST(GarageTest, ParkedCarsTakeSeventyPercentOfTheStalls) {
             count_kind(generate_garage(without_grid(GarageSpec{})), AreaKind::kObstacle) + cars);
   EXPECT_TRUE(is_car(some.areas.back()));
   EXPECT_EQ(some.name, "garage-parked-70");
-  // Every row has cars and free stalls (a robot can reach the aisle behind).
+  // Every row has cars and free stalls (a robot can reach the back of the row).
   std::map<std::string, int> per_row;
   for (const AreaData* car : cars_of(some)) {
     ++per_row[car->id.substr(0, car->id.rfind('-'))];
@@ -679,6 +709,23 @@ TEST(GarageTest, ParkedCarsKeepTheirStallsAndTheRoadsClear) {
   expect_connected(map);
   expect_vertices_in_areas(map);
   expect_tiling(map, spec, 0.25);
+  // Nose-in at the back: in every half row K-<col>-<row>-W/-E the far end of each
+  // car is car_margin + pillar_size / 2 = 0.8 m from the block midline (the pillar
+  // line), so the cars of the two halves leave 1.6 m between their ends.
+  std::map<std::string, Box> parkings;
+  for (const AreaData& area : map.areas) {
+    if (area.kind == AreaKind::kParking) parkings[area.id] = box_of(area.polygons[0].outer);
+  }
+  for (const AreaData* car : cars_of(map)) {
+    const std::string row = car->id.substr(6, car->id.rfind('-') - 6);
+    ASSERT_EQ(parkings.count(row), 1u) << car->id;
+    const Box& p = parkings[row];
+    const Box c = box_of(car->polygons[0].outer);
+    const bool west = row.back() == 'W';
+    ASSERT_TRUE(west || row.back() == 'E') << car->id;
+    const double to_midline = west ? p.x1 - c.x1 : c.x0 - p.x0;
+    EXPECT_NEAR(to_midline, spec.car_margin + spec.pillar_size / 2, 1e-6) << car->id;
+  }
 }
 
 TEST(GarageTest, ParkedCarsAreDeterministicAndSeeded) {
@@ -720,7 +767,8 @@ TEST(GarageTest, EveryLaneStaysUsableWithParkedCars) {
     EXPECT_EQ(cell({(c.x0 + c.x1) / 2, (c.y0 + c.y1) / 2}), 100) << car->id;
     const bool long_x = c.x1 - c.x0 > c.y1 - c.y0;
     const double ym = (c.y0 + c.y1) / 2, xm = (c.x0 + c.x1) / 2;
-    // Just outside both short ends: one faces the passage, the other the aisle.
+    // Just outside both short ends: one faces the passage, the other the back of the
+    // stall (the pillar line, car_margin away).
     const Point2 a = long_x ? Point2{c.x0 - 0.15, ym} : Point2{xm, c.y0 - 0.15};
     const Point2 b = long_x ? Point2{c.x1 + 0.15, ym} : Point2{xm, c.y1 + 0.15};
     EXPECT_EQ(cell(a), 0) << car->id;

@@ -4,7 +4,8 @@
 // passage x inner-gap cell a passage segment, everything else parking. Sharing the
 // same cell edges (rounded to millimetres once) makes the passable areas tile the
 // inside of the walls exactly. Parked cars (GarageSpec::parked_fraction) are
-// obstacle rectangles in stalls along the passage side of the parking areas.
+// obstacle rectangles in stalls along the passage side of the parking areas, each
+// car nose-in at the back of its stall.
 #include "laneplan/demo/garage.hpp"
 
 #include <algorithm>
@@ -742,12 +743,31 @@ struct Stall {
   Box car;
 };
 
+/// The real back of a row whose stalls open towards `side`, as the coordinate across
+/// the row: the edge of parking box p opposite that side or, where obstacles stand
+/// across that edge (the pillars on the midline of two back-to-back rows), their
+/// face towards the row, the one reaching deepest into p.
+double row_back(const Box& p, Dir side, const std::vector<Box>& posts) {
+  const bool along_y = side == kEast || side == kWest;  // the row runs along y
+  const bool high_side = side == kNorth || side == kEast;
+  double back = along_y ? (high_side ? p.x0 : p.x1) : (high_side ? p.y0 : p.y1);
+  const double edge = back;
+  for (const Box& b : posts) {
+    const double lo = along_y ? b.x0 : b.y0, hi = along_y ? b.x1 : b.y1;
+    const bool overlaps = along_y ? b.y0 < p.y1 && b.y1 > p.y0 : b.x0 < p.x1 && b.x1 > p.x0;
+    if (!overlaps || !(lo < edge && edge < hi)) continue;
+    back = high_side ? std::max(back, hi) : std::min(back, lo);
+  }
+  return back;
+}
+
 /// The stalls of one parking box: side by side along the side that faces passages
-/// over the greatest length (ties: the first of N, E, S, W), each car car_margin in
-/// from that side with its length across the row, the row centred on the side and
-/// car_margin from its ends; only the stalls whose car fits and keeps clear.
+/// over the greatest length (ties: the first of N, E, S, W), each car with its
+/// length across the row and its far end car_margin from the real back of the row
+/// (row_back), the row centred on the side and car_margin from its ends; only the
+/// stalls whose car fits and keeps clear.
 void add_row(const GarageSpec& s, std::size_t parking, const Box& p, const PassageEdges& edges,
-             const Keepouts& keepouts, std::vector<Stall>& out) {
+             const std::vector<Box>& posts, const Keepouts& keepouts, std::vector<Stall>& out) {
   Dir side = kNorth;
   double best = 0.0;
   for (Dir d : {kNorth, kEast, kSouth, kWest}) {
@@ -763,14 +783,14 @@ void add_row(const GarageSpec& s, std::size_t parking, const Box& p, const Passa
   const double room = hi - lo - 2.0 * s.car_margin - s.car_width;
   if (room < 0.0) return;
   const int count = static_cast<int>(std::floor(room / s.stall_width + 1e-9)) + 1;
-  // Across the row: from the passage side inwards. Each coordinate is rounded to the
-  // millimetre from one rounded edge, so every car is car_width x car_length and
+  // Across the row: from the back towards the passage. Each coordinate is rounded to
+  // the millimetre from one rounded edge, so every car is car_width x car_length and
   // neighbours stall_width - car_width apart (for sizes in whole millimetres).
   const bool high_side = side == kNorth || side == kEast;  // the passage is north or east
-  const double edge = along_y ? (high_side ? p.x1 : p.x0) : (high_side ? p.y1 : p.y0);
-  const double front = mm(high_side ? edge - s.car_margin : edge + s.car_margin);
-  const double d0 = high_side ? mm(front - s.car_length) : front;
-  const double d1 = high_side ? front : mm(front + s.car_length);
+  const double back = row_back(p, side, posts);
+  const double far = mm(high_side ? back + s.car_margin : back - s.car_margin);
+  const double d0 = high_side ? far : mm(far - s.car_length);
+  const double d1 = high_side ? mm(far + s.car_length) : far;
   // Along the row: centred on the side.
   const double first = mm((lo + hi) / 2.0 - ((count - 1) * s.stall_width + s.car_width) / 2.0);
   for (int k = 0; k < count; ++k) {
@@ -785,10 +805,17 @@ void add_row(const GarageSpec& s, std::size_t parking, const Box& p, const Passa
 std::vector<Stall> stalls(const GarageSpec& s, const MapData& map) {
   const PassageEdges edges(map);
   const Keepouts keepouts(s, map);
+  std::vector<Box> posts;  // the obstacles without a hole: pillars (not the walls)
+  for (const AreaData& area : map.areas) {
+    if (area.kind != AreaKind::kObstacle) continue;
+    for (const PolygonData& poly : area.polygons) {
+      if (poly.holes.empty()) posts.push_back(bounding_box(poly.outer));
+    }
+  }
   std::vector<Stall> out;
   for (std::size_t k = 0; k < map.areas.size(); ++k) {
     if (map.areas[k].kind != AreaKind::kParking) continue;
-    add_row(s, k, bounding_box(map.areas[k].polygons[0].outer), edges, keepouts, out);
+    add_row(s, k, bounding_box(map.areas[k].polygons[0].outer), edges, posts, keepouts, out);
   }
   return out;
 }

@@ -35,12 +35,21 @@ struct GarageSpec {
   /// missing turns, extra pillars) used by property tests.
   std::uint64_t seed = 0;
 
-  // Parked cars ("garage in use", data/garage_in_use/). Every parking area that
-  // faces a passage along one side gets a row of stalls side by side along that
-  // side, each stall perpendicular to the passage (the car's length across the row);
-  // a stall exists only where its car fits inside the parking area, car_margin from
-  // every passage, intersection, wall and pillar and robot_radius + 0.3 m from every
-  // lane. round(parked_fraction x stalls) of them hold a car: an `obstacle` area
+  // Parked cars ("garage in use", data/garage_in_use/). Every parking area that faces
+  // a passage along one side gets a row of stalls side by side along that side, each
+  // stall perpendicular to the passage (the car's length across the row). Each car is
+  // parked nose-in at the back of its stall, as drivers park in a real garage: its
+  // far end car_margin from the real back of the row, which is the parking area's
+  // edge away from the passage or, where pillars stand across that edge (the midline
+  // of two back-to-back rows), the pillars' face. Why: cars at the passage edge would
+  // leave a wide free aisle behind them, between the two halves of a block, that no
+  // real garage has and a free-space planner drives along; nose-in, the stall's free
+  // part lies by the passage, and between the car ends of back-to-back rows only 2 x
+  // car_margin + pillar_size stays (1.6 m in the demo garage), which each pillar
+  // closes to an inflated robot unless a stall beside it is free. A stall exists only
+  // where its car fits inside the parking area, car_margin from every passage,
+  // intersection, wall and pillar and robot_radius + 0.3 m from every lane.
+  // round(parked_fraction x stalls) of them hold a car: an `obstacle` area
   // "O-CAR-<parking id>-<stall>" (stalls numbered from the south or west end of the
   // row, 1-based), in the semantic map and so in the occupancy grid.
   /// Share of the stalls taken. 0 leaves every parking area empty (the demo garage,
@@ -54,7 +63,8 @@ struct GarageSpec {
   /// parked neighbours. Unit: metres. Range: >= car_width. DEFAULT: 2.5
   double stall_width = 2.5;
   /// Least gap between a car and a passage, an intersection, a wall or a pillar, so
-  /// the inflated car (robot_radius 0.35 m) leaves the passages free. Unit: metres.
+  /// the inflated car (robot_radius 0.35 m) leaves the passages free; also the gap
+  /// between a car's far end and the back of its stall. Unit: metres.
   /// Range: >= 0.35 (MapOptions' default robot_radius). DEFAULT: 0.4
   double car_margin = 0.4;
   /// Seed of the std::mt19937_64 (seeded with this value as is) that draws which
