@@ -1,5 +1,6 @@
 // Fuzz target: the semantic GeoJSON reader and the CGAL geometry checks on
 // whatever it loaded. Neither may throw: both report problems as Diagnostics.
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
@@ -23,6 +24,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   for (const auto& lane : map.lanes) {
     if (lane.points.size() < 2) std::abort();
+    if (lane.cost && !(std::isfinite(*lane.cost) && *lane.cost > 0.0)) std::abort();
   }
   laneplan::detail::check_geometry(map, diagnostics);
   for (const auto& d : diagnostics) (void)d.format();

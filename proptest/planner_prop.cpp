@@ -28,6 +28,8 @@ constexpr int kQueriesPerGarage = 12;
 struct Case {
   GarageSpec spec;
   std::uint64_t query_seed = 0;
+  /// 0: every lane costs its length; else the seed of random per-feature costs.
+  std::uint64_t cost_seed = 0;
 };
 
 std::string describe(const Case& c) {
@@ -35,14 +37,14 @@ std::string describe(const Case& c) {
   out << "GarageSpec{width=" << c.spec.width << ", length=" << c.spec.length
       << ", long=" << c.spec.long_passages << ", cross=" << c.spec.cross_passages
       << ", occupancy_resolution=" << c.spec.occupancy_resolution << ", seed=" << c.spec.seed
-      << "} query_seed=" << c.query_seed;
+      << "} query_seed=" << c.query_seed << " cost_seed=" << c.cost_seed;
   return out.str();
 }
 
 rc::Gen<Case> gen_case() {
   return rc::gen::apply(
       [](int nlong, int ncross, int wcell, int lcell, int occ, std::uint64_t seed,
-         std::uint64_t qseed) {
+         std::uint64_t qseed, std::uint64_t cseed) {
         Case c;
         c.spec.long_passages = nlong;
         c.spec.cross_passages = ncross;
@@ -51,22 +53,43 @@ rc::Gen<Case> gen_case() {
         c.spec.occupancy_resolution = occ == 0 ? 0.0 : (occ == 1 ? 0.05 : 0.1);
         c.spec.seed = seed;
         c.query_seed = qseed;
+        c.cost_seed = cseed;
         return c;
       },
       rc::gen::inRange(2, 5), rc::gen::inRange(2, 4), rc::gen::inRange(17, 26),
       rc::gen::inRange(20, 45), rc::gen::inRange(0, 3),
       rc::gen::oneOf(rc::gen::just<std::uint64_t>(0), rc::gen::arbitrary<std::uint64_t>()),
-      rc::gen::arbitrary<std::uint64_t>());
+      rc::gen::arbitrary<std::uint64_t>(),
+      // Random lane costs in about half of the cases.
+      rc::gen::oneOf(rc::gen::just<std::uint64_t>(0), rc::gen::arbitrary<std::uint64_t>()));
 }
 
-/// Builds the garage, or nullptr when the generator refuses the spec.
-std::shared_ptr<const Map> garage_map(const GarageSpec& spec, MapData* data_out = nullptr) {
+/// With a cost seed, about half of the lane features get a cost of their length
+/// times a factor in [0.3, 3] (cheaper and dearer than metres).
+void add_random_costs(MapData& data, std::uint64_t cost_seed) {
+  if (cost_seed == 0) return;
+  std::mt19937_64 rng(cost_seed);
+  std::uniform_real_distribution<double> factor(0.3, 3.0);
+  std::bernoulli_distribution pick(0.5);
+  for (LaneData& l : data.lanes) {
+    if (!pick(rng)) continue;
+    double length = 0;
+    for (std::size_t k = 1; k < l.points.size(); ++k)
+      length += std::hypot(l.points[k].x - l.points[k - 1].x, l.points[k].y - l.points[k - 1].y);
+    l.cost = length * factor(rng);
+  }
+}
+
+/// Builds the garage (with the case's lane costs), or nullptr when the generator
+/// refuses the spec.
+std::shared_ptr<const Map> garage_map(const Case& c, MapData* data_out = nullptr) {
   MapData data;
   try {
-    data = generate_garage(spec);
+    data = generate_garage(c.spec);
   } catch (const UsageError&) {
     return nullptr;
   }
+  add_random_costs(data, c.cost_seed);
   if (data_out) *data_out = data;
   return Map::build(std::move(data));
 }
@@ -119,11 +142,12 @@ struct OracleRules {
   double cut_radius = 0;
 };
 
-/// An independent oracle for the optimal Case 1 length: the mapping rules of
+/// An independent oracle for the optimal Case 1 cost: the mapping rules of
 /// Sec. III-B written here from the lane geometry (closest lanes by brute force,
 /// reverse lanes and successors from the public Map API) and a plain O(V^2)
 /// Dijkstra over lanes (no Boost.Graph, no bound). Lane i is "entered" at its start
-/// and "left" at its end.
+/// and "left" at its end. Cuts and gaps cost their metres, the part t of a lane
+/// t x Lane::cost; with every cost its length this is the optimal length.
 double oracle_length(const Map& map, Point2 ps, Point2 pg, OracleRules rules = {}) {
   const double inf = std::numeric_limits<double>::infinity();
   if (ps.x == pg.x && ps.y == pg.y) return 0;
@@ -192,13 +216,13 @@ double oracle_length(const Map& map, Point2 ps, Point2 pg, OracleRules rules = {
   for (const Hit& s : S)
     for (const Hit& g : G)
       if (s.lane == g.lane && s.t <= g.t)
-        best = std::min(best, s.cut + (g.t - s.t) * map.lane(s.lane).length + g.cut);
+        best = std::min(best, s.cut + (g.t - s.t) * map.lane(s.lane).cost + g.cut);
   // dist[i] = cost to be at the end of lane i.
   const std::size_t n = map.lane_count();
   std::vector<double> dist(n, inf);
   std::vector<char> done(n, 0);
   for (const Hit& s : S)
-    dist[s.lane] = std::min(dist[s.lane], s.cut + (1 - s.t) * map.lane(s.lane).length);
+    dist[s.lane] = std::min(dist[s.lane], s.cut + (1 - s.t) * map.lane(s.lane).cost);
   for (std::size_t it = 0; it < n; ++it) {
     std::size_t u = n;
     for (std::size_t i = 0; i < n; ++i)
@@ -212,8 +236,8 @@ double oracle_length(const Map& map, Point2 ps, Point2 pg, OracleRules rules = {
       const double gap = std::hypot(lv.start.x - lu.end.x, lv.start.y - lu.end.y);
       // Leaving on lane v part-way (a goal hit) before reaching its end:
       for (const Hit& g : G)
-        if (g.lane == v) best = std::min(best, dist[u] + gap + g.t * lv.length + g.cut);
-      dist[v] = std::min(dist[v], dist[u] + gap + lv.length);
+        if (g.lane == v) best = std::min(best, dist[u] + gap + g.t * lv.cost + g.cut);
+      dist[v] = std::min(dist[v], dist[u] + gap + lv.cost);
     }
   }
   return best;
@@ -240,6 +264,12 @@ PlannerOptions options_of(const Variant& v, SearchMode mode = SearchMode::kMulti
   return o;
 }
 
+/// True when some lane's cost is not its length (a case with random costs).
+bool has_costs(const Map& map) {
+  return std::any_of(map.lanes().begin(), map.lanes().end(),
+                     [](const Lane& l) { return l.cost != l.length; });
+}
+
 std::string check_variant(const Map& map, const Pose2& s, const Pose2& g, const Variant& variant) {
   std::ostringstream why;
   const PlannerOptions o = options_of(variant);
@@ -262,7 +292,12 @@ std::string check_variant(const Map& map, const Pose2& s, const Pose2& g, const 
     if (!r.path.empty()) return "failed plan with a path";
     return "";
   }
-  if (std::abs(r.length - oracle) > 1e-9 * std::max(1.0, oracle)) {
+  // Case 1 without the fallback: cost = cuts + gaps + lane costs, the oracle's.
+  if (std::abs(r.cost - oracle) > 1e-9 * std::max(1.0, oracle)) {
+    why << "cost " << r.cost << " != oracle " << oracle;
+    return why.str();
+  }
+  if (!has_costs(map) && std::abs(r.length - oracle) > 1e-9 * std::max(1.0, oracle)) {
     why << "length " << r.length << " != oracle " << oracle;
     return why.str();
   }
@@ -291,16 +326,9 @@ std::string check_variant(const Map& map, const Pose2& s, const Pose2& g, const 
     bool gap = false;
     for (LaneIndex v : map.predecessors(a.lane)) {
       const Lane& lv = map.lane(v);
-      const Lane link{kNoLane,
-                      0,
-                      0,
-                      lv.end,
-                      l.start,
-                      0,
-                      std::atan2(l.start.y - lv.end.y, l.start.x - lv.end.x),
-                      false,
-                      false,
-                      ""};
+      const Lane link{kNoLane, 0,     0, lv.end,
+                      l.start, 0,     0, std::atan2(l.start.y - lv.end.y, l.start.x - lv.end.x),
+                      false,   false, ""};
       if (std::hypot(l.start.x - lv.end.x, l.start.y - lv.end.y) < map.options().connect_distance &&
           seg_dist(link, a.x, a.y) < 1e-7 && seg_dist(link, p.x, p.y) < 1e-7 &&
           (len < 1e-12 || angle_difference(std::atan2(p.y - a.y, p.x - a.x), link.heading) < 1e-6))
@@ -320,8 +348,10 @@ std::string check_variant(const Map& map, const Pose2& s, const Pose2& g, const 
     const PlannerOptions om = options_of(variant, m);
     const PlanResult rm =
         Planner(std::shared_ptr<const Map>(&map, [](const Map*) {}), om).plan(s, g);
-    if (!rm.ok() || std::abs(rm.length - r.length) > 1e-9) {
-      why << "mode " << static_cast<int>(m) << " gives " << rm.length << " vs " << r.length;
+    if (!rm.ok() || std::abs(rm.cost - r.cost) > 1e-9 * std::max(1.0, r.cost) ||
+        (!has_costs(map) && std::abs(rm.length - r.length) > 1e-9)) {
+      why << "mode " << static_cast<int>(m) << " gives cost " << rm.cost << ", length " << rm.length
+          << " vs " << r.cost << ", " << r.length;
       return why.str();
     }
   }
@@ -341,13 +371,13 @@ std::string check_query(const Map& map, const Pose2& s, const Pose2& g,
                         const Variant& variant = kDefault) {
   std::string why = check_variant(map, s, g, variant);
   if (why.empty() && variant.cut_radius > 0) {
-    // A radius only adds candidates: never a longer path, never a lost one.
+    // A radius only adds candidates: never a dearer path, never a lost one.
     const auto shared = std::shared_ptr<const Map>(&map, [](const Map*) {});
     const PlanResult base = Planner(shared, options_of(kDefault)).plan(s, g);
     const PlanResult more = Planner(shared, options_of(variant)).plan(s, g);
-    if (base.ok() && (!more.ok() || more.length > base.length + 1e-9))
-      why = "cut_radius plan " + std::to_string(more.length) + " (" + to_string(more.status) +
-            ") is worse than the default's " + std::to_string(base.length);
+    if (base.ok() && (!more.ok() || more.cost > base.cost + 1e-9))
+      why = "cut_radius plan " + std::to_string(more.cost) + " (" + to_string(more.status) +
+            ") is worse than the default's " + std::to_string(base.cost);
   }
   return why.empty() ? why : std::string("[") + variant.name + "] " + why;
 }
@@ -355,7 +385,7 @@ std::string check_query(const Map& map, const Pose2& s, const Pose2& g,
 /// All invariants on one garage; "" when they hold. *failed counts queries that
 /// ended in a status other than ok.
 std::string check_case(const Case& c, bool* skipped = nullptr, int* failed = nullptr) {
-  const auto map = garage_map(c.spec);
+  const auto map = garage_map(c);
   if (!map) {
     if (skipped) *skipped = true;
     return "";
@@ -376,10 +406,11 @@ std::string check_case(const Case& c, bool* skipped = nullptr, int* failed = nul
   return "";
 }
 
-/// Shuffling the features of the file leaves every length unchanged.
+/// Shuffling the features of the file leaves every cost (and, without lane
+/// costs, every length) unchanged.
 std::string check_shuffle(const Case& c) {
   MapData data;
-  const auto map = garage_map(c.spec, &data);
+  const auto map = garage_map(c, &data);
   if (!map) return "";
   std::mt19937_64 rng(c.query_seed);
   std::shuffle(data.areas.begin(), data.areas.end(), rng);
@@ -390,11 +421,13 @@ std::string check_shuffle(const Case& c) {
   const Planner a(map), b(shuffled);
   for (const auto& [s, g] : queries(*map, c.query_seed, kQueriesPerGarage)) {
     const PlanResult ra = a.plan(s, g), rb = b.plan(s, g);
-    if (ra.status != rb.status || std::abs(ra.length - rb.length) > 1e-9) {
+    if (ra.status != rb.status || std::abs(ra.cost - rb.cost) > 1e-9 * std::max(1.0, ra.cost) ||
+        (c.cost_seed == 0 && std::abs(ra.length - rb.length) > 1e-9)) {
       std::ostringstream out;
       out << describe(c) << " start (" << s.x << ", " << s.y << ") goal (" << g.x << ", " << g.y
-          << "): " << to_string(ra.status) << " " << ra.length << " vs shuffled "
-          << to_string(rb.status) << " " << rb.length;
+          << "): " << to_string(ra.status) << " " << ra.cost << " / " << ra.length
+          << " m vs shuffled " << to_string(rb.status) << " " << rb.cost << " / " << rb.length
+          << " m";
       return out.str();
     }
   }
@@ -403,7 +436,7 @@ std::string check_shuffle(const Case& c) {
 
 // Failing cases found by RapidCheck, kept so they are checked on every run.
 const Case kRegressions[] = {
-    {GarageSpec{}, 1},
+    {GarageSpec{}, 1}, {GarageSpec{}, 2, 7},  // the demo garage with random lane costs
 };
 
 TEST(PlannerProperty, Regressions) {
@@ -420,7 +453,7 @@ RC_GTEST_PROP(PlannerProperty, PathsAreValidExactAndDeterministic, ()) {
   const std::string why = check_case(c, &skipped, &failed);
   RC_PRE(!skipped);
   RC_TAG(c.spec.occupancy_resolution > 0 ? "occupancy" : "semantic only",
-         c.spec.seed == 0 ? "regular" : "varied",
+         c.spec.seed == 0 ? "regular" : "varied", c.cost_seed == 0 ? "lengths" : "lane costs",
          failed == 0 ? "all planned" : (failed <= 2 ? "1-2 statuses" : ">2 statuses"));
   RC_ASSERT(why == "");
 }
@@ -434,7 +467,7 @@ RC_GTEST_PROP(PlannerProperty, FeatureOrderDoesNotChangeLengths, ()) {
 // plan() never throws, and a failure is a status with a message and no path.
 RC_GTEST_PROP(PlannerProperty, AnyPointGivesAPathOrAStatus, ()) {
   const Case c = *gen_case();
-  const auto map = garage_map(c.spec);
+  const auto map = garage_map(c);
   RC_PRE(map != nullptr);
   const Bounds2 b = map->bounds();
   std::mt19937_64 rng(c.query_seed);

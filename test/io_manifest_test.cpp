@@ -8,6 +8,8 @@
 #include "io/parts.hpp"
 #include "laneplan/io.hpp"
 #include "laneplan/map_options.hpp"
+#include "laneplan/validate.hpp"
+#include "temp_dir.hpp"
 
 namespace laneplan::io {
 namespace {
@@ -92,6 +94,70 @@ TEST(IoManifest, EmptyOptionalKeysMeanAbsent) {
       parse("laneplan_map: 1\nsemantic: a.geojson\noccupancy:\nparameters:\n", diagnostics);
   EXPECT_TRUE(diagnostics.empty()) << all_text(diagnostics);
   EXPECT_TRUE(m.occupancy.empty());
+}
+
+TEST(IoManifest, ReadsTheConnectMode) {
+  for (const ConnectMode mode : {ConnectMode::kGeometry, ConnectMode::kNodes, ConnectMode::kBoth}) {
+    Diagnostics diagnostics;
+    const Manifest m = parse(std::string("laneplan_map: 1\nsemantic: a.geojson\nparameters:\n") +
+                                 "  connect: " + to_string(mode) + "\n",
+                             diagnostics);
+    EXPECT_TRUE(diagnostics.empty()) << all_text(diagnostics);
+    EXPECT_EQ(m.parameters.connect, mode);
+    EXPECT_TRUE(parse_connect_mode(to_string(mode)) == mode);
+  }
+  Diagnostics diagnostics;
+  EXPECT_EQ(parse("laneplan_map: 1\nsemantic: a.geojson\n", diagnostics).parameters.connect,
+            ConnectMode::kGeometry);  // the default
+}
+
+TEST(IoManifest, ConnectModeOfWrongValueNamesTheKey) {
+  for (const char* bad : {"lanes", "1", "[nodes]", "Nodes"}) {
+    Diagnostics diagnostics;
+    parse(
+        std::string("laneplan_map: 1\nsemantic: a.geojson\nparameters:\n  connect: ") + bad + "\n",
+        diagnostics);
+    expect_single_error(diagnostics,
+                        {"line 4", "parameter connect must be geometry, nodes or both, got"});
+  }
+  EXPECT_FALSE(parse_connect_mode("").has_value());
+}
+
+// Under connect: nodes a lane without from or to is an error naming the semantic
+// file, the feature and what is missing; read_map and validate_map list it.
+TEST(IoManifest, NodesModeNeedsFromAndToOnEveryLane) {
+  const test::TempDir dir("manifest_nodes");
+  const std::string lanes =
+      R"({"type": "FeatureCollection", "features": [
+        {"type": "Feature", "properties": {"kind": "passage", "id": "P"},
+         "geometry": {"type": "Polygon", "coordinates": [[[0,0],[20,0],[20,6],[0,6],[0,0]]]}},
+        {"type": "Feature", "properties": {"kind": "lane", "id": "A", "from": 1, "to": 2},
+         "geometry": {"type": "LineString", "coordinates": [[2,1.5],[18,1.5]]}},
+        {"type": "Feature", "properties": {"kind": "lane", "id": "B", "from": 2},
+         "geometry": {"type": "LineString", "coordinates": [[18,4.5],[2,4.5]]}}]})";
+  dir.write("m.geojson", lanes);
+  const std::string geometry = dir.write("geometry.yaml", "laneplan_map: 1\nsemantic: m.geojson\n");
+  const std::string nodes = dir.write(
+      "nodes.yaml", "laneplan_map: 1\nsemantic: m.geojson\nparameters: {connect: nodes}\n");
+  const auto read = [](const std::string& manifest) {
+    MapData data;
+    return read_map(manifest, data);
+  };
+  EXPECT_FALSE(has_errors(read(geometry))) << all_text(read(geometry));
+  for (const Diagnostics& ds : {read(nodes), validate_map(nodes)}) {
+    ASSERT_TRUE(has_errors(ds)) << all_text(ds);
+    std::size_t errors = 0;
+    for (const Diagnostic& d : ds) {
+      if (d.severity != Severity::kError) continue;
+      ++errors;
+      EXPECT_NE(d.file.find("m.geojson"), std::string::npos) << d.format();
+      EXPECT_EQ(d.feature_index, 2);
+      EXPECT_EQ(d.feature_id, "B");
+      EXPECT_NE(d.message.find("lane has no to node (properties.to)"), std::string::npos)
+          << d.format();
+    }
+    EXPECT_EQ(errors, 1u) << all_text(ds);
+  }
 }
 
 TEST(IoManifest, AcceptsEveryParameterAtItsInclusiveBounds) {

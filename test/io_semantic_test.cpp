@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "io/parts.hpp"
@@ -301,6 +302,68 @@ TEST(IoSemantic, SpeedLimitThatIsNotPositiveIsAnError) {
   expect_feature_error(
       parse(collection({feature(R"({"kind": "lane", "id": "L6", "speed_limit": "fast"})", kLane)})),
       0, "L6", {"speed_limit must be a positive number"});
+}
+
+TEST(IoSemantic, ReadsNodesAndCost) {
+  const Parsed p = parse(collection(
+      {feature(R"({"kind": "lane", "id": "L1", "from": "n1", "to": 42, "cost": 12.5})", kLane),
+       feature(R"({"kind": "lane", "id": "L2", "from": -7, "to": null, "cost": null})", kLane),
+       feature(R"({"kind": "lane", "id": "L3"})", kLane)}));
+  ASSERT_TRUE(p.diagnostics.empty()) << all_text(p.diagnostics);
+  ASSERT_EQ(p.data.lanes.size(), 3u);
+  EXPECT_EQ(p.data.lanes[0].from, "n1");
+  EXPECT_EQ(p.data.lanes[0].to, "42");  // integers as JSON wrote them, like ids
+  ASSERT_TRUE(p.data.lanes[0].cost.has_value());
+  EXPECT_EQ(*p.data.lanes[0].cost, 12.5);
+  EXPECT_EQ(p.data.lanes[1].from, "-7");
+  EXPECT_EQ(p.data.lanes[1].to, "");  // null: absent
+  EXPECT_FALSE(p.data.lanes[1].cost.has_value());
+  EXPECT_TRUE(p.data.lanes[2].from.empty());
+  EXPECT_TRUE(p.data.lanes[2].to.empty());
+  EXPECT_FALSE(p.data.lanes[2].cost.has_value());
+}
+
+TEST(IoSemantic, NodeThatIsNotAStringOrIntegerIsAnError) {
+  const std::pair<const char*, const char*> bad[] = {
+      {R"("from": 1.5)",
+       "properties.from must be a node id (a non-empty string or an integer), "
+       "got the number 1.5"},
+      {R"("to": true)",
+       "properties.to must be a node id (a non-empty string or an integer), "
+       "got true"},
+      {R"("from": "")", "properties.from must be a node id"},
+      {R"("to": ["a"])",
+       "properties.to must be a node id (a non-empty string or an integer), "
+       "got an array"},
+      {R"("from": {"id": 1})", "got an object"},
+  };
+  for (const auto& [property, message] : bad) {
+    expect_feature_error(
+        parse(collection(
+            {feature(std::string(R"({"kind": "lane", "id": "L8", )") + property + "}", kLane)})),
+        0, "L8", {message});
+  }
+}
+
+TEST(IoSemantic, CostThatIsNotAFinitePositiveNumberIsAnError) {
+  const std::pair<const char*, const char*> bad[] = {
+      {"0", "got the number 0"},
+      {"-2.5", "got the number -2.5"},
+      {R"("cheap")", "got the string \"cheap\""},
+      {R"("NaN")", "got the string \"NaN\""},
+      {"true", "got true"},
+  };
+  for (const auto& [value, message] : bad) {
+    expect_feature_error(
+        parse(collection(
+            {feature(std::string(R"({"kind": "lane", "id": 9, "cost": )") + value + "}", kLane)})),
+        0, "9", {"properties.cost must be a finite number > 0", message});
+  }
+  // A number too large for a double is not finite: refused by the JSON reader.
+  const Parsed huge =
+      parse(collection({feature(R"({"kind": "lane", "id": 9, "cost": 1e999})", kLane)}));
+  ASSERT_FALSE(huge.diagnostics.empty());
+  EXPECT_TRUE(huge.data.lanes.empty());
 }
 
 TEST(IoSemantic, MissingCoordinatesIsAnError) {

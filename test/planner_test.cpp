@@ -2,6 +2,7 @@
 // exact searches, and the failures that are statuses.
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include <gtest/gtest.h>
 
@@ -491,6 +492,109 @@ TEST(Planner, SearchModesAgree) {
     const double c = plan(map, q[0], q[1], SearchMode::kBruteForce).length;
     EXPECT_NEAR(a, c, 1e-9);
     EXPECT_NEAR(b, c, 1e-9);
+  }
+}
+
+// --- lane costs -----------------------------------------------------------------------
+
+// Joined by nodes: in -> {short, detour} -> out.
+//
+//   (2,9) +------ detour, 24 m -------+ (18,9)
+//         |                           |
+//   (0,5) in (2,5) ---- short, 16 m ---- (18,5) out (20,5)
+MapData cost_map(std::optional<double> short_cost, std::optional<double> detour_cost) {
+  MapData d;
+  d.areas.push_back(area(AreaKind::kPassage, "P", rect(-1, 3, 21, 11)));
+  auto add = [&](std::string id, std::initializer_list<Point2> pts, std::string from,
+                 std::string to, std::optional<double> cost) {
+    LaneData l = lane(std::move(id), pts);
+    l.from = std::move(from);
+    l.to = std::move(to);
+    l.cost = cost;
+    d.lanes.push_back(std::move(l));
+  };
+  add("in", {{0, 5}, {2, 5}}, "a", "b", std::nullopt);
+  add("short", {{2, 5}, {18, 5}}, "b", "c", short_cost);
+  add("detour", {{2, 5}, {2, 9}, {18, 9}, {18, 5}}, "b", "c", detour_cost);
+  add("out", {{18, 5}, {20, 5}}, "c", "d", std::nullopt);
+  MapOptions o;
+  o.connect = ConnectMode::kNodes;
+  d.parameters = o;
+  return finish(std::move(d));
+}
+
+bool uses(const Map& map, const PlanResult& r, const std::string& feature) {
+  for (LaneIndex i : r.lanes)
+    if (map.lane(i).name.rfind(feature + ":", 0) == 0) return true;
+  return false;
+}
+
+TEST(Planner, LaneCostsChooseTheRoute) {
+  const Pose2 s{1, 5.2, 0}, g{19, 5.2, 0};
+  {  // every lane costs its length: the short lane
+    const auto map = Map::build(cost_map(std::nullopt, std::nullopt));
+    const PlanResult r = plan_no_fallback(map, s, g);
+    ASSERT_TRUE(r.ok()) << r.message;
+    EXPECT_TRUE(uses(*map, r, "short"));
+    EXPECT_NEAR(r.length, 0.2 + 1 + 16 + 1 + 0.2, 1e-9);
+    EXPECT_NEAR(r.cost, r.length, 1e-9);
+  }
+  {  // the short lane is dear: the long way round
+    const auto map = Map::build(cost_map(100.0, std::nullopt));
+    const PlanResult r = plan_no_fallback(map, s, g);
+    ASSERT_TRUE(r.ok()) << r.message;
+    EXPECT_TRUE(uses(*map, r, "detour"));
+    EXPECT_FALSE(uses(*map, r, "short"));
+    EXPECT_NEAR(r.length, 0.2 + 1 + 24 + 1 + 0.2, 1e-9);
+    EXPECT_NEAR(r.cost, r.length, 1e-9);
+    EXPECT_NEAR(polyline_length(r.path), r.length, 1e-9);
+  }
+  {  // the detour is cheap (0.5 per metre): taken, cost below its metres
+    const auto map = Map::build(cost_map(std::nullopt, 12.0));
+    const PlanResult r = plan_no_fallback(map, s, g);
+    ASSERT_TRUE(r.ok()) << r.message;
+    EXPECT_TRUE(uses(*map, r, "detour"));
+    EXPECT_NEAR(r.length, 26.4, 1e-9);
+    EXPECT_NEAR(r.cost, 0.2 + 1 + 12 + 1 + 0.2, 1e-9);
+  }
+}
+
+// The part of a lane that is travelled costs its share: (1 - t) cost from a start,
+// t cost to a goal, (t_g - t_s) cost on one lane.
+TEST(Planner, PartOfALaneCostsItsShare) {
+  const auto map = Map::build(cost_map(100.0, 1000.0));  // 6.25 per m
+  const PlanResult direct = plan_no_fallback(map, {4, 5.1, 0}, {10, 5.1, 0});
+  ASSERT_TRUE(direct.ok()) << direct.message;
+  EXPECT_NEAR(direct.length, 6.2, 1e-9);
+  EXPECT_NEAR(direct.cost, 0.1 + 6 * 6.25 + 0.1, 1e-9);
+  const PlanResult onward = plan_no_fallback(map, {4, 5.1, 0}, {19, 5.2, 0});
+  ASSERT_TRUE(onward.ok()) << onward.message;
+  EXPECT_NEAR(onward.cost, 0.1 + 14 * 6.25 + 1 + 0.2, 1e-9);
+  const PlanResult inward = plan_no_fallback(map, {1, 5.2, 0}, {10, 5.1, 0});
+  ASSERT_TRUE(inward.ok()) << inward.message;
+  EXPECT_NEAR(inward.cost, 0.2 + 1 + 8 * 6.25 + 0.1, 1e-9);
+}
+
+// With lanes cheaper than a metre per metre the A* heuristic is scaled down; it
+// must still find the optimum the brute force finds, from and to anywhere.
+TEST(Planner, SearchModesAgreeWithCostsBelowOnePerMetre) {
+  for (const double detour : {3.0, 7.2, 12.0, 30.0}) {
+    const auto map = Map::build(cost_map(5.0, detour));
+    for (double xs = -0.5; xs <= 20.5; xs += 3.5) {
+      for (double xg = -0.5; xg <= 20.5; xg += 2.5) {
+        for (const double y : {4.0, 7.0, 10.0}) {
+          const Pose2 s{xs, y, 0}, g{xg, 14 - y, 0};
+          const PlanResult a = plan(map, s, g, SearchMode::kMultiSource, false);
+          const PlanResult b = plan(map, s, g, SearchMode::kBranchAndBound, false);
+          const PlanResult c = plan(map, s, g, SearchMode::kBruteForce, false);
+          ASSERT_EQ(a.ok(), c.ok()) << xs << " " << xg << " " << y;
+          ASSERT_EQ(b.ok(), c.ok());
+          if (!c.ok()) continue;
+          EXPECT_NEAR(a.cost, c.cost, 1e-9) << xs << " " << xg << " " << y << " " << detour;
+          EXPECT_NEAR(b.cost, c.cost, 1e-9) << xs << " " << xg << " " << y << " " << detour;
+        }
+      }
+    }
   }
 }
 

@@ -5,8 +5,10 @@
 #include <random>
 
 #include <gtest/gtest.h>
+#include <boost/range/iterator_range.hpp>
 
 #include "laneplan/error.hpp"
+#include "map/map_impl.hpp"
 #include "test_maps.hpp"
 
 namespace laneplan {
@@ -218,6 +220,171 @@ TEST(RoadNetwork, LaneWithOneDistinctVertexIsRefused) {
     EXPECT_EQ(e.file(), "test.geojson");
     EXPECT_EQ(e.feature_id(), "dot");
     EXPECT_NE(std::string(e.what()).find("fewer than 2 distinct vertices"), std::string::npos);
+  }
+}
+
+// --- connections by nodes (properties.from / to) -----------------------------------
+
+LaneData node_lane(std::string id, std::initializer_list<Point2> pts, std::string from,
+                   std::string to) {
+  LaneData l = lane(std::move(id), pts);
+  l.from = std::move(from);
+  l.to = std::move(to);
+  return l;
+}
+
+//   B (90 deg), C (135 deg) and D (3.6 m away) start at node n1, where A ends;
+//   E continues A by Eq. (2) only (0.1 m, 0 deg). A pillar sits between A's end
+//   and D's start.
+//
+//        C        B
+//         \       |          D: (12,3) ---> (20,3)
+//          \      |   [pillar at (11, 1.5)]
+//   A: (0,0) ---> (10,0)     E: (10,0.1) ---> (20,0.1)
+MapData node_map(bool pillar) {
+  MapData d;
+  d.areas.push_back(area(AreaKind::kPassage, "P", rect(-5, -5, 25, 15)));
+  if (pillar) d.areas.push_back(area(AreaKind::kObstacle, "pillar", rect(10.8, 1.3, 11.2, 1.7)));
+  d.lanes.push_back(node_lane("A", {{0, 0}, {10, 0}}, "n0", "n1"));
+  d.lanes.push_back(node_lane("B", {{10, 0}, {10, 10}}, "n1", "n2"));
+  d.lanes.push_back(node_lane("C", {{10, 0}, {3, 7}}, "n1", "n3"));
+  d.lanes.push_back(node_lane("D", {{12, 3}, {20, 3}}, "n1", "n4"));
+  d.lanes.push_back(node_lane("E", {{10, 0.1}, {20, 0.1}}, "n5", "n6"));
+  return finish(std::move(d));
+}
+
+MapOptions connect_by(ConnectMode mode) {
+  MapOptions o;
+  o.connect = mode;
+  return o;
+}
+
+TEST(RoadNetwork, ConnectModesChooseGeometryNodesOrBoth) {
+  const auto geometry = build(node_map(false));
+  EXPECT_EQ(geometry->options().connect, ConnectMode::kGeometry);  // the default
+  EXPECT_EQ(names(*geometry, geometry->successors(find_lane(*geometry, "A:0"))),
+            std::vector<std::string>{"E:0"});
+  const auto nodes = build(node_map(false), connect_by(ConnectMode::kNodes));
+  EXPECT_EQ(names(*nodes, nodes->successors(find_lane(*nodes, "A:0"))),
+            (std::vector<std::string>{"B:0", "C:0", "D:0"}));
+  EXPECT_EQ(names(*nodes, nodes->predecessors(find_lane(*nodes, "C:0"))),
+            std::vector<std::string>{"A:0"});
+  EXPECT_TRUE(nodes->predecessors(find_lane(*nodes, "E:0")).empty());
+  const auto both = build(node_map(false), connect_by(ConnectMode::kBoth));
+  EXPECT_EQ(names(*both, both->successors(find_lane(*both, "A:0"))),
+            (std::vector<std::string>{"B:0", "C:0", "D:0", "E:0"}));
+  EXPECT_EQ(both->stats().connections, 4u);
+}
+
+// A node connection is a gap edge of the gap's length (0 where the points
+// coincide), and like an Eq. (2) gap it is left out when the gap crosses an obstacle.
+TEST(RoadNetwork, NodeConnectionsAreObstacleCheckedGapEdges) {
+  for (const bool pillar : {false, true}) {
+    const auto map = build(node_map(pillar), connect_by(ConnectMode::kNodes));
+    const detail::RoadNetwork& net = *detail::impl_of(*map).network;
+    const detail::LaneGraph& g = net.graph();
+    const LaneIndex a = find_lane(*map, "A:0");
+    std::vector<std::pair<std::string, double>> gaps;
+    for (const auto e : boost::make_iterator_range(boost::out_edges(detail::end_vertex(a), g))) {
+      EXPECT_EQ(g[e].kind, detail::EdgeKind::kGap);
+      gaps.emplace_back(map->lane(detail::lane_of(boost::target(e, g))).name, g[e].weight);
+    }
+    std::sort(gaps.begin(), gaps.end());
+    ASSERT_EQ(gaps.size(), pillar ? 2u : 3u) << "pillar " << pillar;
+    EXPECT_EQ(gaps[0].first, "B:0");
+    EXPECT_EQ(gaps[0].second, 0.0);
+    EXPECT_EQ(gaps[1].first, "C:0");
+    EXPECT_EQ(gaps[1].second, 0.0);
+    if (!pillar) {
+      EXPECT_EQ(gaps[2].first, "D:0");
+      EXPECT_NEAR(gaps[2].second, std::sqrt(13.0), 1e-12);
+    }
+    // The connection itself stays (validate sees it), only the edge goes.
+    EXPECT_EQ(map->successors(a).size(), 3u);
+  }
+}
+
+// A feature's last piece leads into the first piece of the next; pieces stay chained.
+TEST(RoadNetwork, NodesJoinLastPieceToFirstPieceAndKeepPiecesChained) {
+  MapData d;
+  d.areas.push_back(area(AreaKind::kPassage, "P", rect(-5, -5, 25, 25)));
+  d.lanes.push_back(node_lane("A", {{0, 0}, {5, 0}, {10, 0}}, "1", "2"));
+  d.lanes.push_back(node_lane("B", {{10, 0}, {10, 5}, {5, 10}}, "2", "1"));
+  const auto map = build(finish(d), connect_by(ConnectMode::kNodes));
+  EXPECT_EQ(names(*map, map->successors(find_lane(*map, "A:0"))), std::vector<std::string>{"A:1"});
+  EXPECT_EQ(names(*map, map->successors(find_lane(*map, "A:1"))), std::vector<std::string>{"B:0"});
+  EXPECT_EQ(names(*map, map->successors(find_lane(*map, "B:0"))), std::vector<std::string>{"B:1"});
+  // B ends 11 m away from A's start at 135 deg: joined anyway.
+  EXPECT_EQ(names(*map, map->successors(find_lane(*map, "B:1"))), std::vector<std::string>{"A:0"});
+}
+
+TEST(RoadNetwork, NodesModeRefusesALaneWithoutFromOrTo) {
+  for (const bool no_from : {true, false}) {
+    MapData d = node_map(false);
+    (no_from ? d.lanes[2].from : d.lanes[2].to).clear();
+    EXPECT_NO_THROW(build(d));  // geometry ignores the nodes
+    EXPECT_NO_THROW(build(d, connect_by(ConnectMode::kBoth)));
+    try {
+      build(d, connect_by(ConnectMode::kNodes));
+      FAIL() << "expected MapError";
+    } catch (const MapError& e) {
+      EXPECT_EQ(e.file(), "test.geojson");
+      EXPECT_EQ(e.feature_id(), "C");
+      EXPECT_EQ(e.feature_index(), 3);
+      EXPECT_NE(std::string(e.what()).find(no_from ? "no from node" : "no to node"),
+                std::string::npos)
+          << e.what();
+    }
+  }
+}
+
+// --- lane costs ---------------------------------------------------------------------
+
+TEST(RoadNetwork, FeatureCostIsSpreadOverItsPiecesByLength) {
+  MapData d;
+  d.areas.push_back(area(AreaKind::kPassage, "P", rect(-5, -5, 25, 25)));
+  d.lanes.push_back(lane("A", {{0, 0}, {3, 0}, {3, 4}, {3, 5}}));  // 3 + 4 + 1 = 8 m
+  d.lanes[0].cost = 4.0;
+  d.lanes.push_back(lane("B", {{0, 10}, {6, 10}}));  // no cost: its length
+  const auto map = build(finish(d));
+  const std::vector<double> expected = {1.5, 2.0, 0.5};
+  for (int k = 0; k < 3; ++k) {
+    const Lane& l = map->lane(find_lane(*map, "A:" + std::to_string(k)));
+    EXPECT_NEAR(l.cost, expected[k], 1e-12);
+    EXPECT_NEAR(l.cost, 0.5 * l.length, 1e-12);  // length stays geometric
+  }
+  EXPECT_DOUBLE_EQ(map->lane(find_lane(*map, "B:0")).cost, 6.0);
+  const detail::RoadNetwork& net = *detail::impl_of(*map).network;
+  EXPECT_NEAR(net.min_cost_per_metre(), 0.5, 1e-12);
+  for (const auto e : boost::make_iterator_range(boost::edges(net.graph()))) {
+    const auto& edge = net.graph()[e];
+    if (edge.kind != detail::EdgeKind::kLane) continue;
+    EXPECT_DOUBLE_EQ(edge.weight, map->lane(detail::lane_of(boost::source(e, net.graph()))).cost);
+  }
+}
+
+TEST(RoadNetwork, MinCostPerMetreIsCappedAtOneAndSkipsUnusableLanes) {
+  MapData d;
+  d.areas.push_back(area(AreaKind::kPassage, "P", rect(-5, -5, 25, 25)));
+  d.lanes.push_back(lane("dear", {{0, 0}, {10, 0}}));
+  d.lanes[0].cost = 30.0;
+  d.lanes.push_back(lane("shut", {{0, 5}, {10, 5}}, /*closed=*/true));
+  d.lanes[1].cost = 1.0;  // 0.1 per metre, but never travelled
+  const auto map = build(finish(d));
+  EXPECT_DOUBLE_EQ(detail::impl_of(*map).network->min_cost_per_metre(), 1.0);
+}
+
+TEST(RoadNetwork, CostThatIsNotFiniteAndPositiveIsRefused) {
+  for (const double bad : {0.0, -1.0, std::nan(""), HUGE_VAL}) {
+    MapData d = node_map(false);
+    d.lanes[1].cost = bad;
+    try {
+      build(d);
+      FAIL() << "expected MapError for cost " << bad;
+    } catch (const MapError& e) {
+      EXPECT_EQ(e.feature_id(), "B");
+      EXPECT_NE(std::string(e.what()).find("cost must be a finite number > 0"), std::string::npos);
+    }
   }
 }
 

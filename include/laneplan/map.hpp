@@ -29,6 +29,7 @@ struct Lane {
   Point2 start;
   Point2 end;
   double length = 0.0;   ///< metres
+  double cost = 0.0;     ///< travel cost: its feature's cost shared by length (default: length)
   double heading = 0.0;  ///< radians, direction start -> end
   bool closed = false;   ///< properties.closed of its feature
   bool blocked = false;  ///< crosses a lethal cell of the static layer
@@ -83,7 +84,7 @@ struct MapStats {
   std::size_t passages = 0, intersections = 0, parkings = 0, obstacles = 0;
   std::size_t lane_features = 0;
   std::size_t lanes = 0;          ///< two-node lanes
-  std::size_t connections = 0;    ///< successor links (Eq. 2 + consecutive pieces)
+  std::size_t connections = 0;    ///< successor links (Eq. 2 or nodes + consecutive pieces)
   std::size_t reverse_pairs = 0;  ///< unordered pairs of reverse lanes
   std::size_t closed_lanes = 0;
   std::size_t blocked_lanes = 0;

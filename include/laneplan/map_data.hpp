@@ -37,6 +37,14 @@ struct LaneData {
   std::vector<Point2> points;         ///< direction of travel = vertex order
   bool closed = false;                ///< properties.closed
   std::optional<double> speed_limit;  ///< properties.speed_limit, m/s
+  /// properties.from / properties.to: node ids (integers as JSON wrote them);
+  /// empty when absent. A lane whose `to` is another's `from` leads into it
+  /// (MapOptions::connect kNodes or kBoth).
+  std::string from;
+  std::string to;
+  /// properties.cost: travel cost of the whole feature, > 0 and finite, spread
+  /// over its pieces by length. Absent: the feature's length.
+  std::optional<double> cost;
 };
 
 /// An occupancy grid as ROS map_server produces it: one value per cell,

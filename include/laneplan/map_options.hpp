@@ -1,10 +1,24 @@
 // Map build parameters: the `parameters:` block of a map manifest.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
 namespace laneplan {
+
+/// How lanes are connected (MapOptions::connect).
+enum class ConnectMode {
+  kGeometry,  ///< Eq. (2): end near a successor's start, small heading change
+  kNodes,     ///< a lane's `to` node equals the successor's `from` node
+  kBoth,      ///< either
+};
+
+/// "geometry", "nodes", "both".
+const char* to_string(ConnectMode mode);
+
+/// The mode named by text ("geometry", "nodes", "both"), or nullopt.
+std::optional<ConnectMode> parse_connect_mode(const std::string& text);
 
 /// Parameters of Map::build. Every field has a default, a unit and a range;
 /// map_parameter_specs() lists them for the loader, the docs and the CLI.
@@ -34,6 +48,11 @@ struct MapOptions {
   /// step length x (1 + w p/p0). 0 ignores the lanes there. Unit: dimensionless.
   /// Range: [0, 100]. DEFAULT: 1
   double potential_weight = 1.0;
+  /// Which connections the road network has besides consecutive pieces of one
+  /// polyline: `geometry` (Eq. 2), `nodes` (properties.from/to; every lane then
+  /// needs both) or `both`. Unit: none. Range: geometry | nodes | both.
+  /// DEFAULT: geometry
+  ConnectMode connect = ConnectMode::kGeometry;
 };
 
 /// One documented parameter: key, unit, range and how to read/write it.

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <string>
 #include <system_error>
+#include <utility>
 
 #include "io/geometry_check.hpp"
 #include "io/parts.hpp"
@@ -44,6 +45,20 @@ void read_occupancy(const std::string& path, MapData& out, Diagnostics& diagnost
     out.occupancy = load_occupancy(path);
   } catch (const MapError& e) {
     add_error(diagnostics, e);
+  }
+}
+
+// Under connect: nodes, lanes are joined only by their from/to nodes, so a lane
+// without either could never be entered or left (Map::build refuses it too).
+void check_nodes(const MapData& data, Diagnostics& diagnostics) {
+  if (data.parameters.connect != ConnectMode::kNodes) return;
+  for (const LaneData& lane : data.lanes) {
+    for (const auto& [node, key] : {std::pair{&lane.from, "from"}, std::pair{&lane.to, "to"}}) {
+      if (!node->empty()) continue;
+      diagnostics.push_back({Severity::kError, data.semantic_file, lane.feature_index, lane.id,
+                             std::string("lane has no ") + key + " node (properties." + key +
+                                 "), which connect: nodes needs"});
+    }
   }
 }
 
@@ -89,7 +104,10 @@ Diagnostics read_map(const std::string& manifest_path, MapData& out) {
   if (!manifest.occupancy.empty()) {
     read_occupancy(resolve(manifest_path, manifest.occupancy), out, diagnostics);
   }
-  if (semantic_read) detail::check_geometry(out, diagnostics);
+  if (semantic_read) {
+    detail::check_geometry(out, diagnostics);
+    check_nodes(out, diagnostics);
+  }
   return diagnostics;
 }
 

@@ -5,6 +5,7 @@
 
 #include <exception>
 #include <map>
+#include <optional>
 #include <string>
 
 #include "io/parts.hpp"
@@ -60,13 +61,16 @@ bool is_known_top_level(const std::string& key) {
   return false;
 }
 
+// The one parameter that is a word, not a number (MapOptions::connect).
+constexpr const char* kConnectKey = "connect";
+
 std::string known_parameter_keys() {
   std::string out;
   for (const auto& spec : map_parameter_specs()) {
     if (!out.empty()) out += ", ";
     out += spec.key;
   }
-  return out;
+  return out + ", " + kConnectKey;
 }
 
 const MapParameterSpec* find_spec(const std::string& key) {
@@ -130,8 +134,24 @@ bool read_string(const YAML::Node& node, const std::string& key, std::string& ou
   return true;
 }
 
+void parse_connect(const YAML::Node& value, MapOptions& options, const Reporter& report) {
+  const std::optional<ConnectMode> mode =
+      value.IsScalar() ? parse_connect_mode(value.Scalar()) : std::nullopt;
+  if (!mode) {
+    report.error(at_line(value) + "parameter " + kConnectKey +
+                 " must be geometry, nodes or both, got " +
+                 (value.IsScalar() ? "\"" + value.Scalar() + "\"" : std::string(type_name(value))));
+    return;
+  }
+  options.connect = *mode;
+}
+
 void parse_parameter(const std::string& key, const YAML::Node& value, MapOptions& options,
                      const Reporter& report) {
+  if (key == kConnectKey) {
+    parse_connect(value, options, report);
+    return;
+  }
   const MapParameterSpec* spec = find_spec(key);
   if (spec == nullptr) {
     report.error(at_line(value) + "unknown parameter " + key +
@@ -155,7 +175,7 @@ void parse_parameter(const std::string& key, const YAML::Node& value, MapOptions
 void parse_parameters(const YAML::Node& node, MapOptions& options, const Reporter& report) {
   if (node.IsNull()) return;  // "parameters:" with every line commented out
   if (!node.IsMap()) {
-    report.error(at_line(node) + "parameters must be a mapping of key: number, got " +
+    report.error(at_line(node) + "parameters must be a mapping of key: value, got " +
                  type_name(node));
     return;
   }

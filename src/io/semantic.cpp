@@ -210,6 +210,21 @@ const json* checked_geometry(const json& feature, const std::string& kind, bool 
   return &*it;
 }
 
+// properties.from / properties.to: a node id, a non-empty string or an integer
+// (written the way JSON wrote it, like properties.id).
+void read_node(const json& properties, const char* key, std::string& out, FeatureReport& report) {
+  const auto it = properties.find(key);
+  if (it == properties.end() || it->is_null()) return;
+  if (it->is_string() && !it->get<std::string>().empty()) {
+    out = it->get<std::string>();
+  } else if (it->is_number_integer()) {
+    out = it->dump();
+  } else {
+    report.error(std::string("properties.") + key +
+                 " must be a node id (a non-empty string or an integer), got " + describe(*it));
+  }
+}
+
 void read_lane_properties(const json& properties, LaneData& lane, FeatureReport& report) {
   if (const auto it = properties.find("closed"); it != properties.end() && !it->is_null()) {
     if (it->is_boolean()) {
@@ -224,6 +239,17 @@ void read_lane_properties(const json& properties, LaneData& lane, FeatureReport&
       lane.speed_limit = value;
     } else {
       report.error("properties.speed_limit must be a positive number (m/s), got " + describe(*it));
+    }
+  }
+  read_node(properties, "from", lane.from, report);
+  read_node(properties, "to", lane.to, report);
+  if (const auto it = properties.find("cost"); it != properties.end() && !it->is_null()) {
+    const double value = it->is_number() ? it->get<double>() : 0.0;
+    if (it->is_number() && std::isfinite(value) && value > 0.0) {
+      lane.cost = value;
+    } else {
+      report.error("properties.cost must be a finite number > 0 (the lane's travel cost), got " +
+                   describe(*it));
     }
   }
 }

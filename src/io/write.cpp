@@ -90,6 +90,12 @@ Json lane_feature(const LaneData& lane, long index) {
     if (!std::isfinite(*lane.speed_limit)) fail_feature(index, lane.id, "non-finite speed_limit");
     feature["properties"]["speed_limit"] = *lane.speed_limit;
   }
+  if (!lane.from.empty()) feature["properties"]["from"] = lane.from;
+  if (!lane.to.empty()) feature["properties"]["to"] = lane.to;
+  if (lane.cost) {
+    if (!std::isfinite(*lane.cost)) fail_feature(index, lane.id, "non-finite cost");
+    feature["properties"]["cost"] = *lane.cost;
+  }
   feature["geometry"]["type"] = "LineString";
   feature["geometry"]["coordinates"] = Json::array();
   for (const Point2& p : lane.points) {
@@ -138,6 +144,11 @@ std::string manifest_text(const MapData& data, const std::string& stem, bool wit
   for (const MapParameterSpec& spec : map_parameter_specs()) {
     out << "  " << spec.key << ": " << number(data.parameters.*spec.field) << "  # "
         << range_text(spec) << ": " << spec.meaning << "\n";
+  }
+  // Written only when not the default, so maps without it read back unchanged.
+  if (data.parameters.connect != MapOptions{}.connect) {
+    out << "  connect: " << to_string(data.parameters.connect)
+        << "  # geometry | nodes | both: which lane connections the network has\n";
   }
   return out.str();
 }

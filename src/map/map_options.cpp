@@ -7,6 +7,25 @@
 
 namespace laneplan {
 
+const char* to_string(ConnectMode mode) {
+  switch (mode) {
+    case ConnectMode::kGeometry:
+      return "geometry";
+    case ConnectMode::kNodes:
+      return "nodes";
+    case ConnectMode::kBoth:
+      return "both";
+  }
+  return "?";
+}
+
+std::optional<ConnectMode> parse_connect_mode(const std::string& text) {
+  for (const ConnectMode mode : {ConnectMode::kGeometry, ConnectMode::kNodes, ConnectMode::kBoth}) {
+    if (text == to_string(mode)) return mode;
+  }
+  return std::nullopt;
+}
+
 const std::vector<MapParameterSpec>& map_parameter_specs() {
   static const std::vector<MapParameterSpec> specs = {
       {"connect_angle_deg", "deg", 0, 180, false, true, &MapOptions::connect_angle_deg,

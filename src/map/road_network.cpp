@@ -25,6 +25,9 @@ using Traits = CGAL::AABB_traits<K, Primitive>;
 using Tree = CGAL::AABB_tree<Traits>;
 
 constexpr double kMinVertexGap = 1e-3;  // consecutive vertices closer than 1 mm merge
+constexpr const char* kNoFromNode =
+    "lane has no from node (properties.from), which connect: nodes needs";
+constexpr const char* kNoToNode = "lane has no to node (properties.to), which connect: nodes needs";
 
 bool contains(const std::vector<LaneIndex>& v, LaneIndex x) {
   return std::find(v.begin(), v.end(), x) != v.end();
@@ -64,25 +67,36 @@ class LaneTree {
 
 RoadNetwork::RoadNetwork(const MapData& data, const MapOptions& options,
                          const SegmentFree& segment_free) {
-  make_lanes(data, segment_free);
+  make_lanes(data, options, segment_free);
   tree_ = std::make_unique<LaneTree>(lanes_);
-  connect(options);
+  connect(data, options);
   find_reverse(options);
   make_graph(segment_free);
 }
 
 RoadNetwork::~RoadNetwork() = default;
 
-void RoadNetwork::make_lanes(const MapData& data, const SegmentFree& segment_free) {
+void RoadNetwork::make_lanes(const MapData& data, const MapOptions& options,
+                             const SegmentFree& segment_free) {
   for (std::size_t f = 0; f < data.lanes.size(); ++f) {
     const LaneData& ld = data.lanes[f];
+    const auto fail = [&](const std::string& message) {
+      throw MapError(data.semantic_file, ld.feature_index, ld.id, message);
+    };
     std::vector<Point2> pts;
     for (const Point2& p : ld.points)
       if (pts.empty() || detail::distance(pts.back(), p) >= kMinVertexGap) pts.push_back(p);
-    if (pts.size() < 2) {
-      throw MapError(data.semantic_file, ld.feature_index, ld.id,
-                     "lane has fewer than 2 distinct vertices");
+    if (pts.size() < 2) fail("lane has fewer than 2 distinct vertices");
+    if (ld.cost && !(std::isfinite(*ld.cost) && *ld.cost > 0.0))
+      fail("lane cost must be a finite number > 0");
+    if (options.connect == ConnectMode::kNodes) {
+      if (ld.from.empty()) fail(kNoFromNode);
+      if (ld.to.empty()) fail(kNoToNode);
     }
+    double total = 0.0;
+    for (std::size_t k = 0; k + 1 < pts.size(); ++k) total += detail::distance(pts[k], pts[k + 1]);
+    // Cost per metre of this feature: its cost spread over its pieces by length.
+    const double rate = ld.cost ? *ld.cost / total : 1.0;
     const std::string base = ld.id.empty() ? "#" + std::to_string(ld.feature_index) : ld.id;
     for (std::size_t k = 0; k + 1 < pts.size(); ++k) {
       Lane lane;
@@ -92,10 +106,12 @@ void RoadNetwork::make_lanes(const MapData& data, const SegmentFree& segment_fre
       lane.start = pts[k];
       lane.end = pts[k + 1];
       lane.length = detail::distance(lane.start, lane.end);
+      lane.cost = ld.cost ? rate * lane.length : lane.length;
       lane.heading = std::atan2(lane.end.y - lane.start.y, lane.end.x - lane.start.x);
       lane.closed = ld.closed;
       lane.blocked = !segment_free(lane.start, lane.end);
       lane.name = base + ":" + std::to_string(k);
+      if (lane.usable()) min_cost_per_metre_ = std::min(min_cost_per_metre_, rate);
       lanes_.push_back(std::move(lane));
     }
   }
@@ -104,7 +120,27 @@ void RoadNetwork::make_lanes(const MapData& data, const SegmentFree& segment_fre
   reverse_.assign(lanes_.size(), {});
 }
 
-void RoadNetwork::connect(const MapOptions& options) {
+void RoadNetwork::link(LaneIndex i, LaneIndex j) {
+  if (i == j || contains(successors_[i], j)) return;
+  successors_[i].push_back(j);
+  predecessors_[j].push_back(i);
+  ++connections_;
+}
+
+void RoadNetwork::connect(const MapData& data, const MapOptions& options) {
+  // Consecutive pieces of one polyline are always connected.
+  for (const Lane& li : lanes_) {
+    if (li.index + 1 < static_cast<LaneIndex>(lanes_.size()) &&
+        lanes_[li.index + 1].source == li.source)
+      link(li.index, li.index + 1);
+  }
+  if (options.connect != ConnectMode::kNodes) connect_by_geometry(options);
+  if (options.connect != ConnectMode::kGeometry) connect_by_nodes(data);
+  for (auto& v : successors_) std::sort(v.begin(), v.end());
+  for (auto& v : predecessors_) std::sort(v.begin(), v.end());
+}
+
+void RoadNetwork::connect_by_geometry(const MapOptions& options) {
   const double dmin = options.connect_distance;
   const double amin = options.connect_angle_deg * kPi / 180.0;
   // Hash lane start points into cells of size dmin: successors are in the 3x3 cells.
@@ -115,23 +151,12 @@ void RoadNetwork::connect(const MapOptions& options) {
     return c * 73856093LL ^ r * 19349663LL;
   };
   for (const Lane& l : lanes_) cells[key(l.start, 0, 0)].push_back(l.index);
-  auto link = [&](LaneIndex i, LaneIndex j) {
-    if (contains(successors_[i], j)) return;
-    successors_[i].push_back(j);
-    predecessors_[j].push_back(i);
-    ++connections_;
-  };
   for (const Lane& li : lanes_) {
-    // Consecutive pieces of one polyline are always connected.
-    if (li.index + 1 < static_cast<LaneIndex>(lanes_.size()) &&
-        lanes_[li.index + 1].source == li.source)
-      link(li.index, li.index + 1);
     for (int dr = -1; dr <= 1; ++dr) {
       for (int dc = -1; dc <= 1; ++dc) {
         auto it = cells.find(key(li.end, dc, dr));
         if (it == cells.end()) continue;
         for (LaneIndex j : it->second) {
-          if (j == li.index) continue;
           const Lane& lj = lanes_[j];
           if (detail::distance(lj.start, li.end) < dmin &&
               angle_between(lj.heading, li.heading) < amin)
@@ -140,8 +165,27 @@ void RoadNetwork::connect(const MapOptions& options) {
       }
     }
   }
-  for (auto& v : successors_) std::sort(v.begin(), v.end());
-  for (auto& v : predecessors_) std::sort(v.begin(), v.end());
+}
+
+void RoadNetwork::connect_by_nodes(const MapData& data) {
+  // First and last piece of every feature (pieces of a feature are consecutive).
+  std::vector<LaneIndex> first(data.lanes.size(), kNoLane), last(data.lanes.size(), kNoLane);
+  for (const Lane& l : lanes_) {
+    if (first[l.source] == kNoLane) first[l.source] = l.index;
+    last[l.source] = l.index;
+  }
+  // Features by their from node: a feature's last piece leads into the first
+  // piece of every feature that starts where it ends, at any angle and distance.
+  std::unordered_map<std::string, std::vector<std::size_t>> starting_at;
+  for (std::size_t f = 0; f < data.lanes.size(); ++f) {
+    if (!data.lanes[f].from.empty()) starting_at[data.lanes[f].from].push_back(f);
+  }
+  for (std::size_t f = 0; f < data.lanes.size(); ++f) {
+    if (data.lanes[f].to.empty()) continue;
+    const auto it = starting_at.find(data.lanes[f].to);
+    if (it == starting_at.end()) continue;
+    for (const std::size_t g : it->second) link(last[f], first[g]);
+  }
 }
 
 void RoadNetwork::find_reverse(const MapOptions& options) {
@@ -204,8 +248,8 @@ void RoadNetwork::make_graph(const SegmentFree& segment_free) {
   }
   for (const Lane& l : lanes_) {
     if (l.usable())
-      boost::add_edge(start_vertex(l.index), end_vertex(l.index),
-                      LaneEdge{l.length, EdgeKind::kLane}, g);
+      boost::add_edge(start_vertex(l.index), end_vertex(l.index), LaneEdge{l.cost, EdgeKind::kLane},
+                      g);
   }
   for (const Lane& l : lanes_) {
     for (LaneIndex j : successors_[l.index]) {

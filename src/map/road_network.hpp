@@ -15,16 +15,16 @@
 namespace laneplan::detail {
 
 /// Vertices 2i and 2i+1 are the start and end node of lane i. Edges: lane
-/// start -> end (usable lanes only, weight = length) and lane end -> successor
-/// start (weight = gap length).
+/// start -> end (usable lanes only, weight = the lane's cost) and lane end ->
+/// successor start (weight = gap length).
 /// What an edge of the lane graph stands for.
 enum class EdgeKind : std::uint8_t {
   kLane,  ///< start(i) -> end(i): along lane i
-  kGap,   ///< end(i) -> start(j): the connection gap into successor j (Eq. 2)
+  kGap,   ///< end(i) -> start(j): the connection gap into successor j (Eq. 2 or nodes)
 };
 
 struct LaneEdge {
-  double weight = 0.0;  ///< metres
+  double weight = 0.0;  ///< lane: Lane::cost; gap: metres
   EdgeKind kind = EdgeKind::kLane;
 };
 
@@ -44,7 +44,8 @@ using SegmentFree = std::function<bool(Point2, Point2)>;
 
 class RoadNetwork {
  public:
-  /// Throws MapError for a lane with fewer than 2 distinct vertices.
+  /// Throws MapError for a lane with fewer than 2 distinct vertices, a cost that
+  /// is not finite and > 0, or (connect = nodes) a lane without from or to.
   RoadNetwork(const MapData& data, const MapOptions& options, const SegmentFree& segment_free);
   ~RoadNetwork();
   // Held behind a pointer by Map; not copied or moved (Boost.Graph's
@@ -61,6 +62,10 @@ class RoadNetwork {
   const std::vector<Point2>& vertex_points() const { return vertex_points_; }
   std::size_t connection_count() const { return connections_; }
   std::size_t reverse_pair_count() const { return reverse_pairs_; }
+  /// The smallest cost per metre of any usable lane, capped at 1 (gaps and cuts
+  /// cost 1 per metre): scales the straight-line A* heuristic so that it stays
+  /// admissible. 1 when no lane is usable.
+  double min_cost_per_metre() const { return min_cost_per_metre_; }
 
   std::vector<LaneDistance> closest(Point2 p, double tie_tolerance) const;
   std::vector<LaneDistance> nearest(Point2 p, std::size_t k) const;
@@ -70,8 +75,11 @@ class RoadNetwork {
   LaneDistance distance_to(LaneIndex i, Point2 p) const;
 
  private:
-  void make_lanes(const MapData& data, const SegmentFree& segment_free);
-  void connect(const MapOptions& options);
+  void make_lanes(const MapData& data, const MapOptions& options, const SegmentFree& segment_free);
+  void connect(const MapData& data, const MapOptions& options);
+  void connect_by_geometry(const MapOptions& options);
+  void connect_by_nodes(const MapData& data);
+  void link(LaneIndex i, LaneIndex j);
   void find_reverse(const MapOptions& options);
   void make_graph(const SegmentFree& segment_free);
   /// Lanes whose segment comes within radius of p (a superset, from the AABB tree).
@@ -84,6 +92,7 @@ class RoadNetwork {
   std::unique_ptr<LaneTree> tree_;
   std::size_t connections_ = 0;
   std::size_t reverse_pairs_ = 0;
+  double min_cost_per_metre_ = 1.0;
 };
 
 }  // namespace laneplan::detail

@@ -48,7 +48,8 @@ std::vector<PsiLane> psi_of(const Map& map, const std::vector<LaneDistance>& nea
 /// "before the start" rule taken as the predecessors' end nodes (docs/design.md).
 /// Under ReverseMapping::kProjectionOnly a reverse lane gives a candidate only
 /// where p projects onto it. Every cut is obstacle-checked; its length is part of
-/// the cost, so a long cut is taken only when it shortens the whole path.
+/// the cost, so a long cut is taken only when it shortens the whole path. The part
+/// of the lane travelled costs its share of Lane::cost.
 void add_candidates(const Map& map, const PlannerOptions& o, Point2 p, const PsiLane& k_in, End end,
                     std::vector<Candidate>& out) {
   const LaneIndex k = k_in.lane;
@@ -69,7 +70,7 @@ void add_candidates(const Map& map, const PlannerOptions& o, Point2 p, const Psi
     const bool clear =
         end == End::kStart ? map.segment_free(p, c.match) : map.segment_free(c.match, p);
     if (!clear) return;
-    c.cost = end == End::kStart ? c.cut + (1 - ti) * l.length : ti * l.length + c.cut;
+    c.cost = end == End::kStart ? c.cut + (1 - ti) * l.cost : ti * l.cost + c.cut;
     out.push_back(c);
   };
   if (t > 0 && t < 1) {

@@ -61,7 +61,7 @@ std::vector<Candidate> intersection_candidates(const Map& map, const PlannerOpti
     cand.grid =
         f.cost[cell] * unit + centre_offset(pm, cell, p) + centre_offset(pm, f.cell, c.point);
     cand.cut = o.intersection_mode == IntersectionMode::kExact ? cand.grid : 0.0;
-    cand.cost = end == End::kStart ? cand.cut + (1 - c.t) * l.length : c.t * l.length + cand.cut;
+    cand.cost = end == End::kStart ? cand.cut + (1 - c.t) * l.cost : c.t * l.cost + cand.cut;
     out.push_back(cand);
   }
   return out;

@@ -76,16 +76,17 @@ double fast_dist(Point2 a, Point2 b) {
 /// heuristic_goal == nullptr: Dijkstra; with `bounded`, relaxations at or above
 /// best - min_tail are cut (no later vertex can beat best).
 /// heuristic_goal != nullptr: A* as Dijkstra on reduced costs w + h(v) - h(u),
-/// h = straight-line distance to the goal, which no lane path plus goal cut can
-/// beat (admissible and consistent), so the first bound best stays exact. Then
-/// ws.dist holds cost + h and seeds must include h.
+/// h = straight-line distance to the goal times `scale` (the smallest cost per
+/// metre of a usable lane, at most 1, which gaps and cuts cost), which no lane
+/// path plus goal cut can beat (admissible and consistent), so the first bound
+/// best stays exact. Then ws.dist holds cost + h and seeds must include h.
 void run_search(const LaneGraph& g, const std::vector<Point2>& points, Workspace& ws, double& best,
                 GraphVertex& best_vertex, double min_tail, bool bounded,
-                const Point2* heuristic_goal) {
+                const Point2* heuristic_goal, double scale) {
   double bound = !bounded ? kInf : (heuristic_goal ? best : best - min_tail);
   auto h = [&](GraphVertex v) {
     if (!heuristic_goal) return 0.0;
-    return fast_dist(points[v], *heuristic_goal);
+    return scale * fast_dist(points[v], *heuristic_goal);
   };
   struct Vis : boost::default_dijkstra_visitor {
     Workspace* ws;
@@ -141,6 +142,7 @@ class LaneSearch {
       : map_(map),
         g_(impl_of(map).network->graph()),
         points_(impl_of(map).network->vertex_points()),
+        scale_(impl_of(map).network->min_cost_per_metre()),
         S_(S),
         G_(G),
         goal_(goal) {
@@ -152,7 +154,7 @@ class LaneSearch {
     for (std::size_t i = 0; i < S_.size(); ++i) {
       for (std::size_t j = 0; j < G_.size(); ++j) {
         if (S_[i].lane != G_[j].lane || S_[i].t > G_[j].t) continue;
-        const double c = S_[i].cut + (G_[j].t - S_[i].t) * map_.lane(S_[i].lane).length + G_[j].cut;
+        const double c = S_[i].cut + (G_[j].t - S_[i].t) * map_.lane(S_[i].lane).cost + G_[j].cut;
         if (c < route_.cost) route_ = Route{true, c, static_cast<int>(i), static_cast<int>(j), {}};
       }
     }
@@ -169,7 +171,8 @@ class LaneSearch {
     }
     double best = route_.cost;
     GraphVertex best_vertex = 0;
-    run_search(g_, points_, ws(), best, best_vertex, min_tail, true, astar ? &goal_ : nullptr);
+    run_search(g_, points_, ws(), best, best_vertex, min_tail, true, astar ? &goal_ : nullptr,
+               scale_);
     if (best < route_.cost) extract(best_vertex, best);
   }
 
@@ -183,7 +186,7 @@ class LaneSearch {
         target(j);
         double best = bounded ? route_.cost : kInf;
         GraphVertex best_vertex = 0;
-        run_search(g_, points_, ws(), best, best_vertex, G_[j].cost, bounded, nullptr);
+        run_search(g_, points_, ws(), best, best_vertex, G_[j].cost, bounded, nullptr, 1.0);
         if (best < route_.cost) extract(best_vertex, best);
       }
     }
@@ -202,7 +205,7 @@ class LaneSearch {
   void seed(int i, bool astar) {
     Workspace& w = ws();
     const GraphVertex v = end_vertex(S_[i].lane);
-    const double d = S_[i].cost + (astar ? fast_dist(points_[v], goal_) : 0.0);
+    const double d = S_[i].cost + (astar ? scale_ * fast_dist(points_[v], goal_) : 0.0);
     if (d < w.dist[v]) {
       if (w.dist[v] == kInf) {
         w.sources.push_back(v);
@@ -243,6 +246,7 @@ class LaneSearch {
   const Map& map_;
   const LaneGraph& g_;
   const std::vector<Point2>& points_;
+  double scale_;  ///< of the A* heuristic (RoadNetwork::min_cost_per_metre)
   const std::vector<Candidate>& S_;
   const std::vector<Candidate>& G_;
   Point2 goal_;

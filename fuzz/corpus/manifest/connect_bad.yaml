@@ -1,0 +1,5 @@
+laneplan_map: 1
+semantic: nodes.geojson
+parameters:
+  connect: [both]
+  connect: sideways
