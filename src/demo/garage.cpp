@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "core/geometry.hpp"
 #include "laneplan/error.hpp"
 #include "map/lane_buckets.hpp"
 #include "map/raster.hpp"
@@ -27,7 +28,7 @@
 namespace laneplan {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using detail::kPi;
 
 /// Lanes keep robot_radius plus this much from every obstacle. Unit: metres.
 constexpr double kClearanceMargin = 0.3;
@@ -401,7 +402,7 @@ LaneData straight_lane(std::string id, Point2 from, Point2 to, int pieces) {
 }
 
 int passage_pieces(const GarageSpec& s, Point2 from, Point2 to) {
-  const double len = std::hypot(to.x - from.x, to.y - from.y);
+  const double len = detail::distance(from, to);
   return std::max(1, static_cast<int>(std::ceil(len / s.lane_piece_length - 1e-9)));
 }
 
