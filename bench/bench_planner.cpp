@@ -146,18 +146,6 @@ std::vector<Query> combination_queries(const Map& map, const std::string& combin
   return q;
 }
 
-const char* mode_name(SearchMode m) {
-  switch (m) {
-    case SearchMode::kMultiSource:
-      return "multi_source";
-    case SearchMode::kBranchAndBound:
-      return "branch_and_bound";
-    case SearchMode::kBruteForce:
-      return "brute_force";
-  }
-  return "unknown";
-}
-
 /// Quantile q in [0, 1] of sorted values, linear between closest ranks.
 double quantile(const std::vector<double>& sorted, double q) {
   if (sorted.empty()) return 0.0;
@@ -366,14 +354,15 @@ const int registered = [] {
       ->Iterations(1);
   for (SearchMode m :
        {SearchMode::kMultiSource, SearchMode::kBranchAndBound, SearchMode::kBruteForce}) {
-    benchmark::RegisterBenchmark((std::string("BM_Case1Query/") + mode_name(m)).c_str(),
+    benchmark::RegisterBenchmark((std::string("BM_Case1Query/") + laneplan::to_string(m)).c_str(),
                                  BM_Case1Query, m)
         ->Unit(benchmark::kMicrosecond);
   }
   for (SearchMode m :
        {SearchMode::kMultiSource, SearchMode::kBranchAndBound, SearchMode::kBruteForce}) {
-    benchmark::RegisterBenchmark((std::string("BM_Case1QueryDistribution/") + mode_name(m)).c_str(),
-                                 BM_Case1QueryDistribution, m)
+    benchmark::RegisterBenchmark(
+        (std::string("BM_Case1QueryDistribution/") + laneplan::to_string(m)).c_str(),
+        BM_Case1QueryDistribution, m)
         ->Unit(benchmark::kMicrosecond)
         ->UseManualTime()
         ->Iterations(1);
