@@ -36,9 +36,13 @@ find_package(CGAL REQUIRED)
 find_package(Boost 1.70 REQUIRED COMPONENTS graph)
 find_package(nlohmann_json 3.9 REQUIRED)
 find_package(yaml-cpp REQUIRED)
+find_package(pugixml 1.9 REQUIRED)
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+find_package(GeographicLib REQUIRED)
 
 # The library, by stage; each folder includes only the ones before it:
-# core <- io <- map <- grid <- plan <- output.
+# core <- io <- map <- grid <- plan <- output; import (other formats in and out)
+# sits on map.
 add_library(laneplan
   src/core/types.cpp
   src/core/error.cpp
@@ -74,6 +78,13 @@ add_library(laneplan
   src/output/png.cpp
   src/output/image.cpp
   src/output/picture.cpp
+  src/import/area_ops.cpp
+  src/import/nav2_graph.cpp
+  src/import/nav2_import.cpp
+  src/import/nav2_export.cpp
+  src/import/osm_xml.cpp
+  src/import/lanelet2_import.cpp
+  src/import/import_common.cpp
 )
 add_library(laneplan::laneplan ALIAS laneplan)
 # include/laneplan/version.hpp, from the project version.
@@ -83,7 +94,7 @@ target_include_directories(laneplan
          $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include> $<INSTALL_INTERFACE:include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(laneplan PRIVATE CGAL::CGAL Boost::graph nlohmann_json::nlohmann_json
-                                       yaml-cpp)
+                                       yaml-cpp pugixml::pugixml GeographicLib::GeographicLib)
 laneplan_warnings(laneplan)
 set_target_properties(laneplan PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
@@ -100,7 +111,7 @@ laneplan_warnings(laneplan_demo)
 set_target_properties(laneplan_demo PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME demo)
 
 find_package(CLI11 2.0 REQUIRED CONFIG)
-add_executable(laneplan_cli src/cli/main.cpp)
+add_executable(laneplan_cli src/cli/main.cpp src/cli/import_commands.cpp)
 set_target_properties(laneplan_cli PROPERTIES OUTPUT_NAME laneplan)
 target_include_directories(laneplan_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(laneplan_cli PRIVATE laneplan::laneplan CLI11::CLI11 nlohmann_json::nlohmann_json)
@@ -128,6 +139,7 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/laneplanConfigVersi
   COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/laneplanConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/laneplanConfigVersion.cmake
+              cmake/FindGeographicLib.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/laneplan)
 
 if(LANEPLAN_BUILD_TESTS OR LANEPLAN_BUILD_FUZZERS)

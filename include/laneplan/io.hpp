@@ -54,6 +54,13 @@ Diagnostics read_map(const std::string& manifest_path, MapData& out);
 /// 0 -> 254, 100 -> 0, -1 -> 205). Throws Error when a file cannot be written.
 void write_map(const MapData& data, const std::string& dir, const std::string& stem);
 
+/// Like write_map, but the occupancy map is the map_server YAML `occupancy_yaml`
+/// and its image, copied: `<stem>_occupancy.yaml` (every key map_server reads, the
+/// image renamed) and `<stem>_occupancy.<the image's extension>` byte for byte,
+/// instead of data.occupancy re-encoded. Throws MapError when they cannot be read.
+void write_map_copying_occupancy(const MapData& data, const std::string& dir,
+                                 const std::string& stem, const std::string& occupancy_yaml);
+
 /// The semantic GeoJSON text of data (areas then lanes, ids kept).
 std::string semantic_to_geojson(const MapData& data);
 

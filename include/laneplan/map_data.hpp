@@ -6,6 +6,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "laneplan/map_options.hpp"
@@ -45,6 +46,10 @@ struct LaneData {
   /// properties.cost: travel cost of the whole feature, > 0 and finite, spread
   /// over its pieces by length. Absent: the feature's length.
   std::optional<double> cost;
+  /// Every other property of the feature as (key, value as JSON text), sorted by
+  /// key: read, kept and written back, never used for planning (an imported Nav2
+  /// edge's metadata and operations, a lanelet's id).
+  std::vector<std::pair<std::string, std::string>> extra;
 };
 
 /// An occupancy grid as ROS map_server produces it: one value per cell,

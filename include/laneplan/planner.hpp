@@ -67,6 +67,14 @@ struct PlannerOptions {
   /// rules (and their widening) give: a radius never removes one. 0 turns it off.
   /// Unit: metres. Range: [0, 100]. DEFAULT: 0
   double cut_radius = 0.0;
+  /// Beyond the paper: a start or goal inside an intersection that lies within
+  /// this distance of a usable lane also joins that lane (by the three mapping
+  /// rules, through a straight obstacle-free cut costing its metres), besides the
+  /// grid paths to the intersection's crossings. A robot standing on a lane, such
+  /// as a route-graph node at a junction, then follows the lane instead of paying
+  /// the grid's discretisation (up to a diagonal cell at each end). 0: the paper's
+  /// Case 2 alone. Unit: metres. Range: [0, 1]. DEFAULT: 0.05
+  double on_lane_tolerance = 0.05;
   /// Start or goal inside an intersection. DEFAULT: kExact
   IntersectionMode intersection_mode = IntersectionMode::kExact;
   /// When the road network gives no path (disconnected, closed lanes, a point

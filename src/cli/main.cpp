@@ -6,6 +6,11 @@
 //                [--cut-radius R] [--no-fallback]
 //   laneplan validate MAP.yaml
 //   laneplan info MAP.yaml [--json]
+//   laneplan import nav2 GRAPH.geojson [--occupancy MAP.yaml] [--corridor W]
+//                  [--junction-radius R] [--param KEY=VALUE]... -o OUT.yaml
+//   laneplan import lanelet2 MAP.osm --origin LAT,LON [--projector local_cartesian|utm]
+//                  [--participant vehicle] [--param KEY=VALUE]... -o OUT.yaml
+//   laneplan export nav2 MAP.yaml [-o GRAPH.geojson]
 //   laneplan render MAP.yaml --layer static|semantic|combined --intersection ID
 //                  -o FILE.png|.pgm|.svg [--scale PX_PER_M]
 //
@@ -36,6 +41,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "cli/import_commands.hpp"
 #include "laneplan/error.hpp"
 #include "laneplan/io.hpp"
 #include "laneplan/map.hpp"
@@ -452,6 +458,11 @@ int run(int argc, char** argv) {
   CLI::App* render_cmd = nullptr;
   add_render(app, render, render_cmd);
 
+  laneplan::cli::ImportArgs import_args;
+  laneplan::cli::ExportArgs export_args;
+  const laneplan::cli::ImportCommands convert =
+      laneplan::cli::add_import_commands(app, import_args, export_args, kExitCodes);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -469,6 +480,9 @@ int run(int argc, char** argv) {
   if (*validate_cmd) return run_validate(validate_map);
   if (*info_cmd) return run_info(info_map, info_as_json);
   if (*render_cmd) return run_render(render);
+  if (*convert.import_nav2) return laneplan::cli::run_import_nav2(import_args);
+  if (*convert.import_lanelet2) return laneplan::cli::run_import_lanelet2(import_args);
+  if (*convert.export_nav2) return laneplan::cli::run_export_nav2(export_args);
   std::cerr << app.help();
   return kExitBad;
 }

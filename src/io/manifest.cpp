@@ -248,3 +248,17 @@ Manifest parse_manifest(std::string_view text, const std::string& file, Diagnost
 }
 
 }  // namespace laneplan::io
+
+namespace laneplan::io {
+
+std::string set_map_parameter(MapOptions& options, const std::string& key,
+                              const std::string& value) {
+  Diagnostics diagnostics;
+  const std::string file;
+  const Reporter report{file, diagnostics};
+  // A node without a source position, so messages carry no line number.
+  parse_parameter(key, YAML::Node(value), options, report);
+  return diagnostics.empty() ? std::string() : diagnostics.front().message;
+}
+
+}  // namespace laneplan::io

@@ -2,6 +2,8 @@
 // loader (load.cpp), the tests and the fuzz targets. Not installed.
 #pragma once
 
+#include <nlohmann/json_fwd.hpp>
+
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -23,6 +25,14 @@ struct Manifest {
 
 /// Parses manifest YAML text. `file` is used in messages only.
 Manifest parse_manifest(std::string_view text, const std::string& file, Diagnostics& diagnostics);
+
+/// Sets the map parameter `key` from its text as a manifest would read it (a
+/// number in range, or the word of `connect`). Returns "" or the error message.
+std::string set_map_parameter(MapOptions& options, const std::string& key,
+                              const std::string& value);
+
+/// Parses JSON text into out. Returns "" or "invalid JSON: at line L, column C: ...".
+std::string parse_json(std::string_view text, nlohmann::json& out);
 
 /// Parses semantic GeoJSON text into out.areas and out.lanes.
 void parse_semantic(std::string_view text, const std::string& file, MapData& out,

@@ -225,6 +225,16 @@ void read_node(const json& properties, const char* key, std::string& out, Featur
   }
 }
 
+// Properties the format does not define are kept as JSON text and written back.
+void read_extra_properties(const json& properties, LaneData& lane) {
+  static const char* const kKnown[] = {"kind", "id", "closed", "speed_limit", "from", "to", "cost"};
+  for (const auto& [key, value] : properties.items()) {
+    const bool known = std::any_of(std::begin(kKnown), std::end(kKnown),
+                                   [&key = key](const char* k) { return key == k; });
+    if (!known) lane.extra.emplace_back(key, value.dump());
+  }
+}
+
 void read_lane_properties(const json& properties, LaneData& lane, FeatureReport& report) {
   if (const auto it = properties.find("closed"); it != properties.end() && !it->is_null()) {
     if (it->is_boolean()) {
@@ -243,6 +253,7 @@ void read_lane_properties(const json& properties, LaneData& lane, FeatureReport&
   }
   read_node(properties, "from", lane.from, report);
   read_node(properties, "to", lane.to, report);
+  read_extra_properties(properties, lane);
   if (const auto it = properties.find("cost"); it != properties.end() && !it->is_null()) {
     const double value = it->is_number() ? it->get<double>() : 0.0;
     if (it->is_number() && std::isfinite(value) && value > 0.0) {
@@ -409,14 +420,20 @@ std::string parse_error_text(std::string_view text, const json::exception& e) {
 
 }  // namespace
 
+std::string parse_json(std::string_view text, nlohmann::json& out) {
+  try {
+    out = json::parse(text.begin(), text.end());
+  } catch (const json::exception& e) {
+    return "invalid JSON: " + parse_error_text(text, e);
+  }
+  return "";
+}
+
 void parse_semantic(std::string_view text, const std::string& file, MapData& out,
                     Diagnostics& diagnostics) {
   json root;
-  try {
-    root = json::parse(text.begin(), text.end());
-  } catch (const json::exception& e) {
-    diagnostics.push_back(
-        {Severity::kError, file, -1, "", "invalid JSON: " + parse_error_text(text, e)});
+  if (std::string error = parse_json(text, root); !error.empty()) {
+    diagnostics.push_back({Severity::kError, file, -1, "", std::move(error)});
     return;
   }
   try {

@@ -96,6 +96,11 @@ Json lane_feature(const LaneData& lane, long index) {
     if (!std::isfinite(*lane.cost)) fail_feature(index, lane.id, "non-finite cost");
     feature["properties"]["cost"] = *lane.cost;
   }
+  for (const auto& [key, text] : lane.extra) {
+    Json value = Json::parse(text, nullptr, false);
+    if (value.is_discarded()) fail_feature(index, lane.id, "property " + key + " is not JSON");
+    feature["properties"][key] = std::move(value);
+  }
   feature["geometry"]["type"] = "LineString";
   feature["geometry"]["coordinates"] = Json::array();
   for (const Point2& p : lane.points) {
@@ -230,29 +235,80 @@ std::string semantic_to_geojson(const MapData& data) {
   return out;
 }
 
-void write_map(const MapData& data, const std::string& dir, const std::string& stem) {
+namespace {
+
+// The map_server YAML of a copied occupancy map: every key map_server reads,
+// with the image renamed.
+std::string copied_yaml_text(const OccupancyYaml& yaml, const std::string& image) {
+  static const char* const kModes[] = {"trinary", "scale", "raw"};
+  std::ostringstream out;
+  out << "image: " << yaml_scalar(image) << "\n"
+      << "mode: " << kModes[static_cast<int>(yaml.mode)] << "\n"
+      << "resolution: " << number(yaml.resolution) << "\n"
+      << "origin: [" << number(yaml.origin_x) << ", " << number(yaml.origin_y) << ", "
+      << number(yaml.origin_yaw) << "]\n"
+      << "negate: " << (yaml.negate ? 1 : 0) << "\n"
+      << "occupied_thresh: " << number(yaml.occupied_thresh) << "\n"
+      << "free_thresh: " << number(yaml.free_thresh) << "\n";
+  return out.str();
+}
+
+struct OccupancyFiles {
+  std::string yaml_name, yaml_text, image_name, image_bytes;
+};
+
+OccupancyFiles occupancy_files(const MapData& data, const std::string& stem,
+                               const std::string& source_yaml) {
+  OccupancyFiles files;
+  if (!source_yaml.empty()) {
+    const OccupancyYaml yaml = parse_occupancy_yaml(read_file(source_yaml), source_yaml);
+    const std::filesystem::path image =
+        std::filesystem::path(source_yaml).parent_path() / yaml.image;
+    files.image_name = stem + "_occupancy" + image.extension().string();
+    files.image_bytes = read_file(image.string());
+    files.yaml_text = copied_yaml_text(yaml, files.image_name);
+  } else if (data.occupancy) {
+    check_occupancy(*data.occupancy);
+    files.image_name = stem + "_occupancy.pgm";
+    files.yaml_text = occupancy_yaml_text(*data.occupancy, files.image_name);
+    files.image_bytes = pgm_bytes(*data.occupancy);
+  }
+  if (!files.yaml_text.empty()) files.yaml_name = stem + "_occupancy.yaml";
+  return files;
+}
+
+void write_all(const MapData& data, const std::string& dir, const std::string& stem,
+               const std::string& source_yaml) {
   if (!plain_file_name(stem))
     throw UsageError("write_map: stem \"" + stem + "\" is not a file name");
   const std::filesystem::path folder(dir.empty() ? "." : dir);
   std::error_code ec;
   std::filesystem::create_directories(folder, ec);
   if (ec) throw Error("cannot create directory " + folder.string() + ": " + ec.message());
-  // Everything is formatted before the first byte is written, so a bad MapData
-  // leaves no files behind; the manifest goes last, after the files it names.
+  // Everything is formatted (and every source read) before the first byte is
+  // written, so a bad MapData leaves no files behind; the manifest goes last,
+  // after the files it names.
   const std::string geojson = semantic_to_geojson(data);
-  std::string occ_yaml, pgm;
-  if (data.occupancy) {
-    check_occupancy(*data.occupancy);
-    occ_yaml = occupancy_yaml_text(*data.occupancy, stem + "_occupancy.pgm");
-    pgm = pgm_bytes(*data.occupancy);
-  }
-  const std::string manifest = manifest_text(data, stem, data.occupancy.has_value());
+  const OccupancyFiles occ = occupancy_files(data, stem, source_yaml);
+  const std::string manifest = manifest_text(data, stem, !occ.yaml_name.empty());
   write_file(folder / (stem + ".geojson"), geojson);
-  if (data.occupancy) {
-    write_file(folder / (stem + "_occupancy.pgm"), pgm);
-    write_file(folder / (stem + "_occupancy.yaml"), occ_yaml);
+  if (!occ.yaml_name.empty()) {
+    write_file(folder / occ.image_name, occ.image_bytes);
+    write_file(folder / occ.yaml_name, occ.yaml_text);
   }
   write_file(folder / (stem + ".yaml"), manifest);
+}
+
+}  // namespace
+
+void write_map(const MapData& data, const std::string& dir, const std::string& stem) {
+  write_all(data, dir, stem, "");
+}
+
+void write_map_copying_occupancy(const MapData& data, const std::string& dir,
+                                 const std::string& stem, const std::string& occupancy_yaml) {
+  if (occupancy_yaml.empty()) throw UsageError("write_map_copying_occupancy: no occupancy YAML");
+  write_all(data, dir, stem, occupancy_yaml);
 }
 
 }  // namespace laneplan::io

@@ -90,7 +90,28 @@ void add_candidates(const Map& map, const PlannerOptions& o, Point2 p, const Psi
   }
 }
 
+/// Sorted by (lane, t), the cheapest of each.
+void sort_unique(std::vector<Candidate>& out) {
+  std::sort(out.begin(), out.end(), [](const Candidate& a, const Candidate& b) {
+    return a.lane != b.lane ? a.lane < b.lane : (a.t != b.t ? a.t < b.t : a.cost < b.cost);
+  });
+  out.erase(std::unique(out.begin(), out.end(),
+                        [](const Candidate& a, const Candidate& b) {
+                          return a.lane == b.lane && a.t == b.t;
+                        }),
+            out.end());
+}
+
 }  // namespace
+
+std::vector<Candidate> on_lane_candidates(const Map& map, const PlannerOptions& o, Point2 p,
+                                          End end) {
+  std::vector<Candidate> out;
+  for (const LaneDistance& d : map.lanes_within(p, o.on_lane_tolerance))
+    add_candidates(map, o, p, PsiLane{d.lane, false}, end, out);
+  sort_unique(out);
+  return out;
+}
 
 std::vector<Candidate> map_point(const Map& map, const PlannerOptions& o, Point2 p, End end) {
   std::vector<Candidate> out;
@@ -108,14 +129,7 @@ std::vector<Candidate> map_point(const Map& map, const PlannerOptions& o, Point2
     for (const LaneDistance& d : map.lanes_within(p, o.cut_radius))
       add_candidates(map, o, p, PsiLane{d.lane, false}, end, out);
   }
-  std::sort(out.begin(), out.end(), [](const Candidate& a, const Candidate& b) {
-    return a.lane != b.lane ? a.lane < b.lane : (a.t != b.t ? a.t < b.t : a.cost < b.cost);
-  });
-  out.erase(std::unique(out.begin(), out.end(),
-                        [](const Candidate& a, const Candidate& b) {
-                          return a.lane == b.lane && a.t == b.t;
-                        }),
-            out.end());
+  sort_unique(out);
   return out;
 }
 

@@ -36,4 +36,10 @@ inline double access_cost(const Candidate& c) { return c.field >= 0 ? c.grid : c
 /// (lane, t), one each.
 std::vector<Candidate> map_point(const Map& map, const PlannerOptions& o, Point2 p, End end);
 
+/// Beyond the paper, for a point inside an intersection: the same rules on every
+/// usable lane within PlannerOptions::on_lane_tolerance of p (straight cuts).
+/// Sorted by (lane, t), one each.
+std::vector<Candidate> on_lane_candidates(const Map& map, const PlannerOptions& o, Point2 p,
+                                          End end);
+
 }  // namespace laneplan::detail

@@ -89,6 +89,9 @@ void validate(const PlannerOptions& o) {
   if (!(o.cut_radius >= 0 && o.cut_radius <= 100))
     throw UsageError("planner option cut_radius = " + std::to_string(o.cut_radius) +
                      " is out of range [0, 100] m");
+  if (!(o.on_lane_tolerance >= 0 && o.on_lane_tolerance <= 1))
+    throw UsageError("planner option on_lane_tolerance = " + std::to_string(o.on_lane_tolerance) +
+                     " is out of range [0, 1] m");
   if (o.widen_lanes < 1 || o.widen_lanes > 1000)
     throw UsageError("planner option widen_lanes = " + std::to_string(o.widen_lanes) +
                      " is out of range [1, 1000]");
@@ -164,8 +167,13 @@ PlanCase classify(const Ends& e) {
 
 std::vector<Candidate> candidates_of(const Map& map, const PlannerOptions& o, Point2 p, int x,
                                      End end) {
-  return x >= 0 ? detail::intersection_candidates(map, o, p, x, end)
-                : detail::map_point(map, o, p, end);
+  if (x < 0) return detail::map_point(map, o, p, end);
+  std::vector<Candidate> out = detail::intersection_candidates(map, o, p, x, end);
+  if (o.on_lane_tolerance > 0) {
+    const std::vector<Candidate> on_lane = detail::on_lane_candidates(map, o, p, end);
+    out.insert(out.end(), on_lane.begin(), on_lane.end());
+  }
+  return out;
 }
 
 /// What the search stage found: a route on the network and, in one intersection,

@@ -1,0 +1,45 @@
+// `laneplan import nav2|lanelet2 ...` and `laneplan export nav2 ...`.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <string>
+#include <vector>
+
+namespace laneplan::cli {
+
+struct ImportArgs {
+  std::string input;
+  std::string output;  ///< the manifest to write, OUT.yaml
+  std::vector<std::string> params;
+  // nav2
+  std::string occupancy;
+  double corridor = 2.0;
+  double junction_radius = 0.0;
+  // lanelet2
+  std::string origin;
+  std::string projector = "local_cartesian";
+  std::string participant = "vehicle";
+};
+
+struct ExportArgs {
+  std::string map;
+  std::string output;  ///< GRAPH.geojson; empty: stdout
+};
+
+/// The subcommands' handles, to see which one was chosen.
+struct ImportCommands {
+  CLI::App* import_nav2 = nullptr;
+  CLI::App* import_lanelet2 = nullptr;
+  CLI::App* export_nav2 = nullptr;
+};
+
+ImportCommands add_import_commands(CLI::App& app, ImportArgs& import_args, ExportArgs& export_args,
+                                   const char* footer);
+
+/// Runs the chosen one: 0 done, 2 with every problem printed and nothing written.
+int run_import_nav2(const ImportArgs& args);
+int run_import_lanelet2(const ImportArgs& args);
+int run_export_nav2(const ExportArgs& args);
+
+}  // namespace laneplan::cli

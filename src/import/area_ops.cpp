@@ -1,0 +1,151 @@
+#include "import/area_ops.hpp"
+
+#include <CGAL/Boolean_set_operations_2.h>
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Polygon_2.h>
+#include <CGAL/Polygon_set_2.h>
+#include <CGAL/Polygon_with_holes_2.h>
+
+#include <cmath>
+
+#include "core/geometry.hpp"
+
+namespace laneplan::import::detail {
+namespace {
+
+using laneplan::detail::distance;
+using laneplan::detail::kPi;
+using laneplan::detail::operator+;
+using laneplan::detail::operator-;
+
+using Kernel = CGAL::Exact_predicates_exact_constructions_kernel;
+using Polygon = CGAL::Polygon_2<Kernel>;
+using PolygonWithHoles = CGAL::Polygon_with_holes_2<Kernel>;
+using PolygonSet = CGAL::Polygon_set_2<Kernel>;
+
+// Consecutive repeats removed, so that a repeated closing vertex does not make an
+// otherwise simple ring fail is_simple().
+Polygon to_polygon(const Ring& ring) {
+  Polygon polygon;
+  for (const Point2& p : ring) {
+    const Kernel::Point_2 q(p.x, p.y);
+    if (polygon.is_empty() || polygon.vertex(polygon.size() - 1) != q) polygon.push_back(q);
+  }
+  while (polygon.size() > 1 && polygon.vertex(0) == polygon.vertex(polygon.size() - 1)) {
+    polygon.erase(polygon.vertices_end() - 1);
+  }
+  return polygon;
+}
+
+Ring to_ring(const Polygon& polygon) {
+  Ring ring;
+  ring.reserve(polygon.size());
+  for (auto it = polygon.vertices_begin(); it != polygon.vertices_end(); ++it) {
+    ring.push_back({CGAL::to_double(it->x()), CGAL::to_double(it->y())});
+  }
+  return ring;
+}
+
+PolygonSet to_set(const AreaSet& areas) {
+  PolygonSet set;
+  for (const PolygonData& data : areas) {
+    Polygon outer = to_polygon(data.outer);
+    if (outer.size() < 3 || !outer.is_simple()) continue;
+    if (outer.is_clockwise_oriented()) outer.reverse_orientation();
+    PolygonWithHoles polygon(outer);
+    for (const Ring& hole_ring : data.holes) {
+      Polygon hole = to_polygon(hole_ring);
+      if (hole.size() < 3 || !hole.is_simple()) continue;
+      if (hole.is_counterclockwise_oriented()) hole.reverse_orientation();
+      polygon.add_hole(hole);
+    }
+    set.join(polygon);
+  }
+  return set;
+}
+
+AreaSet to_areas(const PolygonSet& set) {
+  std::vector<PolygonWithHoles> polygons;
+  set.polygons_with_holes(std::back_inserter(polygons));
+  AreaSet out;
+  out.reserve(polygons.size());
+  for (const PolygonWithHoles& polygon : polygons) {
+    if (polygon.is_unbounded()) continue;
+    PolygonData data;
+    data.outer = to_ring(polygon.outer_boundary());
+    for (auto hole = polygon.holes_begin(); hole != polygon.holes_end(); ++hole) {
+      data.holes.push_back(to_ring(*hole));
+    }
+    out.push_back(std::move(data));
+  }
+  return out;
+}
+
+}  // namespace
+
+AreaSet union_of(const std::vector<Ring>& rings, std::vector<std::size_t>* rejected) {
+  std::vector<Polygon> polygons;
+  polygons.reserve(rings.size());
+  for (std::size_t i = 0; i < rings.size(); ++i) {
+    Polygon polygon = to_polygon(rings[i]);
+    if (polygon.size() < 3 || !polygon.is_simple()) {
+      if (rejected != nullptr) rejected->push_back(i);
+      continue;
+    }
+    if (polygon.is_clockwise_oriented()) polygon.reverse_orientation();
+    polygons.push_back(std::move(polygon));
+  }
+  PolygonSet set;
+  // One aggregated union (a sweep over all of them) instead of joining one by one.
+  set.join(polygons.begin(), polygons.end());
+  return to_areas(set);
+}
+
+AreaSet difference(const AreaSet& a, const AreaSet& b) {
+  PolygonSet set = to_set(a);
+  set.difference(to_set(b));
+  return to_areas(set);
+}
+
+AreaSet intersection(const AreaSet& a, const AreaSet& b) {
+  PolygonSet set = to_set(a);
+  set.intersection(to_set(b));
+  return to_areas(set);
+}
+
+AreaSet join(const AreaSet& a, const AreaSet& b) {
+  PolygonSet set = to_set(a);
+  set.join(to_set(b));
+  return to_areas(set);
+}
+
+double area_of(const AreaSet& set) {
+  double total = 0.0;
+  for (const PolygonData& polygon : set) {
+    total += std::abs(CGAL::to_double(to_polygon(polygon.outer).area()));
+    for (const Ring& hole : polygon.holes) {
+      total -= std::abs(CGAL::to_double(to_polygon(hole).area()));
+    }
+  }
+  return total;
+}
+
+Ring disc_ring(Point2 centre, double radius, int sides) {
+  // Circumradius so that the edges, not the vertices, touch the circle.
+  const double r = radius / std::cos(kPi / sides);
+  Ring ring;
+  ring.reserve(static_cast<std::size_t>(sides));
+  for (int i = 0; i < sides; ++i) {
+    const double a = 2.0 * kPi * (i + 0.5) / sides;
+    ring.push_back({centre.x + r * std::cos(a), centre.y + r * std::sin(a)});
+  }
+  return ring;
+}
+
+Ring corridor_ring(Point2 a, Point2 b, double width) {
+  const double len = distance(a, b);
+  const Point2 n{-(b.y - a.y) / len * width / 2.0, (b.x - a.x) / len * width / 2.0};
+  return {a - n, b - n, b + n, a + n};
+}
+
+}  // namespace laneplan::import::detail

@@ -1,0 +1,41 @@
+// Boolean operations on areas for the importers: corridors and lanelet outlines
+// unioned into passages, junctions cut out of them. Exact constructions inside
+// (CGAL Epeck), since unions of many overlapping polygons create new vertices
+// that inexact constructions would place off their edges. Plain types outside.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "laneplan/map_data.hpp"
+
+namespace laneplan::import::detail {
+
+/// A set of polygons with holes; empty is the empty set.
+using AreaSet = std::vector<PolygonData>;
+
+/// The union of the simple rings of `rings` (any orientation). Rings that are not
+/// simple (or have fewer than 3 distinct vertices) are left out and their indices
+/// appended to `rejected` when it is given.
+AreaSet union_of(const std::vector<Ring>& rings, std::vector<std::size_t>* rejected = nullptr);
+
+/// a minus b.
+AreaSet difference(const AreaSet& a, const AreaSet& b);
+
+/// a and b.
+AreaSet intersection(const AreaSet& a, const AreaSet& b);
+
+/// a or b.
+AreaSet join(const AreaSet& a, const AreaSet& b);
+
+/// The total area, square metres.
+double area_of(const AreaSet& set);
+
+/// A regular polygon of `sides` vertices that contains the disc of `radius` about
+/// `centre` (its edges touch the circle).
+Ring disc_ring(Point2 centre, double radius, int sides = 16);
+
+/// The rectangle of width `width` along segment a-b (a != b).
+Ring corridor_ring(Point2 a, Point2 b, double width);
+
+}  // namespace laneplan::import::detail

@@ -1,0 +1,33 @@
+#include "import/import_common.hpp"
+
+#include <filesystem>
+
+#include "io/parts.hpp"
+
+namespace laneplan::import::detail {
+
+void apply_parameters(const ParameterList& parameters, MapOptions& options,
+                      io::Diagnostics& diagnostics) {
+  const Reporter report{"--param", diagnostics};
+  for (const auto& [key, value] : parameters) {
+    const std::string error = io::set_map_parameter(options, key, value);
+    if (!error.empty()) report.error(-1, "", key + "=" + value + ": " + error);
+  }
+}
+
+void add_areas(MapData& out, AreaKind kind, const std::string& prefix, const AreaSet& set) {
+  int n = 0;
+  for (const PolygonData& polygon : set) {
+    AreaData area;
+    area.kind = kind;
+    area.id = prefix + "-" + std::to_string(++n);
+    area.polygons.push_back(polygon);
+    out.areas.push_back(std::move(area));
+  }
+}
+
+std::string file_stem(const std::string& path) {
+  return std::filesystem::path(path).stem().string();
+}
+
+}  // namespace laneplan::import::detail

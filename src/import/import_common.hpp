@@ -1,0 +1,38 @@
+// What both importers share: reporting, `--param` values, and turning area sets
+// into map features.
+#pragma once
+
+#include <string>
+
+#include "import/area_ops.hpp"
+#include "laneplan/import.hpp"
+#include "laneplan/io.hpp"
+#include "laneplan/map_data.hpp"
+
+namespace laneplan::import::detail {
+
+/// Adds diagnostics for one input file.
+struct Reporter {
+  std::string file;
+  io::Diagnostics& diagnostics;
+
+  void error(long index, const std::string& id, const std::string& message) const {
+    diagnostics.push_back({io::Severity::kError, file, index, id, message});
+  }
+  void warning(long index, const std::string& id, const std::string& message) const {
+    diagnostics.push_back({io::Severity::kWarning, file, index, id, message});
+  }
+};
+
+/// Sets each KEY=VALUE on options; a bad key or value is an error of the file
+/// "--param" naming the pair.
+void apply_parameters(const ParameterList& parameters, MapOptions& options,
+                      io::Diagnostics& diagnostics);
+
+/// Appends one area feature per polygon of set, with ids `<prefix>-1`, `<prefix>-2`...
+void add_areas(MapData& out, AreaKind kind, const std::string& prefix, const AreaSet& set);
+
+/// The file name without folders and the last extension ("maps/a.osm" -> "a").
+std::string file_stem(const std::string& path);
+
+}  // namespace laneplan::import::detail
