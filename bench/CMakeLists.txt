@@ -45,3 +45,9 @@ add_executable(detour detour.cpp)
 target_link_libraries(detour PRIVATE laneplan_baselines CLI11::CLI11)
 laneplan_warnings(detour)
 target_compile_definitions(detour PRIVATE LANEPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The on-lane joins inside intersections against the paper's Case 2.
+add_executable(on_lane on_lane.cpp)
+target_link_libraries(on_lane PRIVATE laneplan::demo)
+laneplan_warnings(on_lane)
+target_compile_definitions(on_lane PRIVATE LANEPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -7,6 +7,7 @@
 //  * no path point lies in, and no path segment touches, a non-free cell;
 //  * between the two access parts every segment follows its lane's direction;
 //  * the exact mode's cost <= the piecewise mode's; all search modes agree on it;
+//  * the on-lane joins (PlannerOptions::on_lane_tolerance) never make it dearer;
 //  * the same query twice gives the same path.
 // RapidCheck prints the failing case; keep it in kRegressions below.
 #include <gtest/gtest.h>
@@ -152,10 +153,11 @@ std::vector<Point2> endpoints(const Map& map, std::uint64_t seed, int n) {
 }
 
 PlanResult plan_with(const std::shared_ptr<const Map>& map, Point2 s, Point2 g, IntersectionMode im,
-                     SearchMode sm = SearchMode::kMultiSource) {
+                     SearchMode sm = SearchMode::kMultiSource, double on_lane_tolerance = 0.05) {
   PlannerOptions o;
   o.intersection_mode = im;
   o.mode = sm;
+  o.on_lane_tolerance = on_lane_tolerance;
   return Planner(map, o).plan({s.x, s.y, 0.0}, {g.x, g.y, 0.0});
 }
 
@@ -235,6 +237,14 @@ std::string check_query(const std::shared_ptr<const Map>& map_ptr, Point2 s, Poi
       why << "search mode " << static_cast<int>(m) << " costs " << rm.cost << " vs " << r.cost;
       return why.str();
     }
+  }
+  // The on-lane joins only add candidates: never dearer than the paper's Case 2.
+  const PlanResult paper =
+      plan_with(map_ptr, s, g, IntersectionMode::kExact, SearchMode::kMultiSource, 0.0);
+  if (paper.ok() && r.plan_case != PlanCase::kFallback &&
+      r.cost > paper.cost + 1e-9 * std::max(1.0, paper.cost)) {
+    why << "cost " << r.cost << " with on-lane joins > " << paper.cost << " without";
+    return why.str();
   }
   const PlanResult again = plan_with(map_ptr, s, g, IntersectionMode::kExact);
   if (again.path.size() != r.path.size()) return "second run differs";

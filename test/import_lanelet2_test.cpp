@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <limits>
@@ -79,8 +81,8 @@ class Osm {
     return *this;
   }
   std::string str() const {
-    return "<?xml version='1.0' encoding='UTF-8'?>\n<osm version='0.6' generator='test'>\n" + body_ +
-           "</osm>\n";
+    return "<?xml version='1.0' encoding='UTF-8'?>\n<osm version='0.6' generator='test'>\n" +
+           body_ + "</osm>\n";
   }
 
  private:
@@ -105,8 +107,8 @@ Diagnostics run(const std::string& text, MapData& out, Lanelet2Options options =
 }
 
 int errors(const Diagnostics& d) {
-  return static_cast<int>(
-      std::count_if(d.begin(), d.end(), [](const auto& x) { return x.severity == Severity::kError; }));
+  return static_cast<int>(std::count_if(
+      d.begin(), d.end(), [](const auto& x) { return x.severity == Severity::kError; }));
 }
 
 std::string all(const Diagnostics& d) {
@@ -127,8 +129,8 @@ bool has_error(const Diagnostics& d, const std::string& file, const std::string&
 bool empty(const MapData& m) { return m.lanes.empty() && m.areas.empty() && m.name.empty(); }
 
 int count_kind(const MapData& m, laneplan::AreaKind kind) {
-  return static_cast<int>(std::count_if(m.areas.begin(), m.areas.end(),
-                                        [&](const auto& a) { return a.kind == kind; }));
+  return static_cast<int>(
+      std::count_if(m.areas.begin(), m.areas.end(), [&](const auto& a) { return a.kind == kind; }));
 }
 
 int connections(const MapData& m) {
@@ -143,8 +145,12 @@ int connections(const MapData& m) {
 
 TEST(ImportLanelet2, TwoLaneletRoad) {
   Osm osm;
-  osm.node(1, 0, 1.5).node(2, 10, 1.5).node(3, 20, 1.5).node(4, 0, -1.5).node(5, 10, -1.5).node(
-      6, 20, -1.5);
+  osm.node(1, 0, 1.5)
+      .node(2, 10, 1.5)
+      .node(3, 20, 1.5)
+      .node(4, 0, -1.5)
+      .node(5, 10, -1.5)
+      .node(6, 20, -1.5);
   osm.way(10, {1, 2}).way(11, {4, 5}).way(12, {2, 3}).way(13, {5, 6});
   osm.lanelet(100, 10, 11).lanelet(101, 12, 13, tag("one_way", "yes"));
   MapData m;
@@ -216,11 +222,11 @@ TEST(ImportLanelet2, TwoWayLaneletMakesTwoLanes) {
 
 TEST(ImportLanelet2, ParticipantAndSubtypeRules) {
   Osm osm;
-  straight(osm, 1, 0, 10, 100);                                            // road: yes
-  straight(osm, 21, 20, 30, 101, tag("participant:vehicle", "no"));        // override: no
-  straight(osm, 41, 40, 50, 102, tag("participant:pedestrian", "yes"));    // other override: no
-  straight(osm, 61, 60, 70, 103);                                          // walkway, below
-  straight(osm, 81, 80, 90, 104, tag("one_way:vehicle", "no"));            // two-way override
+  straight(osm, 1, 0, 10, 100);                                          // road: yes
+  straight(osm, 21, 20, 30, 101, tag("participant:vehicle", "no"));      // override: no
+  straight(osm, 41, 40, 50, 102, tag("participant:pedestrian", "yes"));  // other override: no
+  straight(osm, 61, 60, 70, 103);                                        // walkway, below
+  straight(osm, 81, 80, 90, 104, tag("one_way:vehicle", "no"));          // two-way override
   std::string text = osm.str();
   const std::string walk = "<relation id='103' >";
   text.replace(text.find("v='road'", text.find(walk)), 8, "v='walkway'");
@@ -238,8 +244,8 @@ TEST(ImportLanelet2, CrossingMakesIntersection) {
   Osm osm;
   const double s[] = {-20, -3, 3, 20};
   for (int i = 0; i < 4; ++i) {
-    osm.node(10 + i, s[i], 1.5).node(20 + i, s[i], -1.5);   // road A left, right
-    osm.node(30 + i, -1.5, s[i]).node(40 + i, 1.5, s[i]);   // road B left, right
+    osm.node(10 + i, s[i], 1.5).node(20 + i, s[i], -1.5);  // road A left, right
+    osm.node(30 + i, -1.5, s[i]).node(40 + i, 1.5, s[i]);  // road B left, right
   }
   for (int i = 0; i < 3; ++i) {
     osm.way(110 + i, {10 + i, 11 + i}).way(120 + i, {20 + i, 21 + i});
@@ -251,11 +257,6 @@ TEST(ImportLanelet2, CrossingMakesIntersection) {
   ASSERT_EQ(errors(d), 0) << all(d);
   EXPECT_EQ(m.lanes.size(), 6u);
   EXPECT_EQ(connections(m), 4);
-  for (const auto& a : m.areas) {  // DEBUG
-    std::cout << a.id << ":";
-    for (const auto& p : a.polygons[0].outer) std::cout << " (" << p.x << "," << p.y << ")";
-    std::cout << " holes " << a.polygons[0].holes.size() << "\n";
-  }
   EXPECT_EQ(count_kind(m, laneplan::AreaKind::kIntersection), 1);
   EXPECT_GE(count_kind(m, laneplan::AreaKind::kPassage), 4);
   const auto map = laneplan::Map::build(m);
@@ -421,7 +422,8 @@ TEST(ImportLanelet2, ErrorMalformedXmlAndUnreadableFile) {
   EXPECT_TRUE(has_error(d, "test.osm", "", "no <osm> root element")) << all(d);
   d = run("<osm/>", m);
   EXPECT_TRUE(has_error(d, "test.osm", "", "no lanelet the vehicle may use")) << all(d);
-  d = run("<osm><node id='x1' lat='49' lon='8'/><relation id='5'><member type='area' ref='1' "
+  d =
+      run("<osm><node id='x1' lat='49' lon='8'/><relation id='5'><member type='area' ref='1' "
           "role=''/></relation></osm>",
           m);
   EXPECT_TRUE(has_error(d, "test.osm", "node x1", "id \"x1\" is not an integer")) << all(d);
@@ -455,7 +457,8 @@ struct OracleLanelet {
 
 double poly_length(const std::vector<Point2>& l) {
   double s = 0;
-  for (std::size_t i = 1; i < l.size(); ++i) s += std::hypot(l[i].x - l[i - 1].x, l[i].y - l[i - 1].y);
+  for (std::size_t i = 1; i < l.size(); ++i)
+    s += std::hypot(l[i].x - l[i - 1].x, l[i].y - l[i - 1].y);
   return s;
 }
 
@@ -563,6 +566,7 @@ TEST(ImportLanelet2, ExampleMap) {
   const double import_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   ASSERT_EQ(errors(d), 0) << all(d);
+  std::cout << all(d);
   const std::vector<OracleLanelet> oracle = oracle_lanelets(file);
   const int passages = count_kind(data, laneplan::AreaKind::kPassage);
   const int intersections = count_kind(data, laneplan::AreaKind::kIntersection);
@@ -582,10 +586,27 @@ TEST(ImportLanelet2, ExampleMap) {
   // validate_map on the written map.
   laneplan::test::TempDir dir("lanelet2_example");
   laneplan::io::write_map(data, dir.root().string(), "example");
+  if (const char* keep = std::getenv("LANEPLAN_KEEP_EXAMPLE")) {
+    laneplan::io::write_map(data, keep, "example");  // for looking at it
+  }
   const Diagnostics v = laneplan::validate_map(dir.path("example.yaml"));
   std::cout << "[example] validate: " << errors(v) << " errors, " << v.size() - errors(v)
             << " warnings\n";
   EXPECT_EQ(errors(v), 0) << all(v);
+  std::map<std::string, int> kinds;  // warnings by their message's first words
+  for (const auto& x : v) {
+    std::string m = x.message;
+    for (const char* what : {"lane ", "area ", "intersection ", "passage "}) {
+      if (m.rfind(what, 0) == 0 && m.find(' ', std::strlen(what)) != std::string::npos) {
+        m = std::string(what) + "X" + m.substr(m.find(' ', std::strlen(what)));
+      }
+    }
+    kinds[m.substr(0, 60)]++;
+    if (m.find("crosses an obstacle") != std::string::npos) {
+      std::cout << "[example]   blocked: " << x.message.substr(0, x.message.find(' ', 5)) << "\n";
+    }
+  }
+  for (const auto& [k, n] : kinds) std::cout << "[example]   " << n << " x " << k << "...\n";
 
   // Oracle: Dijkstra over lanelet directions, edge cost (len(a) + len(b)) / 2.
   std::map<long long, std::size_t> index;
@@ -598,10 +619,14 @@ TEST(ImportLanelet2, ExampleMap) {
   std::vector<Dir> dirs;
   for (std::size_t i = 0; i < oracle.size(); ++i) {
     const auto& l = oracle[i];
-    dirs.push_back({i, false, {l.left_ids.front(), l.right_ids.front()},
+    dirs.push_back({i,
+                    false,
+                    {l.left_ids.front(), l.right_ids.front()},
                     {l.left_ids.back(), l.right_ids.back()}});
     if (l.two_way) {
-      dirs.push_back({i, true, {l.right_ids.back(), l.left_ids.back()},
+      dirs.push_back({i,
+                      true,
+                      {l.right_ids.back(), l.left_ids.back()},
                       {l.right_ids.front(), l.left_ids.front()}});
     }
   }
@@ -629,65 +654,109 @@ TEST(ImportLanelet2, ExampleMap) {
     return best;
   };
 
-  // Sample: every k-th usable lanelet by id (the forward lane's centre).
+  // Pairs: every ordered pair of a sample of 12 usable lanelets (every k-th in file
+  // order), and, for every 4th usable lanelet, the reachable lanelet farthest from
+  // it by the oracle. Start and goal are the centres of the forward lanes.
   std::map<std::string, const laneplan::LaneData*> lanes;
   for (const auto& lane : data.lanes) lanes[lane.id] = &lane;
   std::vector<std::size_t> sample;
   const std::size_t step = std::max<std::size_t>(1, oracle.size() / 12);
   for (std::size_t i = 0; i < oracle.size() && sample.size() < 12; i += step) sample.push_back(i);
+  std::vector<std::pair<std::size_t, std::size_t>> pairs;
+  for (const std::size_t a : sample) {
+    for (const std::size_t b : sample) {
+      if (a != b) pairs.emplace_back(a, b);
+    }
+  }
+  const std::size_t grid_pairs = pairs.size();
+  std::map<std::size_t, std::vector<double>> best_from;
+  for (std::size_t a = 0; a < oracle.size(); a += 4) {
+    const std::vector<double>& best = best_from[a] = dijkstra(a);
+    std::size_t far = a;
+    for (std::size_t b = 0; b < oracle.size(); ++b) {
+      if (std::isfinite(best[b]) && (far == a || best[b] > best[far])) far = b;
+    }
+    if (far != a) pairs.emplace_back(a, far);
+  }
   const auto map = laneplan::Map::build(data);
   laneplan::PlannerOptions po;
   po.fallback = false;
   const laneplan::Planner planner(map, po);
-  int pairs = 0, ok = 0, no_path = 0, other = 0, reachable = 0, mismatch = 0, compared = 0,
-      above = 0;
-  double max_excess = 0, sum_oracle = 0, sum_plan = 0;
-  for (const std::size_t a : sample) {
-    const std::vector<double> best = dijkstra(a);
+  auto lanelet_of = [&](laneplan::LaneIndex i) {
+    return data.lanes[static_cast<std::size_t>(map->lanes()[static_cast<std::size_t>(i)].source)]
+        .id;
+  };
+  int ok = 0, no_path = 0, other = 0, reachable = 0, missed = 0, extra = 0, compared = 0, above = 0,
+      savings = 0, equal = 0;
+  double max_excess = 0, sum_oracle = 0, sum_plan = 0, max_saving = 0;
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    const auto [a, b] = pairs[k];
+    if (best_from.count(a) == 0) best_from[a] = dijkstra(a);
+    const double oracle_cost = best_from[a][b];
     const Point2 pa = along(lanes.at(std::to_string(oracle[a].id))->points, 0.5);
-    for (const std::size_t b : sample) {
-      if (a == b) continue;
-      ++pairs;
-      const Point2 pb = along(lanes.at(std::to_string(oracle[b].id))->points, 0.5);
-      const auto r = planner.plan({pa.x, pa.y, 0}, {pb.x, pb.y, 0});
-      const bool connected = std::isfinite(best[b]);
-      reachable += connected;
-      if (r.ok()) {
-        ++ok;
-      } else if (r.status == laneplan::PlanStatus::kNoPath) {
-        ++no_path;
-        EXPECT_FALSE(r.message.empty());
-      } else {
-        ++other;
+    const Point2 pb = along(lanes.at(std::to_string(oracle[b].id))->points, 0.5);
+    const auto r = planner.plan({pa.x, pa.y, 0}, {pb.x, pb.y, 0});
+    const bool connected = std::isfinite(oracle_cost);
+    reachable += connected;
+    ok += r.ok();
+    if (r.status == laneplan::PlanStatus::kNoPath) {
+      ++no_path;
+      EXPECT_FALSE(r.message.empty());
+    } else if (!r.ok()) {
+      ++other;
+      std::cout << "[example] pair " << oracle[a].id << " -> " << oracle[b].id << ": "
+                << laneplan::to_string(r.status) << ": " << r.message << "\n";
+    }
+    if (connected && !r.ok()) {
+      ++missed;
+      std::cout << "[example] pair " << oracle[a].id << " -> " << oracle[b].id << ": oracle "
+                << oracle_cost << " m, planner " << laneplan::to_string(r.status) << ": "
+                << r.message << "\n";
+    }
+    if (!connected && r.ok()) {
+      ++extra;  // laneplan joined start or goal to another lanelet's lane (reverse lanes, Psi)
+      if (extra <= 5) {
+        std::cout << "[example] pair " << oracle[a].id << " -> " << oracle[b].id
+                  << ": no lanelet route, planner ok via lanes " << lanelet_of(r.lanes.front())
+                  << " ... " << lanelet_of(r.lanes.back()) << ", cost " << r.cost << " ("
+                  << laneplan::to_string(r.plan_case) << ")\n";
       }
-      if (r.ok() != connected) {
-        ++mismatch;
-        std::cout << "[example] pair " << oracle[a].id << " -> " << oracle[b].id << ": planner "
-                  << laneplan::to_string(r.status) << " (" << r.message << "), oracle "
-                  << best[b] << "\n";
+    }
+    if (r.ok() && connected) {
+      ++compared;
+      sum_oracle += oracle_cost;
+      sum_plan += r.cost;
+      const double excess = r.cost - oracle_cost;
+      max_excess = std::max(max_excess, excess);
+      max_saving = std::max(max_saving, -excess);
+      equal += std::fabs(excess) <= 0.05;
+      if (-excess > 1.0 && ++savings <= 5) {
+        std::cout << "[example] pair " << oracle[a].id << " -> " << oracle[b].id << ": cost "
+                  << r.cost << " < oracle " << oracle_cost << " ("
+                  << laneplan::to_string(r.plan_case) << ", lanes " << lanelet_of(r.lanes.front())
+                  << " ... " << lanelet_of(r.lanes.back()) << ", start cut " << r.start_cut.size()
+                  << " points, goal cut " << r.goal_cut.size() << ")\n";
       }
-      if (r.ok() && connected) {
-        ++compared;
-        sum_oracle += best[b];
-        sum_plan += r.cost;
-        const double excess = r.cost - best[b];
-        max_excess = std::max(max_excess, excess);
-        if (excess > 0.05) {
-          ++above;
-          std::cout << "[example] pair " << oracle[a].id << " -> " << oracle[b].id << ": cost "
-                    << r.cost << " > oracle " << best[b] << " ("
-                    << laneplan::to_string(r.plan_case) << ")\n";
-        }
+      if (excess > 0.05) {
+        ++above;
+        std::cout << "[example] pair " << oracle[a].id << " -> " << oracle[b].id << ": cost "
+                  << r.cost << " > oracle " << oracle_cost << " ("
+                  << laneplan::to_string(r.plan_case) << ")\n";
       }
     }
   }
-  std::cout << "[example] " << pairs << " pairs: " << ok << " ok, " << no_path << " no_path, "
-            << other << " other; oracle connects " << reachable << ", disagreements " << mismatch
-            << "; compared " << compared << ", planner/oracle cost sums " << sum_plan << " / "
-            << sum_oracle << ", max excess " << max_excess << " m, " << above
-            << " above the oracle by > 5 cm\n";
-  EXPECT_GE(pairs, 50);
-  EXPECT_EQ(mismatch, 0);
+  std::cout << "[example] " << pairs.size() << " pairs (" << grid_pairs
+            << " sample x sample): " << ok << " ok, " << no_path << " no_path, " << other
+            << " other; the oracle connects " << reachable << ", of them planned "
+            << reachable - missed << "; planned without a "
+            << "lanelet route " << extra << "; compared " << compared << ", cost sums planner "
+            << sum_plan << " / oracle " << sum_oracle << ", max excess " << max_excess
+            << " m, max saving " << max_saving << " m, " << equal << " equal within 5 cm, " << above
+            << " above the oracle by > 5 cm, " << savings << " below it by > 1 m\n";
+  RecordProperty("pairs", std::to_string(pairs.size()));
+  EXPECT_GE(pairs.size(), 50u);
+  EXPECT_GE(reachable, 50);
+  EXPECT_EQ(missed, 0);
   EXPECT_EQ(other, 0);
   EXPECT_EQ(above, 0);
 }

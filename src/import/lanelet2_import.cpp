@@ -5,16 +5,16 @@
 #include <GeographicLib/LocalCartesian.hpp>
 #include <GeographicLib/UTMUPS.hpp>
 #include <algorithm>
-#include <cmath>
 #include <cerrno>
+#include <cmath>
 #include <cstring>
 #include <exception>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <limits>
-#include <optional>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <unordered_map>
@@ -40,20 +40,21 @@ namespace {
 
 using detail::AreaSet;
 using detail::find_tag;
+using detail::osm_name;
 using detail::OsmData;
 using detail::OsmId;
 using detail::OsmRelation;
 using detail::OsmTags;
 using detail::OsmWay;
-using detail::osm_name;
 using detail::Reporter;
 
-constexpr double kMaxCoordinate = 1e6;     // map format v1 limit, metres
-constexpr double kMinOverlapArea = 0.5;    // m^2: smaller lanelet overlaps are slivers
-constexpr double kShortLanelet = 30.0;     // m: a junction lanelet up to this long is whole
-constexpr double kJunctionMargin = 3.0;    // m: around the overlap of a longer one
-constexpr double kWallWidth = 0.2;         // m: walls and fences as obstacles
+constexpr double kMaxCoordinate = 1e6;       // map format v1 limit, metres
+constexpr double kMinOverlapArea = 0.5;      // m^2: smaller lanelet overlaps are slivers
+constexpr double kShortLanelet = 30.0;       // m: a junction lanelet up to this long is whole
+constexpr double kJunctionMargin = 3.0;      // m: around the overlap of a longer one
+constexpr double kWallWidth = 0.2;           // m: walls and fences as obstacles
 constexpr double kMinCenterlineStep = 0.01;  // m: closer centerline points are merged
+constexpr double kGridCells = 67108864.0;    // 2^26: the static layer budget
 
 // Lanelet2's Attribute::asBool: "1", "0", "true", "yes", "false", "no".
 std::optional<bool> as_bool(const std::string& value) {
@@ -107,8 +108,8 @@ bool reverse_allowed(const OsmTags& tags) {
 
 std::string json_string_if_plain(const std::string& text) {
   for (const char c : text) {
-    const bool plain = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') ||
-                       (c >= '0' && c <= '9') || c == '_' || c == '-' || c == ':' || c == '.';
+    const bool plain = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                       c == '_' || c == '-' || c == ':' || c == '.';
     if (!plain) return "";
   }
   return text.empty() ? "" : "\"" + text + "\"";
@@ -212,6 +213,31 @@ std::vector<Point2> centerline(const std::vector<Point2>& left, const std::vecto
   return line;
 }
 
+// The quadrilaterals between the bounds at the same fractions of their lengths,
+// each as the four triangles of its corners.
+std::vector<Ring> strips_between(const std::vector<Point2>& left,
+                                 const std::vector<Point2>& right) {
+  const std::vector<double> fl = fractions(left);
+  const std::vector<double> fr = fractions(right);
+  std::vector<double> ts(fl);
+  ts.insert(ts.end(), fr.begin(), fr.end());
+  std::sort(ts.begin(), ts.end());
+  ts.erase(std::unique(ts.begin(), ts.end()), ts.end());
+  std::vector<Ring> strips;
+  for (std::size_t k = 0; k + 1 < ts.size(); ++k) {
+    const Point2 a = at_fraction(left, fl, ts[k]);
+    const Point2 b = at_fraction(left, fl, ts[k + 1]);
+    const Point2 c = at_fraction(right, fr, ts[k + 1]);
+    const Point2 d = at_fraction(right, fr, ts[k]);
+    // All four triangles: a twisted quadrilateral is covered too.
+    strips.push_back({a, b, c});
+    strips.push_back({a, c, d});
+    strips.push_back({a, b, d});
+    strips.push_back({b, c, d});
+  }
+  return strips;
+}
+
 double length_of(const std::vector<Point2>& line) {
   double total = 0.0;
   for (std::size_t i = 1; i < line.size(); ++i) total += distance(line[i - 1], line[i]);
@@ -248,19 +274,98 @@ std::string node_key(OsmId left, OsmId right) {
 struct Cap {
   std::string key;  // the lane's from (start cap) or to (end cap)
   bool start = false;
-  Point2 at;
+  Point2 a, b;       // the bound nodes at that end (exact, shared with the outline)
   Point2 direction;  // unit, pointing out of the lanelet
-  double width = 0.0;
 };
 
 struct Lanelet {
   OsmId id = 0;
   std::vector<Cap> caps;
   std::vector<std::pair<std::string, std::string>> lanes;  // (from, to) of its lanes
-  AreaSet polygon;                // its outline (left bound, right bound reversed)
+  AreaSet polygon;  // its outline (left bound, right bound reversed)
   Bounds2 box;
   double length = 0.0;
 };
+
+double cross(Point2 o, Point2 a, Point2 b) {
+  return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
+}
+
+// Drops near-repeated vertices (< 1e-7 m) and spikes (the ring turning straight
+// back), until none is left.
+Ring clean_ring(Ring ring) {
+  bool changed = true;
+  while (changed && ring.size() >= 3) {
+    changed = false;
+    for (std::size_t i = 0; i < ring.size() && ring.size() >= 3; ++i) {
+      const std::size_t n = ring.size();
+      const Point2 a = ring[(i + n - 1) % n];
+      const Point2 b = ring[i];
+      const Point2 c = ring[(i + 1) % n];
+      const double ab = distance(a, b);
+      const double bc = distance(b, c);
+      const bool repeat = ab < 1e-7;
+      const bool spike = std::fabs(cross(a, b, c)) <= 1e-9 * (ab + bc) &&
+                         (b.x - a.x) * (c.x - b.x) + (b.y - a.y) * (c.y - b.y) < 0.0;
+      if (repeat || spike) {
+        ring.erase(ring.begin() + static_cast<std::ptrdiff_t>(i));
+        changed = true;
+        break;
+      }
+    }
+  }
+  if (ring.size() < 3) ring.clear();
+  return ring;
+}
+
+// A ring that passes a vertex twice, split there into loops.
+std::vector<Ring> split_pinches(const Ring& ring) {
+  if (ring.size() < 3) return {};
+  for (std::size_t i = 0; i < ring.size(); ++i) {
+    for (std::size_t j = i + 1; j < ring.size(); ++j) {
+      if (ring[i] != ring[j]) continue;
+      Ring first(ring.begin() + static_cast<std::ptrdiff_t>(i),
+                 ring.begin() + static_cast<std::ptrdiff_t>(j));
+      Ring second(ring.begin() + static_cast<std::ptrdiff_t>(j), ring.end());
+      second.insert(second.end(), ring.begin(), ring.begin() + static_cast<std::ptrdiff_t>(i));
+      std::vector<Ring> result = split_pinches(clean_ring(first));
+      for (Ring& r : split_pinches(clean_ring(second))) result.push_back(std::move(r));
+      return result;
+    }
+  }
+  return {ring};
+}
+
+bool simple(const Ring& ring) {
+  std::vector<std::size_t> rejected;
+  return ring.size() >= 3 && !detail::union_of({ring}, &rejected).empty() && rejected.empty();
+}
+
+Point2 centroid(const Ring& ring) {
+  double a = 0.0;
+  double x = 0.0;
+  double y = 0.0;
+  for (std::size_t i = 0; i < ring.size(); ++i) {
+    const Point2 p = ring[i];
+    const Point2 q = ring[(i + 1) % ring.size()];
+    const double w = p.x * q.y - q.x * p.y;
+    a += w;
+    x += (p.x + q.x) * w;
+    y += (p.y + q.y) * w;
+  }
+  if (a == 0.0) return ring.front();
+  return {x / (3.0 * a), y / (3.0 * a)};
+}
+
+bool inside(const Ring& ring, Point2 p) {
+  bool in = false;
+  for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) {
+    const Point2 a = ring[i];
+    const Point2 b = ring[j];
+    if ((a.y > p.y) != (b.y > p.y) && p.x < (b.x - a.x) * (p.y - a.y) / (b.y - a.y) + a.x) in = !in;
+  }
+  return in;
+}
 
 // True when a lane of b starts where a lane of a ends (b succeeds a).
 bool follows(const Lanelet& a, const Lanelet& b) {
@@ -277,15 +382,23 @@ class Importer {
   Importer(const std::string& file, const Lanelet2Options& options, io::Diagnostics& diagnostics)
       : file_(file), options_(options), report_{file, diagnostics} {}
 
-  void run(std::string_view text, const MapOptions& parameters, MapData& out) {
+  // Parses, projects and makes the lanes; false after any error.
+  bool read(std::string_view text, MapData& out) {
     const bool origin_ok = check_options();
     detail::parse_osm(text, report_, osm_);
     index();
     check_references();
     if (origin_ok) project();
-    if (!origin_ok || failed()) return;
+    if (!origin_ok || failed()) return false;
     lanelets(out);
-    if (!failed()) areas(out, parameters);
+    return !failed();
+  }
+
+  // Of every projected node.
+  Bounds2 bounds() const {
+    Bounds2 b;
+    for (const auto& [id, p] : points_) b.extend(p);
+    return b;
   }
 
   std::size_t lanelets_read = 0;  // relations with type=lanelet
@@ -297,9 +410,10 @@ class Importer {
     bool ok = true;
     const auto check = [&](double value, double limit, const char* key) {
       if (std::isnan(value)) {
-        report_.error(-1, "options", std::string(key) +
-                                         " is not given: the map origin (latitude, longitude) "
-                                         "is required");
+        report_.error(-1, "options",
+                      std::string(key) +
+                          " is not given: the map origin (latitude, longitude) "
+                          "is required");
         ok = false;
       } else if (!(std::fabs(value) <= limit)) {
         std::ostringstream s;
@@ -412,18 +526,18 @@ class Importer {
       if (member.role != role) continue;
       ++count;
       if (member.type != "way") {
-        report_.error(-1, osm_name("relation", relation.id),
-                      std::string("lanelet's ") + role + " member is a " + member.type +
-                          ", not a way");
+        report_.error(
+            -1, osm_name("relation", relation.id),
+            std::string("lanelet's ") + role + " member is a " + member.type + ", not a way");
         return nullptr;
       }
       const auto it = way_index_.find(member.ref);
       if (it != way_index_.end()) found = &osm_.ways[it->second];
     }
     if (count == 0) {
-      report_.error(-1, osm_name("relation", relation.id),
-                    std::string("lanelet has no ") + role + " way (a member with role \"" + role +
-                        "\")");
+      report_.error(
+          -1, osm_name("relation", relation.id),
+          std::string("lanelet has no ") + role + " way (a member with role \"" + role + "\")");
       return nullptr;
     }
     if (count > 1) {
@@ -497,10 +611,8 @@ class Importer {
       };
       const Point2 out_start = unit(center[1], center[0]);
       const Point2 out_end = unit(center[center.size() - 2], center.back());
-      const double start_width = distance(left.points.front(), right.points.front());
-      const double end_width = distance(left.points.back(), right.points.back());
-      lanelet.caps.push_back({from, true, center.front(), out_start, start_width});
-      lanelet.caps.push_back({to, false, center.back(), out_end, end_width});
+      lanelet.caps.push_back({from, true, left.points.front(), right.points.front(), out_start});
+      lanelet.caps.push_back({to, false, left.points.back(), right.points.back(), out_end});
       out.lanes.push_back(lane);
       if (reverse_allowed(relation.tags)) {
         LaneData reverse = lane;
@@ -509,8 +621,10 @@ class Importer {
         reverse.from = node_key(right.ids.back(), left.ids.back());
         reverse.to = node_key(right.ids.front(), left.ids.front());
         lanelet.lanes.emplace_back(reverse.from, reverse.to);
-        lanelet.caps.push_back({reverse.from, true, center.back(), out_end, end_width});
-        lanelet.caps.push_back({reverse.to, false, center.front(), out_start, start_width});
+        lanelet.caps.push_back(
+            {reverse.from, true, left.points.back(), right.points.back(), out_end});
+        lanelet.caps.push_back(
+            {reverse.to, false, left.points.front(), right.points.front(), out_start});
         out.lanes.push_back(std::move(reverse));
       }
 
@@ -519,16 +633,27 @@ class Importer {
       std::vector<std::size_t> rejected;
       lanelet.polygon = detail::union_of({ring}, &rejected);
       if (!rejected.empty() || lanelet.polygon.empty()) {
-        report_.warning(-1, osm_name("relation", relation.id),
-                        "lanelet's outline (left bound, then right bound reversed) is not a "
-                        "simple polygon; it is left out of the passages");
+        // A bound that hooks back or crosses the other: the union of the strips
+        // between the bounds at the centerline's fractions instead.
+        const std::vector<Ring> strips = strips_between(left.points, right.points);
+        rejected.clear();
+        lanelet.polygon = clean(detail::union_of(strips, &rejected));
+        report_.warning(
+            -1, osm_name("relation", relation.id),
+            std::string("lanelet's outline (left bound, then right bound reversed) is "
+                        "not a simple polygon; ") +
+                (lanelet.polygon.empty()
+                     ? "it is left out of the passages"
+                     : "the union of the triangles between its bounds (at the centerline's "
+                       "fractions) is used instead"));
       }
       lanelet.box = bounds_of(lanelet.polygon);
       used_.push_back(std::move(lanelet));
     }
     if (out.lanes.empty() && !failed()) {
-      report_.error(-1, "", "no lanelet the vehicle may use: the map would have no lanes (" +
-                                std::to_string(lanelets_read) + " lanelets read)");
+      report_.error(-1, "",
+                    "no lanelet the vehicle may use: the map would have no lanes (" +
+                        std::to_string(lanelets_read) + " lanelets read)");
     }
   }
 
@@ -584,8 +709,8 @@ class Importer {
     const std::vector<Ring> inner = rings(relation, "inner", ok);
     if (!ok) return {};
     std::vector<std::size_t> rejected;
-    AreaSet set = detail::union_of(outer, &rejected);
-    if (!inner.empty()) set = detail::difference(set, detail::union_of(inner, &rejected));
+    AreaSet set = clean(detail::union_of(outer, &rejected));
+    if (!inner.empty()) set = difference(set, clean(detail::union_of(inner, &rejected)));
     if (!rejected.empty()) {
       report_.warning(-1, osm_name("relation", relation.id),
                       std::to_string(rejected.size()) +
@@ -594,12 +719,52 @@ class Importer {
     return set;
   }
 
+  // The area set as map polygons: rings rounded to doubles may carry spikes and
+  // pinches that the exact sets did not have; those are removed or split, and a
+  // polygon that still is not simple is left out with a warning.
+  AreaSet clean(const AreaSet& set, const std::string& what = "") {
+    AreaSet result;
+    for (const PolygonData& polygon : set) {
+      std::vector<Ring> outers = split_pinches(clean_ring(polygon.outer));
+      std::vector<Ring> holes;
+      for (const Ring& hole : polygon.holes) {
+        for (Ring& part : split_pinches(clean_ring(hole))) holes.push_back(std::move(part));
+      }
+      for (Ring& outer : outers) {
+        if (!simple(outer)) {
+          if (!what.empty()) {
+            report_.warning(-1, "",
+                            "a " + what + " polygon is not simple after rounding; left out");
+          }
+          continue;
+        }
+        PolygonData data;
+        data.outer = std::move(outer);
+        for (const Ring& hole : holes) {
+          if (simple(hole) && inside(data.outer, centroid(hole))) data.holes.push_back(hole);
+        }
+        result.push_back(std::move(data));
+      }
+    }
+    return result;
+  }
+
+ public:
+  // area_ops on cleaned operands: its inputs must be simple polygons, which a
+  // rounded result with a pinch is not.
+  AreaSet join(const AreaSet& a, const AreaSet& b) {
+    return clean(detail::join(clean(a), clean(b)));
+  }
+  AreaSet difference(const AreaSet& a, const AreaSet& b) {
+    return clean(detail::difference(clean(a), clean(b)));
+  }
+  AreaSet intersection(const AreaSet& a, const AreaSet& b) {
+    return clean(detail::intersection(clean(a), clean(b)));
+  }
+  AreaSet union_of(const std::vector<Ring>& rings) { return clean(detail::union_of(rings)); }
+
   void areas(MapData& out, const MapOptions& parameters) {
     // Junctions: lanelets whose outlines overlap although neither follows the other.
-    std::vector<Ring> outlines;
-    for (const Lanelet& lanelet : used_) {
-      for (const PolygonData& polygon : lanelet.polygon) outlines.push_back(polygon.outer);
-    }
     std::set<std::string> froms;
     std::set<std::string> tos;
     for (const LaneData& lane : out.lanes) {
@@ -607,16 +772,21 @@ class Importer {
       tos.insert(lane.to);
     }
     const double cap_length = parameters.robot_radius + 2.0 * parameters.grid_resolution + 0.05;
+    std::vector<Ring> caps;
     for (const Lanelet& lanelet : used_) {
       if (lanelet.polygon.empty()) continue;
       for (const Cap& cap : lanelet.caps) {
         if ((cap.start ? tos : froms).count(cap.key) > 0) continue;  // not a dead end
-        const Point2 tip{cap.at.x + cap.direction.x * cap_length,
-                         cap.at.y + cap.direction.y * cap_length};
-        outlines.push_back(detail::corridor_ring(cap.at, tip, std::max(cap.width, 0.5)));
+        const Point2 shift{cap.direction.x * cap_length, cap.direction.y * cap_length};
+        caps.push_back({cap.a,
+                        cap.b,
+                        {cap.b.x + shift.x, cap.b.y + shift.y},
+                        {cap.a.x + shift.x, cap.a.y + shift.y}});
+        // A lanelet tapering to a point has no width there: a disc around its end.
+        const Point2 end{(cap.a.x + cap.b.x) * 0.5, (cap.a.y + cap.b.y) * 0.5};
+        caps.push_back(detail::disc_ring(end, cap_length));
       }
     }
-    AreaSet passages = detail::union_of(outlines);
     std::vector<AreaSet> junction_parts(used_.size());
     for (std::size_t i = 0; i < used_.size(); ++i) {
       for (std::size_t j = i + 1; j < used_.size(); ++j) {
@@ -624,7 +794,7 @@ class Importer {
         const Lanelet& b = used_[j];
         if (!overlap(a.box, b.box)) continue;
         if (follows(a, b) || follows(b, a)) continue;
-        const AreaSet common = detail::intersection(a.polygon, b.polygon);
+        const AreaSet common = intersection(a.polygon, b.polygon);
         if (detail::area_of(common) < kMinOverlapArea) continue;
         const Bounds2 box = bounds_of(common);
         for (const std::size_t k : {i, j}) {
@@ -632,14 +802,24 @@ class Importer {
           const AreaSet part =
               l.length <= kShortLanelet
                   ? l.polygon
-                  : detail::intersection(l.polygon, detail::union_of({box_ring(box, kJunctionMargin)}));
-          junction_parts[k] = detail::join(junction_parts[k], part);
+                  : intersection(l.polygon, union_of({box_ring(box, kJunctionMargin)}));
+          junction_parts[k] = join(junction_parts[k], part);
         }
       }
     }
     AreaSet junctions;
-    for (const AreaSet& part : junction_parts) junctions = detail::join(junctions, part);
-    passages = detail::difference(passages, junctions);
+    for (const AreaSet& part : junction_parts) junctions = join(junctions, part);
+    // Lanelets wholly inside the junctions are left out of the union before the
+    // difference: fewer constructed (rounded) vertices on shared edges.
+    std::vector<Ring> passage_rings = caps;
+    for (std::size_t k = 0; k < used_.size(); ++k) {
+      const bool whole = !junction_parts[k].empty() && used_[k].length <= kShortLanelet;
+      if (whole) continue;
+      for (const PolygonData& polygon : used_[k].polygon) passage_rings.push_back(polygon.outer);
+    }
+    AreaSet passages = difference(union_of(passage_rings), junctions);
+    junctions = clean(junctions, "intersection");
+    passages = clean(passages, "passage");
     detail::add_areas(out, AreaKind::kPassage, "passage", passages);
     detail::add_areas(out, AreaKind::kIntersection, "intersection", junctions);
 
@@ -650,8 +830,8 @@ class Importer {
       if (type == nullptr || *type != "multipolygon") continue;
       const std::string* subtype = find_tag(relation.tags, "subtype");
       if (subtype == nullptr) continue;
-      if (*subtype == "parking") parking = detail::join(parking, multipolygon(relation));
-      if (*subtype == "keepout") obstacles = detail::join(obstacles, multipolygon(relation));
+      if (*subtype == "parking") parking = join(parking, multipolygon(relation));
+      if (*subtype == "keepout") obstacles = join(obstacles, multipolygon(relation));
     }
     std::vector<Ring> wall_rings;
     std::vector<Ring> keepout_rings;
@@ -660,8 +840,8 @@ class Importer {
       const std::string* type = find_tag(way.tags, "type");
       const std::string* subtype = find_tag(way.tags, "subtype");
       const bool wall = type != nullptr && (*type == "wall" || *type == "fence");
-      const bool keepout = (type != nullptr && *type == "keepout") ||
-                           (subtype != nullptr && *subtype == "keepout");
+      const bool keepout =
+          (type != nullptr && *type == "keepout") || (subtype != nullptr && *subtype == "keepout");
       const bool closed = way.nodes.size() >= 4 && way.nodes.front() == way.nodes.back();
       if (!wall && !(keepout && closed)) continue;
       std::vector<Point2> points;
@@ -680,12 +860,13 @@ class Importer {
         }
       }
     }
-    obstacles = detail::join(obstacles, detail::union_of(keepout_rings));
-    obstacles = detail::join(obstacles, detail::union_of(wall_rings));
-    detail::add_areas(out, AreaKind::kParking, "parking", parking);
-    detail::add_areas(out, AreaKind::kObstacle, "obstacle", obstacles);
+    obstacles = join(obstacles, union_of(keepout_rings));
+    obstacles = join(obstacles, union_of(wall_rings));
+    detail::add_areas(out, AreaKind::kParking, "parking", clean(parking, "parking"));
+    detail::add_areas(out, AreaKind::kObstacle, "obstacle", clean(obstacles, "obstacle"));
   }
 
+ private:
   std::string file_;
   const Lanelet2Options& options_;
   Reporter report_;
@@ -705,10 +886,30 @@ io::Diagnostics import_lanelet2_text(std::string_view text, const std::string& f
   out = MapData{};
   io::Diagnostics diagnostics;
   MapData data;
-  data.parameters.connect = ConnectMode::kNodes;
-  detail::apply_parameters(options.parameters, data.parameters, diagnostics);
   Importer importer(file, options, diagnostics);
-  importer.run(text, data.parameters, data);
+  const bool ok = importer.read(text, data);
+  data.parameters.connect = ConnectMode::kNodes;
+  if (ok) {
+    // A large map gets a coarser grid than the default, so that its static layer
+    // stays within kGridCells cells (the user's grid_resolution still wins).
+    const Bounds2 b = importer.bounds();
+    const double area = (b.max_x - b.min_x + 2.0) * (b.max_y - b.min_y + 2.0);
+    const double resolution = data.parameters.grid_resolution;
+    if (area / (resolution * resolution) > kGridCells) {
+      const double step = 0.05;
+      const double coarse = std::ceil(std::sqrt(area / kGridCells) / step) * step;
+      data.parameters.grid_resolution = std::min(coarse, 5.0);
+      std::ostringstream s;
+      s << "the map spans " << std::lround(b.max_x - b.min_x) << " m x "
+        << std::lround(b.max_y - b.min_y) << " m: grid_resolution set to "
+        << data.parameters.grid_resolution << " m (from " << resolution
+        << " m) to keep the static layer within 2^26 cells";
+      detail::Reporter{file, diagnostics}.warning(-1, "", s.str());
+    }
+  }
+  detail::apply_parameters(options.parameters, data.parameters, diagnostics);
+  if (io::has_errors(diagnostics)) return diagnostics;
+  importer.areas(data, data.parameters);
   if (io::has_errors(diagnostics)) return diagnostics;
   data.name = detail::file_stem(file);
   out = std::move(data);

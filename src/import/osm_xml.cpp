@@ -43,8 +43,7 @@ void read_tags(const pugi::xml_node& element, const std::string& name, const Rep
       continue;
     }
     if (find_tag(tags, k.value()) != nullptr) {
-      report.warning(-1, name,
-                     "tag " + quoted(k.value()) + " repeated; the first value is kept");
+      report.warning(-1, name, "tag " + quoted(k.value()) + " repeated; the first value is kept");
       continue;
     }
     tags.emplace_back(k.value(), tag.attribute("v").value());
@@ -114,8 +113,9 @@ void parse_osm(std::string_view text, const Reporter& report, OsmData& out) {
   const pugi::xml_parse_result result =
       document.load_buffer(text.data(), text.size(), pugi::parse_default, pugi::encoding_auto);
   if (!result) {
-    report.error(-1, "", std::string("malformed XML: ") + result.description() + " at byte " +
-                             std::to_string(result.offset));
+    report.error(-1, "",
+                 std::string("malformed XML: ") + result.description() + " at byte " +
+                     std::to_string(result.offset));
     return;
   }
   const pugi::xml_node root = document.child("osm");
@@ -128,8 +128,9 @@ void parse_osm(std::string_view text, const Reporter& report, OsmData& out) {
   std::set<OsmId> relation_ids;
   auto unique = [&report](std::set<OsmId>& ids, const char* kind, OsmId id) {
     if (ids.insert(id).second) return true;
-    report.error(-1, osm_name(kind, id), std::string("duplicate ") + kind + " id " +
-                                             std::to_string(id) + "; the first one is kept");
+    report.error(
+        -1, osm_name(kind, id),
+        std::string("duplicate ") + kind + " id " + std::to_string(id) + "; the first one is kept");
     return false;
   };
 
@@ -158,7 +159,8 @@ void parse_osm(std::string_view text, const Reporter& report, OsmData& out) {
         const pugi::xml_attribute attribute = nd.attribute("ref");
         if (!attribute || !parse_id(attribute.value(), ref)) {
           report.error(-1, name,
-                       std::string("nd ref ") + (attribute ? quoted(attribute.value()) : "missing") +
+                       std::string("nd ref ") +
+                           (attribute ? quoted(attribute.value()) : "missing") +
                            " is not an integer node id" + at_byte(nd));
           ok = false;
           continue;
