@@ -87,6 +87,10 @@ add_library(laneplan
   src/import/import_common.cpp
 )
 add_library(laneplan::laneplan ALIAS laneplan)
+# CGAL's arrangement iterators (behind the Boolean set operations) downcast face
+# pointers in a way UBSan's vptr check flags though it is sound (CGAL issues
+# #5241, #9140); only that check is left out, only in the one file using them.
+set_source_files_properties(src/import/area_ops.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=vptr)
 # include/laneplan/version.hpp, from the project version.
 configure_file(cmake/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/include/laneplan/version.hpp @ONLY)
 target_include_directories(laneplan

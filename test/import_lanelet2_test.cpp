@@ -173,6 +173,8 @@ TEST(ImportLanelet2, TwoLaneletRoad) {
   const auto map = laneplan::Map::build(m);
   laneplan::PlannerOptions po;
   po.fallback = false;
+  EXPECT_EQ(map->stats().blocked_lanes, 0u);  // the dead ends have caps
+  EXPECT_EQ(map->stats().connections, 1u);
   const auto r = laneplan::Planner(map, po).plan({2, 0, 0}, {18, 0, 0});
   ASSERT_TRUE(r.ok()) << r.message;
   EXPECT_NEAR(r.cost, 16.0, 1e-3);
@@ -265,6 +267,45 @@ TEST(ImportLanelet2, CrossingMakesIntersection) {
   const auto r = laneplan::Planner(map, po).plan({-15, 0, 0}, {15, 0, 0});
   ASSERT_TRUE(r.ok()) << r.message;
   EXPECT_NEAR(r.cost, 30.0, 0.5);
+}
+
+TEST(ImportLanelet2, ParkingKeepoutWallAreas) {
+  Osm osm;
+  straight(osm, 1, 0, 10, 100);
+  // Parking: two outer ways (one stored backwards) around a square, one inner ring.
+  osm.node(900, 0, 10).node(901, 10, 10).node(902, 10, 20).node(903, 0, 20);
+  osm.node(904, 3, 13).node(905, 6, 13).node(906, 6, 16);
+  osm.way(910, {900, 901, 902}).way(911, {900, 903, 902}).way(912, {904, 905, 906, 904});
+  osm.raw(
+      "<relation id='920'><member type='way' ref='910' role='outer'/>"
+      "<member type='way' ref='911' role='outer'/><member type='way' ref='912' role='inner'/>" +
+      tag("type", "multipolygon") + tag("subtype", "parking") + "</relation>");
+  osm.node(930, 0, -10).node(931, 5, -10).node(932, 5, -15);
+  osm.way(933, {930, 931, 932, 930}, tag("type", "keepout"));  // closed keep-out way
+  osm.node(940, 0, -20).node(941, 20, -20).way(942, {940, 941}, tag("type", "fence"));
+  osm.node(950, 30, 0).node(951, 40, 0).way(952, {950, 951}, tag("type", "curbstone"));  // skipped
+  MapData m;
+  const Diagnostics d = run(osm.str(), m);
+  ASSERT_EQ(errors(d), 0) << all(d);
+  ASSERT_EQ(count_kind(m, laneplan::AreaKind::kParking), 1);
+  ASSERT_EQ(count_kind(m, laneplan::AreaKind::kObstacle), 2);
+  for (const auto& a : m.areas) {
+    if (a.kind == laneplan::AreaKind::kParking) {
+      ASSERT_EQ(a.polygons.size(), 1u);
+      EXPECT_EQ(a.polygons[0].holes.size(), 1u);
+    }
+    if (a.kind == laneplan::AreaKind::kObstacle) {
+      double min_y = 1e9, max_y = -1e9;
+      for (const auto& p : a.polygons[0].outer) {
+        min_y = std::min(min_y, p.y);
+        max_y = std::max(max_y, p.y);
+      }
+      if (max_y < -19) {
+        EXPECT_NEAR(max_y - min_y, 0.2, 1e-6);  // the fence strip
+      }
+    }
+  }
+  EXPECT_NO_THROW(laneplan::Map::build(m));
 }
 
 TEST(ImportLanelet2, JosmNegativeIdsAndActions) {
@@ -568,12 +609,23 @@ TEST(ImportLanelet2, ExampleMap) {
   ASSERT_EQ(errors(d), 0) << all(d);
   std::cout << all(d);
   const std::vector<OracleLanelet> oracle = oracle_lanelets(file);
+  int lanelets_read = 0;
+  {
+    pugi::xml_document doc;
+    ASSERT_TRUE(doc.load_file(file.c_str()));
+    for (auto r : doc.child("osm").children("relation")) {
+      for (auto t : r.children("tag")) {
+        lanelets_read += std::string(t.attribute("k").value()) == "type" &&
+                         std::string(t.attribute("v").value()) == "lanelet";
+      }
+    }
+  }
   const int passages = count_kind(data, laneplan::AreaKind::kPassage);
   const int intersections = count_kind(data, laneplan::AreaKind::kIntersection);
   std::cout << "[example] import " << import_ms << " ms, " << d.size() << " warnings, "
-            << oracle.size() << " usable lanelets, " << data.lanes.size() << " lanes, " << passages
-            << " passages, " << intersections << " intersections, "
-            << count_kind(data, laneplan::AreaKind::kParking) << " parking, "
+            << lanelets_read << " lanelets read, " << oracle.size() << " usable lanelets, "
+            << data.lanes.size() << " lanes, " << passages << " passages, " << intersections
+            << " intersections, " << count_kind(data, laneplan::AreaKind::kParking) << " parking, "
             << count_kind(data, laneplan::AreaKind::kObstacle) << " obstacles\n";
   RecordProperty("import_ms", std::to_string(import_ms));
   RecordProperty("lanes", std::to_string(data.lanes.size()));

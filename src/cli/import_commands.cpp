@@ -84,8 +84,10 @@ void summary(const MapData& data, const std::string& output, Clock::time_point t
 
 }  // namespace laneplan::cli
 
-ImportCommands add_import_commands(CLI::App& app, ImportArgs& a, ExportArgs& e,
+ImportCommands add_import_commands(CLI::App& app, ImportArgs& import_args, ExportArgs& export_args,
                                    const char* footer) {
+  ImportArgs& a = import_args;
+  ExportArgs& e = export_args;
   ImportCommands c;
   CLI::App* import = app.add_subcommand("import", "Make a laneplan map from another format.");
   import->require_subcommand(1);

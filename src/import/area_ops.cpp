@@ -15,8 +15,6 @@ namespace {
 
 using laneplan::detail::distance;
 using laneplan::detail::kPi;
-using laneplan::detail::operator+;
-using laneplan::detail::operator-;
 
 using Kernel = CGAL::Exact_predicates_exact_constructions_kernel;
 using Polygon = CGAL::Polygon_2<Kernel>;
@@ -144,8 +142,8 @@ Ring disc_ring(Point2 centre, double radius, int sides) {
 
 Ring corridor_ring(Point2 a, Point2 b, double width) {
   const double len = distance(a, b);
-  const Point2 n{-(b.y - a.y) / len * width / 2.0, (b.x - a.x) / len * width / 2.0};
-  return {a - n, b - n, b + n, a + n};
+  const double nx = -(b.y - a.y) / len * width / 2.0, ny = (b.x - a.x) / len * width / 2.0;
+  return {{a.x - nx, a.y - ny}, {b.x - nx, b.y - ny}, {b.x + nx, b.y + ny}, {a.x + nx, a.y + ny}};
 }
 
 }  // namespace laneplan::import::detail

@@ -11,7 +11,11 @@ void apply_parameters(const ParameterList& parameters, MapOptions& options,
   const Reporter report{"--param", diagnostics};
   for (const auto& [key, value] : parameters) {
     const std::string error = io::set_map_parameter(options, key, value);
-    if (!error.empty()) report.error(-1, "", key + "=" + value + ": " + error);
+    if (error.empty()) continue;
+    std::string message = key;
+    message += "=" + value;
+    message += ": " + error;
+    report.error(-1, "", message);
   }
 }
 

@@ -380,7 +380,7 @@ bool follows(const Lanelet& a, const Lanelet& b) {
 class Importer {
  public:
   Importer(const std::string& file, const Lanelet2Options& options, io::Diagnostics& diagnostics)
-      : file_(file), options_(options), report_{file, diagnostics} {}
+      : options_(options), report_{file, diagnostics} {}
 
   // Parses, projects and makes the lanes; false after any error.
   bool read(std::string_view text, MapData& out) {
@@ -572,89 +572,95 @@ class Importer {
       const std::string* type = find_tag(relation.tags, "type");
       if (type == nullptr || *type != "lanelet") continue;
       ++lanelets_read;
-      const OsmWay* left_way = bound_way(relation, "left");
-      const OsmWay* right_way = bound_way(relation, "right");
-      if (left_way == nullptr || right_way == nullptr) continue;
-      Bound left;
-      Bound right;
-      if (!make_bound(relation, *left_way, "left", left) ||
-          !make_bound(relation, *right_way, "right", right)) {
-        continue;
-      }
-      if (!vehicle_may_use(relation.tags)) continue;
-      align(left, right);
-      const std::vector<Point2> center = centerline(left.points, right.points);
-      if (center.size() < 2 || length_of(center) <= 0.0) {
-        report_.error(-1, osm_name("relation", relation.id),
-                      "lanelet's centerline has no length (its bounds start and end together)");
-        continue;
-      }
-      Lanelet lanelet;
-      lanelet.id = relation.id;
-      lanelet.length = length_of(center);
-      const std::string from = node_key(left.ids.front(), right.ids.front());
-      const std::string to = node_key(left.ids.back(), right.ids.back());
-      lanelet.lanes = {{from, to}};
-
-      LaneData lane;
-      lane.id = std::to_string(relation.id);
-      lane.points = center;
-      lane.from = from;
-      lane.to = to;
-      lane.extra.emplace_back("lanelet", std::to_string(relation.id));
-      const std::string* subtype = find_tag(relation.tags, "subtype");
-      const std::string subtype_json = subtype ? json_string_if_plain(*subtype) : "";
-      if (!subtype_json.empty()) lane.extra.emplace_back("subtype", subtype_json);
-      const auto unit = [](Point2 from_point, Point2 to_point) {
-        const double d = distance(from_point, to_point);
-        return Point2{(to_point.x - from_point.x) / d, (to_point.y - from_point.y) / d};
-      };
-      const Point2 out_start = unit(center[1], center[0]);
-      const Point2 out_end = unit(center[center.size() - 2], center.back());
-      lanelet.caps.push_back({from, true, left.points.front(), right.points.front(), out_start});
-      lanelet.caps.push_back({to, false, left.points.back(), right.points.back(), out_end});
-      out.lanes.push_back(lane);
-      if (reverse_allowed(relation.tags)) {
-        LaneData reverse = lane;
-        reverse.id += "-rev";
-        std::reverse(reverse.points.begin(), reverse.points.end());
-        reverse.from = node_key(right.ids.back(), left.ids.back());
-        reverse.to = node_key(right.ids.front(), left.ids.front());
-        lanelet.lanes.emplace_back(reverse.from, reverse.to);
-        lanelet.caps.push_back(
-            {reverse.from, true, left.points.back(), right.points.back(), out_end});
-        lanelet.caps.push_back(
-            {reverse.to, false, left.points.front(), right.points.front(), out_start});
-        out.lanes.push_back(std::move(reverse));
-      }
-
-      Ring ring = left.points;
-      ring.insert(ring.end(), right.points.rbegin(), right.points.rend());
-      std::vector<std::size_t> rejected;
-      lanelet.polygon = detail::union_of({ring}, &rejected);
-      if (!rejected.empty() || lanelet.polygon.empty()) {
-        // A bound that hooks back or crosses the other: the union of the strips
-        // between the bounds at the centerline's fractions instead.
-        const std::vector<Ring> strips = strips_between(left.points, right.points);
-        rejected.clear();
-        lanelet.polygon = clean(detail::union_of(strips, &rejected));
-        report_.warning(
-            -1, osm_name("relation", relation.id),
-            std::string("lanelet's outline (left bound, then right bound reversed) is "
-                        "not a simple polygon; ") +
-                (lanelet.polygon.empty()
-                     ? "it is left out of the passages"
-                     : "the union of the triangles between its bounds (at the centerline's "
-                       "fractions) is used instead"));
-      }
-      lanelet.box = bounds_of(lanelet.polygon);
-      used_.push_back(std::move(lanelet));
+      read_lanelet(relation, out);
     }
     if (out.lanes.empty() && !failed()) {
       report_.error(-1, "",
                     "no lanelet the vehicle may use: the map would have no lanes (" +
                         std::to_string(lanelets_read) + " lanelets read)");
     }
+  }
+
+  // One lanelet relation: its lanes (when the vehicle may use it) and outline.
+  void read_lanelet(const OsmRelation& relation, MapData& out) {
+    const OsmWay* left_way = bound_way(relation, "left");
+    const OsmWay* right_way = bound_way(relation, "right");
+    if (left_way == nullptr || right_way == nullptr) return;
+    Bound left;
+    Bound right;
+    if (!make_bound(relation, *left_way, "left", left) ||
+        !make_bound(relation, *right_way, "right", right)) {
+      return;
+    }
+    if (!vehicle_may_use(relation.tags)) return;
+    align(left, right);
+    const std::vector<Point2> center = centerline(left.points, right.points);
+    if (center.size() < 2 || length_of(center) <= 0.0) {
+      report_.error(-1, osm_name("relation", relation.id),
+                    "lanelet's centerline has no length (its bounds start and end together)");
+      return;
+    }
+    Lanelet lanelet;
+    lanelet.id = relation.id;
+    lanelet.length = length_of(center);
+    const std::string from = node_key(left.ids.front(), right.ids.front());
+    const std::string to = node_key(left.ids.back(), right.ids.back());
+    lanelet.lanes = {{from, to}};
+
+    LaneData lane;
+    lane.id = std::to_string(relation.id);
+    lane.points = center;
+    lane.from = from;
+    lane.to = to;
+    lane.extra.emplace_back("lanelet", std::to_string(relation.id));
+    const std::string* subtype = find_tag(relation.tags, "subtype");
+    const std::string subtype_json = subtype ? json_string_if_plain(*subtype) : "";
+    if (!subtype_json.empty()) lane.extra.emplace_back("subtype", subtype_json);
+    const auto unit = [](Point2 from_point, Point2 to_point) {
+      const double d = distance(from_point, to_point);
+      return Point2{(to_point.x - from_point.x) / d, (to_point.y - from_point.y) / d};
+    };
+    const Point2 out_start = unit(center[1], center[0]);
+    const Point2 out_end = unit(center[center.size() - 2], center.back());
+    lanelet.caps.push_back({from, true, left.points.front(), right.points.front(), out_start});
+    lanelet.caps.push_back({to, false, left.points.back(), right.points.back(), out_end});
+    out.lanes.push_back(lane);
+    if (reverse_allowed(relation.tags)) {
+      LaneData reverse = lane;
+      reverse.id += "-rev";
+      std::reverse(reverse.points.begin(), reverse.points.end());
+      reverse.from = node_key(right.ids.back(), left.ids.back());
+      reverse.to = node_key(right.ids.front(), left.ids.front());
+      lanelet.lanes.emplace_back(reverse.from, reverse.to);
+      lanelet.caps.push_back(
+          {reverse.from, true, left.points.back(), right.points.back(), out_end});
+      lanelet.caps.push_back(
+          {reverse.to, false, left.points.front(), right.points.front(), out_start});
+      out.lanes.push_back(std::move(reverse));
+    }
+    lanelet.polygon = outline(relation, left, right);
+    lanelet.box = bounds_of(lanelet.polygon);
+    used_.push_back(std::move(lanelet));
+  }
+
+  // Left bound, then the right bound reversed; when that is not simple (a bound
+  // hooking back or crossing the other), the union of the triangles between the
+  // bounds at the centerline's fractions.
+  AreaSet outline(const OsmRelation& relation, const Bound& left, const Bound& right) {
+    Ring ring = left.points;
+    ring.insert(ring.end(), right.points.rbegin(), right.points.rend());
+    std::vector<std::size_t> rejected;
+    AreaSet polygon = detail::union_of({ring}, &rejected);
+    if (rejected.empty() && !polygon.empty()) return polygon;
+    const std::vector<Ring> strips = strips_between(left.points, right.points);
+    polygon = clean(detail::union_of(strips));
+    report_.warning(-1, osm_name("relation", relation.id),
+                    std::string("lanelet's outline (left bound, then right bound reversed) is "
+                                "not a simple polygon; ") +
+                        (polygon.empty() ? "it is left out of the passages"
+                                         : "the union of the triangles between its bounds (at the "
+                                           "centerline's fractions) is used instead"));
+    return polygon;
   }
 
   // Closed rings from the ways of `role`, joined end to end by node id.
@@ -764,7 +770,28 @@ class Importer {
   AreaSet union_of(const std::vector<Ring>& rings) { return clean(detail::union_of(rings)); }
 
   void areas(MapData& out, const MapOptions& parameters) {
-    // Junctions: lanelets whose outlines overlap although neither follows the other.
+    const std::vector<Ring> caps = dead_end_caps(out, parameters);
+    const std::vector<AreaSet> junction_parts = junction_parts_of_lanelets();
+    AreaSet junctions;
+    for (const AreaSet& part : junction_parts) junctions = join(junctions, part);
+    // Lanelets wholly inside the junctions are left out of the union before the
+    // difference: fewer constructed (rounded) vertices on shared edges.
+    std::vector<Ring> passage_rings = caps;
+    for (std::size_t k = 0; k < used_.size(); ++k) {
+      const bool whole = !junction_parts[k].empty() && used_[k].length <= kShortLanelet;
+      if (whole) continue;
+      for (const PolygonData& polygon : used_[k].polygon) passage_rings.push_back(polygon.outer);
+    }
+    AreaSet passages = difference(union_of(passage_rings), junctions);
+    junctions = clean(junctions, "intersection");
+    passages = clean(passages, "passage");
+    detail::add_areas(out, AreaKind::kPassage, "passage", passages);
+    detail::add_areas(out, AreaKind::kIntersection, "intersection", junctions);
+    other_areas(out);
+  }
+
+  // The passage beyond every dead end (see Cap).
+  std::vector<Ring> dead_end_caps(const MapData& out, const MapOptions& parameters) const {
     std::set<std::string> froms;
     std::set<std::string> tos;
     for (const LaneData& lane : out.lanes) {
@@ -787,6 +814,12 @@ class Importer {
         caps.push_back(detail::disc_ring(end, cap_length));
       }
     }
+    return caps;
+  }
+
+  // Per lanelet, its part of the junctions: lanelets whose outlines overlap
+  // although neither follows the other.
+  std::vector<AreaSet> junction_parts_of_lanelets() {
     std::vector<AreaSet> junction_parts(used_.size());
     for (std::size_t i = 0; i < used_.size(); ++i) {
       for (std::size_t j = i + 1; j < used_.size(); ++j) {
@@ -807,22 +840,11 @@ class Importer {
         }
       }
     }
-    AreaSet junctions;
-    for (const AreaSet& part : junction_parts) junctions = join(junctions, part);
-    // Lanelets wholly inside the junctions are left out of the union before the
-    // difference: fewer constructed (rounded) vertices on shared edges.
-    std::vector<Ring> passage_rings = caps;
-    for (std::size_t k = 0; k < used_.size(); ++k) {
-      const bool whole = !junction_parts[k].empty() && used_[k].length <= kShortLanelet;
-      if (whole) continue;
-      for (const PolygonData& polygon : used_[k].polygon) passage_rings.push_back(polygon.outer);
-    }
-    AreaSet passages = difference(union_of(passage_rings), junctions);
-    junctions = clean(junctions, "intersection");
-    passages = clean(passages, "passage");
-    detail::add_areas(out, AreaKind::kPassage, "passage", passages);
-    detail::add_areas(out, AreaKind::kIntersection, "intersection", junctions);
+    return junction_parts;
+  }
 
+  // Parking multipolygons; keep-out areas, walls and fences as obstacles.
+  void other_areas(MapData& out) {
     AreaSet parking;
     AreaSet obstacles;
     for (const OsmRelation& relation : osm_.relations) {
@@ -867,7 +889,6 @@ class Importer {
   }
 
  private:
-  std::string file_;
   const Lanelet2Options& options_;
   Reporter report_;
   OsmData osm_;

@@ -55,8 +55,7 @@ bool present(const pugi::xml_node& element) {
   const pugi::xml_attribute action = element.attribute("action");
   if (action && std::strcmp(action.value(), "delete") == 0) return false;
   const pugi::xml_attribute visible = element.attribute("visible");
-  if (visible && std::strcmp(visible.value(), "false") == 0) return false;
-  return true;
+  return !(visible && std::strcmp(visible.value(), "false") == 0);
 }
 
 // Reads the id attribute; reports and returns false when missing or not an integer.
@@ -108,6 +107,92 @@ std::string osm_name(std::string_view kind, OsmId id) {
   return std::string(kind) + " " + std::to_string(id);
 }
 
+// Ids already read, per element kind; a repeat is an error and is dropped.
+struct SeenIds {
+  std::set<OsmId> nodes, ways, relations;
+
+  bool first(const Reporter& report, const char* kind, OsmId id) {
+    std::set<OsmId>& ids = kind[0] == 'n' ? nodes : kind[0] == 'w' ? ways : relations;
+    if (ids.insert(id).second) return true;
+    report.error(
+        -1, osm_name(kind, id),
+        std::string("duplicate ") + kind + " id " + std::to_string(id) + "; the first one is kept");
+    return false;
+  }
+};
+
+void read_node(const pugi::xml_node& element, OsmId id, const Reporter& report, SeenIds& seen,
+               OsmData& out) {
+  const std::string name = osm_name("node", id);
+  OsmNode node;
+  node.id = id;
+  const bool lat_ok = read_coordinate(element, "lat", 90.0, name, report, node.lat);
+  const bool lon_ok = read_coordinate(element, "lon", 180.0, name, report, node.lon);
+  read_tags(element, name, report, node.tags);
+  if (lat_ok && lon_ok && seen.first(report, "node", id)) out.nodes.push_back(std::move(node));
+}
+
+void read_way(const pugi::xml_node& element, OsmId id, const Reporter& report, SeenIds& seen,
+              OsmData& out) {
+  const std::string name = osm_name("way", id);
+  OsmWay way;
+  way.id = id;
+  bool ok = true;
+  for (const pugi::xml_node& nd : element.children("nd")) {
+    OsmId ref = 0;
+    const pugi::xml_attribute attribute = nd.attribute("ref");
+    if (!attribute || !parse_id(attribute.value(), ref)) {
+      report.error(-1, name,
+                   std::string("nd ref ") + (attribute ? quoted(attribute.value()) : "missing") +
+                       " is not an integer node id" + at_byte(nd));
+      ok = false;
+      continue;
+    }
+    way.nodes.push_back(ref);
+  }
+  read_tags(element, name, report, way.tags);
+  if (ok && seen.first(report, "way", id)) out.ways.push_back(std::move(way));
+}
+
+// One <member>; false (after reporting) when its type or ref is bad.
+bool read_member(const pugi::xml_node& m, const std::string& name, const Reporter& report,
+                 OsmMember& member) {
+  member.type = m.attribute("type").value();
+  member.role = m.attribute("role").value();
+  const pugi::xml_attribute ref = m.attribute("ref");
+  if (member.type != "node" && member.type != "way" && member.type != "relation") {
+    report.error(-1, name,
+                 "member type " + quoted(member.type.c_str()) + " is not node, way or relation" +
+                     at_byte(m));
+    return false;
+  }
+  if (!ref || !parse_id(ref.value(), member.ref)) {
+    report.error(-1, name,
+                 std::string("member ref ") + (ref ? quoted(ref.value()) : "missing") +
+                     " is not an integer id" + at_byte(m));
+    return false;
+  }
+  return true;
+}
+
+void read_relation(const pugi::xml_node& element, OsmId id, const Reporter& report, SeenIds& seen,
+                   OsmData& out) {
+  const std::string name = osm_name("relation", id);
+  OsmRelation relation;
+  relation.id = id;
+  bool ok = true;
+  for (const pugi::xml_node& m : element.children("member")) {
+    OsmMember member;
+    if (read_member(m, name, report, member)) {
+      relation.members.push_back(std::move(member));
+    } else {
+      ok = false;
+    }
+  }
+  read_tags(element, name, report, relation.tags);
+  if (ok && seen.first(report, "relation", id)) out.relations.push_back(std::move(relation));
+}
+
 void parse_osm(std::string_view text, const Reporter& report, OsmData& out) {
   pugi::xml_document document;
   const pugi::xml_parse_result result =
@@ -123,17 +208,7 @@ void parse_osm(std::string_view text, const Reporter& report, OsmData& out) {
     report.error(-1, "", "no <osm> root element: not an OSM XML file");
     return;
   }
-  std::set<OsmId> node_ids;
-  std::set<OsmId> way_ids;
-  std::set<OsmId> relation_ids;
-  auto unique = [&report](std::set<OsmId>& ids, const char* kind, OsmId id) {
-    if (ids.insert(id).second) return true;
-    report.error(
-        -1, osm_name(kind, id),
-        std::string("duplicate ") + kind + " id " + std::to_string(id) + "; the first one is kept");
-    return false;
-  };
-
+  SeenIds seen;
   for (const pugi::xml_node& element : root.children()) {
     if (element.type() != pugi::node_element) continue;
     const std::string tag_name = element.name();
@@ -141,61 +216,12 @@ void parse_osm(std::string_view text, const Reporter& report, OsmData& out) {
     if (!present(element)) continue;
     OsmId id = 0;
     if (!read_id(element, tag_name.c_str(), report, id)) continue;
-    const std::string name = osm_name(tag_name, id);
-
     if (tag_name == "node") {
-      OsmNode node;
-      node.id = id;
-      const bool lat_ok = read_coordinate(element, "lat", 90.0, name, report, node.lat);
-      const bool lon_ok = read_coordinate(element, "lon", 180.0, name, report, node.lon);
-      read_tags(element, name, report, node.tags);
-      if (lat_ok && lon_ok && unique(node_ids, "node", id)) out.nodes.push_back(std::move(node));
+      read_node(element, id, report, seen, out);
     } else if (tag_name == "way") {
-      OsmWay way;
-      way.id = id;
-      bool ok = true;
-      for (const pugi::xml_node& nd : element.children("nd")) {
-        OsmId ref = 0;
-        const pugi::xml_attribute attribute = nd.attribute("ref");
-        if (!attribute || !parse_id(attribute.value(), ref)) {
-          report.error(-1, name,
-                       std::string("nd ref ") +
-                           (attribute ? quoted(attribute.value()) : "missing") +
-                           " is not an integer node id" + at_byte(nd));
-          ok = false;
-          continue;
-        }
-        way.nodes.push_back(ref);
-      }
-      read_tags(element, name, report, way.tags);
-      if (ok && unique(way_ids, "way", id)) out.ways.push_back(std::move(way));
+      read_way(element, id, report, seen, out);
     } else {
-      OsmRelation relation;
-      relation.id = id;
-      bool ok = true;
-      for (const pugi::xml_node& m : element.children("member")) {
-        OsmMember member;
-        member.type = m.attribute("type").value();
-        member.role = m.attribute("role").value();
-        const pugi::xml_attribute ref = m.attribute("ref");
-        if (member.type != "node" && member.type != "way" && member.type != "relation") {
-          report.error(-1, name,
-                       "member type " + quoted(member.type.c_str()) +
-                           " is not node, way or relation" + at_byte(m));
-          ok = false;
-          continue;
-        }
-        if (!ref || !parse_id(ref.value(), member.ref)) {
-          report.error(-1, name,
-                       std::string("member ref ") + (ref ? quoted(ref.value()) : "missing") +
-                           " is not an integer id" + at_byte(m));
-          ok = false;
-          continue;
-        }
-        relation.members.push_back(std::move(member));
-      }
-      read_tags(element, name, report, relation.tags);
-      if (ok && unique(relation_ids, "relation", id)) out.relations.push_back(std::move(relation));
+      read_relation(element, id, report, seen, out);
     }
   }
 }
