@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "laneplan/demo/sampling.hpp"
@@ -56,24 +57,33 @@ void BM_ImportNav2Warehouse(benchmark::State& state) {
   }
 }
 
-// Case 1 queries between random passage points, cycled.
+// Case 1 queries between random passage points that the road network connects
+// (found once, with the fallback off), cycled. A real map has parts that no
+// lane route joins; a route query is between places that one does.
 void run_case1(benchmark::State& state, laneplan::MapData data) {
   const auto map = laneplan::Map::build(std::move(data));
-  const laneplan::Planner planner(map);
+  laneplan::PlannerOptions options;
+  options.fallback = false;
+  const laneplan::Planner planner(map, options);
   laneplan::SampleOptions only_passages;
   only_passages.parkings = false;
   const std::vector<laneplan::Point2> points =
-      laneplan::sample_free_points(*map, 200, 42, only_passages);
-  if (points.size() < 2) return state.SkipWithError("no free passage points");
-  std::size_t i = 0, ok = 0, planned = 0;
-  for (auto _ : state) {
-    const laneplan::Point2 a = points[i % points.size()], b = points[(i + 1) % points.size()];
-    const laneplan::PlanResult r = planner.plan({a.x, a.y, 0.0}, {b.x, b.y, 0.0});
-    ok += r.ok() ? 1 : 0;
-    ++planned;
-    i += 2;
+      laneplan::sample_free_points(*map, 2000, 42, only_passages);
+  std::vector<std::pair<laneplan::Pose2, laneplan::Pose2>> queries;
+  for (std::size_t i = 0; i + 1 < points.size() && queries.size() < 200; i += 2) {
+    const laneplan::Pose2 a{points[i].x, points[i].y, 0.0};
+    const laneplan::Pose2 b{points[i + 1].x, points[i + 1].y, 0.0};
+    const laneplan::PlanResult r = planner.plan(a, b);
+    if (r.ok() && r.plan_case == laneplan::PlanCase::kCase1) queries.emplace_back(a, b);
   }
-  state.counters["ok_fraction"] = planned > 0 ? static_cast<double>(ok) / planned : 0.0;
+  if (queries.empty()) return state.SkipWithError("no connected Case 1 query found");
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const auto& [a, b] = queries[i++ % queries.size()];
+    benchmark::DoNotOptimize(planner.plan(a, b));
+  }
+  state.counters["queries"] = static_cast<double>(queries.size());
+  state.counters["of_pairs_tried"] = static_cast<double>(points.size() / 2);
 }
 
 void BM_Case1OnImportedLanelet2(benchmark::State& state) {

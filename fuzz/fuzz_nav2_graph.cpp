@@ -24,8 +24,17 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   for (const auto& lane : map.lanes) {
     if (lane.points.size() != 2 || lane.from.empty() || lane.to.empty()) std::abort();
   }
-  // Bounded work per input: big graphs are the benchmark's job.
+  // Bounded work per input: big graphs and big extents (a node moved a
+  // kilometre away makes a static layer of 10^8 cells) are the benchmark's job.
   if (map.lanes.size() > 200) return 0;
+  laneplan::Bounds2 box;
+  for (const auto& lane : map.lanes) {
+    for (const auto& p : lane.points) box.extend(p);
+  }
+  const double cell = map.parameters.grid_resolution;
+  const double cells =
+      (box.max_x - box.min_x + 10.0) * (box.max_y - box.min_y + 10.0) / (cell * cell);
+  if (cells > 4e6) return 0;
   try {
     const auto built = laneplan::Map::build(map);
     (void)laneplan::import::export_nav2(*built);

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <ostream>
+#include <optional>
 #include <string>
 
 #include "laneplan/map.hpp"
@@ -34,6 +35,9 @@ std::string render_svg(const Map& map, const PlanResult* result, const SvgOption
 struct PngOptions {
   /// Pixels per metre. Range: (0, 100]. DEFAULT: 4
   double scale = 4.0;
+  /// The part of the map to draw, metres; must not be empty. DEFAULT: the whole
+  /// map (Map::bounds)
+  std::optional<Bounds2> region;
 };
 
 /// A PNG of the map, north up: areas by kind, the static layer's obstacles and

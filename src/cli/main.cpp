@@ -1,7 +1,7 @@
 // laneplan: the command-line tool.
 //
 //   laneplan plan MAP.yaml --start X,Y[,THETA] --goal X,Y[,THETA]
-//                [--format json|geojson|csv] [-o FILE] [--svg FILE] [--png FILE] [--repeat N]
+//                [--format json|geojson|csv] [-o FILE] [--svg FILE] [--png FILE] [--png-scale PX_PER_M] [--repeat N]
 //                [--intersection-mode exact|piecewise] [--reverse-mapping paper|projection]
 //                [--cut-radius R] [--no-fallback]
 //   laneplan validate MAP.yaml
@@ -108,6 +108,24 @@ laneplan::Pose2 parse_pose(const std::string& option, const std::string& text) {
   return {values[0], values[1], values.size() == 3 ? values[2] : 0.0};
 }
 
+/// Parses "MIN_X,MIN_Y,MAX_X,MAX_Y" (finite numbers, max above min).
+laneplan::Bounds2 parse_region(const std::string& text) {
+  std::vector<double> v;
+  std::stringstream in(text);
+  std::string token;
+  bool ok = !text.empty() && text.back() != ',';
+  while (ok && std::getline(in, token, ',')) {
+    double x = 0.0;
+    ok = parse_number(token, x);
+    v.push_back(x);
+  }
+  if (!ok || v.size() != 4 || !(v[2] > v[0] && v[3] > v[1])) {
+    throw CliError("--png-region \"" + text +
+                   "\": expected MIN_X,MIN_Y,MAX_X,MAX_Y with MAX above MIN (metres)");
+  }
+  return {v[0], v[1], v[2], v[3]};
+}
+
 // --- files -----------------------------------------------------------------------------
 
 /// Fails early, with the file named, for a path that cannot be read: the
@@ -164,6 +182,8 @@ struct PlanArgs {
   std::string output;
   std::string svg;
   std::string png;
+  double png_scale = 4.0;
+  std::string png_region;
   int repeat = 1;
   std::string intersection_mode = "exact";
   std::string reverse_mapping = "paper";
@@ -222,7 +242,12 @@ int run_plan(const PlanArgs& args) {
 
   write_output(args.output, format_result(args.format, *loaded.map, result, times));
   if (!args.svg.empty()) write_output(args.svg, laneplan::render_svg(*loaded.map, &result));
-  if (!args.png.empty()) write_output(args.png, laneplan::render_png(*loaded.map, &result));
+  if (!args.png.empty()) {
+    laneplan::PngOptions png;
+    png.scale = args.png_scale;
+    if (!args.png_region.empty()) png.region = parse_region(args.png_region);
+    write_output(args.png, laneplan::render_png(*loaded.map, &result, png));
+  }
   if (result.ok()) return kExitOk;
   std::cerr << "laneplan: no path: " << laneplan::to_string(result.status)
             << (result.message.empty() ? "" : ": " + result.message) << "\n";
@@ -394,7 +419,11 @@ void add_plan(CLI::App& app, PlanArgs& plan, CLI::App*& cmd) {
       ->check(CLI::IsMember({"json", "geojson", "csv"}));
   cmd->add_option("-o,--output", plan.output, "Write the output to FILE instead of stdout");
   cmd->add_option("--svg", plan.svg, "Also draw the map and the path to FILE (SVG)");
-  cmd->add_option("--png", plan.png, "Also draw the map and the path to FILE (PNG, 4 px/m)");
+  cmd->add_option("--png", plan.png, "Also draw the map and the path to FILE (PNG)");
+  cmd->add_option("--png-scale", plan.png_scale, "Pixels per metre of the PNG (default 4)")
+      ->check(CLI::Range(0.01, 100.0));
+  cmd->add_option("--png-region", plan.png_region,
+                  "Draw only MIN_X,MIN_Y,MAX_X,MAX_Y of the map (metres; default: all of it)");
   cmd->add_option("--repeat", plan.repeat, "Plan N times and report the times (default 1)")
       ->check(CLI::Range(1, kMaxRepeat));
   cmd->add_option("--intersection-mode", plan.intersection_mode,

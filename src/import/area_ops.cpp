@@ -44,8 +44,9 @@ Ring to_ring(const Polygon& polygon) {
   return ring;
 }
 
-PolygonSet to_set(const AreaSet& areas) {
-  PolygonSet set;
+// The simple polygons of areas, oriented as CGAL wants them; the rest left out.
+std::vector<PolygonWithHoles> to_polygons(const AreaSet& areas) {
+  std::vector<PolygonWithHoles> out;
   for (const PolygonData& data : areas) {
     Polygon outer = to_polygon(data.outer);
     if (outer.size() < 3 || !outer.is_simple()) continue;
@@ -57,8 +58,15 @@ PolygonSet to_set(const AreaSet& areas) {
       if (hole.is_counterclockwise_oriented()) hole.reverse_orientation();
       polygon.add_hole(hole);
     }
-    set.join(polygon);
+    out.push_back(std::move(polygon));
   }
+  return out;
+}
+
+PolygonSet to_set(const AreaSet& areas) {
+  const std::vector<PolygonWithHoles> polygons = to_polygons(areas);
+  PolygonSet set;
+  set.join(polygons.begin(), polygons.end());
   return set;
 }
 
@@ -97,6 +105,21 @@ AreaSet union_of(const std::vector<Ring>& rings, std::vector<std::size_t>* rejec
   // One aggregated union (a sweep over all of them) instead of joining one by one.
   set.join(polygons.begin(), polygons.end());
   return to_areas(set);
+}
+
+AreaSet union_of_sets(const std::vector<AreaSet>& sets) {
+  std::vector<PolygonWithHoles> polygons;
+  for (const AreaSet& set : sets) {
+    for (PolygonWithHoles& p : to_polygons(set)) polygons.push_back(std::move(p));
+  }
+  PolygonSet set;
+  set.join(polygons.begin(), polygons.end());
+  return to_areas(set);
+}
+
+bool is_simple(const Ring& ring) {
+  const Polygon polygon = to_polygon(ring);
+  return polygon.size() >= 3 && polygon.is_simple();
 }
 
 AreaSet difference(const AreaSet& a, const AreaSet& b) {

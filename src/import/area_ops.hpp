@@ -19,6 +19,14 @@ using AreaSet = std::vector<PolygonData>;
 /// appended to `rejected` when it is given.
 AreaSet union_of(const std::vector<Ring>& rings, std::vector<std::size_t>* rejected = nullptr);
 
+/// The union of every polygon of every set, in one sweep (cheaper than joining
+/// them one by one).
+AreaSet union_of_sets(const std::vector<AreaSet>& sets);
+
+/// True when the ring (consecutive repeats and a repeated closing vertex aside)
+/// has at least 3 vertices and is simple: what union_of accepts.
+bool is_simple(const Ring& ring);
+
 /// a minus b.
 AreaSet difference(const AreaSet& a, const AreaSet& b);
 

@@ -336,10 +336,7 @@ std::vector<Ring> split_pinches(const Ring& ring) {
   return {ring};
 }
 
-bool simple(const Ring& ring) {
-  std::vector<std::size_t> rejected;
-  return ring.size() >= 3 && !detail::union_of({ring}, &rejected).empty() && rejected.empty();
-}
+bool simple(const Ring& ring) { return ring.size() >= 3 && detail::is_simple(ring); }
 
 Point2 centroid(const Ring& ring) {
   double a = 0.0;
@@ -771,9 +768,12 @@ class Importer {
 
   void areas(MapData& out, const MapOptions& parameters) {
     const std::vector<Ring> caps = dead_end_caps(out, parameters);
-    const std::vector<AreaSet> junction_parts = junction_parts_of_lanelets();
-    AreaSet junctions;
-    for (const AreaSet& part : junction_parts) junctions = join(junctions, part);
+    const std::vector<std::vector<AreaSet>> junction_parts = junction_parts_of_lanelets();
+    std::vector<AreaSet> all_parts;
+    for (const auto& parts : junction_parts) {
+      for (const AreaSet& part : parts) all_parts.push_back(clean(part));
+    }
+    AreaSet junctions = clean(detail::union_of_sets(all_parts));
     // Lanelets wholly inside the junctions are left out of the union before the
     // difference: fewer constructed (rounded) vertices on shared edges.
     std::vector<Ring> passage_rings = caps;
@@ -817,10 +817,10 @@ class Importer {
     return caps;
   }
 
-  // Per lanelet, its part of the junctions: lanelets whose outlines overlap
-  // although neither follows the other.
-  std::vector<AreaSet> junction_parts_of_lanelets() {
-    std::vector<AreaSet> junction_parts(used_.size());
+  // Per lanelet, its parts of the junctions (one per overlap it takes part in):
+  // lanelets whose outlines overlap although neither follows the other.
+  std::vector<std::vector<AreaSet>> junction_parts_of_lanelets() {
+    std::vector<std::vector<AreaSet>> junction_parts(used_.size());
     for (std::size_t i = 0; i < used_.size(); ++i) {
       for (std::size_t j = i + 1; j < used_.size(); ++j) {
         const Lanelet& a = used_[i];
@@ -832,11 +832,13 @@ class Importer {
         const Bounds2 box = bounds_of(common);
         for (const std::size_t k : {i, j}) {
           const Lanelet& l = used_[k];
-          const AreaSet part =
-              l.length <= kShortLanelet
-                  ? l.polygon
-                  : intersection(l.polygon, union_of({box_ring(box, kJunctionMargin)}));
-          junction_parts[k] = join(junction_parts[k], part);
+          // A short lanelet joins whole; a long one only its part near the overlap.
+          if (l.length <= kShortLanelet) {
+            if (junction_parts[k].empty()) junction_parts[k].push_back(l.polygon);
+          } else {
+            junction_parts[k].push_back(
+                intersection(l.polygon, AreaSet{PolygonData{box_ring(box, kJunctionMargin), {}}}));
+          }
         }
       }
     }

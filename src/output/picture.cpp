@@ -92,8 +92,11 @@ std::string render_png(const Map& map, const PlanResult* result, const PngOption
   if (!(options.scale > 0 && options.scale <= 100))
     throw UsageError("render_png: scale = " + std::to_string(options.scale) +
                      " is out of range (0, 100] pixels per metre");
+  if (options.region && !(options.region->max_x > options.region->min_x &&
+                          options.region->max_y > options.region->min_y))
+    throw UsageError("render_png: the region to draw is empty");
   Canvas cv;
-  cv.b = map.bounds();
+  cv.b = options.region ? *options.region : map.bounds();
   if (cv.b.empty()) cv.b = Bounds2{0, 0, 1, 1};
   cv.scale = options.scale;
   const double w = std::ceil((cv.b.max_x - cv.b.min_x) * cv.scale);
