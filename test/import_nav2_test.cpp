@@ -423,5 +423,33 @@ TEST(Nav2Cli, ImportExportAndBadInput) {
   EXPECT_TRUE(fs::exists(exported));
 }
 
+// `laneplan import lanelet2`: a bad origin or projector is exit 2 with the reason
+// and nothing written; the bundled example imports, validates and plans.
+TEST(Lanelet2Cli, ImportAndBadArguments) {
+  const std::string osm = std::string(LANEPLAN_SOURCE_DIR) + "/data/lanelet2/mapping_example.osm";
+  const test::TempDir dir("l2cli");
+  const std::string out = dir.path("l2.yaml");
+  test::CliRun r =
+      test::laneplan("import lanelet2 " + test::q(osm) + " --origin 49 -o " + test::q(out));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("expected LAT,LON"), std::string::npos) << r.err;
+  r = test::laneplan("import lanelet2 " + test::q(osm) + " --origin 95,8.4 -o " + test::q(out));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("origin"), std::string::npos) << r.err;
+  r = test::laneplan("import lanelet2 " + test::q(osm) +
+                     " --origin 49,8.4 --projector mercator -o " + test::q(out));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("mercator"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+  r = test::laneplan("import lanelet2 " + test::q(osm) + " --origin 49,8.4 -o " + test::q(out));
+  ASSERT_EQ(r.code, 0) << r.err;
+  r = test::laneplan("validate " + test::q(out));
+  EXPECT_EQ(r.code, 0) << r.err;
+  // The route ci/demo draws (two lanelet centre points joined by the lanes).
+  r = test::laneplan("plan " + test::q(out) +
+                     " --no-fallback --start 1711.65,1142.06 --goal 1924.56,1007.31");
+  EXPECT_EQ(r.code, 0) << r.out << r.err;
+}
+
 }  // namespace
 }  // namespace laneplan

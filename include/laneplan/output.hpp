@@ -1,8 +1,8 @@
 // Writing plan results: JSON, GeoJSON, CSV, and SVG drawings of a map.
 #pragma once
 
-#include <ostream>
 #include <optional>
+#include <ostream>
 #include <string>
 
 #include "laneplan/map.hpp"

@@ -1,7 +1,8 @@
 // laneplan: the command-line tool.
 //
 //   laneplan plan MAP.yaml --start X,Y[,THETA] --goal X,Y[,THETA]
-//                [--format json|geojson|csv] [-o FILE] [--svg FILE] [--png FILE] [--png-scale PX_PER_M] [--repeat N]
+//                [--format json|geojson|csv] [-o FILE] [--svg FILE] [--png FILE] [--png-scale
+//                PX_PER_M] [--repeat N]
 //                [--intersection-mode exact|piecewise] [--reverse-mapping paper|projection]
 //                [--cut-radius R] [--no-fallback]
 //   laneplan validate MAP.yaml

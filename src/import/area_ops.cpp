@@ -6,6 +6,7 @@
 #include <CGAL/Polygon_set_2.h>
 #include <CGAL/Polygon_with_holes_2.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/geometry.hpp"
@@ -84,12 +85,10 @@ AreaSet to_areas(const PolygonSet& set) {
     }
     out.push_back(std::move(data));
   }
-  return out;
+  return cleaned(out);
 }
 
-}  // namespace
-
-AreaSet union_of(const std::vector<Ring>& rings, std::vector<std::size_t>* rejected) {
+PolygonSet exact_union(const std::vector<Ring>& rings, std::vector<std::size_t>* rejected) {
   std::vector<Polygon> polygons;
   polygons.reserve(rings.size());
   for (std::size_t i = 0; i < rings.size(); ++i) {
@@ -104,6 +103,133 @@ AreaSet union_of(const std::vector<Ring>& rings, std::vector<std::size_t>* rejec
   PolygonSet set;
   // One aggregated union (a sweep over all of them) instead of joining one by one.
   set.join(polygons.begin(), polygons.end());
+  return set;
+}
+
+}  // namespace
+
+namespace {
+
+double cross(Point2 o, Point2 a, Point2 b) {
+  return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
+}
+
+}  // namespace
+
+// Drops near-repeated vertices (< 1e-7 m) and spikes (the ring turning straight
+// back), until none is left.
+Ring clean_ring(Ring ring) {
+  bool changed = true;
+  while (changed && ring.size() >= 3) {
+    changed = false;
+    for (std::size_t i = 0; i < ring.size() && ring.size() >= 3; ++i) {
+      const std::size_t n = ring.size();
+      const Point2 a = ring[(i + n - 1) % n];
+      const Point2 b = ring[i];
+      const Point2 c = ring[(i + 1) % n];
+      const double ab = distance(a, b);
+      const double bc = distance(b, c);
+      const bool repeat = ab < 1e-7;
+      const bool spike = std::fabs(cross(a, b, c)) <= 1e-9 * (ab + bc) &&
+                         (b.x - a.x) * (c.x - b.x) + (b.y - a.y) * (c.y - b.y) < 0.0;
+      if (repeat || spike) {
+        ring.erase(ring.begin() + static_cast<std::ptrdiff_t>(i));
+        changed = true;
+        break;
+      }
+    }
+  }
+  if (ring.size() < 3) ring.clear();
+  return ring;
+}
+
+// A ring that passes a vertex twice, split there into loops.
+namespace {
+
+// True when some vertex appears twice (a sort, not a pairwise scan: rings of
+// unions run to thousands of vertices).
+bool has_repeated_vertex(const Ring& ring) {
+  Ring sorted = ring;
+  std::sort(sorted.begin(), sorted.end(),
+            [](Point2 a, Point2 b) { return a.x != b.x ? a.x < b.x : a.y < b.y; });
+  return std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end();
+}
+
+}  // namespace
+
+std::vector<Ring> split_pinches(const Ring& ring) {
+  if (ring.size() < 3) return {};
+  if (!has_repeated_vertex(ring)) return {ring};
+  for (std::size_t i = 0; i < ring.size(); ++i) {
+    for (std::size_t j = i + 1; j < ring.size(); ++j) {
+      if (ring[i] != ring[j]) continue;
+      Ring first(ring.begin() + static_cast<std::ptrdiff_t>(i),
+                 ring.begin() + static_cast<std::ptrdiff_t>(j));
+      Ring second(ring.begin() + static_cast<std::ptrdiff_t>(j), ring.end());
+      second.insert(second.end(), ring.begin(), ring.begin() + static_cast<std::ptrdiff_t>(i));
+      std::vector<Ring> result = split_pinches(clean_ring(first));
+      for (Ring& r : split_pinches(clean_ring(second))) result.push_back(std::move(r));
+      return result;
+    }
+  }
+  return {ring};
+}
+
+Point2 centroid(const Ring& ring) {
+  double a = 0.0;
+  double x = 0.0;
+  double y = 0.0;
+  for (std::size_t i = 0; i < ring.size(); ++i) {
+    const Point2 p = ring[i];
+    const Point2 q = ring[(i + 1) % ring.size()];
+    const double w = p.x * q.y - q.x * p.y;
+    a += w;
+    x += (p.x + q.x) * w;
+    y += (p.y + q.y) * w;
+  }
+  if (a == 0.0) return ring.front();
+  return {x / (3.0 * a), y / (3.0 * a)};
+}
+
+bool inside(const Ring& ring, Point2 p) {
+  bool in = false;
+  for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) {
+    const Point2 a = ring[i];
+    const Point2 b = ring[j];
+    if ((a.y > p.y) != (b.y > p.y) && p.x < (b.x - a.x) * (p.y - a.y) / (b.y - a.y) + a.x) in = !in;
+  }
+  return in;
+}
+
+AreaSet cleaned(const AreaSet& set) {
+  AreaSet result;
+  for (const PolygonData& polygon : set) {
+    std::vector<Ring> holes;
+    for (const Ring& hole : polygon.holes) {
+      for (Ring& part : split_pinches(clean_ring(hole))) {
+        if (is_simple(part)) holes.push_back(std::move(part));
+      }
+    }
+    for (Ring& outer : split_pinches(clean_ring(polygon.outer))) {
+      if (!is_simple(outer)) continue;
+      PolygonData data;
+      data.outer = std::move(outer);
+      for (const Ring& hole : holes) {
+        if (inside(data.outer, centroid(hole))) data.holes.push_back(hole);
+      }
+      result.push_back(std::move(data));
+    }
+  }
+  return result;
+}
+
+AreaSet union_of(const std::vector<Ring>& rings, std::vector<std::size_t>* rejected) {
+  return to_areas(exact_union(rings, rejected));
+}
+
+AreaSet union_minus(const std::vector<Ring>& a, const std::vector<Ring>& b) {
+  PolygonSet set = exact_union(a, nullptr);
+  set.difference(exact_union(b, nullptr));
   return to_areas(set);
 }
 

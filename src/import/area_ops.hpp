@@ -27,6 +27,10 @@ AreaSet union_of_sets(const std::vector<AreaSet>& sets);
 /// has at least 3 vertices and is simple: what union_of accepts.
 bool is_simple(const Ring& ring);
 
+/// The union of `a` minus the union of `b`, exactly (no rounding in between,
+/// unlike difference(union_of(a), union_of(b))). Rings as in union_of.
+AreaSet union_minus(const std::vector<Ring>& a, const std::vector<Ring>& b);
+
 /// a minus b.
 AreaSet difference(const AreaSet& a, const AreaSet& b);
 
@@ -38,6 +42,24 @@ AreaSet join(const AreaSet& a, const AreaSet& b);
 
 /// The total area, square metres.
 double area_of(const AreaSet& set);
+
+/// Drops near-repeated vertices (< 1e-7 m) and spikes (the ring turning straight
+/// back) until none is left; empty when fewer than 3 vertices remain.
+Ring clean_ring(Ring ring);
+
+/// A ring that passes a vertex twice, split there into loops (each cleaned).
+std::vector<Ring> split_pinches(const Ring& ring);
+
+/// The area centroid of a ring (its first vertex when it has no area).
+Point2 centroid(const Ring& ring);
+
+/// Point in ring by crossings (p on the boundary: either answer).
+bool inside(const Ring& ring, Point2 p);
+
+/// Rounded polygons made map polygons again: rings cleaned, pinches split, and
+/// what is still not simple left out (holes go to the piece that holds them).
+/// Every set this file returns has been through it.
+AreaSet cleaned(const AreaSet& set);
 
 /// A regular polygon of `sides` vertices that contains the disc of `radius` about
 /// `centre` (its edges touch the circle).

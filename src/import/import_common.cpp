@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "io/geometry_check.hpp"
 #include "io/parts.hpp"
 
 namespace laneplan::import::detail {
@@ -27,6 +28,17 @@ void add_areas(MapData& out, AreaKind kind, const std::string& prefix, const Are
     area.id = prefix + "-" + std::to_string(++n);
     area.polygons.push_back(polygon);
     out.areas.push_back(std::move(area));
+  }
+}
+
+void check_result(const MapData& data, const std::string& file, io::Diagnostics& diagnostics) {
+  io::Diagnostics found;
+  laneplan::detail::check_geometry(data, found);
+  for (const io::Diagnostic& d : found) {
+    if (d.severity != io::Severity::kError) continue;
+    diagnostics.push_back({io::Severity::kError, file, -1, d.feature_id,
+                           "the imported map would not load: feature " +
+                               std::to_string(d.feature_index) + ": " + d.message});
   }
 }
 

@@ -32,6 +32,11 @@ void apply_parameters(const ParameterList& parameters, MapOptions& options,
 /// Appends one area feature per polygon of set, with ids `<prefix>-1`, `<prefix>-2`...
 void add_areas(MapData& out, AreaKind kind, const std::string& prefix, const AreaSet& set);
 
+/// The checks a map file gets on loading (simple polygons, holes inside, unique
+/// ids), run on an importer's result so that it never writes a map that does not
+/// load: each problem becomes an error of `file` saying the import made it.
+void check_result(const MapData& data, const std::string& file, io::Diagnostics& diagnostics);
+
 /// The file name without folders and the last extension ("maps/a.osm" -> "a").
 std::string file_stem(const std::string& path);
 

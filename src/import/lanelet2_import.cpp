@@ -287,82 +287,7 @@ struct Lanelet {
   double length = 0.0;
 };
 
-double cross(Point2 o, Point2 a, Point2 b) {
-  return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
-}
-
-// Drops near-repeated vertices (< 1e-7 m) and spikes (the ring turning straight
-// back), until none is left.
-Ring clean_ring(Ring ring) {
-  bool changed = true;
-  while (changed && ring.size() >= 3) {
-    changed = false;
-    for (std::size_t i = 0; i < ring.size() && ring.size() >= 3; ++i) {
-      const std::size_t n = ring.size();
-      const Point2 a = ring[(i + n - 1) % n];
-      const Point2 b = ring[i];
-      const Point2 c = ring[(i + 1) % n];
-      const double ab = distance(a, b);
-      const double bc = distance(b, c);
-      const bool repeat = ab < 1e-7;
-      const bool spike = std::fabs(cross(a, b, c)) <= 1e-9 * (ab + bc) &&
-                         (b.x - a.x) * (c.x - b.x) + (b.y - a.y) * (c.y - b.y) < 0.0;
-      if (repeat || spike) {
-        ring.erase(ring.begin() + static_cast<std::ptrdiff_t>(i));
-        changed = true;
-        break;
-      }
-    }
-  }
-  if (ring.size() < 3) ring.clear();
-  return ring;
-}
-
-// A ring that passes a vertex twice, split there into loops.
-std::vector<Ring> split_pinches(const Ring& ring) {
-  if (ring.size() < 3) return {};
-  for (std::size_t i = 0; i < ring.size(); ++i) {
-    for (std::size_t j = i + 1; j < ring.size(); ++j) {
-      if (ring[i] != ring[j]) continue;
-      Ring first(ring.begin() + static_cast<std::ptrdiff_t>(i),
-                 ring.begin() + static_cast<std::ptrdiff_t>(j));
-      Ring second(ring.begin() + static_cast<std::ptrdiff_t>(j), ring.end());
-      second.insert(second.end(), ring.begin(), ring.begin() + static_cast<std::ptrdiff_t>(i));
-      std::vector<Ring> result = split_pinches(clean_ring(first));
-      for (Ring& r : split_pinches(clean_ring(second))) result.push_back(std::move(r));
-      return result;
-    }
-  }
-  return {ring};
-}
-
 bool simple(const Ring& ring) { return ring.size() >= 3 && detail::is_simple(ring); }
-
-Point2 centroid(const Ring& ring) {
-  double a = 0.0;
-  double x = 0.0;
-  double y = 0.0;
-  for (std::size_t i = 0; i < ring.size(); ++i) {
-    const Point2 p = ring[i];
-    const Point2 q = ring[(i + 1) % ring.size()];
-    const double w = p.x * q.y - q.x * p.y;
-    a += w;
-    x += (p.x + q.x) * w;
-    y += (p.y + q.y) * w;
-  }
-  if (a == 0.0) return ring.front();
-  return {x / (3.0 * a), y / (3.0 * a)};
-}
-
-bool inside(const Ring& ring, Point2 p) {
-  bool in = false;
-  for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) {
-    const Point2 a = ring[i];
-    const Point2 b = ring[j];
-    if ((a.y > p.y) != (b.y > p.y) && p.x < (b.x - a.x) * (p.y - a.y) / (b.y - a.y) + a.x) in = !in;
-  }
-  return in;
-}
 
 // True when a lane of b starts where a lane of a ends (b succeeds a).
 bool follows(const Lanelet& a, const Lanelet& b) {
@@ -728,10 +653,11 @@ class Importer {
   AreaSet clean(const AreaSet& set, const std::string& what = "") {
     AreaSet result;
     for (const PolygonData& polygon : set) {
-      std::vector<Ring> outers = split_pinches(clean_ring(polygon.outer));
+      std::vector<Ring> outers = detail::split_pinches(detail::clean_ring(polygon.outer));
       std::vector<Ring> holes;
       for (const Ring& hole : polygon.holes) {
-        for (Ring& part : split_pinches(clean_ring(hole))) holes.push_back(std::move(part));
+        for (Ring& part : detail::split_pinches(detail::clean_ring(hole)))
+          holes.push_back(std::move(part));
       }
       for (Ring& outer : outers) {
         if (!simple(outer)) {
@@ -744,7 +670,8 @@ class Importer {
         PolygonData data;
         data.outer = std::move(outer);
         for (const Ring& hole : holes) {
-          if (simple(hole) && inside(data.outer, centroid(hole))) data.holes.push_back(hole);
+          if (simple(hole) && detail::inside(data.outer, detail::centroid(hole)))
+            data.holes.push_back(hole);
         }
         result.push_back(std::move(data));
       }
@@ -933,6 +860,7 @@ io::Diagnostics import_lanelet2_text(std::string_view text, const std::string& f
   detail::apply_parameters(options.parameters, data.parameters, diagnostics);
   if (io::has_errors(diagnostics)) return diagnostics;
   importer.areas(data, data.parameters);
+  detail::check_result(data, file, diagnostics);
   if (io::has_errors(diagnostics)) return diagnostics;
   data.name = detail::file_stem(file);
   out = std::move(data);

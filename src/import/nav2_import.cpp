@@ -93,7 +93,7 @@ void add_areas(const Nav2Graph& graph, const std::map<std::uint32_t, Point2>& at
     if (near.size() >= kJunctionDegree) junctions.push_back(detail::disc_ring(at.at(node), radius));
   }
   const AreaSet junction_set = detail::union_of(junctions);
-  const AreaSet passages = detail::difference(detail::union_of(corridors), junction_set);
+  const AreaSet passages = detail::union_minus(corridors, junctions);
   detail::add_areas(out, AreaKind::kPassage, "passage", passages);
   detail::add_areas(out, AreaKind::kIntersection, "junction", junction_set);
 }
@@ -125,6 +125,8 @@ io::Diagnostics import_nav2_text(std::string_view text, const std::string& file,
   if (!options.occupancy.empty()) add_occupancy(options.occupancy, data, diagnostics);
   if (io::has_errors(diagnostics)) return diagnostics;
   add_areas(graph, at, options, data);
+  detail::check_result(data, file, diagnostics);
+  if (io::has_errors(diagnostics)) return diagnostics;
   out = std::move(data);
   return diagnostics;
 }
