@@ -470,11 +470,11 @@ TEST(ImportLanelet2, ErrorMalformedXmlAndUnreadableFile) {
   EXPECT_TRUE(has_error(d, "test.osm", "node x1", "id \"x1\" is not an integer")) << all(d);
   EXPECT_TRUE(has_error(d, "test.osm", "relation 5", "member type \"area\"")) << all(d);
   d = import_lanelet2("/nonexistent/dir/map.osm", origin_options(), m);
-  EXPECT_TRUE(has_error(d, "/nonexistent/dir/map.osm", "", "cannot read the file")) << all(d);
+  EXPECT_TRUE(has_error(d, "/nonexistent/dir/map.osm", "", "cannot read file")) << all(d);
   EXPECT_TRUE(empty(m));
   laneplan::test::TempDir dir("lanelet2");
   d = import_lanelet2(dir.root().string(), origin_options(), m);
-  EXPECT_TRUE(has_error(d, dir.root().string(), "", "cannot read the file")) << all(d);
+  EXPECT_TRUE(has_error(d, dir.root().string(), "", "cannot read file")) << all(d);
 }
 
 // --- the Lanelet2 example map ----------------------------------------------------------

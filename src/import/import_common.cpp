@@ -4,6 +4,7 @@
 
 #include "io/geometry_check.hpp"
 #include "io/parts.hpp"
+#include "laneplan/error.hpp"
 
 namespace laneplan::import::detail {
 
@@ -40,6 +41,16 @@ void check_result(const MapData& data, const std::string& file, io::Diagnostics&
                            "the imported map would not load: feature " +
                                std::to_string(d.feature_index) + ": " + d.message});
   }
+}
+
+bool read_input(const std::string& path, std::string& text, io::Diagnostics& diagnostics) {
+  try {
+    text = io::read_file(path);
+  } catch (const MapError& e) {
+    diagnostics.push_back({io::Severity::kError, path, -1, "", e.message()});
+    return false;
+  }
+  return true;
 }
 
 std::string file_stem(const std::string& path) {

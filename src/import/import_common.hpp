@@ -37,6 +37,10 @@ void add_areas(MapData& out, AreaKind kind, const std::string& prefix, const Are
 /// load: each problem becomes an error of `file` saying the import made it.
 void check_result(const MapData& data, const std::string& file, io::Diagnostics& diagnostics);
 
+/// Reads an input file whole; on failure adds an error naming it ("cannot read
+/// file: ...") and returns false.
+bool read_input(const std::string& path, std::string& text, io::Diagnostics& diagnostics);
+
 /// The file name without folders and the last extension ("maps/a.osm" -> "a").
 std::string file_stem(const std::string& path);
 

@@ -870,17 +870,9 @@ io::Diagnostics import_lanelet2_text(std::string_view text, const std::string& f
 io::Diagnostics import_lanelet2(const std::string& osm_file, const Lanelet2Options& options,
                                 MapData& out) {
   out = MapData{};
-  std::error_code ec;
-  std::ifstream stream;
-  if (!std::filesystem::is_directory(osm_file, ec)) stream.open(osm_file, std::ios::binary);
   std::string text;
-  if (stream) text.assign(std::istreambuf_iterator<char>(stream), std::istreambuf_iterator<char>());
-  if (!stream.is_open() || stream.bad()) {
-    io::Diagnostics diagnostics;
-    detail::Reporter{osm_file, diagnostics}.error(
-        -1, "", std::string("cannot read the file: ") + std::strerror(errno));
-    return diagnostics;
-  }
+  io::Diagnostics diagnostics;
+  if (!detail::read_input(osm_file, text, diagnostics)) return diagnostics;
   return import_lanelet2_text(text, osm_file, options, out);
 }
 

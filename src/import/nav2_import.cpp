@@ -135,11 +135,8 @@ io::Diagnostics import_nav2(const std::string& graph_file, const Nav2Options& op
                             MapData& out) {
   out = MapData{};
   std::string text;
-  try {
-    text = io::read_file(graph_file);
-  } catch (const MapError& e) {
-    return {{io::Severity::kError, graph_file, -1, "", e.message()}};
-  }
+  io::Diagnostics diagnostics;
+  if (!detail::read_input(graph_file, text, diagnostics)) return diagnostics;
   return import_nav2_text(text, graph_file, options, out);
 }
 
