@@ -213,7 +213,14 @@ INSTANTIATE_TEST_SUITE_P(Nav2, Nav2RealGraphs,
                                            RealGraph{"warehouse_graph.geojson", "warehouse.yaml"},
                                            RealGraph{"depot_graph.geojson", "depot.yaml"},
                                            RealGraph{"warehouse_graph.geojson", ""},
-                                           RealGraph{"error_codes.geojson", ""}));
+                                           RealGraph{"error_codes.geojson", ""}),
+                         [](const ::testing::TestParamInfo<RealGraph>& param_info) {
+                           // "warehouse_graph.geojson" + "warehouse.yaml" ->
+                           // warehouse_graph_with_map
+                           std::string name = fs::path(param_info.param.graph).stem().string();
+                           if (*param_info.param.occupancy != '\0') name += "_with_map";
+                           return name;
+                         });
 
 // import(export(M)) plans the same costs as M on random queries.
 TEST(Nav2Export, ImportOfExportPlansTheSameCosts) {
