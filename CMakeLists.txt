@@ -39,9 +39,10 @@ find_package(yaml-cpp REQUIRED)
 find_package(pugixml 1.9 REQUIRED)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 find_package(GeographicLib REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 # The library, by stage; each folder includes only the ones before it:
-# core <- io <- map <- grid <- plan <- output; import (other formats in and out)
+# core <- io <- map <- grid <- plan <- output <- batch; import (other formats in and out)
 # sits on map.
 add_library(laneplan
   src/core/types.cpp
@@ -71,6 +72,8 @@ add_library(laneplan
   src/plan/lane_search.cpp
   src/plan/fallback.cpp
   src/plan/assembly.cpp
+  src/plan/query_limits.cpp
+  src/plan/smoothing.cpp
   src/plan/planner.cpp
   src/plan/metrics.cpp
   src/output/json.cpp
@@ -78,6 +81,8 @@ add_library(laneplan
   src/output/png.cpp
   src/output/image.cpp
   src/output/picture.cpp
+  src/batch/request_json.cpp
+  src/batch/batch.cpp
   src/import/area_ops.cpp
   src/import/nav2_graph.cpp
   src/import/nav2_import.cpp
@@ -98,7 +103,8 @@ target_include_directories(laneplan
          $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include> $<INSTALL_INTERFACE:include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(laneplan PRIVATE CGAL::CGAL Boost::graph nlohmann_json::nlohmann_json
-                                       yaml-cpp pugixml::pugixml GeographicLib::GeographicLib)
+                                       yaml-cpp pugixml::pugixml GeographicLib::GeographicLib
+                                       Eigen3::Eigen)
 laneplan_warnings(laneplan)
 set_target_properties(laneplan PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
@@ -115,7 +121,8 @@ laneplan_warnings(laneplan_demo)
 set_target_properties(laneplan_demo PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME demo)
 
 find_package(CLI11 2.0 REQUIRED CONFIG)
-add_executable(laneplan_cli src/cli/main.cpp src/cli/import_commands.cpp)
+add_executable(laneplan_cli src/cli/main.cpp src/cli/import_commands.cpp
+                            src/cli/batch_command.cpp)
 set_target_properties(laneplan_cli PROPERTIES OUTPUT_NAME laneplan)
 target_include_directories(laneplan_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(laneplan_cli PRIVATE laneplan::laneplan CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -23,6 +23,7 @@
 #include "laneplan/error.hpp"
 #include "laneplan/metrics.hpp"
 #include "laneplan/planner.hpp"
+#include "request_oracle.hpp"
 
 namespace laneplan {
 namespace {
@@ -80,19 +81,56 @@ std::shared_ptr<const Map> build_case(const Case& c) {
 /// Free static-layer cells joined 8-connected, a diagonal only where both side
 /// cells are free: written here from the grid alone, not from the library's
 /// search.
-bool flood_connected(const Map& map, Point2 a, Point2 b) {
+/// The static-layer cells a request's blocked areas make lethal: centre within
+/// robot_radius + half a cell diagonal of a polygon (docs/planning.md).
+std::vector<char> blocked_cells(const Map& map, const oracle::OracleLimits* lim) {
   const GridView g = map.static_layer();
+  std::vector<char> out;
+  if (!lim || lim->blocked.empty()) return out;
+  out.assign(static_cast<std::size_t>(g.width) * g.height, 0);
+  const double d = lim->radius + g.resolution * std::sqrt(0.5);
+  for (const Ring& ring : lim->blocked) {
+    double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+    for (const Point2& p : ring) {
+      x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x),
+      y1 = std::max(y1, p.y);
+    }
+    const int c0 = std::max(0, static_cast<int>((x0 - d - g.origin.x) / g.resolution) - 1);
+    const int c1 =
+        std::min(g.width - 1, static_cast<int>((x1 + d - g.origin.x) / g.resolution) + 1);
+    const int r0 = std::max(0, static_cast<int>((y0 - d - g.origin.y) / g.resolution) - 1);
+    const int r1 =
+        std::min(g.height - 1, static_cast<int>((y1 + d - g.origin.y) / g.resolution) + 1);
+    for (int r = r0; r <= r1; ++r)
+      for (int c = c0; c <= c1; ++c) {
+        const Point2 centre{g.origin.x + (c + 0.5) * g.resolution,
+                            g.origin.y + (r + 0.5) * g.resolution};
+        if (oracle::polygon_dist(ring, centre, centre) <= d)
+          out[static_cast<std::size_t>(r) * g.width + c] = 1;
+      }
+  }
+  return out;
+}
+
+bool flood_connected(const Map& map, Point2 a, Point2 b,
+                     const oracle::OracleLimits* lim = nullptr) {
+  const GridView g = map.static_layer();
+  const std::vector<char> blocked = blocked_cells(map, lim);
   auto cell = [&](Point2 p, int& c, int& r) {
     c = static_cast<int>(std::floor((p.x - g.origin.x) / g.resolution));
     r = static_cast<int>(std::floor((p.y - g.origin.y) / g.resolution));
-    return g.in_bounds(c, r) && g.at(c, r) == StaticCell::kFree;
+    return g.in_bounds(c, r) && g.at(c, r) == StaticCell::kFree &&
+           (blocked.empty() || !blocked[static_cast<std::size_t>(r) * g.width + c]);
   };
   int ac, ar, bc, br;
   if (!cell(a, ac, ar) || !cell(b, bc, br)) return false;
   std::vector<char> seen(static_cast<std::size_t>(g.width) * g.height, 0);
   std::vector<std::pair<int, int>> stack{{ac, ar}};
   seen[static_cast<std::size_t>(ar) * g.width + ac] = 1;
-  auto free = [&](int c, int r) { return g.in_bounds(c, r) && g.at(c, r) == StaticCell::kFree; };
+  auto free = [&](int c, int r) {
+    return g.in_bounds(c, r) && g.at(c, r) == StaticCell::kFree &&
+           (blocked.empty() || !blocked[static_cast<std::size_t>(r) * g.width + c]);
+  };
   while (!stack.empty()) {
     const auto [c, r] = stack.back();
     stack.pop_back();
@@ -256,6 +294,87 @@ std::string check_query(const std::shared_ptr<const Map>& map_ptr, Point2 s, Poi
 }
 
 constexpr int kQueries = 10;
+
+// --- requests: per-query closures and blocked areas ---------------------------------
+
+/// One request on the map: a path if and only if the flood fill with the
+/// blocked cells connects start and goal; never near a blocked area, never on a
+/// closed lane; with closures alone, the cost of the map with them closed.
+std::string check_request(const std::shared_ptr<const Map>& map, const Map& closed_map, Point2 s,
+                          Point2 g, const oracle::RandomLimits& lim) {
+  std::ostringstream why;
+  PlanRequest req;
+  req.start = {s.x, s.y, 0};
+  req.goal = {g.x, g.y, 0};
+  req.closed_lanes = lim.closed_ids;
+  req.blocked = lim.oracle.blocked;
+  const PlanResult r = Planner(map).plan(req);
+  const bool start_blocked = !oracle::clear_of_blocks(lim.oracle, s, s);
+  const bool goal_blocked = !oracle::clear_of_blocks(lim.oracle, g, g);
+  if (start_blocked || goal_blocked) {
+    const PlanStatus want =
+        start_blocked ? PlanStatus::kStartInObstacle : PlanStatus::kGoalInObstacle;
+    return r.status == want ? "" : std::string("a blocked end gives ") + to_string(r.status);
+  }
+  const bool connected = flood_connected(*map, s, g, &lim.oracle);
+  if (r.ok() != connected) {
+    why << (r.ok() ? "a path" : "no path") << " (" << to_string(r.status) << ": " << r.message
+        << ") but the flood fill says " << (connected ? "connected" : "not connected");
+    return why.str();
+  }
+  if (!r.ok()) return r.path.empty() ? "" : "failed plan with a path";
+  for (std::size_t i = 1; i < r.path.size(); ++i) {
+    const Point2 a{r.path[i - 1].x, r.path[i - 1].y}, b{r.path[i].x, r.path[i].y};
+    if (!map->segment_free(a, b)) return "a segment touches a non-free cell";
+    for (std::size_t k = 0; k < lim.oracle.blocked.size(); ++k)
+      if (oracle::polygon_dist(lim.oracle.blocked[k], a, b) <= lim.oracle.radius - 1e-9) {
+        why << "segment " << i - 1 << " comes within robot_radius of blocked polygon " << k;
+        return why.str();
+      }
+  }
+  for (LaneIndex i : r.lanes)
+    if (!oracle::lane_open(*map, lim.oracle, i)) return "the route lists a closed or blocked lane";
+  if (lim.oracle.blocked.empty()) {
+    const PlanResult expect = Planner(std::shared_ptr<const Map>(&closed_map, [](const Map*) {
+                              })).plan(req.start, req.goal);
+    if (!expect.ok() || std::abs(expect.cost - r.cost) > 1e-9 * std::max(1.0, r.cost)) {
+      why << "cost " << r.cost << " vs " << expect.cost << " (" << to_string(expect.status)
+          << ") on the map with the lanes closed";
+      return why.str();
+    }
+  }
+  return "";
+}
+
+RC_GTEST_PROP(IntersectionProperty, RequestsWithClosuresAndBlocksKeepEveryGuarantee, ()) {
+  const Case c = *gen_case();
+  const auto map = build_case(c);
+  RC_PRE(map != nullptr);
+  SampleOptions inter;
+  inter.passages = inter.parkings = false;
+  inter.intersections = true;
+  const oracle::RandomLimits lim = oracle::random_limits(*map, c.seed ^ 0xb10c, inter);
+  MapData data = map->data();
+  for (LaneData& l : data.lanes)
+    if (std::find(lim.closed_ids.begin(), lim.closed_ids.end(),
+                  l.id.empty() ? "#" + std::to_string(l.feature_index) : l.id) !=
+        lim.closed_ids.end())
+      l.closed = true;
+  const auto closed_map = Map::build(std::move(data));
+  // Fewer queries than the other properties: each may copy the whole-map grid.
+  const auto pts = endpoints(*map, c.seed, 8);
+  for (std::size_t i = 0; i + 1 < pts.size(); i += 2) {
+    const std::string why = check_request(map, *closed_map, pts[i], pts[i + 1], lim);
+    if (!why.empty()) {
+      std::ostringstream out;
+      out << describe(c) << " start (" << pts[i].x << ", " << pts[i].y << ") goal (" << pts[i + 1].x
+          << ", " << pts[i + 1].y << "): " << why;
+      RC_FAIL(out.str());
+    }
+  }
+  RC_TAG(lim.closed_ids.empty() ? "no closures" : "closures",
+         lim.oracle.blocked.empty() ? "no blocks" : "blocks");
+}
 
 std::string check_case(const Case& c, bool* skipped, std::vector<PlanCase>* cases) {
   const auto map = build_case(c);

@@ -19,9 +19,17 @@
 #include "laneplan/error.hpp"
 #include "laneplan/metrics.hpp"
 #include "laneplan/planner.hpp"
+#include "request_oracle.hpp"
 
 namespace laneplan {
 namespace {
+
+using oracle::clear_of_blocks;
+using oracle::lane_open;
+using oracle::OracleLimits;
+using oracle::polygon_dist;
+using oracle::random_limits;
+using oracle::RandomLimits;
 
 constexpr int kQueriesPerGarage = 12;
 
@@ -136,10 +144,12 @@ std::vector<LaneIndex> near_lanes(const Map& map, Point2 p, std::size_t k, doubl
 }
 
 /// Options of the oracle's mapping: the paper's rules for every lane of Psi, or a
-/// reverse lane only where p projects onto it; plus lanes within cut_radius.
+/// reverse lane only where p projects onto it; plus lanes within cut_radius; and
+/// the request's limits.
 struct OracleRules {
   bool projection_only = false;
   double cut_radius = 0;
+  const OracleLimits* limits = nullptr;
 };
 
 /// An independent oracle for the optimal Case 1 cost: the mapping rules of
@@ -150,6 +160,8 @@ struct OracleRules {
 /// t x Lane::cost; with every cost its length this is the optimal length.
 double oracle_length(const Map& map, Point2 ps, Point2 pg, OracleRules rules = {}) {
   const double inf = std::numeric_limits<double>::infinity();
+  const OracleLimits none;
+  const OracleLimits& lim = rules.limits ? *rules.limits : none;
   if (ps.x == pg.x && ps.y == pg.y) return 0;
   struct Hit {
     LaneIndex lane;
@@ -177,12 +189,13 @@ double oracle_length(const Map& map, Point2 ps, Point2 pg, OracleRules rules = {
       if (rules.projection_only && reverse_only && (t < 0 || t > 1)) continue;
       auto add = [&](LaneIndex i, double ti) {
         const Lane& li = map.lane(i);
-        if (!li.usable()) return;
+        if (!lane_open(map, lim, i)) return;
         const Point2 m = ti <= 0 ? li.start
                                  : (ti >= 1 ? li.end
                                             : Point2{li.start.x + ti * (li.end.x - li.start.x),
                                                      li.start.y + ti * (li.end.y - li.start.y)});
         if (!map.segment_free(start ? p : m, start ? m : p)) return;
+        if (!clear_of_blocks(lim, p, m)) return;
         out.push_back({i, ti, std::hypot(p.x - m.x, p.y - m.y)});
       };
       if (t > 0 && t < 1)
@@ -232,7 +245,9 @@ double oracle_length(const Map& map, Point2 ps, Point2 pg, OracleRules rules = {
     const Lane& lu = map.lane(static_cast<LaneIndex>(u));
     for (LaneIndex v : map.successors(static_cast<LaneIndex>(u))) {
       const Lane& lv = map.lane(v);
-      if (!lv.usable() || !map.segment_free(lu.end, lv.start)) continue;
+      if (!lane_open(map, lim, v) || !map.segment_free(lu.end, lv.start) ||
+          !clear_of_blocks(lim, lu.end, lv.start))
+        continue;
       const double gap = std::hypot(lv.start.x - lu.end.x, lv.start.y - lu.end.y);
       // Leaving on lane v part-way (a goal hit) before reaching its end:
       for (const Hit& g : G)
@@ -461,6 +476,76 @@ RC_GTEST_PROP(PlannerProperty, PathsAreValidExactAndDeterministic, ()) {
 RC_GTEST_PROP(PlannerProperty, FeatureOrderDoesNotChangeLengths, ()) {
   const Case c = *gen_case();
   RC_ASSERT(check_shuffle(c) == "");
+}
+
+// --- requests: per-query closures and blocked areas ---------------------------------
+
+std::string check_request(const std::shared_ptr<const Map>& map, const Pose2& s, const Pose2& g,
+                          const RandomLimits& lim) {
+  std::ostringstream why;
+  PlanRequest req;
+  req.start = s;
+  req.goal = g;
+  req.closed_lanes = lim.closed_ids;
+  req.blocked = lim.oracle.blocked;
+  PlannerOptions o;
+  o.fallback = false;  // the oracle is the road network's
+  const PlanResult r = Planner(map, o).plan(req);
+  const double radius = lim.oracle.radius;
+  const bool start_blocked = !clear_of_blocks(lim.oracle, {s.x, s.y}, {s.x, s.y});
+  const bool goal_blocked = !clear_of_blocks(lim.oracle, {g.x, g.y}, {g.x, g.y});
+  if (start_blocked || goal_blocked) {
+    const PlanStatus want =
+        start_blocked ? PlanStatus::kStartInObstacle : PlanStatus::kGoalInObstacle;
+    if (r.status != want) return std::string("a blocked end gives ") + to_string(r.status);
+    return "";
+  }
+  OracleRules rules;
+  rules.limits = &lim.oracle;
+  const double oracle = oracle_length(*map, {s.x, s.y}, {g.x, g.y}, rules);
+  if (!r.ok()) {
+    if (std::isfinite(oracle)) {
+      why << to_string(r.status) << " (" << r.message << ") but the oracle found " << oracle;
+      return why.str();
+    }
+    return r.path.empty() ? "" : "failed plan with a path";
+  }
+  if (std::abs(r.cost - oracle) > 1e-9 * std::max(1.0, oracle)) {
+    why << "cost " << r.cost << " != oracle " << oracle;
+    return why.str();
+  }
+  for (std::size_t i = 1; i < r.path.size(); ++i) {
+    const Point2 a{r.path[i - 1].x, r.path[i - 1].y}, b{r.path[i].x, r.path[i].y};
+    for (std::size_t k = 0; k < lim.oracle.blocked.size(); ++k)
+      if (polygon_dist(lim.oracle.blocked[k], a, b) <= radius - 1e-9) {
+        why << "segment " << i - 1 << " comes within robot_radius of blocked polygon " << k;
+        return why.str();
+      }
+    if (r.path[i - 1].lane != kNoLane && !lane_open(*map, lim.oracle, r.path[i - 1].lane))
+      return "the path runs along a closed or blocked lane";
+  }
+  for (LaneIndex i : r.lanes)
+    if (!lane_open(*map, lim.oracle, i)) return "the route lists a closed or blocked lane";
+  return "";
+}
+
+// Per-query closures and blocked polygons on random garages: the planner agrees
+// with the oracle given the same limits, and never comes near a blocked area.
+RC_GTEST_PROP(PlannerProperty, RequestsWithClosuresAndBlocksMatchTheOracle, ()) {
+  const Case c = *gen_case();
+  const auto map = garage_map(c);
+  RC_PRE(map != nullptr);
+  SampleOptions anywhere;
+  anywhere.intersections = true;
+  const RandomLimits lim = random_limits(*map, c.query_seed ^ 0xb10c, anywhere);
+  for (const auto& [s, g] : queries(*map, c.query_seed, kQueriesPerGarage)) {
+    const std::string why = check_request(map, s, g, lim);
+    if (!why.empty())
+      RC_FAIL(describe(c) + " start (" + std::to_string(s.x) + ", " + std::to_string(s.y) +
+              ") goal (" + std::to_string(g.x) + ", " + std::to_string(g.y) + "): " + why);
+  }
+  RC_TAG(lim.closed_ids.empty() ? "no closures" : "closures",
+         lim.oracle.blocked.empty() ? "no blocks" : "blocks");
 }
 
 // Any start and goal on or around the map, obstacles and the outside included:

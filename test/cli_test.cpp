@@ -90,8 +90,11 @@ TEST(CliPlan, GoodQueryPrintsTheJsonContract) {
   ASSERT_EQ(r.code, 0) << describe(r);
   const json j = parse(r.out);
   ASSERT_TRUE(j.is_object());
-  EXPECT_EQ(j.size(), 8u);
+  EXPECT_EQ(j.size(), 11u);
   EXPECT_EQ(j["status"], "ok");
+  EXPECT_EQ(j["route"], json::parse(R"([{"lane": "A", "piece": 0}, {"lane": "A", "piece": 1}])"));
+  EXPECT_EQ(j["legs"].size(), 1u);
+  EXPECT_TRUE(j["curvature"]["max"].is_number());
   EXPECT_EQ(j["case"], "case1");
   // Case 1: the cost is the length (no grid part).
   EXPECT_NEAR(j["cost"].get<double>(), 14.0, 1e-6);
@@ -177,8 +180,9 @@ TEST(CliPlan, GeojsonAndCsvFormats) {
   ASSERT_EQ(g.code, 0) << describe(g);
   const json fc = parse(g.out);
   EXPECT_EQ(fc["type"], "FeatureCollection");
-  ASSERT_EQ(fc["features"].size(), 3u);
+  ASSERT_EQ(fc["features"].size(), 4u);  // path, two cuts, one leg
   EXPECT_EQ(fc["features"][0]["geometry"]["coordinates"].size(), points);
+  EXPECT_EQ(fc["features"][3]["properties"]["role"], "leg");
   EXPECT_EQ(fc["features"][0]["properties"]["status"], "ok");
   EXPECT_EQ(fc["features"][1]["properties"]["role"], "start_cut");
   EXPECT_EQ(fc["features"][2]["properties"]["role"], "goal_cut");

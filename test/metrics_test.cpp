@@ -59,7 +59,9 @@ TEST(Metrics, EmptyPathAndNoLanes) {
   auto empty = build(finish(d));
   const PathMetrics m = compute_metrics(*empty, std::vector<Pose2>{{0.5, 0.5, 0}, {0.6, 0.5, 0}});
   EXPECT_NEAR(m.length, 0.1, 1e-12);
-  EXPECT_EQ(m.d_e, 0.0);
+  // No lane: the lane errors are not defined, not 0.
+  EXPECT_TRUE(std::isnan(m.d_e));
+  EXPECT_TRUE(std::isnan(m.theta_e));
 }
 
 }  // namespace

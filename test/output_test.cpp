@@ -13,6 +13,7 @@
 
 #include "laneplan/error.hpp"
 #include "laneplan/map.hpp"
+#include "laneplan/metrics.hpp"
 #include "laneplan/output.hpp"
 #include "output/json.hpp"
 #include "test_maps.hpp"
@@ -65,6 +66,14 @@ PlanResult straight_result() {
   r.start_cut = {{3, 1}, {3, 1.5}};
   r.goal_cut = {{16, 1.5}, {16, 1}};
   r.lanes = {0, 1};
+  PlanLeg leg;
+  leg.status = PlanStatus::kOk;
+  leg.length = r.length;
+  leg.first_point = 0;
+  leg.last_point = 4;
+  leg.lanes = r.lanes;
+  r.legs = {leg};
+  r.curvature = {2.5, 0.75};
   return r;
 }
 
@@ -77,13 +86,24 @@ std::set<std::string> keys(const json& j) {
 // --- JSON -------------------------------------------------------------------------------
 
 TEST(OutputJson, HasExactlyTheContractKeysAndTypes) {
+  const auto map = Map::build(two_lane_passage());
   const PlanResult r = straight_result();
   const PathMetrics m{14.0, 0.1, 0.25, 5};
   const detail::RunTimes t{12.5, 10.0, 20.0, 3};
-  const json j = json::parse(detail::plan_to_json(r, m, t));
+  const json j = json::parse(detail::plan_to_json(*map, r, m, t));
 
-  EXPECT_EQ(keys(j), (std::set<std::string>{"status", "message", "case", "length", "cost",
-                                            "metrics", "time_us", "path"}));
+  EXPECT_EQ(keys(j),
+            (std::set<std::string>{"status", "message", "case", "length", "cost", "metrics",
+                                   "time_us", "route", "legs", "curvature", "path"}));
+  // The lanes travelled by feature id and piece, in order.
+  EXPECT_EQ(j["route"], json::parse(R"([{"lane": "A", "piece": 0}, {"lane": "A", "piece": 1}])"));
+  ASSERT_EQ(j["legs"].size(), 1u);
+  EXPECT_EQ(keys(j["legs"][0]),
+            (std::set<std::string>{"status", "message", "case", "length", "cost", "first_point",
+                                   "last_point", "route"}));
+  EXPECT_EQ(j["legs"][0]["last_point"], 4);
+  EXPECT_EQ(j["legs"][0]["route"], j["route"]);
+  EXPECT_EQ(j["curvature"], json::parse(R"({"max": 2.5, "rms": 0.75})"));
   EXPECT_TRUE(j["cost"].is_number());
   EXPECT_EQ(j["status"], "ok");
   EXPECT_TRUE(j["message"].is_string());
@@ -120,7 +140,9 @@ TEST(OutputJson, FailedPlanKeepsReasonAndHasEmptyPath) {
   PlanResult r;
   r.status = PlanStatus::kStartInObstacle;
   r.message = "start (1, 2) is in \"pillar\"\nline two\\";
-  const json j = json::parse(detail::plan_to_json(r, PathMetrics{}, detail::RunTimes{5, 5, 5, 1}));
+  const auto map = Map::build(two_lane_passage());
+  const json j =
+      json::parse(detail::plan_to_json(*map, r, PathMetrics{}, detail::RunTimes{5, 5, 5, 1}));
   EXPECT_EQ(j["status"], "start_in_obstacle");
   EXPECT_EQ(j["message"], r.message);  // escaped and read back unchanged
   EXPECT_TRUE(j["path"].is_array());
@@ -132,9 +154,42 @@ TEST(OutputJson, NonFiniteNumbersStayNumbers) {
   PlanResult r = straight_result();
   r.length = std::numeric_limits<double>::infinity();
   r.path[0].theta = std::nan("");
-  const json j = json::parse(detail::plan_to_json(r, PathMetrics{}, detail::RunTimes{}));
+  const auto map = Map::build(two_lane_passage());
+  const json j = json::parse(detail::plan_to_json(*map, r, PathMetrics{}, detail::RunTimes{}));
   EXPECT_TRUE(j["length"].is_number());
   EXPECT_TRUE(j["path"][0][2].is_number());
+}
+
+TEST(OutputJson, LaneErrorsOfAMapWithoutLanesAreNull) {
+  MapData d = two_lane_passage();
+  d.lanes.clear();
+  const auto map = Map::build(std::move(d));
+  const PathMetrics m = compute_metrics(*map, std::vector<Pose2>{{1, 1, 0}, {2, 1, 0}});
+  EXPECT_TRUE(std::isnan(m.d_e));
+  EXPECT_TRUE(std::isnan(m.theta_e));
+  EXPECT_DOUBLE_EQ(m.length, 1.0);
+  PlanResult r;
+  const json j = json::parse(detail::plan_to_json(*map, r, m, detail::RunTimes{}));
+  EXPECT_TRUE(j["metrics"]["d_e"].is_null());
+  EXPECT_TRUE(j["metrics"]["theta_e"].is_null());
+  EXPECT_EQ(j["metrics"]["length"].get<double>(), 1.0);
+}
+
+TEST(OutputJson, BatchLineIsOneCompactLineWithTheIdFirst) {
+  const auto map = Map::build(two_lane_passage());
+  PlanResult r = straight_result();
+  r.timing.total_us = 7.5;
+  const std::string line = plan_to_json_line(*map, r, R"({"robot":3})");
+  EXPECT_EQ(line.find('\n'), std::string::npos);
+  EXPECT_EQ(line.rfind(R"({"id":{"robot":3},)", 0), 0u);
+  const json j = json::parse(line);
+  EXPECT_EQ(keys(j), (std::set<std::string>{"id", "status", "message", "case", "length", "cost",
+                                            "time_us", "route", "legs", "curvature", "path"}));
+  EXPECT_EQ(j["time_us"].get<double>(), 7.5);
+  EXPECT_EQ(j["route"][1], json::parse(R"({"lane": "A", "piece": 1})"));
+  ASSERT_EQ(j["path"].size(), r.path.size());
+  EXPECT_EQ(j["path"][2][0].get<double>(), 10.0);
+  EXPECT_TRUE(json::parse(plan_to_json_line(*map, r, ""))["id"].is_null());
 }
 
 // --- GeoJSON ----------------------------------------------------------------------------
@@ -147,7 +202,7 @@ TEST(OutputGeojson, FeatureCollectionWithPathAndBothCuts) {
 
   EXPECT_EQ(j["type"], "FeatureCollection");
   ASSERT_TRUE(j["features"].is_array());
-  ASSERT_EQ(j["features"].size(), 3u);
+  ASSERT_EQ(j["features"].size(), 4u);  // path, two cuts, one leg
   for (const json& f : j["features"]) {
     EXPECT_EQ(f["type"], "Feature");
     EXPECT_EQ(f["geometry"]["type"], "LineString");
@@ -171,6 +226,28 @@ TEST(OutputGeojson, FeatureCollectionWithPathAndBothCuts) {
   const json& goal_cut = j["features"][2];
   EXPECT_EQ(goal_cut["properties"]["role"], "goal_cut");
   EXPECT_EQ(goal_cut["geometry"]["coordinates"], json::parse("[[16, 1.5], [16, 1]]"));
+  const json& leg = j["features"][3];
+  EXPECT_EQ(leg["properties"]["role"], "leg");
+  EXPECT_EQ(leg["properties"]["leg"], 0);
+  EXPECT_EQ(leg["geometry"]["coordinates"], coords);
+  EXPECT_EQ(path["properties"]["route"][0], json::parse(R"({"lane": "A", "piece": 0})"));
+}
+
+TEST(OutputGeojson, EveryLegIsDrawn) {
+  const auto map = Map::build(two_lane_passage());
+  PlanResult r = straight_result();
+  r.legs.resize(2);
+  r.legs[0].last_point = 2;
+  r.legs[1].first_point = 2;
+  r.legs[1].last_point = 4;
+  r.legs[1].lanes = {1};
+  const json j = json::parse(plan_to_geojson(*map, r, PathMetrics{}));
+  ASSERT_EQ(j["features"].size(), 5u);
+  EXPECT_EQ(j["features"][3]["geometry"]["coordinates"],
+            json::parse("[[3, 1], [3, 1.5], [10, 1.5]]"));
+  EXPECT_EQ(j["features"][4]["geometry"]["coordinates"],
+            json::parse("[[10, 1.5], [16, 1.5], [16, 1]]"));
+  EXPECT_EQ(j["features"][4]["properties"]["route"], json::parse(R"([{"lane": "A", "piece": 1}])"));
 }
 
 TEST(OutputGeojson, FailedPlanStillCarriesItsStatus) {

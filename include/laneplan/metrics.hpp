@@ -9,16 +9,20 @@
 namespace laneplan {
 
 struct PathMetrics {
-  double length = 0.0;   ///< l: sum of segment lengths, metres
-  double d_e = 0.0;      ///< mean distance of the points to their closest lane, metres
-  double theta_e = 0.0;  ///< mean |heading - closest lane heading| in [0, pi], radians
+  double length = 0.0;  ///< l: sum of segment lengths, metres
+  /// Mean distance of the points to their closest lane, metres; NaN (not
+  /// defined) when the map has no lane.
+  double d_e = 0.0;
+  /// Mean |heading - closest lane heading| in [0, pi], radians; NaN when the map
+  /// has no lane.
+  double theta_e = 0.0;
   std::size_t points = 0;
 };
 
 /// Metrics of a path of poses. For each point the closest lane is every lane within
 /// 1e-6 m of the minimum; theta_e takes the smallest angle among them, so the
 /// result does not depend on feature order. Empty path: all zero. No lane: d_e and
-/// theta_e are 0.
+/// theta_e are NaN (written as null in JSON and "n/a" in text).
 PathMetrics compute_metrics(const Map& map, const std::vector<Pose2>& path);
 PathMetrics compute_metrics(const Map& map, const Path& path);
 

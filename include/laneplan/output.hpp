@@ -13,8 +13,13 @@
 namespace laneplan {
 
 /// The CLI's JSON object: status, message, case, length, cost, metrics, time_us
-/// (this one run's result.timing.total_us) and path.
-std::string plan_to_json(const PlanResult& result, const PathMetrics& metrics);
+/// (this one run's result.timing.total_us), route (the lanes travelled, each
+/// {"lane": feature id, "piece": k}), legs, curvature and path (docs/output.md).
+std::string plan_to_json(const Map& map, const PlanResult& result, const PathMetrics& metrics);
+/// One answer line of `laneplan batch`: the same members as plan_to_json but
+/// metrics, with "id" (id_json, a JSON value's text) first and time_us a number;
+/// compact, without a line break.
+std::string plan_to_json_line(const Map& map, const PlanResult& result, const std::string& id_json);
 /// FeatureCollection: the path LineString (status, case, length, metrics) and the
 /// two cut segments.
 std::string plan_to_geojson(const Map& map, const PlanResult& result, const PathMetrics& metrics);

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "laneplan/map.hpp"
+#include "laneplan/map_data.hpp"
 #include "laneplan/types.hpp"
 
 namespace laneplan {
@@ -82,6 +83,25 @@ struct PlannerOptions {
   /// inflated free space, plan on the whole-map grid and report kFallback.
   /// DEFAULT: true
   bool fallback = true;
+
+  // --- reference line (docs/planning.md, "Smoothing") ---------------------------
+  /// Smooth the output points into a reference line for a local planner: a sparse
+  /// least-squares problem (second differences plus a pull towards the raw path,
+  /// the ends of every leg fixed) under hard limits: every point and segment
+  /// obstacle-free (static layer and the query's blocked areas), at most
+  /// smooth_max_offset from the raw path, the heading along a lane within
+  /// smooth_max_heading of the lane's. Off: the exact geometry. cost stays the
+  /// raw path's; length is the output's. DEFAULT: false
+  bool smooth = false;
+  /// Largest distance of a smoothed point from the raw path. Unit: metres.
+  /// Range: [0, 10]. DEFAULT: 0.3
+  double smooth_max_offset = 0.3;
+  /// Largest difference between the heading of a smoothed point on a lane and
+  /// the lane's heading. Unit: radians. Range: [0, pi/2]. DEFAULT: 0.5236 (30 degrees)
+  double smooth_max_heading = 0.5235987755982988;
+  /// Weight of the pull towards the raw path against the second differences:
+  /// smaller is smoother. Range: (0, 1e6]. DEFAULT: 0.05
+  double smooth_pull = 0.05;
 };
 
 enum class PlanStatus {
@@ -92,8 +112,12 @@ enum class PlanStatus {
   kGoalInObstacle,
   kStartNotMappable,  ///< no obstacle-free cut from the start to a usable lane
   kGoalNotMappable,
-  kNoPath,  ///< start and goal are not connected on the road network (nor, with
-            ///< PlannerOptions::fallback, in the inflated free space)
+  kNoPath,          ///< start and goal are not connected on the road network (nor, with
+                    ///< PlannerOptions::fallback, in the inflated free space)
+  kViaOutsideMap,   ///< a via-point is off the map or not a finite point
+  kViaInObstacle,   ///< a via-point is in an obstacle, within robot_radius of one,
+                    ///< or in a blocked area of the request
+  kViaNotMappable,  ///< no obstacle-free cut between a via-point and a usable lane
 };
 
 /// "ok", "start_outside_map", ..., "no_path".
@@ -118,6 +142,26 @@ const char* to_string(IntersectionMode mode);
 /// "case1", "case2", "passage_to_intersection", ... "fallback".
 const char* to_string(PlanCase plan_case);
 
+/// What one query asks for (Planner::plan(const PlanRequest&)). Closures and
+/// blocked areas hold for this query only: the Map is not changed.
+struct PlanRequest {
+  Pose2 start;
+  Pose2 goal;
+  /// Points the path passes through, in order. Each leg (start -> via[0] -> ...
+  /// -> goal) is planned exactly as a plan of its own would be.
+  std::vector<Pose2> via;
+  /// Lane feature ids (properties.id, or "#<index>" for a feature without one)
+  /// not travelled in this query. An unknown id is a UsageError.
+  std::vector<std::string> closed_lanes;
+  /// Areas blocked in this query (a parked car, a wet floor), metres, each a
+  /// simple polygon of 3 or more vertices (not repeating the first). Inflated by
+  /// the map's robot_radius: a lane or cut that comes within it is not used, and
+  /// grid cells whose centre comes within robot_radius + half a cell diagonal are
+  /// lethal (intersections and the fallback). A polygon that is not simple, has
+  /// fewer than 3 vertices or a coordinate that is not finite is a UsageError.
+  std::vector<Ring> blocked;
+};
+
 /// One output point: position, heading of travel, and the lane it runs along.
 struct PathPoint {
   double x = 0.0;
@@ -133,6 +177,30 @@ struct PlanTiming {
   double mapping_us = 0.0;  ///< classify + map start/goal onto lanes
   double search_us = 0.0;   ///< graph search
   double path_us = 0.0;     ///< building the output points
+};
+
+/// Discrete curvature of a path: at every interior point with both neighbouring
+/// segments longer than 1e-9 m, the turning angle divided by the mean length of
+/// those segments. Unit: 1/metre. Both 0 for a path of fewer than 3 points.
+struct PathCurvature {
+  double max = 0.0;
+  double rms = 0.0;
+};
+
+/// One leg of a planned route: start -> via[0], via[k-1] -> via[k], ... -> goal.
+struct PlanLeg {
+  PlanStatus status = PlanStatus::kNoPath;
+  std::string message;  ///< why, for a status other than kOk
+  PlanCase plan_case = PlanCase::kCase1;
+  double length = 0.0;  ///< metres, of the leg's output points
+  double cost = 0.0;    ///< as PlanResult::cost
+  /// The leg's points are path[first_point .. last_point] (the joint point is
+  /// shared with the next leg).
+  std::size_t first_point = 0;
+  std::size_t last_point = 0;
+  std::vector<Point2> start_cut;  ///< as PlanResult::start_cut, for this leg
+  std::vector<Point2> goal_cut;
+  std::vector<LaneIndex> lanes;  ///< the lanes travelled in this leg, in order
 };
 
 struct PlanResult {
@@ -151,8 +219,13 @@ struct PlanResult {
   /// the entry).
   std::vector<Point2> start_cut;
   std::vector<Point2> goal_cut;
-  /// The lanes travelled, in order.
+  /// The lanes travelled, in order (every leg's, one after the other).
   std::vector<LaneIndex> lanes;
+  /// One entry per leg (one for a plan without via-points). On failure, the legs
+  /// planned so far and the failing one last.
+  std::vector<PlanLeg> legs;
+  /// Of the output path, smoothed or not.
+  PathCurvature curvature;
 
   bool ok() const { return status == PlanStatus::kOk; }
 };
@@ -165,6 +238,11 @@ class Planner {
   /// Plans from start to goal (their headings are not constrained).
   /// Never throws for a query: failures are statuses.
   PlanResult plan(const Pose2& start, const Pose2& goal) const;
+  /// Plans a request: via-points, closures and blocked areas. The total cost and
+  /// length are the legs' sums. Throws UsageError for an unknown lane id or a
+  /// blocked polygon that is not a simple polygon of finite points; every other
+  /// failure is a status, naming the point (start, via k, goal).
+  PlanResult plan(const PlanRequest& request) const;
 
   const PlannerOptions& options() const { return options_; }
   const Map& map() const { return *map_; }
@@ -176,5 +254,10 @@ class Planner {
 
 /// Throws UsageError naming the first option out of range.
 void validate(const PlannerOptions& options);
+
+/// Throws UsageError naming the first blocked polygon (by index) that has fewer
+/// than 3 vertices, a coordinate that is not finite, a repeated vertex, a zero
+/// area or crossing edges, or more than 10000 vertices.
+void validate_blocked(const std::vector<Ring>& blocked);
 
 }  // namespace laneplan

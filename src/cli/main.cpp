@@ -42,6 +42,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "cli/batch_command.hpp"
 #include "cli/import_commands.hpp"
 #include "laneplan/error.hpp"
 #include "laneplan/io.hpp"
@@ -107,6 +108,23 @@ laneplan::Pose2 parse_pose(const std::string& option, const std::string& text) {
                    "\": expected X,Y or X,Y,THETA (2 or 3 finite numbers separated by commas)");
   }
   return {values[0], values[1], values.size() == 3 ? values[2] : 0.0};
+}
+
+/// Parses a blocked polygon "X1,Y1 X2,Y2 X3,Y3 ..." (3 or more points).
+laneplan::Ring parse_polygon(const std::string& text) {
+  std::stringstream in(text);
+  std::string token;
+  laneplan::Ring ring;
+  while (in >> token) {
+    const laneplan::Pose2 p = parse_pose("--block point " + std::to_string(ring.size()), token);
+    if (std::count(token.begin(), token.end(), ',') != 1)
+      throw CliError("--block point " + std::to_string(ring.size()) + " \"" + token +
+                     "\": expected X,Y");
+    ring.push_back({p.x, p.y});
+  }
+  if (ring.size() < 3)
+    throw CliError("--block \"" + text + "\": expected 3 or more points \"X1,Y1 X2,Y2 X3,Y3 ...\"");
+  return ring;
 }
 
 /// Parses "MIN_X,MIN_Y,MAX_X,MAX_Y" (finite numbers, max above min).
@@ -190,6 +208,10 @@ struct PlanArgs {
   std::string reverse_mapping = "paper";
   double cut_radius = 0.0;
   bool no_fallback = false;
+  std::vector<std::string> via;
+  std::vector<std::string> close;
+  std::vector<std::string> block;
+  bool smooth = false;
 };
 
 laneplan::detail::RunTimes summarise(std::vector<double> us) {
@@ -210,12 +232,23 @@ std::string format_result(const std::string& format, const laneplan::Map& map,
   if (format == "csv") return laneplan::plan_to_csv(map, result);
   const laneplan::PathMetrics metrics = laneplan::compute_metrics(map, result.path);
   if (format == "geojson") return laneplan::plan_to_geojson(map, result, metrics);
-  return laneplan::detail::plan_to_json(result, metrics, times);
+  return laneplan::detail::plan_to_json(map, result, metrics, times);
+}
+
+laneplan::PlanRequest request_of(const PlanArgs& args) {
+  laneplan::PlanRequest request;
+  request.start = parse_pose("--start", args.start);
+  request.goal = parse_pose("--goal", args.goal);
+  for (std::size_t k = 0; k < args.via.size(); ++k)
+    request.via.push_back(parse_pose("--via " + std::to_string(k), args.via[k]));
+  request.closed_lanes = args.close;
+  for (const std::string& b : args.block) request.blocked.push_back(parse_polygon(b));
+  laneplan::validate_blocked(request.blocked);
+  return request;
 }
 
 int run_plan(const PlanArgs& args) {
-  const laneplan::Pose2 start = parse_pose("--start", args.start);
-  const laneplan::Pose2 goal = parse_pose("--goal", args.goal);
+  const laneplan::PlanRequest request = request_of(args);
   const LoadedMap loaded = load(args.map);
   laneplan::PlannerOptions options;
   options.intersection_mode = args.intersection_mode == "piecewise"
@@ -226,6 +259,7 @@ int run_plan(const PlanArgs& args) {
                                 : laneplan::ReverseMapping::kPaperRules;
   options.cut_radius = args.cut_radius;
   options.fallback = !args.no_fallback;
+  options.smooth = args.smooth;
   const laneplan::Planner planner(loaded.map, options);
 
   // Only plan() is timed: loading and building the map are excluded, and so is
@@ -235,7 +269,7 @@ int run_plan(const PlanArgs& args) {
   laneplan::PlanResult result;
   for (int i = 0; i < args.repeat; ++i) {
     const auto t0 = Clock::now();
-    laneplan::PlanResult run = planner.plan(start, goal);
+    laneplan::PlanResult run = planner.plan(request);
     us.push_back(1000.0 * ms_since(t0));
     result = std::move(run);
   }
@@ -442,6 +476,16 @@ void add_plan(CLI::App& app, PlanArgs& plan, CLI::App*& cmd) {
   cmd->add_flag("--no-fallback", plan.no_fallback,
                 "Fail instead of planning on the whole-map grid when the road network "
                 "gives no path");
+  cmd->add_option("--via", plan.via,
+                  "Pass through X,Y[,THETA] on the way, in the order given (repeatable)");
+  cmd->add_option("--close", plan.close,
+                  "Do not travel the lane feature with this id in this query (repeatable)");
+  cmd->add_option("--block", plan.block,
+                  "Keep robot_radius away from the polygon \"X1,Y1 X2,Y2 X3,Y3 ...\" in this "
+                  "query (repeatable)");
+  cmd->add_flag("--smooth", plan.smooth,
+                "Smooth the output into a reference line (max offset 0.3 m, heading along "
+                "lanes within 30 degrees)");
   cmd->footer(kExitCodes);
 }
 
@@ -492,6 +536,8 @@ int run(int argc, char** argv) {
   laneplan::cli::ExportArgs export_args;
   const laneplan::cli::ImportCommands convert =
       laneplan::cli::add_import_commands(app, import_args, export_args, kExitCodes);
+  laneplan::cli::BatchArgs batch_args;
+  CLI::App* batch_cmd = laneplan::cli::add_batch_command(app, batch_args);
 
   try {
     app.parse(argc, argv);
@@ -510,6 +556,7 @@ int run(int argc, char** argv) {
   if (*validate_cmd) return run_validate(validate_map);
   if (*info_cmd) return run_info(info_map, info_as_json);
   if (*render_cmd) return run_render(render);
+  if (*batch_cmd) return laneplan::cli::run_batch_command(batch_args);
   if (*convert.import_nav2) return laneplan::cli::run_import_nav2(import_args);
   if (*convert.import_lanelet2) return laneplan::cli::run_import_lanelet2(import_args);
   if (*convert.export_nav2) return laneplan::cli::run_export_nav2(export_args);

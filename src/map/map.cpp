@@ -60,6 +60,11 @@ std::shared_ptr<const Map> Map::build(MapData data, const MapOptions& options) {
   const detail::StaticLayer& layer = impl->static_layer;
   impl->network = std::make_unique<detail::RoadNetwork>(
       impl->data, options, [&layer](Point2 a, Point2 b) { return layer.segment_free(a, b); });
+  for (const Lane& l : impl->network->lanes()) {
+    const LaneData& f = impl->data.lanes[l.source];
+    impl->lanes_by_id[f.id.empty() ? "#" + std::to_string(f.feature_index) : f.id].push_back(
+        l.index);
+  }
   std::vector<detail::IntersectionCrossings> crossings =
       detail::build_boundary_crossings(impl->data, impl->network->lanes());
   const auto tp = std::chrono::steady_clock::now();
@@ -135,16 +140,8 @@ const Lane& Map::lane(LaneIndex i) const {
 }
 const std::vector<Lane>& Map::lanes() const { return impl_->network->lanes(); }
 std::vector<LaneIndex> Map::lanes_of(const std::string& feature_id) const {
-  // Pieces of one feature are consecutive lanes, in piece order (road_network.cpp).
-  std::vector<LaneIndex> out;
-  const std::vector<LaneData>& features = impl_->data.lanes;
-  for (const Lane& l : lanes()) {
-    const LaneData& f = features[l.source];
-    const bool match =
-        f.id.empty() ? feature_id == "#" + std::to_string(f.feature_index) : feature_id == f.id;
-    if (match) out.push_back(l.index);
-  }
-  return out;
+  const auto it = impl_->lanes_by_id.find(feature_id);
+  return it == impl_->lanes_by_id.end() ? std::vector<LaneIndex>{} : it->second;
 }
 const std::vector<LaneIndex>& Map::successors(LaneIndex i) const {
   return impl_->network->successors(lane(i).index);

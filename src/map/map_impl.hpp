@@ -5,6 +5,8 @@
 
 #include <memory>
 #include <mutex>
+#include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "laneplan/map.hpp"
@@ -38,6 +40,8 @@ struct Map::Impl {
   detail::StaticLayer static_layer;
   std::unique_ptr<detail::SemanticMap> semantic;
   std::unique_ptr<detail::RoadNetwork> network;
+  /// Lane feature id (or "#<index>") -> its two-node lanes in piece order.
+  std::unordered_map<std::string, std::vector<LaneIndex>> lanes_by_id;
   /// One per intersection, in MapData::areas order (map/potential_map.hpp).
   std::vector<PotentialMap> potential_maps;
   std::vector<detail::Intersection> intersections;

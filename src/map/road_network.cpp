@@ -256,8 +256,9 @@ void RoadNetwork::make_graph(const SegmentFree& segment_free) {
       const Lane& lj = lanes_[j];
       if (!l.usable() || !lj.usable()) continue;
       if (!segment_free(l.end, lj.start)) continue;
-      boost::add_edge(end_vertex(l.index), start_vertex(j),
-                      LaneEdge{detail::distance(l.end, lj.start), EdgeKind::kGap}, g);
+      const double gap = detail::distance(l.end, lj.start);
+      max_gap_ = std::max(max_gap_, gap);
+      boost::add_edge(end_vertex(l.index), start_vertex(j), LaneEdge{gap, EdgeKind::kGap}, g);
     }
   }
 }

@@ -66,6 +66,9 @@ class RoadNetwork {
   /// cost 1 per metre): scales the straight-line A* heuristic so that it stays
   /// admissible. 1 when no lane is usable.
   double min_cost_per_metre() const { return min_cost_per_metre_; }
+  /// The longest connection gap of the graph, metres (0 when none): a gap that
+  /// comes near a point starts at a lane end no farther than this from it.
+  double max_gap() const { return max_gap_; }
 
   std::vector<LaneDistance> closest(Point2 p, double tie_tolerance) const;
   std::vector<LaneDistance> nearest(Point2 p, std::size_t k) const;
@@ -93,6 +96,7 @@ class RoadNetwork {
   std::size_t connections_ = 0;
   std::size_t reverse_pairs_ = 0;
   double min_cost_per_metre_ = 1.0;
+  double max_gap_ = 0.0;
 };
 
 }  // namespace laneplan::detail

@@ -31,12 +31,50 @@ std::string dump(const Json& j) { return j.dump(-1, ' ', false, Json::error_hand
 
 std::string str(const std::string& s) { return dump(Json(s)); }
 
+// d_e and theta_e are NaN on a map without lanes: not defined, so null.
+Json number_or_null(double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); }
+
 Json metrics_json(const PathMetrics& metrics) {
   Json j;
   j["length"] = finite_or_zero(metrics.length);
-  j["d_e"] = finite_or_zero(metrics.d_e);
-  j["theta_e"] = finite_or_zero(metrics.theta_e);
+  j["d_e"] = number_or_null(metrics.d_e);
+  j["theta_e"] = number_or_null(metrics.theta_e);
   return j;
+}
+
+/// The feature id of a lane (properties.id, or "#<index>").
+std::string feature_id(const Map& map, const Lane& lane) {
+  const LaneData& f = map.data().lanes[lane.source];
+  return f.id.empty() ? "#" + std::to_string(f.feature_index) : f.id;
+}
+
+/// The lanes travelled, each {"lane": feature id, "piece": k}.
+Json route_json(const Map& map, const std::vector<LaneIndex>& lanes) {
+  Json route = Json::array();
+  for (LaneIndex i : lanes) {
+    if (i < 0 || static_cast<std::size_t>(i) >= map.lane_count()) continue;
+    const Lane& l = map.lane(i);
+    route.push_back(Json{{"lane", feature_id(map, l)}, {"piece", l.piece}});
+  }
+  return route;
+}
+
+Json legs_json(const Map& map, const PlanResult& result) {
+  Json legs = Json::array();
+  for (const PlanLeg& leg : result.legs)
+    legs.push_back(Json{{"status", to_string(leg.status)},
+                        {"message", leg.message},
+                        {"case", to_string(leg.plan_case)},
+                        {"length", finite_or_zero(leg.length)},
+                        {"cost", finite_or_zero(leg.cost)},
+                        {"first_point", leg.first_point},
+                        {"last_point", leg.last_point},
+                        {"route", route_json(map, leg.lanes)}});
+  return legs;
+}
+
+Json curvature_json(const PathCurvature& c) {
+  return Json{{"max", finite_or_zero(c.max)}, {"rms", finite_or_zero(c.rms)}};
 }
 
 Json position(double x, double y) { return Json::array({finite_or_zero(x), finite_or_zero(y)}); }
@@ -94,7 +132,7 @@ std::string csv_field(const std::string& s) {
 
 namespace detail {
 
-std::string plan_to_json(const PlanResult& result, const PathMetrics& metrics,
+std::string plan_to_json(const Map& map, const PlanResult& result, const PathMetrics& metrics,
                          const RunTimes& times) {
   std::ostringstream out;
   out << "{\n";
@@ -103,10 +141,16 @@ std::string plan_to_json(const PlanResult& result, const PathMetrics& metrics,
   out << "  \"case\": " << str(to_string(result.plan_case)) << ",\n";
   out << "  \"length\": " << num(result.length) << ",\n";
   out << "  \"cost\": " << num(result.cost) << ",\n";
-  out << "  \"metrics\": {\"length\": " << num(metrics.length) << ", \"d_e\": " << num(metrics.d_e)
-      << ", \"theta_e\": " << num(metrics.theta_e) << "},\n";
+  out << "  \"metrics\": " << dump(metrics_json(metrics)) << ",\n";
   out << "  \"time_us\": {\"median\": " << num(times.median) << ", \"min\": " << num(times.min)
       << ", \"max\": " << num(times.max) << ", \"runs\": " << times.runs << "},\n";
+  out << "  \"route\": " << dump(route_json(map, result.lanes)) << ",\n";
+  out << "  \"legs\": [";
+  const Json legs = legs_json(map, result);
+  for (std::size_t i = 0; i < legs.size(); ++i)
+    out << (i == 0 ? "\n    " : ",\n    ") << dump(legs[i]);
+  out << (legs.empty() ? "],\n" : "\n  ],\n");
+  out << "  \"curvature\": " << dump(curvature_json(result.curvature)) << ",\n";
   out << "  \"path\": [";
   for (std::size_t i = 0; i < result.path.size(); ++i) {
     const PathPoint& p = result.path[i];
@@ -120,9 +164,31 @@ std::string plan_to_json(const PlanResult& result, const PathMetrics& metrics,
 
 }  // namespace detail
 
-std::string plan_to_json(const PlanResult& result, const PathMetrics& metrics) {
+std::string plan_to_json(const Map& map, const PlanResult& result, const PathMetrics& metrics) {
   const double us = result.timing.total_us;
-  return detail::plan_to_json(result, metrics, detail::RunTimes{us, us, us, 1});
+  return detail::plan_to_json(map, result, metrics, detail::RunTimes{us, us, us, 1});
+}
+
+std::string plan_to_json_line(const Map& map, const PlanResult& result,
+                              const std::string& id_json) {
+  std::string out = "{\"id\":" + (id_json.empty() ? std::string("null") : id_json);
+  out += ",\"status\":" + str(to_string(result.status));
+  out += ",\"message\":" + str(result.message);
+  out += ",\"case\":" + str(to_string(result.plan_case));
+  out += ",\"length\":" + num(result.length);
+  out += ",\"cost\":" + num(result.cost);
+  out += ",\"time_us\":" + num(result.timing.total_us);
+  out += ",\"route\":" + dump(route_json(map, result.lanes));
+  out += ",\"legs\":" + dump(legs_json(map, result));
+  out += ",\"curvature\":" + dump(curvature_json(result.curvature));
+  out += ",\"path\":[";
+  for (std::size_t i = 0; i < result.path.size(); ++i) {
+    const PathPoint& p = result.path[i];
+    if (i > 0) out += ',';
+    out += '[' + num(p.x) + ',' + num(p.y) + ',' + num(p.theta) + ']';
+  }
+  out += "]}";
+  return out;
 }
 
 std::string plan_to_geojson(const Map& map, const PlanResult& result, const PathMetrics& metrics) {
@@ -135,6 +201,8 @@ std::string plan_to_geojson(const Map& map, const PlanResult& result, const Path
   path_props["cost"] = finite_or_zero(result.cost);
   path_props["metrics"] = metrics_json(metrics);
   path_props["lanes"] = lane_names(map, result.lanes);
+  path_props["route"] = route_json(map, result.lanes);
+  path_props["curvature"] = curvature_json(result.curvature);
 
   // A failed plan still yields its path feature (geometry null) so that the
   // status and reason are in the file the user asked for.
@@ -142,6 +210,21 @@ std::string plan_to_geojson(const Map& map, const PlanResult& result, const Path
   features.push_back(feature(line_geometry(path_points(result.path)), path_props));
   features.push_back(feature(line_geometry(result.start_cut), Json{{"role", "start_cut"}}));
   features.push_back(feature(line_geometry(result.goal_cut), Json{{"role", "goal_cut"}}));
+  // Each leg on its own (start -> via 0 -> ... -> goal), for a viewer to colour.
+  for (std::size_t k = 0; k < result.legs.size(); ++k) {
+    const PlanLeg& leg = result.legs[k];
+    std::vector<Point2> points;
+    for (std::size_t i = leg.first_point; i <= leg.last_point && i < result.path.size(); ++i)
+      points.push_back({result.path[i].x, result.path[i].y});
+    Json props{{"role", "leg"},
+               {"leg", k},
+               {"status", to_string(leg.status)},
+               {"case", to_string(leg.plan_case)},
+               {"length", finite_or_zero(leg.length)},
+               {"cost", finite_or_zero(leg.cost)},
+               {"route", route_json(map, leg.lanes)}};
+    features.push_back(feature(line_geometry(points), std::move(props)));
+  }
 
   std::string out = "{\"type\": \"FeatureCollection\", \"features\": [\n";
   for (std::size_t i = 0; i < features.size(); ++i) {

@@ -3,6 +3,7 @@
 
 #include <string>
 
+#include "laneplan/map.hpp"
 #include "laneplan/metrics.hpp"
 #include "laneplan/planner.hpp"
 
@@ -15,7 +16,7 @@ struct RunTimes {
 };
 
 /// plan_to_json with the given times in time_us.
-std::string plan_to_json(const PlanResult& result, const PathMetrics& metrics,
+std::string plan_to_json(const Map& map, const PlanResult& result, const PathMetrics& metrics,
                          const RunTimes& times);
 
 }  // namespace laneplan::detail

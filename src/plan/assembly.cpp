@@ -65,4 +65,11 @@ double length_of(const std::vector<Piece>& pieces) {
   return l;
 }
 
+double path_length(const Path& path) {
+  double sum = 0;
+  for (std::size_t i = 1; i < path.size(); ++i)
+    sum += distance({path[i - 1].x, path[i - 1].y}, {path[i].x, path[i].y});
+  return sum;
+}
+
 }  // namespace laneplan::detail

@@ -35,4 +35,7 @@ void densify(const std::vector<Piece>& pieces, double spacing, double start_thet
 /// Summed length of the pieces, metres.
 double length_of(const std::vector<Piece>& pieces);
 
+/// Length of the polyline through the path's points, metres.
+double path_length(const Path& path);
+
 }  // namespace laneplan::detail

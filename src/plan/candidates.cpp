@@ -50,8 +50,9 @@ std::vector<PsiLane> psi_of(const Map& map, const std::vector<LaneDistance>& nea
 /// where p projects onto it. Every cut is obstacle-checked; its length is part of
 /// the cost, so a long cut is taken only when it shortens the whole path. The part
 /// of the lane travelled costs its share of Lane::cost.
-void add_candidates(const Map& map, const PlannerOptions& o, Point2 p, const PsiLane& k_in, End end,
-                    std::vector<Candidate>& out) {
+void add_candidates(const QueryLimits& q, const PlannerOptions& o, Point2 p, const PsiLane& k_in,
+                    End end, std::vector<Candidate>& out) {
+  const Map& map = q.map();
   const LaneIndex k = k_in.lane;
   const Lane& lane = map.lane(k);
   const double dx = lane.end.x - lane.start.x, dy = lane.end.y - lane.start.y;
@@ -60,15 +61,14 @@ void add_candidates(const Map& map, const PlannerOptions& o, Point2 p, const Psi
   if (k_in.reverse_only && o.reverse_mapping == ReverseMapping::kProjectionOnly && (t < 0 || t > 1))
     return;
   auto add = [&](LaneIndex i, double ti) {
+    if (!q.usable(i)) return;
     const Lane& l = map.lane(i);
-    if (!l.usable()) return;
     Candidate c;
     c.lane = i;
     c.t = ti;
     c.match = at(l, ti);
     c.cut = distance(p, c.match);
-    const bool clear =
-        end == End::kStart ? map.segment_free(p, c.match) : map.segment_free(c.match, p);
+    const bool clear = end == End::kStart ? q.segment_free(p, c.match) : q.segment_free(c.match, p);
     if (!clear) return;
     c.cost = end == End::kStart ? c.cut + (1 - ti) * l.cost : ti * l.cost + c.cut;
     out.push_back(c);
@@ -104,30 +104,31 @@ void sort_unique(std::vector<Candidate>& out) {
 
 }  // namespace
 
-std::vector<Candidate> on_lane_candidates(const Map& map, const PlannerOptions& o, Point2 p,
+std::vector<Candidate> on_lane_candidates(const QueryLimits& q, const PlannerOptions& o, Point2 p,
                                           End end) {
   std::vector<Candidate> out;
-  for (const LaneDistance& d : map.lanes_within(p, o.on_lane_tolerance))
-    add_candidates(map, o, p, PsiLane{d.lane, false}, end, out);
+  for (const LaneDistance& d : q.map().lanes_within(p, o.on_lane_tolerance))
+    add_candidates(q, o, p, PsiLane{d.lane, false}, end, out);
   sort_unique(out);
   return out;
 }
 
-std::vector<Candidate> map_point(const Map& map, const PlannerOptions& o, Point2 p, End end) {
+std::vector<Candidate> map_point(const QueryLimits& q, const PlannerOptions& o, Point2 p, End end) {
+  const Map& map = q.map();
   std::vector<Candidate> out;
   for (const PsiLane& k : psi_of(map, map.closest_lanes(p, o.tie_tolerance)))
-    add_candidates(map, o, p, k, end, out);
+    add_candidates(q, o, p, k, end, out);
   if (out.empty()) {
     // Every cut from Psi crosses an obstacle: widen to the nearest lanes.
     for (const PsiLane& k :
          psi_of(map, map.nearest_lanes(p, static_cast<std::size_t>(o.widen_lanes))))
-      add_candidates(map, o, p, k, end, out);
+      add_candidates(q, o, p, k, end, out);
   }
   // Beyond the paper: every lane within cut_radius, on top of what the rules gave,
   // so a radius never removes a candidate (nor the widening).
   if (o.cut_radius > 0) {
     for (const LaneDistance& d : map.lanes_within(p, o.cut_radius))
-      add_candidates(map, o, p, PsiLane{d.lane, false}, end, out);
+      add_candidates(q, o, p, PsiLane{d.lane, false}, end, out);
   }
   sort_unique(out);
   return out;

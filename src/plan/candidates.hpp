@@ -8,6 +8,7 @@
 
 #include "laneplan/map.hpp"
 #include "laneplan/planner.hpp"
+#include "plan/query_limits.hpp"
 
 namespace laneplan::detail {
 
@@ -34,12 +35,12 @@ inline double access_cost(const Candidate& c) { return c.field >= 0 ? c.grid : c
 /// lanes), each cut obstacle-free; when none is, the same on the widen_lanes
 /// nearest lanes; with cut_radius, also on every lane within it. Sorted by
 /// (lane, t), one each.
-std::vector<Candidate> map_point(const Map& map, const PlannerOptions& o, Point2 p, End end);
+std::vector<Candidate> map_point(const QueryLimits& q, const PlannerOptions& o, Point2 p, End end);
 
 /// Beyond the paper, for a point inside an intersection: the same rules on every
 /// usable lane within PlannerOptions::on_lane_tolerance of p (straight cuts).
 /// Sorted by (lane, t), one each.
-std::vector<Candidate> on_lane_candidates(const Map& map, const PlannerOptions& o, Point2 p,
+std::vector<Candidate> on_lane_candidates(const QueryLimits& q, const PlannerOptions& o, Point2 p,
                                           End end);
 
 }  // namespace laneplan::detail

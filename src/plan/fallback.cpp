@@ -7,17 +7,20 @@
 
 namespace laneplan::detail {
 
-bool fallback_path(const Map& map, Point2 a, Point2 b, FallbackPath& out) {
-  const GridCache& grids = grids_of(map);
-  const PotentialMap& fg = grids.fallback_grid();
+bool fallback_path(const QueryLimits& q, Point2 a, Point2 b, FallbackPath& out) {
+  const GridCache& grids = grids_of(q.map());
   const std::vector<std::uint32_t>& component = grids.fallback_components();
-  const std::int32_t ca = cell_of(fg, a), cb = cell_of(fg, b);
+  const PotentialMap& open = grids.fallback_grid();
+  const std::int32_t ca = cell_of(open, a), cb = cell_of(open, b);
+  // Blocked areas only take cells away: apart without them, apart with them.
   if (ca < 0 || cb < 0 || component[ca] == 0 || component[ca] != component[cb]) return false;
-  const double w = map.options().potential_weight;
+  const PotentialMap& fg = q.fallback_grid();
+  const double w = q.map().options().potential_weight;
   GridSearchOptions gopt;
   gopt.weight = w;
   const GridPath gp = grid_path(fg, ca, cb, gopt);
-  out.polyline = smooth_cells(fg, gp.cells, a, b, w, static_free(map));
+  if (gp.cells.empty()) return false;
+  out.polyline = smooth_cells(fg, gp.cells, a, b, w, query_free(q));
   out.cost = static_cast<double>(gp.cost) * metres_per_unit(fg.resolution) +
              centre_offset(fg, ca, a) + centre_offset(fg, cb, b);
   return true;

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "laneplan/map.hpp"
+#include "plan/query_limits.hpp"
 
 namespace laneplan::detail {
 
@@ -14,7 +15,8 @@ struct FallbackPath {
 };
 
 /// False when a or b is off the grid or the inflated free space does not connect
-/// them (a connected-components lookup: no search is run then).
-bool fallback_path(const Map& map, Point2 a, Point2 b, FallbackPath& out);
+/// them (a connected-components lookup: no search is run then). Under blocked
+/// areas the search runs on the query's copy of the grid and decides.
+bool fallback_path(const QueryLimits& q, Point2 a, Point2 b, FallbackPath& out);
 
 }  // namespace laneplan::detail

@@ -27,58 +27,90 @@ double centre_offset(const PotentialMap& pm, std::int32_t cell, Point2 p) {
   return distance(p, pm.cell_centre(cell % pm.width, cell / pm.width));
 }
 
-/// The static layer's check every smoothed grid piece must also pass.
-std::function<bool(Point2, Point2)> static_free(const Map& map) {
-  return [&map](Point2 a, Point2 b) { return map.segment_free(a, b); };
+std::function<bool(Point2, Point2)> query_free(const QueryLimits& q) {
+  return [&q](Point2 a, Point2 b) { return q.segment_free(a, b); };
 }
 
-/// The exits (start) or entries (goal) of intersection `slot` as candidates, each
-/// with its grid cost read from the crossing's field at p's cell, plus the straight
-/// bits from p to its cell centre and from the crossing's cell centre to the
-/// crossing.
-std::vector<Candidate> intersection_candidates(const Map& map, const PlannerOptions& o, Point2 p,
-                                               int x, End end) {
-  std::vector<Candidate> out;
+namespace {
+
+/// The crossings of `want` kind the query may use, with their grid cost from p's
+/// cell: from each crossing's stored field, or under blocked areas from the one
+/// field of p's cell on the query's grid (the same number: steps are symmetric).
+template <typename CostAt>
+void add_crossings(const QueryLimits& q, const PlannerOptions& o, Point2 p, int x, End end,
+                   const CostAt& cost_at, std::vector<Candidate>& out) {
+  const Map& map = q.map();
   const Intersection& record = impl_of(map).intersections[static_cast<std::size_t>(x)];
-  const PotentialMap& pm = *record.potential;
+  const PotentialMap& pm = q.intersection_grid(x);
   const std::int32_t cell = cell_of(pm, p);
-  if (cell < 0 || pm.combined[cell] == kLethal) return out;
-  const IntersectionCrossings& ic = record.crossings;
   const IntersectionFields& fields = grids_of(map).fields(static_cast<std::size_t>(x));
   const double unit = metres_per_unit(pm.resolution);
   const CrossingKind want = end == End::kStart ? CrossingKind::kExit : CrossingKind::kEntry;
   constexpr std::uint32_t kMax32 = std::numeric_limits<std::uint32_t>::max();
-  for (std::size_t k = 0; k < ic.crossings.size(); ++k) {
-    const BoundaryCrossing& c = ic.crossings[k];
+  for (std::size_t k = 0; k < record.crossings.crossings.size(); ++k) {
+    const BoundaryCrossing& c = record.crossings.crossings[k];
     const CrossingField& f = fields.fields[k];
-    if (c.kind != want || !c.usable || f.cost.empty() || f.cost[cell] == kMax32) continue;
+    if (c.kind != want || !c.usable || f.cost.empty() || !q.usable(c.lane)) continue;
+    const std::uint32_t units = cost_at(f, cell);
+    if (units == kMax32) continue;
     const Lane& l = map.lane(c.lane);
     Candidate cand;
     cand.lane = c.lane;
     cand.t = c.t;
     cand.match = c.point;
     cand.field = static_cast<int>(k);
-    cand.grid =
-        f.cost[cell] * unit + centre_offset(pm, cell, p) + centre_offset(pm, f.cell, c.point);
+    cand.grid = units * unit + centre_offset(pm, cell, p) + centre_offset(pm, f.cell, c.point);
     cand.cut = o.intersection_mode == IntersectionMode::kExact ? cand.grid : 0.0;
     cand.cost = end == End::kStart ? cand.cut + (1 - c.t) * l.cost : c.t * l.cost + cand.cut;
     out.push_back(cand);
   }
+}
+
+/// The cells from p's cell to the crossing of candidate c, p's first.
+std::vector<std::int32_t> access_cells(const QueryLimits& q, Point2 p, int x, const Candidate& c) {
+  const auto i = static_cast<std::size_t>(x);
+  const PotentialMap& pm = q.intersection_grid(x);
+  const CrossingField& f = grids_of(q.map()).fields(i).fields[c.field];
+  const StepCosts steps(q.map().options().potential_weight);
+  if (!q.grid_changed(x)) return descend_field(pm, steps, f.cost, cell_of(pm, p));
+  std::vector<std::int32_t> cells = descend_field(pm, steps, q.point_field(x, p), f.cell);
+  std::reverse(cells.begin(), cells.end());
+  return cells;
+}
+
+}  // namespace
+
+std::vector<Candidate> intersection_candidates(const QueryLimits& q, const PlannerOptions& o,
+                                               Point2 p, int x, End end) {
+  std::vector<Candidate> out;
+  const PotentialMap& pm = q.intersection_grid(x);
+  const std::int32_t cell = cell_of(pm, p);
+  if (cell < 0 || pm.combined[cell] == kLethal) return out;
+  if (!q.grid_changed(x)) {
+    add_crossings(
+        q, o, p, x, end, [](const CrossingField& f, std::int32_t at) { return f.cost[at]; }, out);
+    return out;
+  }
+  const std::vector<std::uint32_t>& field = q.point_field(x, p);
+  add_crossings(
+      q, o, p, x, end,
+      [&field](const CrossingField& f, std::int32_t) {
+        return f.cell < 0 ? std::numeric_limits<std::uint32_t>::max() : field[f.cell];
+      },
+      out);
   return out;
 }
 
-/// The smoothed grid path between p and a crossing of intersection `slot`, in
+/// The smoothed grid path between p and a crossing of intersection x, in
 /// travel order (p first for a start, the crossing first for a goal), joined to
 /// the lane without a kink where the budget allows (grid/grid_path.hpp).
-std::vector<Point2> access_polyline(const Map& map, Point2 p, int x, const Candidate& c, End end) {
-  const auto i = static_cast<std::size_t>(x);
-  const PotentialMap& pm = *impl_of(map).intersections[i].potential;
-  const CrossingField& f = grids_of(map).fields(i).fields[c.field];
-  const double w = map.options().potential_weight;
-  // Cells from p's cell down to the crossing's.
-  const std::vector<std::int32_t> cells = descend_field(pm, StepCosts(w), f.cost, cell_of(pm, p));
-  const auto free = static_free(map);
-  const Lane& lane = map.lane(c.lane);
+std::vector<Point2> access_polyline(const QueryLimits& q, Point2 p, int x, const Candidate& c,
+                                    End end) {
+  const PotentialMap& pm = q.intersection_grid(x);
+  const double w = q.map().options().potential_weight;
+  const std::vector<std::int32_t> cells = access_cells(q, p, x, c);
+  const auto free = query_free(q);
+  const Lane& lane = q.map().lane(c.lane);
   const Point2 dir{std::cos(lane.heading), std::sin(lane.heading)};
   // Smoothed and blended from p towards the crossing; a goal's path is the
   // reverse, arriving at p after leaving the lane: blend against -dir, then turn.
@@ -89,11 +121,11 @@ std::vector<Point2> access_polyline(const Map& map, Point2 p, int x, const Candi
   return poly;
 }
 
-DirectPath direct_path(const Map& map, int x, Point2 a, Point2 b) {
-  const PotentialMap& pm = *impl_of(map).intersections[static_cast<std::size_t>(x)].potential;
+DirectPath direct_path(const QueryLimits& q, int x, Point2 a, Point2 b) {
+  const PotentialMap& pm = q.intersection_grid(x);
   const std::int32_t ca = cell_of(pm, a), cb = cell_of(pm, b);
   GridSearchOptions gopt;
-  gopt.weight = map.options().potential_weight;
+  gopt.weight = q.map().options().potential_weight;
   GridPath gp = grid_path(pm, ca, cb, gopt);
   DirectPath out;
   out.cells = std::move(gp.cells);
@@ -103,10 +135,10 @@ DirectPath direct_path(const Map& map, int x, Point2 a, Point2 b) {
   return out;
 }
 
-std::vector<Point2> direct_polyline(const Map& map, int x, const DirectPath& path, Point2 a,
+std::vector<Point2> direct_polyline(const QueryLimits& q, int x, const DirectPath& path, Point2 a,
                                     Point2 b) {
-  const PotentialMap& pm = *impl_of(map).intersections[static_cast<std::size_t>(x)].potential;
-  return smooth_cells(pm, path.cells, a, b, map.options().potential_weight, static_free(map));
+  const PotentialMap& pm = q.intersection_grid(x);
+  return smooth_cells(pm, path.cells, a, b, q.map().options().potential_weight, query_free(q));
 }
 
 }  // namespace laneplan::detail

@@ -12,6 +12,7 @@
 #include "laneplan/map.hpp"
 #include "laneplan/planner.hpp"
 #include "plan/candidates.hpp"
+#include "plan/query_limits.hpp"
 
 namespace laneplan::detail {
 
@@ -24,26 +25,30 @@ int intersection_index(const Map& map, Point2 p);
 /// with its grid cost from p's cell plus the straight bits from p to its cell
 /// centre and from the crossing's cell centre to the crossing. Empty when p's cell
 /// is lethal or reaches no crossing.
-std::vector<Candidate> intersection_candidates(const Map& map, const PlannerOptions& o, Point2 p,
-                                               int x, End end);
+/// Under blocked areas that reach the intersection, the costs come from one
+/// field of p's cell on the query's grid (QueryLimits::point_field) instead.
+std::vector<Candidate> intersection_candidates(const QueryLimits& q, const PlannerOptions& o,
+                                               Point2 p, int x, End end);
 
 /// The smoothed grid path between p and candidate c of intersection `x`, in travel
 /// order (p first for a start, the crossing first for a goal), joined to the lane
 /// without a kink where the budget allows (grid/grid_path.hpp).
-std::vector<Point2> access_polyline(const Map& map, Point2 p, int x, const Candidate& c, End end);
+std::vector<Point2> access_polyline(const QueryLimits& q, Point2 p, int x, const Candidate& c,
+                                    End end);
 
 /// The direct grid path between two points of intersection `x`.
 struct DirectPath {
   double cost = std::numeric_limits<double>::infinity();  ///< weighted metres; inf: none
   std::vector<std::int32_t> cells;
 };
-DirectPath direct_path(const Map& map, int x, Point2 a, Point2 b);
+DirectPath direct_path(const QueryLimits& q, int x, Point2 a, Point2 b);
 /// Its smoothed polyline from a to b.
-std::vector<Point2> direct_polyline(const Map& map, int x, const DirectPath& path, Point2 a,
+std::vector<Point2> direct_polyline(const QueryLimits& q, int x, const DirectPath& path, Point2 a,
                                     Point2 b);
 
-/// The static layer's check every smoothed grid piece must also pass.
-std::function<bool(Point2, Point2)> static_free(const Map& map);
+/// The check every smoothed grid piece must also pass: the static layer and the
+/// query's blocked areas (QueryLimits::segment_free).
+std::function<bool(Point2, Point2)> query_free(const QueryLimits& q);
 
 /// Distance from p to the centre of `cell` of grid pm.
 double centre_offset(const PotentialMap& pm, std::int32_t cell, Point2 p);

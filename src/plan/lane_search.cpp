@@ -80,9 +80,9 @@ double fast_dist(Point2 a, Point2 b) {
 /// metre of a usable lane, at most 1, which gaps and cuts cost), which no lane
 /// path plus goal cut can beat (admissible and consistent), so the first bound
 /// best stays exact. Then ws.dist holds cost + h and seeds must include h.
-void run_search(const LaneGraph& g, const std::vector<Point2>& points, Workspace& ws, double& best,
-                GraphVertex& best_vertex, double min_tail, bool bounded,
-                const Point2* heuristic_goal, double scale) {
+void run_search(const LaneGraph& g, const std::vector<Point2>& points, const QueryLimits* limits,
+                Workspace& ws, double& best, GraphVertex& best_vertex, double min_tail,
+                bool bounded, const Point2* heuristic_goal, double scale) {
   double bound = !bounded ? kInf : (heuristic_goal ? best : best - min_tail);
   auto h = [&](GraphVertex v) {
     if (!heuristic_goal) return 0.0;
@@ -118,10 +118,18 @@ void run_search(const LaneGraph& g, const std::vector<Point2>& points, Workspace
   vis.hf = &h;
   const auto index = boost::get(boost::vertex_index, g);
   const auto weight = boost::get(&LaneEdge::weight, g);
+  const auto kind = boost::get(&LaneEdge::kind, g);
+  // An edge the query closes costs +inf, which the bounded sum never relaxes.
+  auto open = [&](const LaneGraph::edge_descriptor& e) {
+    const LaneIndex from = lane_of(boost::source(e, g));
+    if (boost::get(kind, e) == EdgeKind::kLane) return limits->usable(from);
+    return limits->gap_open(from, lane_of(boost::target(e, g)));
+  };
   // Reduced costs; rounding may make an edge straight at the goal a hair
   // negative, so clamp at zero.
   auto reduced = boost::make_function_property_map<LaneGraph::edge_descriptor, double>(
       [&](const LaneGraph::edge_descriptor& e) {
+        if (limits && !open(e)) return kInf;
         const double w = boost::get(weight, e);
         if (!heuristic_goal) return w;
         return std::max(0.0, w + h(boost::target(e, g)) - h(boost::source(e, g)));
@@ -137,12 +145,13 @@ void run_search(const LaneGraph& g, const std::vector<Point2>& points, Workspace
 /// thread's buffers.
 class LaneSearch {
  public:
-  LaneSearch(const Map& map, const std::vector<Candidate>& S, const std::vector<Candidate>& G,
+  LaneSearch(const QueryLimits& q, const std::vector<Candidate>& S, const std::vector<Candidate>& G,
              Point2 goal, double bound)
-      : map_(map),
-        g_(impl_of(map).network->graph()),
-        points_(impl_of(map).network->vertex_points()),
-        scale_(impl_of(map).network->min_cost_per_metre()),
+      : map_(q.map()),
+        limits_(q.none() ? nullptr : &q),
+        g_(impl_of(map_).network->graph()),
+        points_(impl_of(map_).network->vertex_points()),
+        scale_(impl_of(map_).network->min_cost_per_metre()),
         S_(S),
         G_(G),
         goal_(goal) {
@@ -171,8 +180,8 @@ class LaneSearch {
     }
     double best = route_.cost;
     GraphVertex best_vertex = 0;
-    run_search(g_, points_, ws(), best, best_vertex, min_tail, true, astar ? &goal_ : nullptr,
-               scale_);
+    run_search(g_, points_, limits_, ws(), best, best_vertex, min_tail, true,
+               astar ? &goal_ : nullptr, scale_);
     if (best < route_.cost) extract(best_vertex, best);
   }
 
@@ -186,7 +195,8 @@ class LaneSearch {
         target(j);
         double best = bounded ? route_.cost : kInf;
         GraphVertex best_vertex = 0;
-        run_search(g_, points_, ws(), best, best_vertex, G_[j].cost, bounded, nullptr, 1.0);
+        run_search(g_, points_, limits_, ws(), best, best_vertex, G_[j].cost, bounded, nullptr,
+                   1.0);
         if (best < route_.cost) extract(best_vertex, best);
       }
     }
@@ -244,6 +254,7 @@ class LaneSearch {
   }
 
   const Map& map_;
+  const QueryLimits* limits_;  ///< null when the query adds no limit
   const LaneGraph& g_;
   const std::vector<Point2>& points_;
   double scale_;  ///< of the A* heuristic (RoadNetwork::min_cost_per_metre)
@@ -255,9 +266,9 @@ class LaneSearch {
 
 }  // namespace
 
-Route search_lanes(const Map& map, const PlannerOptions& o, const std::vector<Candidate>& S,
+Route search_lanes(const QueryLimits& q, const PlannerOptions& o, const std::vector<Candidate>& S,
                    const std::vector<Candidate>& G, Point2 goal, double bound, bool astar) {
-  LaneSearch search(map, S, G, goal, bound);
+  LaneSearch search(q, S, G, goal, bound);
   search.direct();
   if (o.mode == SearchMode::kMultiSource) {
     search.multi_source(astar);

@@ -10,6 +10,7 @@
 #include "laneplan/planner.hpp"
 #include "map/road_network.hpp"
 #include "plan/candidates.hpp"
+#include "plan/query_limits.hpp"
 
 namespace laneplan::detail {
 
@@ -24,8 +25,9 @@ struct Route {
 /// `bound`: a total already available (the direct grid path in one intersection);
 /// only routes below it are returned. `astar`: the straight-line heuristic is
 /// admissible only when every tail is at least its straight distance to the goal,
-/// which piecewise tails (graph length alone) are not.
-Route search_lanes(const Map& map, const PlannerOptions& o, const std::vector<Candidate>& S,
+/// which piecewise tails (graph length alone) are not. Lanes and gaps the query
+/// closes or blocks (q) are not travelled.
+Route search_lanes(const QueryLimits& q, const PlannerOptions& o, const std::vector<Candidate>& S,
                    const std::vector<Candidate>& G, Point2 goal, double bound, bool astar);
 
 }  // namespace laneplan::detail

@@ -1,6 +1,7 @@
 #include "laneplan/metrics.hpp"
 
 #include <cmath>
+#include <limits>
 
 #include "core/geometry.hpp"
 
@@ -18,7 +19,12 @@ PathMetrics compute_metrics(const Map& map, const std::vector<Pose2>& path) {
   m.points = path.size();
   for (std::size_t i = 1; i < path.size(); ++i)
     m.length += std::hypot(path[i].x - path[i - 1].x, path[i].y - path[i - 1].y);
-  if (path.empty() || map.lane_count() == 0) return m;
+  if (map.lane_count() == 0) {
+    // Not 0: with no lane there is no distance or angle to a lane to average.
+    m.d_e = m.theta_e = std::numeric_limits<double>::quiet_NaN();
+    return m;
+  }
+  if (path.empty()) return m;
   double sum_d = 0, sum_theta = 0;
   for (const Pose2& p : path) {
     // Every tied closest lane counts; the smallest angle wins, so the value does

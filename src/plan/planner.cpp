@@ -10,12 +10,15 @@
 #include <cstdio>
 #include <limits>
 
+#include "core/geometry.hpp"
 #include "laneplan/error.hpp"
 #include "plan/assembly.hpp"
 #include "plan/candidates.hpp"
 #include "plan/fallback.hpp"
 #include "plan/intersection_access.hpp"
 #include "plan/lane_search.hpp"
+#include "plan/query_limits.hpp"
+#include "plan/smoothing.hpp"
 
 namespace laneplan {
 
@@ -37,6 +40,12 @@ const char* to_string(PlanStatus status) {
       return "goal_not_mappable";
     case PlanStatus::kNoPath:
       return "no_path";
+    case PlanStatus::kViaOutsideMap:
+      return "via_outside_map";
+    case PlanStatus::kViaInObstacle:
+      return "via_in_obstacle";
+    case PlanStatus::kViaNotMappable:
+      return "via_not_mappable";
   }
   return "unknown";
 }
@@ -95,6 +104,15 @@ void validate(const PlannerOptions& o) {
   if (o.widen_lanes < 1 || o.widen_lanes > 1000)
     throw UsageError("planner option widen_lanes = " + std::to_string(o.widen_lanes) +
                      " is out of range [1, 1000]");
+  if (!(o.smooth_max_offset >= 0 && o.smooth_max_offset <= 10))
+    throw UsageError("planner option smooth_max_offset = " + std::to_string(o.smooth_max_offset) +
+                     " is out of range [0, 10] m");
+  if (!(o.smooth_max_heading >= 0 && o.smooth_max_heading <= detail::kPi / 2))
+    throw UsageError("planner option smooth_max_heading = " + std::to_string(o.smooth_max_heading) +
+                     " is out of range [0, pi/2] rad");
+  if (!(o.smooth_pull > 0 && o.smooth_pull <= 1e6))
+    throw UsageError("planner option smooth_pull = " + std::to_string(o.smooth_pull) +
+                     " is out of range (0, 1e6]");
 }
 
 Planner::Planner(std::shared_ptr<const Map> map, PlannerOptions options)
@@ -131,23 +149,51 @@ std::string fmt_point(const char* what, const Pose2& p) {
   return buf;
 }
 
-/// Checks start or goal; returns a failure status or kOk.
-PlanStatus check_point(const Map& map, const Pose2& p, bool is_start, std::string& message) {
-  const char* what = is_start ? "start" : "goal";
+/// Which point of a request: the start, via-point k, or the goal.
+struct Which {
+  enum Kind { kStart, kVia, kGoal } kind;
+  std::size_t via = 0;
+
+  std::string name() const {
+    return kind == kStart ? "start" : (kind == kGoal ? "goal" : "via " + std::to_string(via));
+  }
+  PlanStatus outside() const {
+    return kind == kStart
+               ? PlanStatus::kStartOutsideMap
+               : (kind == kGoal ? PlanStatus::kGoalOutsideMap : PlanStatus::kViaOutsideMap);
+  }
+  PlanStatus in_obstacle() const {
+    return kind == kStart
+               ? PlanStatus::kStartInObstacle
+               : (kind == kGoal ? PlanStatus::kGoalInObstacle : PlanStatus::kViaInObstacle);
+  }
+};
+
+/// Checks one point of a request; returns a failure status or kOk.
+PlanStatus check_point(const detail::QueryLimits& q, const Pose2& p, const Which& which,
+                       std::string& message) {
+  const Map& map = q.map();
+  const std::string what = which.name();
   if (!std::isfinite(p.x) || !std::isfinite(p.y)) {
-    message = std::string(what) + " is not a finite point";
-    return is_start ? PlanStatus::kStartOutsideMap : PlanStatus::kGoalOutsideMap;
+    message = what + " is not a finite point";
+    return which.outside();
   }
   if (!map.in_map({p.x, p.y})) {
-    message = fmt_point(what, p) + " is outside the map";
-    return is_start ? PlanStatus::kStartOutsideMap : PlanStatus::kGoalOutsideMap;
+    message = fmt_point(what.c_str(), p) + " is outside the map";
+    return which.outside();
   }
   const StaticCell cell = map.static_cell({p.x, p.y});
   if (cell != StaticCell::kFree) {
-    message = fmt_point(what, p) + (cell == StaticCell::kObstacle
-                                        ? " is in an obstacle"
-                                        : " is within robot_radius of an obstacle");
-    return is_start ? PlanStatus::kStartInObstacle : PlanStatus::kGoalInObstacle;
+    message = fmt_point(what.c_str(), p) + (cell == StaticCell::kObstacle
+                                                ? " is in an obstacle"
+                                                : " is within robot_radius of an obstacle");
+    return which.in_obstacle();
+  }
+  const int block = q.blocked_at({p.x, p.y});
+  if (block >= 0) {
+    message = fmt_point(what.c_str(), p) + " is within robot_radius of blocked polygon " +
+              std::to_string(block);
+    return which.in_obstacle();
   }
   return PlanStatus::kOk;
 }
@@ -165,12 +211,12 @@ PlanCase classify(const Ends& e) {
   return PlanCase::kCase1;
 }
 
-std::vector<Candidate> candidates_of(const Map& map, const PlannerOptions& o, Point2 p, int x,
-                                     End end) {
-  if (x < 0) return detail::map_point(map, o, p, end);
-  std::vector<Candidate> out = detail::intersection_candidates(map, o, p, x, end);
+std::vector<Candidate> candidates_of(const detail::QueryLimits& q, const PlannerOptions& o,
+                                     Point2 p, int x, End end) {
+  if (x < 0) return detail::map_point(q, o, p, end);
+  std::vector<Candidate> out = detail::intersection_candidates(q, o, p, x, end);
   if (o.on_lane_tolerance > 0) {
-    const std::vector<Candidate> on_lane = detail::on_lane_candidates(map, o, p, end);
+    const std::vector<Candidate> on_lane = detail::on_lane_candidates(q, o, p, end);
     out.insert(out.end(), on_lane.begin(), on_lane.end());
   }
   return out;
@@ -183,13 +229,13 @@ struct Found {
   detail::DirectPath direct;
 };
 
-Found search_stage(const Map& map, const PlannerOptions& o, const Ends& e,
+Found search_stage(const detail::QueryLimits& q, const PlannerOptions& o, const Ends& e,
                    const std::vector<Candidate>& S, const std::vector<Candidate>& G) {
   Found f;
   const bool exact = o.intersection_mode == IntersectionMode::kExact;
-  if (e.xs >= 0 && e.xs == e.xg) f.direct = detail::direct_path(map, e.xs, e.ps, e.pg);
+  if (e.xs >= 0 && e.xs == e.xg) f.direct = detail::direct_path(q, e.xs, e.ps, e.pg);
   if (S.empty() || G.empty()) return f;
-  f.route = detail::search_lanes(map, o, S, G, e.pg, exact ? f.direct.cost : kInf, exact);
+  f.route = detail::search_lanes(q, o, S, G, e.pg, exact ? f.direct.cost : kInf, exact);
   // Piecewise: the route was chosen by graph length; its real total decides
   // against the direct path.
   if (f.route.found && !exact && f.direct.cost < kInf) {
@@ -202,53 +248,49 @@ Found search_stage(const Map& map, const PlannerOptions& o, const Ends& e,
 }
 
 /// Why the network gave no route, as a status and a message.
-PlanStatus why_no_route(const Ends& e, const Pose2& start, const Pose2& goal,
-                        const std::vector<Candidate>& S, const std::vector<Candidate>& G,
-                        std::string& what) {
+PlanStatus why_no_route(const Ends& e, const Which& from, const Which& to, const Pose2& start,
+                        const Pose2& goal, const std::vector<Candidate>& S,
+                        const std::vector<Candidate>& G, std::string& what) {
   if (S.empty()) {
-    what = fmt_point("start", start) +
+    what = fmt_point(from.name().c_str(), start) +
            (e.xs >= 0 ? ": no exit of its intersection is reachable on the grid"
                       : ": no obstacle-free cut to a usable lane");
-    return PlanStatus::kStartNotMappable;
+    return from.kind == Which::kVia ? PlanStatus::kViaNotMappable : PlanStatus::kStartNotMappable;
   }
   if (G.empty()) {
-    what = fmt_point("goal", goal) + (e.xg >= 0
-                                          ? ": no entry of its intersection reaches it on the grid"
-                                          : ": no obstacle-free cut from a usable lane");
-    return PlanStatus::kGoalNotMappable;
+    what = fmt_point(to.name().c_str(), goal) +
+           (e.xg >= 0 ? ": no entry of its intersection reaches it on the grid"
+                      : ": no obstacle-free cut from a usable lane");
+    return to.kind == Which::kVia ? PlanStatus::kViaNotMappable : PlanStatus::kGoalNotMappable;
   }
-  what = "goal is not reachable from start on the road network";
+  what = to.name() + " is not reachable from " + from.name() + " on the road network";
   return PlanStatus::kNoPath;
 }
 
 /// The pieces of a found route: start access, lanes and gaps, goal access.
-void assemble_route(const Map& map, const Ends& e, const std::vector<Candidate>& S,
+void assemble_route(const detail::QueryLimits& q, const Ends& e, const std::vector<Candidate>& S,
                     const std::vector<Candidate>& G, const Route& route, PlanResult& r,
                     std::vector<Piece>& pieces) {
+  const Map& map = q.map();
   const Candidate& cs = S[route.start];
   const Candidate& cg = G[route.goal];
   r.cost = route.cost - cs.cut - cg.cut + detail::access_cost(cs) + detail::access_cost(cg);
-  r.start_cut = cs.field >= 0 ? detail::access_polyline(map, e.ps, e.xs, cs, End::kStart)
+  r.start_cut = cs.field >= 0 ? detail::access_polyline(q, e.ps, e.xs, cs, End::kStart)
                               : std::vector<Point2>{e.ps, cs.match};
-  r.goal_cut = cg.field >= 0 ? detail::access_polyline(map, e.pg, e.xg, cg, End::kGoal)
+  r.goal_cut = cg.field >= 0 ? detail::access_polyline(q, e.pg, e.xg, cg, End::kGoal)
                              : std::vector<Point2>{cg.match, e.pg};
   detail::append_polyline(r.start_cut, pieces);
   detail::append_route(map, route, cs, cg, pieces, r.lanes);
   detail::append_polyline(r.goal_cut, pieces);
 }
 
-}  // namespace
-
-PlanResult Planner::plan(const Pose2& start, const Pose2& goal) const {
+/// One leg, from a checked point to a checked point: the stages of
+/// docs/planning.md on the query's limits.
+PlanResult plan_leg(const detail::QueryLimits& q, const PlannerOptions& o, const Pose2& start,
+                    const Pose2& goal, const Which& from, const Which& to) {
   const auto t0 = Clock::now();
   PlanResult r;
-  const Map& map = *map_;
-  std::string message;
-  PlanStatus s = check_point(map, start, true, message);
-  if (s != PlanStatus::kOk) return fail(std::move(r), s, message, t0);
-  s = check_point(map, goal, false, message);
-  if (s != PlanStatus::kOk) return fail(std::move(r), s, message, t0);
-
+  const Map& map = q.map();
   Ends e{{start.x, start.y}, {goal.x, goal.y}};
   e.xs = detail::intersection_index(map, e.ps);
   e.xg = detail::intersection_index(map, e.pg);
@@ -259,43 +301,141 @@ PlanResult Planner::plan(const Pose2& start, const Pose2& goal) const {
     r.timing.total_us = us_since(t0);
     return r;
   }
-  const std::vector<Candidate> S = candidates_of(map, options_, e.ps, e.xs, End::kStart);
-  const std::vector<Candidate> G = candidates_of(map, options_, e.pg, e.xg, End::kGoal);
+  const std::vector<Candidate> S = candidates_of(q, o, e.ps, e.xs, End::kStart);
+  const std::vector<Candidate> G = candidates_of(q, o, e.pg, e.xg, End::kGoal);
   r.timing.mapping_us = us_since(t0);
 
   auto t1 = Clock::now();
-  const Found found = search_stage(map, options_, e, S, G);
+  const Found found = search_stage(q, o, e, S, G);
   r.timing.search_us = us_since(t1);
 
   auto t2 = Clock::now();
   std::vector<Piece> pieces;
   if (found.route.found) {
-    assemble_route(map, e, S, G, found.route, r, pieces);
+    assemble_route(q, e, S, G, found.route, r, pieces);
   } else if (found.direct.cost < kInf) {
-    r.start_cut = detail::direct_polyline(map, e.xs, found.direct, e.ps, e.pg);
+    r.start_cut = detail::direct_polyline(q, e.xs, found.direct, e.ps, e.pg);
     detail::append_polyline(r.start_cut, pieces);
     r.cost = found.direct.cost;
   } else {
     std::string what;
-    const PlanStatus why = why_no_route(e, start, goal, S, G, what);
-    if (!options_.fallback) return fail(std::move(r), why, what, t0);
+    const PlanStatus why = why_no_route(e, from, to, start, goal, S, G, what);
+    if (!o.fallback) return fail(std::move(r), why, what, t0);
     // Guaranteed result: the whole-map grid, if the free space connects them.
     detail::FallbackPath fb;
-    const bool connected = detail::fallback_path(map, e.ps, e.pg, fb);
+    const bool connected = detail::fallback_path(q, e.ps, e.pg, fb);
     r.timing.search_us = us_since(t1);
     if (!connected)
       return fail(std::move(r), why,
-                  what + "; start and goal are not connected in the inflated free space", t0);
+                  what + "; " + from.name() + " and " + to.name() +
+                      " are not connected in the inflated free space",
+                  t0);
     t2 = Clock::now();
     detail::append_polyline(fb.polyline, pieces);
     r.plan_case = PlanCase::kFallback;
     r.cost = fb.cost;
     r.message = what + "; planned on the whole-map grid";
   }
-  detail::densify(pieces, options_.spacing, start.theta, r.path);
+  detail::densify(pieces, o.spacing, start.theta, r.path);
   r.length = detail::length_of(pieces);
+  if (o.smooth) {
+    r.path = detail::smooth_leg(map, r.path, o, detail::query_free(q));
+    r.length = detail::path_length(r.path);
+  }
   r.status = PlanStatus::kOk;
   r.timing.path_us = us_since(t2);
+  r.timing.total_us = us_since(t0);
+  return r;
+}
+
+/// The leg's summary; its cuts and lanes are moved out of r.
+PlanLeg leg_of(PlanResult& r) {
+  PlanLeg leg;
+  leg.status = r.status;
+  leg.message = r.message;
+  leg.plan_case = r.plan_case;
+  leg.length = r.length;
+  leg.cost = r.cost;
+  leg.start_cut = std::move(r.start_cut);
+  leg.goal_cut = std::move(r.goal_cut);
+  leg.lanes = std::move(r.lanes);
+  return leg;
+}
+
+/// Appends one planned leg to the whole: its points (the joint point once),
+/// sums and lists.
+void append_leg(PlanResult& leg_result, PlanResult& r) {
+  PlanLeg leg = leg_of(leg_result);
+  const Path& pts = leg_result.path;
+  const std::size_t skip = r.path.empty() ? 0 : 1;
+  leg.first_point = r.path.empty() ? 0 : r.path.size() - 1;
+  r.path.insert(r.path.end(), pts.begin() + static_cast<std::ptrdiff_t>(std::min(skip, pts.size())),
+                pts.end());
+  leg.last_point = r.path.empty() ? 0 : r.path.size() - 1;
+  r.length += leg.length;
+  r.cost += leg.cost;
+  r.lanes.insert(r.lanes.end(), leg.lanes.begin(), leg.lanes.end());
+  if (leg.plan_case == PlanCase::kFallback) {
+    r.plan_case = PlanCase::kFallback;
+    r.message += (r.message.empty() ? "" : "; ") + leg.message;
+  }
+  r.timing.mapping_us += leg_result.timing.mapping_us;
+  r.timing.search_us += leg_result.timing.search_us;
+  r.timing.path_us += leg_result.timing.path_us;
+  r.legs.push_back(std::move(leg));
+}
+
+}  // namespace
+
+PlanResult Planner::plan(const Pose2& start, const Pose2& goal) const {
+  PlanRequest request;
+  request.start = start;
+  request.goal = goal;
+  return plan(request);
+}
+
+PlanResult Planner::plan(const PlanRequest& request) const {
+  const auto t0 = Clock::now();
+  validate_blocked(request.blocked);
+  const detail::QueryLimits q(*map_, request.closed_lanes, request.blocked);
+  std::vector<Pose2> points{request.start};
+  std::vector<Which> which{{Which::kStart}};
+  for (std::size_t k = 0; k < request.via.size(); ++k) {
+    points.push_back(request.via[k]);
+    which.push_back({Which::kVia, k});
+  }
+  points.push_back(request.goal);
+  which.push_back({Which::kGoal});
+  PlanResult r;
+  std::string message;
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    const PlanStatus s = check_point(q, points[k], which[k], message);
+    if (s != PlanStatus::kOk) return fail(std::move(r), s, message, t0);
+  }
+  const bool single = points.size() == 2;
+  for (std::size_t k = 0; k + 1 < points.size(); ++k) {
+    PlanResult leg = plan_leg(q, options_, points[k], points[k + 1], which[k], which[k + 1]);
+    if (k == 0) r.plan_case = leg.plan_case;
+    if (!leg.ok()) {
+      if (!single) leg.message = "leg " + std::to_string(k) + ": " + leg.message;
+      r.legs.push_back(leg_of(leg));
+      r.length = r.cost = 0;
+      r.lanes.clear();
+      r.start_cut.clear();
+      r.goal_cut.clear();
+      return fail(std::move(r), leg.status, leg.message, t0);
+    }
+    if (single) {
+      r.start_cut = leg.start_cut;
+      r.goal_cut = leg.goal_cut;
+    } else {
+      if (k == 0) r.start_cut = leg.start_cut;
+      if (k + 2 == points.size()) r.goal_cut = leg.goal_cut;
+    }
+    append_leg(leg, r);
+  }
+  r.curvature = detail::curvature_of(r.path);
+  r.status = PlanStatus::kOk;
   r.timing.total_us = us_since(t0);
   return r;
 }

@@ -1,0 +1,152 @@
+#include "cli/batch_command.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <istream>
+#include <memory>
+#include <ostream>
+#include <string>
+#include <thread>
+
+#include "laneplan/batch.hpp"
+#include "laneplan/error.hpp"
+#include "laneplan/io.hpp"
+#include "laneplan/map.hpp"
+
+namespace laneplan::cli {
+namespace {
+
+constexpr int kExitOk = 0;
+constexpr int kExitBad = 2;
+
+constexpr const char* kBatchExitCodes =
+    "Exit codes: 0 every line was a request (each answered with its status, no_path "
+    "included), 2 a line was a bad_request (answered with its line number), or a bad map, "
+    "bad arguments or a file that cannot be read or written.";
+
+/// An input file, or a UsageError naming it ("-": stdin).
+std::unique_ptr<std::istream> open_input(const std::string& path) {
+  if (path == "-") return nullptr;
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    throw UsageError("cannot read " + path + ": it is a directory");
+  }
+  auto in = std::make_unique<std::ifstream>(path, std::ios::binary);
+  if (!*in) throw UsageError("cannot read " + path + ": " + std::strerror(errno));
+  return in;
+}
+
+void print_progress(std::size_t answered, std::size_t read) {
+  std::fprintf(stderr, "\rlaneplan batch: %zu of %zu requests answered", answered, read);
+  std::fflush(stderr);
+}
+
+}  // namespace
+
+void add_planner_flags(CLI::App& cmd, PlannerFlags& flags) {
+  cmd.add_option("--intersection-mode", flags.intersection_mode,
+                 "exact (default): minimal total over every exit/entry pair; piecewise: the "
+                 "paper's Alg. 3, exit and entry by graph length alone")
+      ->check(CLI::IsMember({"exact", "piecewise"}));
+  cmd.add_option("--reverse-mapping", flags.reverse_mapping,
+                 "paper (default): the three mapping rules on every lane of Psi; projection: "
+                 "a reverse lane maps only where the point projects onto it")
+      ->check(CLI::IsMember({"paper", "projection"}));
+  cmd.add_option("--cut-radius", flags.cut_radius,
+                 "Also map start and goal onto every lane within R metres whose cut is "
+                 "obstacle-free (default 0: off)")
+      ->check(CLI::Range(0.0, 100.0));
+  cmd.add_flag("--no-fallback", flags.no_fallback,
+               "Fail instead of planning on the whole-map grid when the road network "
+               "gives no path");
+  cmd.add_flag("--smooth", flags.smooth,
+               "Smooth the output into a reference line (max offset 0.3 m, heading along "
+               "lanes within 30 degrees)");
+}
+
+PlannerOptions planner_options(const PlannerFlags& flags) {
+  PlannerOptions options;
+  options.intersection_mode = flags.intersection_mode == "piecewise" ? IntersectionMode::kPiecewise
+                                                                     : IntersectionMode::kExact;
+  options.reverse_mapping = flags.reverse_mapping == "projection" ? ReverseMapping::kProjectionOnly
+                                                                  : ReverseMapping::kPaperRules;
+  options.cut_radius = flags.cut_radius;
+  options.fallback = !flags.no_fallback;
+  options.smooth = flags.smooth;
+  return options;
+}
+
+CLI::App* add_batch_command(CLI::App& app, BatchArgs& args) {
+  CLI::App* cmd = app.add_subcommand(
+      "batch",
+      "Plan every request of a JSON-lines file (one {\"id\", \"start\", \"goal\", \"via\", "
+      "\"close\", \"block\"} object a line) on threads; one answer line each, in order.");
+  cmd->add_option("map", args.map, "Map manifest (YAML)")->required();
+  cmd->add_option("--queries", args.queries, "Request file, one JSON object a line ('-': stdin)")
+      ->required();
+  cmd->add_option("--threads", args.threads,
+                  "Worker threads (default 0: one per core, here " +
+                      std::to_string(std::max(1U, std::thread::hardware_concurrency())) + ")")
+      ->check(CLI::Range(0, 256));
+  cmd->add_option("-o,--output", args.output, "Write the answer lines to FILE instead of stdout");
+  add_planner_flags(*cmd, args.planner);
+  cmd->footer(kBatchExitCodes);
+  return cmd;
+}
+
+int run_batch_command(const BatchArgs& args) {
+  {
+    // The map first, as every command does, so a missing map is named before a query
+    // file that is missing too.
+    std::error_code ec;
+    if (std::filesystem::is_directory(args.map, ec)) {
+      throw UsageError("cannot read " + args.map + ": it is a directory");
+    }
+    if (!std::ifstream(args.map, std::ios::binary)) {
+      throw UsageError("cannot read " + args.map + ": " + std::strerror(errno));
+    }
+  }
+  const std::unique_ptr<std::istream> file = open_input(args.queries);
+  std::istream& in = file ? *file : std::cin;
+  const Planner planner(Map::build(io::load_map(args.map)), planner_options(args.planner));
+
+  std::ofstream file_out;
+  if (!args.output.empty()) {
+    file_out.open(args.output, std::ios::binary | std::ios::trunc);
+    if (!file_out) throw UsageError("cannot write " + args.output + ": " + std::strerror(errno));
+  }
+  std::ostream& out = args.output.empty() ? std::cout : file_out;
+  const std::string out_name = args.output.empty() ? "stdout" : args.output;
+
+  BatchOptions options;
+  options.threads = args.threads;
+  const bool tty = ::isatty(STDERR_FILENO) == 1;
+  if (tty) options.progress = print_progress;
+  BatchSummary summary;
+  try {
+    summary = run_batch(planner, in, out, options);
+  } catch (const Error&) {
+    if (tty) std::fputc('\n', stderr);
+    if (!out) throw UsageError("cannot write " + out_name + ": " + std::strerror(errno));
+    if (in.bad()) throw UsageError("cannot read " + args.queries + ": " + std::strerror(errno));
+    throw;
+  }
+  if (!args.output.empty()) {
+    file_out.close();
+    if (!file_out) throw UsageError("cannot write " + args.output + ": " + std::strerror(errno));
+  }
+  if (tty) std::fputc('\n', stderr);
+  std::cerr << "laneplan: batch: " << summary.lines << " requests: " << summary.planned_ok
+            << " ok, " << summary.lines - summary.planned_ok - summary.bad_requests
+            << " with another status, " << summary.bad_requests << " bad_request\n";
+  return summary.bad_requests > 0 ? kExitBad : kExitOk;
+}
+
+}  // namespace laneplan::cli

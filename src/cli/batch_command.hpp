@@ -1,0 +1,46 @@
+// `laneplan batch MAP --queries Q.jsonl [--threads N] [-o R.jsonl]` (docs/batch.md),
+// and the planner flags it shares with `plan`.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <string>
+
+#include "laneplan/planner.hpp"
+
+namespace laneplan::cli {
+
+/// The planner options of the command line: --intersection-mode, --reverse-mapping,
+/// --cut-radius, --no-fallback, --smooth (the same names, defaults and checks as
+/// `plan`'s).
+struct PlannerFlags {
+  std::string intersection_mode = "exact";
+  std::string reverse_mapping = "paper";
+  double cut_radius = 0.0;
+  bool no_fallback = false;
+  bool smooth = false;
+};
+
+/// Adds the five flags to a subcommand.
+void add_planner_flags(CLI::App& cmd, PlannerFlags& flags);
+
+/// PlannerOptions{} with the flags applied.
+PlannerOptions planner_options(const PlannerFlags& flags);
+
+struct BatchArgs {
+  std::string map;
+  std::string queries;  ///< Q.jsonl; "-": stdin
+  std::string output;   ///< R.jsonl; empty: stdout
+  int threads = 0;      ///< 0: one per core
+  PlannerFlags planner;
+};
+
+/// Registers `batch`; the returned handle says whether it was chosen.
+CLI::App* add_batch_command(CLI::App& app, BatchArgs& args);
+
+/// 0 when every line was a valid request (whatever its status), 2 when a line
+/// was a bad_request. A map or file that cannot be used throws (laneplan::Error,
+/// naming the file), which main reports with exit 2.
+int run_batch_command(const BatchArgs& args);
+
+}  // namespace laneplan::cli
