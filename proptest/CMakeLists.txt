@@ -13,6 +13,11 @@ foreach(src ${LANEPLAN_PROPTEST_SOURCES})
   if(NOT success)
     set(success 100)
   endif()
+  # Under the sanitizers the properties look for memory and UB errors, not for
+  # breadth (the release run has that): a quarter of the cases, at 4-5x the time.
+  if(LANEPLAN_SANITIZE)
+    math(EXPR success "(${success} + 3) / 4")
+  endif()
   set(target laneplan_${key}_proptests)
   add_executable(${target} ${src})
   target_link_libraries(${target} PRIVATE laneplan::demo GTest::gtest GTest::gtest_main

@@ -137,6 +137,43 @@ TEST(CliPlan, ReverseMappingAndCutRadiusOptions) {
   EXPECT_EQ(laneplan(query + " --reverse-mapping sideways").code, 2);
 }
 
+TEST(CliPlan, RequestOptionsViaCloseBlockSmooth) {
+  const std::string query = "plan " + q(tiny()) + " --start 3,1 --goal 16,1";
+  // Via (12, 1): two legs, the joint on the via-point.
+  const CliRun via = laneplan(query + " --via 12,1");
+  ASSERT_EQ(via.code, 0) << describe(via);
+  const json jv = parse(via.out);
+  ASSERT_EQ(jv["legs"].size(), 2u);
+  const json& joint = jv["path"][jv["legs"][1]["first_point"].get<std::size_t>()];
+  EXPECT_EQ(joint[0].get<double>(), 12.0);
+  EXPECT_EQ(joint[1].get<double>(), 1.0);
+  EXPECT_NEAR(jv["cost"].get<double>(),
+              jv["legs"][0]["cost"].get<double>() + jv["legs"][1]["cost"].get<double>(), 1e-9);
+  // Lane A closed for this query: no road path east.
+  const CliRun closed = laneplan(query + " --close A --no-fallback");
+  EXPECT_EQ(closed.code, 1) << describe(closed);
+  EXPECT_EQ(parse(closed.out)["status"], "no_path");
+  const CliRun unknown = laneplan(query + " --close Z9");
+  EXPECT_EQ(unknown.code, 2) << describe(unknown);
+  EXPECT_NE(unknown.err.find("\"Z9\""), std::string::npos) << unknown.err;
+  // A box on lane A: the fallback goes round it, never within robot_radius.
+  const CliRun block = laneplan(query + " --block \"6,1 7,1 7,2 6,2\"");
+  ASSERT_EQ(block.code, 0) << describe(block);
+  EXPECT_EQ(parse(block.out)["case"], "fallback");
+  EXPECT_EQ(laneplan(query + " --block \"6,1 7,1\"").code, 2);
+  EXPECT_EQ(laneplan(query + " --block \"6,1 7,1 7,x\"").code, 2);
+  const CliRun bowtie = laneplan(query + " --block \"6,1 7,2 7,1 6,2\"");
+  EXPECT_EQ(bowtie.code, 2);
+  EXPECT_NE(bowtie.err.find("blocked polygon 0"), std::string::npos) << bowtie.err;
+  const CliRun outside = laneplan(query + " --via 50,50");
+  EXPECT_EQ(outside.code, 1) << describe(outside);
+  EXPECT_EQ(parse(outside.out)["status"], "via_outside_map");
+  const CliRun smooth = laneplan(query + " --smooth");
+  ASSERT_EQ(smooth.code, 0) << describe(smooth);
+  EXPECT_LE(parse(smooth.out)["curvature"]["max"].get<double>(),
+            parse(laneplan(query).out)["curvature"]["max"].get<double>() + 1e-12);
+}
+
 TEST(CliPlan, RepeatTimesEveryRun) {
   const CliRun r = laneplan("plan " + q(tiny()) + " --start 3,1 --goal 16,1 --repeat 7");
   ASSERT_EQ(r.code, 0) << describe(r);
