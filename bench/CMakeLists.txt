@@ -51,3 +51,11 @@ add_executable(on_lane on_lane.cpp)
 target_link_libraries(on_lane PRIVATE laneplan::demo)
 laneplan_warnings(on_lane)
 target_compile_definitions(on_lane PRIVATE LANEPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The reference line (PlannerOptions::smooth): docs/smoothing_demo.svg, and the
+# numbers of docs/planning.md "Smoothing" (--measure); calls src/plan/smoothing.hpp.
+add_executable(smooth_picture smooth_picture.cpp)
+target_link_libraries(smooth_picture PRIVATE laneplan::demo)
+target_include_directories(smooth_picture PRIVATE ${PROJECT_SOURCE_DIR}/src)
+laneplan_warnings(smooth_picture)
+target_compile_definitions(smooth_picture PRIVATE LANEPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

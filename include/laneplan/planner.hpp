@@ -99,9 +99,11 @@ struct PlannerOptions {
   /// Largest difference between the heading of a smoothed point on a lane and
   /// the lane's heading. Unit: radians. Range: [0, pi/2]. DEFAULT: 0.5236 (30 degrees)
   double smooth_max_heading = 0.5235987755982988;
-  /// Weight of the pull towards the raw path against the second differences:
-  /// smaller is smoother. Range: (0, 1e6]. DEFAULT: 0.05
-  double smooth_pull = 0.05;
+  /// Weight of the pull towards the raw path against the second differences, per
+  /// point: smaller is smoother (the turn spreads over about pull^-1/4 points).
+  /// Tuned for spacing 0.1 on random demo-garage queries (docs/planning.md,
+  /// "Smoothing"). Range: (0, 1e6]. DEFAULT: 0.001
+  double smooth_pull = 0.001;
 };
 
 enum class PlanStatus {

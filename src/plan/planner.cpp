@@ -288,6 +288,7 @@ void assemble_route(const detail::QueryLimits& q, const Ends& e, const std::vect
 /// docs/planning.md on the query's limits.
 PlanResult plan_leg(const detail::QueryLimits& q, const PlannerOptions& o, const Pose2& start,
                     const Pose2& goal, const Which& from, const Which& to) {
+  const detail::LegJoints joints{from.kind == Which::kVia, to.kind == Which::kVia};
   const auto t0 = Clock::now();
   PlanResult r;
   const Map& map = q.map();
@@ -339,7 +340,7 @@ PlanResult plan_leg(const detail::QueryLimits& q, const PlannerOptions& o, const
   detail::densify(pieces, o.spacing, start.theta, r.path);
   r.length = detail::length_of(pieces);
   if (o.smooth) {
-    r.path = detail::smooth_leg(map, r.path, o, detail::query_free(q));
+    r.path = detail::smooth_leg(map, r.path, o, detail::query_free(q), joints);
     r.length = detail::path_length(r.path);
   }
   r.status = PlanStatus::kOk;
@@ -369,8 +370,12 @@ void append_leg(PlanResult& leg_result, PlanResult& r) {
   const Path& pts = leg_result.path;
   const std::size_t skip = r.path.empty() ? 0 : 1;
   leg.first_point = r.path.empty() ? 0 : r.path.size() - 1;
-  r.path.insert(r.path.end(), pts.begin() + static_cast<std::ptrdiff_t>(std::min(skip, pts.size())),
-                pts.end());
+  if (r.path.empty()) {
+    r.path = std::move(leg_result.path);  // the first leg: no copy
+  } else {
+    r.path.insert(r.path.end(),
+                  pts.begin() + static_cast<std::ptrdiff_t>(std::min(skip, pts.size())), pts.end());
+  }
   leg.last_point = r.path.empty() ? 0 : r.path.size() - 1;
   r.length += leg.length;
   r.cost += leg.cost;

@@ -22,7 +22,7 @@ constexpr int kMaxRounds = 8;
 // corner at once keeps the corner sharp, while a stiffer pull moves the turn
 // onto the cut, where no heading limit applies.
 constexpr int kStiffRounds = 3;
-constexpr double kStiffer = 10.0;
+constexpr double kStiffer = 30.0;
 // Why a point is marked: pin it at once, or stiffen it first.
 constexpr char kPin = 1;
 constexpr char kSteer = 2;
@@ -36,7 +36,14 @@ double dist(Point2 a, Point2 b) {
 /// Turning angle at b between ab and bc, in [0, pi].
 double turn(Point2 a, Point2 b, Point2 c) {
   const Point2 u = b - a, v = c - b;
-  return std::abs(std::atan2(u.x * v.y - u.y * v.x, u.x * v.x + u.y * v.y));
+  const double cross = std::abs(u.x * v.y - u.y * v.x), dot = u.x * v.x + u.y * v.y;
+  // Along a lane nearly every turn is (almost) zero: two terms of atan's series
+  // are exact to 1e-16 there and skip the atan2 that every result would pay.
+  if (dot > 0 && cross <= 1e-3 * dot) {
+    const double t = cross / dot;
+    return t - t * t * t / 3;
+  }
+  return std::atan2(cross, dot);
 }
 
 /// Curvature at every point; -1 where it is not defined (ends, short segments).
@@ -182,6 +189,7 @@ struct Limits {
   const PlannerOptions& o;
   const SegmentTest& free;
   Points r;
+  LegJoints joints;
   Points lane_dir;              ///< unit heading of the raw point's lane
   std::vector<double> allowed;  ///< heading limit at the point; < 0: none
   double raw_length = 0;
@@ -195,7 +203,7 @@ void clamp_offsets(const Limits& l, Points& x) {
     const double d = dist(x[i], l.r[i]);
     if (!std::isfinite(d)) {
       x[i] = l.r[i];
-    } else if (d > l.o.smooth_max_offset) {
+    } else if (d > l.o.smooth_max_offset) {  // a hair inside, so rounding stays within
       x[i] = lerp(l.r[i], x[i], l.o.smooth_max_offset / d * (1 - 1e-12));
     }
   }
@@ -237,11 +245,11 @@ Flags violations(const Limits& l, const Points& x) {
     if (l.allowed[i] < 0 || within(d[i], l.lane_dir[i], l.allowed[i])) continue;
     mark(bad, i + 1 < n ? i : i - 1, i + 1 < n ? i + 1 : i, kSteer);
   }
-  for (std::size_t i = 1; i + 1 < n; ++i) {
-    const Point2 u = x[i] - x[i - 1], v = x[i + 1] - x[i];
-    const double mean = 0.5 * (dist(x[i - 1], x[i]) + dist(x[i], x[i + 1]));
-    if (std::min(dist(x[i - 1], x[i]), dist(x[i], x[i + 1])) <= kMinSegment) continue;
-    if (!within(u, v, (l.raw_max_curvature + kSlack) * mean)) mark(bad, i - 1, i + 1, kPin);
+  for (std::size_t i = 1; i + 1 < n; ++i) {  // half the slack: curvature_of divides again
+    const double l1 = dist(x[i - 1], x[i]), l2 = dist(x[i], x[i + 1]);
+    const double limit = (l.raw_max_curvature + 0.5 * kSlack) * 0.5 * (l1 + l2);
+    if (l1 > kMinSegment && l2 > kMinSegment && !within(x[i] - x[i - 1], x[i + 1] - x[i], limit))
+      mark(bad, i - 1, i + 1, kPin);
   }
   if (length_of(x) > 1.01 * l.raw_length) {  // rare: pin where segments grew
     for (std::size_t i = 0; i + 1 < n; ++i)
@@ -259,7 +267,12 @@ bool any(const Flags& f) {
 Points smooth_points(const Limits& l) {
   const std::size_t n = l.r.size();
   Flags pinned(n, 0), bad;
-  pinned.front() = pinned.back() = 1;
+  // The ends, and their neighbours at a joint with another leg: the turn there
+  // spans both legs, so it stays the raw one (the whole path's max curvature
+  // stays within the raw one's too).
+  pinned[0] = pinned[n - 1] = 1;
+  if (l.joints.before) pinned[1] = 1;
+  if (l.joints.after) pinned[n - 2] = 1;
   for (std::size_t i = 0; i + 1 < n; ++i)  // a duplicate point stays a duplicate
     if (dist(l.r[i], l.r[i + 1]) <= kMinSegment) pinned[i] = pinned[i + 1] = 1;
   std::vector<double> w(n, l.o.smooth_pull);
@@ -292,11 +305,34 @@ bool usable(const Path& raw, const PlannerOptions& o) {
 
 }  // namespace
 
-PathCurvature curvature_of(const Path& path) { return summary(positions(path)); }
+PathCurvature curvature_of(const Path& path) {
+  // summary(curvatures(...)) in one pass without copies: every result pays it.
+  PathCurvature c;
+  double sum2 = 0;
+  std::size_t counted = 0;
+  for (std::size_t i = 1; i + 1 < path.size(); ++i) {
+    const Point2 a{path[i - 1].x, path[i - 1].y}, b{path[i].x, path[i].y},
+        d{path[i + 1].x, path[i + 1].y};
+    const Point2 u = b - a, v = d - b;
+    const double q1 = u.x * u.x + u.y * u.y, q2 = v.x * v.x + v.y * v.y;
+    if (!(q1 > kMinSegment * kMinSegment && q2 > kMinSegment * kMinSegment)) continue;
+    ++counted;
+    // Straight on (most points along a lane): below 1e-12 rad the curvature is
+    // under 1e-9 1/m, counted as 0 without the square roots.
+    const double cross = std::abs(u.x * v.y - u.y * v.x), dot = u.x * v.x + u.y * v.y;
+    if (dot > 0 && cross <= 1e-12 * dot) continue;
+    const double k = turn(a, b, d) / (0.5 * (std::sqrt(q1) + std::sqrt(q2)));
+    c.max = std::max(c.max, k);
+    sum2 += k * k;
+  }
+  if (counted > 0) c.rms = std::sqrt(sum2 / static_cast<double>(counted));
+  return c;
+}
 
-Path smooth_leg(const Map& map, const Path& raw, const PlannerOptions& o, const SegmentTest& free) {
+Path smooth_leg(const Map& map, const Path& raw, const PlannerOptions& o, const SegmentTest& free,
+                LegJoints joints) {
   if (!usable(raw, o) || !free) return raw;
-  Limits l{map, raw, o, free, positions(raw), {}, {}, 0, 0};
+  Limits l{map, raw, o, free, positions(raw), joints, {}, {}, 0, 0};
   heading_limits(l);
   l.raw_length = length_of(l.r);
   l.raw_max_curvature = summary(l.r).max;
