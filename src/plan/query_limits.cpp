@@ -194,7 +194,7 @@ void QueryLimits::block_lanes(const BlockedArea& area) {
     }
     for (LaneIndex j : map_.successors(d.lane))
       if (segment_near(area, l.end, map_.lanes()[static_cast<std::size_t>(j)].start, clearance_))
-        blocked_gaps_.push_back({d.lane, j});
+        blocked_gaps_.emplace_back(d.lane, j);
   }
 }
 
