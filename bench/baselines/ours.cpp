@@ -15,6 +15,9 @@ Status status_of(PlanStatus status) {
     case PlanStatus::kGoalNotMappable:
       return Status::kInvalidGoal;
     case PlanStatus::kNoPath:
+    case PlanStatus::kViaOutsideMap:  // the comparison plans start to goal only
+    case PlanStatus::kViaInObstacle:
+    case PlanStatus::kViaNotMappable:
       return Status::kNoPath;
   }
   return Status::kNoPath;

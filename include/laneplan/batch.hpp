@@ -13,10 +13,14 @@
 namespace laneplan {
 
 struct BatchOptions {
-  /// Worker threads. 0: one per core (std::thread::hardware_concurrency).
-  /// Range: [0, 256]. DEFAULT: 0
+  /// Worker threads, the calling thread among them (with 1, the batch is planned
+  /// on the calling thread alone). 0: one per core
+  /// (std::thread::hardware_concurrency). Range: [0, 256]. DEFAULT: 0
   int threads = 0;
-  /// Called now and then from the calling thread with (answered, total).
+  /// Called from the calling thread about every 0.5 s with (answered, total),
+  /// between the requests it plans itself and while it waits for the others, and
+  /// once at the end; run_batch passes (answered, read so far). If it throws, the
+  /// threads stop after their current request and the exception is rethrown.
   /// DEFAULT: none
   std::function<void(std::size_t, std::size_t)> progress;
 };

@@ -259,7 +259,8 @@ void validate(const PlannerOptions& options);
 
 /// Throws UsageError naming the first blocked polygon (by index) that has fewer
 /// than 3 vertices, a coordinate that is not finite, a repeated vertex, a zero
-/// area or crossing edges, or more than 10000 vertices.
+/// area or crossing edges, or more than 1000 vertices; or when the polygons have
+/// more than 10000 vertices in all.
 void validate_blocked(const std::vector<Ring>& blocked);
 
 }  // namespace laneplan

@@ -1,11 +1,12 @@
 // plan_batch and run_batch: many queries on a pool of threads (docs/batch.md).
 //
-// Both share one loop (parallel_for): worker threads take the next index from an
-// atomic counter and store their answer at that index, so answers keep the order
-// of the requests whatever thread planned them; the calling thread only waits
-// (and reports progress). Nothing escapes a worker: every exception becomes the
-// answer of its request. run_batch gives each worker the whole of a line (parse,
-// plan, format), so reading and writing are all that stay on the calling thread.
+// Both share one loop (parallel_for): the threads, the calling one among them,
+// take the next index from an atomic counter and store their answer at that
+// index, so answers keep the order of the requests whatever thread planned them;
+// the calling thread also reports progress. Nothing escapes a worker: every
+// exception becomes the answer of its request. run_batch gives each worker the
+// whole of a line (parse, plan, format), so reading and writing are all that
+// stay on the calling thread alone.
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -48,11 +49,18 @@ int resolve_threads(int threads) {
   return static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
 }
 
-/// Runs task(i) for every i in [0, n) on up to `threads` threads and returns when
-/// all are done. task must not throw (what it throws is dropped). The calling
-/// thread waits and calls progress(done) about every kProgressPeriod (when set);
-/// if progress throws, the workers stop after their current task and the
-/// exception is rethrown once they have ended.
+/// Runs task(i) for every i in [0, n) on `threads` threads, the calling thread
+/// being one of them, and returns when all are done. task must not throw (what it
+/// throws is dropped). The calling thread calls progress(done) (when set) about
+/// every kProgressPeriod: between its own tasks, then while it waits for the
+/// others' last ones. If progress throws, every thread stops after its current
+/// task and the exception is rethrown once they have ended.
+///
+/// Why the calling thread works too: with one thread, a batch then runs exactly
+/// as a loop over plan() would, and the results' memory comes from the calling
+/// thread's malloc arena, which keeps it from one batch to the next; glibc hands
+/// the heaps of a thread's arena back to the system once they are free, so a
+/// batch planned on a new thread pays page faults for all its results again.
 void parallel_for(std::size_t n, int threads, const std::function<void(std::size_t)>& task,
                   const std::function<void(std::size_t)>& progress) {
   if (n == 0) return;
@@ -61,33 +69,45 @@ void parallel_for(std::size_t n, int threads, const std::function<void(std::size
   std::atomic<bool> stop{false};
   std::mutex mutex;
   std::condition_variable finished;
-  const auto work = [&]() noexcept {
-    while (!stop.load(std::memory_order_relaxed)) {
-      const std::size_t i = next.fetch_add(1, std::memory_order_relaxed);
-      if (i >= n) return;
-      try {
-        task(i);
-      } catch (...) {  // NOLINT(bugprone-empty-catch): task reports its own failures
-      }
-      if (done.fetch_add(1, std::memory_order_acq_rel) + 1 == n) {
-        const std::lock_guard<std::mutex> lock(mutex);
-        finished.notify_all();
+  // One task; false when none is left.
+  const auto step = [&]() noexcept {
+    if (stop.load(std::memory_order_relaxed)) return false;
+    const std::size_t i = next.fetch_add(1, std::memory_order_relaxed);
+    if (i >= n) return false;
+    try {
+      task(i);
+    } catch (...) {  // NOLINT(bugprone-empty-catch): task reports its own failures
+    }
+    if (done.fetch_add(1, std::memory_order_acq_rel) + 1 == n) {
+      const std::lock_guard<std::mutex> lock(mutex);
+      finished.notify_all();
+    }
+    return true;
+  };
+  std::vector<std::thread> helpers;
+  const std::size_t wanted = std::min<std::size_t>(static_cast<std::size_t>(threads), n) - 1;
+  helpers.reserve(wanted);
+  try {
+    while (helpers.size() < wanted) {
+      helpers.emplace_back([&step] {
+        while (step()) {
+        }
+      });
+    }
+  } catch (const std::system_error&) {
+    // No more threads to be had: the ones there do the work.
+  }
+  const auto join = [&helpers] {
+    for (std::thread& t : helpers) t.join();
+  };
+  try {
+    auto last = std::chrono::steady_clock::now();
+    while (step()) {
+      if (progress && std::chrono::steady_clock::now() - last >= kProgressPeriod) {
+        progress(done.load());
+        last = std::chrono::steady_clock::now();
       }
     }
-  };
-  std::vector<std::thread> pool;
-  const auto workers = static_cast<std::size_t>(std::min<std::size_t>(threads, n));
-  pool.reserve(workers);
-  try {
-    while (pool.size() < workers) pool.emplace_back(work);
-  } catch (const std::system_error&) {
-    // No more threads to be had: the ones started do the work.
-  }
-  if (pool.empty()) work();
-  const auto join = [&pool] {
-    for (std::thread& t : pool) t.join();
-  };
-  try {
     std::unique_lock<std::mutex> lock(mutex);
     while (!finished.wait_for(lock, kProgressPeriod, [&] { return done.load() == n; })) {
       if (!progress) continue;
@@ -167,7 +187,9 @@ class LineReader {
         buf->sgetn(buffer_.data(), static_cast<std::streamsize>(buffer_.size()));
     pos_ = 0;
     end_ = got > 0 ? static_cast<std::size_t>(got) : 0;
-    if (end_ == 0) in_.setstate(std::ios::eofbit);
+    // Like a read that reached the end (unless that would throw: the caller asked
+    // for exceptions on eof, and the end of the requests is no error here).
+    if (end_ == 0 && (in_.exceptions() & std::ios::eofbit) == 0) in_.setstate(std::ios::eofbit);
     return end_ > 0;
   }
 

@@ -2,7 +2,7 @@
 //
 // The line is read by nlohmann's SAX parser straight into the PlanRequest: no
 // JSON tree is built, so memory is the request's own, and every limit (64 MiB a
-// line, 10000 via points, 1000 closed ids, 1000 polygons of at most 10000
+// line, 10000 via points, 1000 closed ids, 1000 polygons of at most 1000
 // vertices, "id" nested at most 64 deep) is enforced while reading, before a
 // longer array costs anything. The first problem found is the message; reading
 // goes on past it (skipping, without storing, the member it is in) only so that
@@ -344,7 +344,7 @@ void RequestReader::element_scalar(Frame& top, Json&& value) {
       return fail(polygon_label(0) + ": expected an array of [x, y] points");
     case Role::kPolygon:
       if (++top.count > detail::kMaxPolygonVertices) {
-        return fail(polygon_label(1) + ": more than 10000 points");
+        return fail(polygon_label(1) + ": more than 1000 points");
       }
       return fail(polygon_label(1) + "[" + std::to_string(top.count - 1) + "]" + kVertexShape);
     default:
@@ -440,7 +440,7 @@ void RequestReader::open_element(Frame& top, bool array) {
     }
   } else if (top.role == Role::kPolygon) {
     if (++top.count > detail::kMaxPolygonVertices) {
-      fail(polygon_label(1) + ": more than 10000 points");
+      fail(polygon_label(1) + ": more than 1000 points");
     } else if (array) {
       frame.role = Role::kVertex;
       stack_.push_back(frame);

@@ -14,7 +14,7 @@ inline constexpr std::size_t kMaxRequestLineBytes = std::size_t{64} << 20;
 inline constexpr std::size_t kMaxViaPoints = 10000;
 inline constexpr std::size_t kMaxClosedLanes = 1000;
 inline constexpr std::size_t kMaxBlockedPolygons = 1000;
-inline constexpr std::size_t kMaxPolygonVertices = 10000;
+inline constexpr std::size_t kMaxPolygonVertices = 1000;  // validate_blocked's limit
 /// Deepest nesting of arrays and objects inside "id".
 inline constexpr std::size_t kMaxIdDepth = 64;
 

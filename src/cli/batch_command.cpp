@@ -44,7 +44,7 @@ std::unique_ptr<std::istream> open_input(const std::string& path) {
 }
 
 void print_progress(std::size_t answered, std::size_t read) {
-  std::fprintf(stderr, "\rlaneplan batch: %zu of %zu requests answered", answered, read);
+  std::fprintf(stderr, "\rlaneplan batch: %zu requests answered, %zu read", answered, read);
   std::fflush(stderr);
 }
 

@@ -23,7 +23,23 @@ using Json = nlohmann::ordered_json;
 // output must stay parseable with the promised types, so it is written as 0.
 double finite_or_zero(double v) { return std::isfinite(v) ? v : 0.0; }
 
-std::string num(double v) { return Json(finite_or_zero(v)).dump(); }
+// Shortest text that reads back to the same double (std::to_chars), like
+// nlohmann's, several times faster: a batch answer writes 10^4 numbers.
+void append_num(std::string& out, double v) {
+  char buf[64];
+  const auto res = std::to_chars(buf, buf + sizeof buf, finite_or_zero(v));
+  if (res.ec == std::errc()) {
+    out.append(buf, res.ptr);
+  } else {
+    out += '0';
+  }
+}
+
+std::string num(double v) {
+  std::string out;
+  append_num(out, v);
+  return out;
+}
 
 // Strings come from user files (ids in messages); invalid UTF-8 is replaced
 // rather than thrown on, so a writer never fails on its input.
@@ -182,10 +198,16 @@ std::string plan_to_json_line(const Map& map, const PlanResult& result,
   out += ",\"legs\":" + dump(legs_json(map, result));
   out += ",\"curvature\":" + dump(curvature_json(result.curvature));
   out += ",\"path\":[";
+  out.reserve(out.size() + 64 * result.path.size());
   for (std::size_t i = 0; i < result.path.size(); ++i) {
     const PathPoint& p = result.path[i];
-    if (i > 0) out += ',';
-    out += '[' + num(p.x) + ',' + num(p.y) + ',' + num(p.theta) + ']';
+    out += i > 0 ? ",[" : "[";
+    append_num(out, p.x);
+    out += ',';
+    append_num(out, p.y);
+    out += ',';
+    append_num(out, p.theta);
+    out += ']';
   }
   out += "]}";
   return out;

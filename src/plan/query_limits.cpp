@@ -273,7 +273,7 @@ namespace {
 std::string polygon_problem(const Ring& ring) {
   using detail::cross;
   using detail::segments_meet;
-  constexpr std::size_t kMaxVertices = 10000;
+  constexpr std::size_t kMaxVertices = 1000;  // the simplicity check is quadratic
   if (ring.size() < 3) return "needs at least 3 vertices, got " + std::to_string(ring.size());
   if (ring.size() > kMaxVertices)
     return "has " + std::to_string(ring.size()) + " vertices, more than " +
@@ -312,6 +312,13 @@ std::string polygon_problem(const Ring& ring) {
 }  // namespace
 
 void validate_blocked(const std::vector<Ring>& blocked) {
+  // Every query tests its lanes, cuts and cells against every edge: bounded.
+  constexpr std::size_t kMaxTotal = 10000;
+  std::size_t total = 0;
+  for (const Ring& ring : blocked) total += ring.size();
+  if (total > kMaxTotal)
+    throw UsageError("blocked polygons have " + std::to_string(total) +
+                     " vertices in all, more than " + std::to_string(kMaxTotal));
   for (std::size_t k = 0; k < blocked.size(); ++k) {
     const std::string why = polygon_problem(blocked[k]);
     if (!why.empty()) throw UsageError("blocked polygon " + std::to_string(k) + " " + why);
