@@ -38,13 +38,26 @@ void append_route(const Map& map, const Route& route, const Candidate& cs, const
   if (lanes.back() != cg.lane) lanes.push_back(cg.lane);
 }
 
+namespace {
+
+/// Points each piece gets (0 for a piece of no length).
+int steps_of(const Piece& pc, double spacing) {
+  const double len = distance(pc.a, pc.b);
+  return len <= 0 ? 0 : std::max(1, static_cast<int>(std::ceil(len / spacing - 1e-9)));
+}
+
+}  // namespace
+
 void densify(const std::vector<Piece>& pieces, double spacing, double start_theta, Path& out) {
   out.clear();
+  // Exactly the points needed: a batch keeps thousands of results at once.
+  std::size_t total = 1;
+  for (const Piece& pc : pieces) total += static_cast<std::size_t>(steps_of(pc, spacing));
+  out.reserve(total);
   for (const Piece& pc : pieces) {
-    const double len = distance(pc.a, pc.b);
-    if (len <= 0) continue;
+    const int steps = steps_of(pc, spacing);
+    if (steps == 0) continue;
     const double theta = std::atan2(pc.b.y - pc.a.y, pc.b.x - pc.a.x);
-    const int steps = std::max(1, static_cast<int>(std::ceil(len / spacing - 1e-9)));
     for (int s = 0; s < steps; ++s) {
       const Point2 p = lerp(pc.a, pc.b, static_cast<double>(s) / steps);
       out.push_back({p.x, p.y, theta, pc.lane});
