@@ -22,7 +22,8 @@ foreach(src ${LANEPLAN_PROPTEST_SOURCES})
   add_executable(${target} ${src})
   target_link_libraries(${target} PRIVATE laneplan::demo GTest::gtest GTest::gtest_main
                                           rapidcheck)
-  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  # src/ for internals, test/ for checks shared with the unit tests.
+  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/test)
   laneplan_warnings(${target})
   target_compile_definitions(${target} PRIVATE LANEPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60

@@ -20,6 +20,7 @@
 #include "laneplan/error.hpp"
 #include "laneplan/planner.hpp"
 #include "plan/smoothing.hpp"
+#include "smooth_check.hpp"
 
 namespace laneplan {
 namespace {
@@ -98,80 +99,12 @@ std::vector<Query> queries(const Map& map, const Case& c) {
   return out;
 }
 
-// --- geometry written for the checks --------------------------------------------
+using smooth_check::broken_limit;
+using smooth_check::length;
+using smooth_check::max_curvature;
 
 double seg_dist(const PathPoint& p, const PathPoint& a, const PathPoint& b) {
-  const double dx = b.x - a.x, dy = b.y - a.y, len2 = dx * dx + dy * dy;
-  const double t =
-      len2 > 0 ? std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / len2, 0.0, 1.0) : 0;
-  return std::hypot(p.x - a.x - t * dx, p.y - a.y - t * dy);
-}
-
-double to_polyline(const PathPoint& p, const Path& line) {
-  double best = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i + 1 < line.size(); ++i)
-    best = std::min(best, seg_dist(p, line[i], line[i + 1]));
-  return best;
-}
-
-double length(const Path& p) {
-  double l = 0;
-  for (std::size_t i = 1; i < p.size(); ++i)
-    l += std::hypot(p[i].x - p[i - 1].x, p[i].y - p[i - 1].y);
-  return l;
-}
-
-double angle_diff(double a, double b) { return std::abs(std::remainder(a - b, 2 * kPi)); }
-
-/// Direction of travel at i: to the next point, the last one from the previous;
-/// NaN across a zero-length segment (not checked there).
-double travel(const Path& p, std::size_t i) {
-  const std::size_t a = i + 1 < p.size() ? i : i - 1;
-  const double dx = p[a + 1].x - p[a].x, dy = p[a + 1].y - p[a].y;
-  return std::hypot(dx, dy) > 1e-9 ? std::atan2(dy, dx) : std::numeric_limits<double>::quiet_NaN();
-}
-
-double max_curvature(const Path& p) {
-  double best = 0;
-  for (std::size_t i = 1; i + 1 < p.size(); ++i) {
-    const double ux = p[i].x - p[i - 1].x, uy = p[i].y - p[i - 1].y;
-    const double vx = p[i + 1].x - p[i].x, vy = p[i + 1].y - p[i].y;
-    const double lu = std::hypot(ux, uy), lv = std::hypot(vx, vy);
-    if (lu <= 1e-9 || lv <= 1e-9) continue;
-    const double turn = std::atan2(std::abs(ux * vy - uy * vx), ux * vx + uy * vy);
-    best = std::max(best, turn / (0.5 * (lu + lv)));
-  }
-  return best;
-}
-
-/// "" when `out` meets every limit for `raw`, else the first broken one. The
-/// heading limit is the option's, or the raw point's own error if larger.
-/// `joints`: points where two legs meet, which keep the arriving leg's theta.
-std::string broken_limit(const Map& map, const Path& raw, const Path& out, const PlannerOptions& o,
-                         const std::vector<std::size_t>& joints = {}) {
-  if (out.size() != raw.size()) return "size";
-  if (out.front().x != raw.front().x || out.front().y != raw.front().y) return "first point";
-  if (out.back().x != raw.back().x || out.back().y != raw.back().y) return "last point";
-  for (std::size_t i = 0; i < out.size(); ++i) {
-    const std::string at = " at point " + std::to_string(i) + " of " + std::to_string(out.size());
-    if (!std::isfinite(out[i].x) || !std::isfinite(out[i].y) || !std::isfinite(out[i].theta))
-      return "not finite" + at;
-    if (out[i].lane != raw[i].lane) return "lane" + at;
-    if (to_polyline(out[i], raw) > o.smooth_max_offset + 1e-9) return "offset" + at;
-    if (i + 1 < out.size() && !map.segment_free({out[i].x, out[i].y}, {out[i + 1].x, out[i + 1].y}))
-      return "segment not free" + at;
-    const double h = travel(out, i), hr = travel(raw, i);
-    if (std::isnan(h) || std::isnan(hr)) continue;
-    const bool joint = std::find(joints.begin(), joints.end(), i) != joints.end();
-    if (!joint && angle_diff(out[i].theta, h) > 1e-9) return "theta" + at;
-    if (raw[i].lane == kNoLane) continue;
-    const double want = map.lane(raw[i].lane).heading;
-    if (angle_diff(h, want) > std::max(o.smooth_max_heading, angle_diff(hr, want)) + 1e-9)
-      return "heading" + at;
-  }
-  if (length(out) > 1.01 * length(raw) + 1e-9) return "length";
-  if (max_curvature(out) > max_curvature(raw) + 1e-9) return "curvature";
-  return "";
+  return smooth_check::seg_dist(p.x, p.y, a, b);
 }
 
 std::string where(const Case& c, Pose2 s, Pose2 g) {
@@ -191,7 +124,7 @@ RC_GTEST_PROP(SmoothProperty, SmoothedLegsMeetEveryLimit, ()) {
     if (!raw.ok()) continue;
     ++planned;
     const Path out = detail::smooth_leg(*map, raw.path, c.options, free);
-    const std::string why = broken_limit(*map, raw.path, out, c.options);
+    const std::string why = broken_limit(*map, raw.path, out, c.options, free);
     if (!why.empty()) RC_FAIL(where(c, s, g) + why);
     for (std::size_t i = 0; i < out.size(); ++i)
       if (out[i].x != raw.path[i].x || out[i].y != raw.path[i].y) {
@@ -285,6 +218,7 @@ RC_GTEST_PROP(SmoothProperty, PlannerSmoothKeepsStatusAndCost, ()) {
   const Planner plain(map, c.options), smoothed(map, smooth);
   const double radius = map->options().robot_radius;
   int ok = 0, near = 0, n = 0;
+  const auto map_free = [&](Point2 a, Point2 b) { return map->segment_free(a, b); };
   for (const auto& [s, g, via] : queries(*map, c)) {
     PlanRequest req;
     req.start = s;
@@ -303,7 +237,8 @@ RC_GTEST_PROP(SmoothProperty, PlannerSmoothKeepsStatusAndCost, ()) {
     std::string why = changed(a, b);
     std::vector<std::size_t> joints;
     for (std::size_t k = 1; k < b.legs.size(); ++k) joints.push_back(b.legs[k].first_point);
-    if (why.empty() && a.ok()) why = broken_limit(*map, a.path, b.path, c.options, joints);
+    if (why.empty() && a.ok())
+      why = broken_limit(*map, a.path, b.path, c.options, map_free, joints);
     if (!why.empty()) RC_FAIL(at + why);
     ok += a.ok() ? 1 : 0;
     for (std::size_t i = 0; i + 1 < b.path.size() && !req.blocked.empty(); ++i) {
