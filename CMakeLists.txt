@@ -122,7 +122,7 @@ set_target_properties(laneplan_demo PROPERTIES POSITION_INDEPENDENT_CODE ON EXPO
 
 find_package(CLI11 2.0 REQUIRED CONFIG)
 add_executable(laneplan_cli src/cli/main.cpp src/cli/import_commands.cpp
-                            src/cli/batch_command.cpp)
+                            src/cli/batch_command.cpp src/cli/planner_flags.cpp)
 set_target_properties(laneplan_cli PROPERTIES OUTPUT_NAME laneplan)
 target_include_directories(laneplan_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(laneplan_cli PRIVATE laneplan::laneplan CLI11::CLI11 nlohmann_json::nlohmann_json)

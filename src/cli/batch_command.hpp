@@ -1,31 +1,14 @@
-// `laneplan batch MAP --queries Q.jsonl [--threads N] [-o R.jsonl]` (docs/batch.md),
-// and the planner flags it shares with `plan`.
+// `laneplan batch MAP --queries Q.jsonl [--threads N] [-o R.jsonl]` (docs/batch.md).
 #pragma once
 
 #include <CLI/CLI.hpp>
 
 #include <string>
 
+#include "cli/planner_flags.hpp"
 #include "laneplan/planner.hpp"
 
 namespace laneplan::cli {
-
-/// The planner options of the command line: --intersection-mode, --reverse-mapping,
-/// --cut-radius, --no-fallback, --smooth (the same names, defaults and checks as
-/// `plan`'s).
-struct PlannerFlags {
-  std::string intersection_mode = "exact";
-  std::string reverse_mapping = "paper";
-  double cut_radius = 0.0;
-  bool no_fallback = false;
-  bool smooth = false;
-};
-
-/// Adds the five flags to a subcommand.
-void add_planner_flags(CLI::App& cmd, PlannerFlags& flags);
-
-/// PlannerOptions{} with the flags applied.
-PlannerOptions planner_options(const PlannerFlags& flags);
 
 struct BatchArgs {
   std::string map;

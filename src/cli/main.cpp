@@ -46,6 +46,7 @@
 
 #include "cli/batch_command.hpp"
 #include "cli/import_commands.hpp"
+#include "cli/planner_flags.hpp"
 #include "laneplan/error.hpp"
 #include "laneplan/io.hpp"
 #include "laneplan/map.hpp"
@@ -206,14 +207,10 @@ struct PlanArgs {
   double png_scale = 4.0;
   std::string png_region;
   int repeat = 1;
-  std::string intersection_mode = "exact";
-  std::string reverse_mapping = "paper";
-  double cut_radius = 0.0;
-  bool no_fallback = false;
+  laneplan::cli::PlannerFlags planner;
   std::vector<std::string> via;
   std::vector<std::string> close;
   std::vector<std::string> block;
-  bool smooth = false;
 };
 
 laneplan::detail::RunTimes summarise(std::vector<double> us) {
@@ -252,16 +249,7 @@ laneplan::PlanRequest request_of(const PlanArgs& args) {
 int run_plan(const PlanArgs& args) {
   const laneplan::PlanRequest request = request_of(args);
   const LoadedMap loaded = load(args.map);
-  laneplan::PlannerOptions options;
-  options.intersection_mode = args.intersection_mode == "piecewise"
-                                  ? laneplan::IntersectionMode::kPiecewise
-                                  : laneplan::IntersectionMode::kExact;
-  options.reverse_mapping = args.reverse_mapping == "projection"
-                                ? laneplan::ReverseMapping::kProjectionOnly
-                                : laneplan::ReverseMapping::kPaperRules;
-  options.cut_radius = args.cut_radius;
-  options.fallback = !args.no_fallback;
-  options.smooth = args.smooth;
+  const laneplan::PlannerOptions options = laneplan::cli::planner_options(args.planner);
   const laneplan::Planner planner(loaded.map, options);
 
   // Only plan() is timed: loading and building the map are excluded, and so is
@@ -463,21 +451,7 @@ void add_plan(CLI::App& app, PlanArgs& plan, CLI::App*& cmd) {
                   "Draw only MIN_X,MIN_Y,MAX_X,MAX_Y of the map (metres; default: all of it)");
   cmd->add_option("--repeat", plan.repeat, "Plan N times and report the times (default 1)")
       ->check(CLI::Range(1, kMaxRepeat));
-  cmd->add_option("--intersection-mode", plan.intersection_mode,
-                  "exact (default): minimal total over every exit/entry pair; piecewise: the "
-                  "paper's Alg. 3, exit and entry by graph length alone")
-      ->check(CLI::IsMember({"exact", "piecewise"}));
-  cmd->add_option("--reverse-mapping", plan.reverse_mapping,
-                  "paper (default): the three mapping rules on every lane of Psi; projection: "
-                  "a reverse lane maps only where the point projects onto it")
-      ->check(CLI::IsMember({"paper", "projection"}));
-  cmd->add_option("--cut-radius", plan.cut_radius,
-                  "Also map start and goal onto every lane within R metres whose cut is "
-                  "obstacle-free (default 0: off)")
-      ->check(CLI::Range(0.0, 100.0));
-  cmd->add_flag("--no-fallback", plan.no_fallback,
-                "Fail instead of planning on the whole-map grid when the road network "
-                "gives no path");
+  laneplan::cli::add_planner_flags(*cmd, plan.planner);
   cmd->add_option("--via", plan.via,
                   "Pass through X,Y[,THETA] on the way, in the order given (repeatable)");
   cmd->add_option("--close", plan.close,
@@ -485,9 +459,6 @@ void add_plan(CLI::App& app, PlanArgs& plan, CLI::App*& cmd) {
   cmd->add_option("--block", plan.block,
                   "Keep robot_radius away from the polygon \"X1,Y1 X2,Y2 X3,Y3 ...\" in this "
                   "query (repeatable)");
-  cmd->add_flag("--smooth", plan.smooth,
-                "Smooth the output into a reference line (max offset 0.3 m, heading along "
-                "lanes within 30 degrees)");
   cmd->footer(kExitCodes);
 }
 
