@@ -369,6 +369,10 @@ TEST(Nav2Import, EveryProblemIsNamed) {
        graph(ok2 + ",{\"type\":\"Feature\",\"properties\":{\"id\":-4,\"startid\":1,\"endid\":2},"
                    "\"geometry\":{\"type\":\"LineString\",\"coordinates\":[]}}"),
        "properties.id must be an integer in [0, 4294967295]"},
+      {"edge without endid, named by its id",
+       graph(ok2 + ",{\"type\":\"Feature\",\"properties\":{\"id\":11,\"startid\":1},"
+                   "\"geometry\":{\"type\":\"LineString\",\"coordinates\":[[0,0],[1,0]]}}"),
+       "g.geojson:2(11):error: properties.endid is missing"},
       {"bad cost", graph(ok2 + "," + edge(10, 1, 2, ",\"cost\":0")),
        "properties.cost must be a finite number > 0"},
       {"lon/lat crs",

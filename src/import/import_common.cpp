@@ -45,7 +45,7 @@ void check_result(const MapData& data, const std::string& file, io::Diagnostics&
 
 bool read_input(const std::string& path, std::string& text, io::Diagnostics& diagnostics) {
   try {
-    text = io::read_file(path);
+    text = io::read_file(path, io::limits::kMaxDocumentBytes, "imported map");
   } catch (const MapError& e) {
     diagnostics.push_back({io::Severity::kError, path, -1, "", e.message()});
     return false;

@@ -22,6 +22,7 @@
 #include "import/area_ops.hpp"
 #include "import/import_common.hpp"
 #include "import/osm_xml.hpp"
+#include "io/limits.hpp"
 #include "laneplan/import.hpp"
 
 namespace laneplan::import {
@@ -48,7 +49,7 @@ using detail::OsmTags;
 using detail::OsmWay;
 using detail::Reporter;
 
-constexpr double kMaxCoordinate = 1e6;       // map format v1 limit, metres
+constexpr double kMaxCoordinate = io::limits::kMaxCoordinate;  // map format v1 limit
 constexpr double kMinOverlapArea = 0.5;      // m^2: smaller lanelet overlaps are slivers
 constexpr double kShortLanelet = 30.0;       // m: a junction lanelet up to this long is whole
 constexpr double kJunctionMargin = 3.0;      // m: around the overlap of a longer one

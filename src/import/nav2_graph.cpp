@@ -7,6 +7,7 @@
 #include <set>
 
 #include "import/import_common.hpp"
+#include "io/limits.hpp"
 #include "io/parts.hpp"
 
 namespace laneplan::import::detail {
@@ -16,7 +17,7 @@ using nlohmann::json;
 
 // Larger coordinates are a unit mistake (degrees would be tiny, millimetres huge),
 // as in map format v1 itself.
-constexpr double kMaxCoordinate = 1e6;
+constexpr double kMaxCoordinate = io::limits::kMaxCoordinate;
 
 // The CRS names that mean "plain metres in the map frame": what nav2_route's
 // samples declare (it never projects; it uses the numbers as metres).
@@ -35,15 +36,16 @@ std::string describe(const json& value) {
 
 // A member that must be an unsigned 32-bit integer (nav2_route reads ids as
 // unsigned int). Reports and returns nullopt otherwise.
+// feature_id: the feature's own id when known, so that a bad startid names its edge.
 std::optional<std::uint32_t> read_id(const json& properties, const char* key, long index,
-                                     const Reporter& report) {
+                                     const Reporter& report, const std::string& feature_id = "") {
   const auto it = properties.find(key);
   if (it == properties.end() || it->is_null()) {
-    report.error(index, "", std::string("properties.") + key + " is missing");
+    report.error(index, feature_id, std::string("properties.") + key + " is missing");
     return std::nullopt;
   }
   if (!it->is_number_unsigned() || it->get<std::uint64_t>() > 0xffffffffULL) {
-    report.error(index, "",
+    report.error(index, feature_id,
                  std::string("properties.") + key +
                      " must be an integer in [0, 4294967295] (nav2_route reads ids as "
                      "unsigned int), got " +
@@ -190,8 +192,9 @@ class GraphReader {
 
   void edge(const json& props, long index) {
     const auto id = read_id(props, "id", index, report_);
-    const auto start = read_id(props, "startid", index, report_);
-    const auto end = read_id(props, "endid", index, report_);
+    const std::string name = id ? std::to_string(*id) : "";
+    const auto start = read_id(props, "startid", index, report_, name);
+    const auto end = read_id(props, "endid", index, report_, name);
     Nav2Edge e;
     bool ok = id && start && end;
     if (const auto it = props.find("cost"); it != props.end() && !it->is_null()) {
@@ -235,6 +238,14 @@ Nav2Graph parse_nav2_graph(std::string_view text, const std::string& file,
                            io::Diagnostics& diagnostics) {
   const Reporter report{file, diagnostics};
   Nav2Graph graph;
+  // The document tree is many times the text (io/limits.hpp): refuse first.
+  if (text.size() > io::limits::kMaxDocumentBytes) {
+    report.error(-1, "",
+                 "route graph of " + std::to_string(text.size()) + " bytes is above the limit of " +
+                     io::limits::bytes_text(io::limits::kMaxDocumentBytes) + " (" +
+                     std::to_string(io::limits::kMaxDocumentBytes) + " bytes)");
+    return graph;
+  }
   json root;
   if (std::string error = io::parse_json(text, root); !error.empty()) {
     report.error(-1, "", error);

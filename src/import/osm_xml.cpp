@@ -7,6 +7,8 @@
 #include <set>
 #include <system_error>
 
+#include "io/limits.hpp"
+
 namespace laneplan::import::detail {
 
 namespace {
@@ -194,6 +196,15 @@ void read_relation(const pugi::xml_node& element, OsmId id, const Reporter& repo
 }
 
 void parse_osm(std::string_view text, const Reporter& report, OsmData& out) {
+  // The document tree is many times the text (io/limits.hpp): refuse first.
+  if (text.size() > io::limits::kMaxDocumentBytes) {
+    report.error(-1, "",
+                 "OSM XML file of " + std::to_string(text.size()) +
+                     " bytes is above the limit of " +
+                     io::limits::bytes_text(io::limits::kMaxDocumentBytes) + " (" +
+                     std::to_string(io::limits::kMaxDocumentBytes) + " bytes)");
+    return;
+  }
   pugi::xml_document document;
   const pugi::xml_parse_result result =
       document.load_buffer(text.data(), text.size(), pugi::parse_default, pugi::encoding_auto);

@@ -7,9 +7,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 #include <sstream>
 #include <string>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -174,11 +174,14 @@ void check_lane(const LaneData& lane, const Reporter& report) {
 }
 
 // Ids must be unique per kind so that messages and outputs name one feature.
+// A hash map keyed "kind\0id": one lookup per feature, however many there are.
 void check_unique_id(const std::string& kind, const std::string& id, long index,
-                     std::map<std::pair<std::string, std::string>, long>& seen,
-                     const Reporter& report) {
+                     std::unordered_map<std::string, long>& seen, const Reporter& report) {
   if (id.empty()) return;
-  const auto [it, inserted] = seen.emplace(std::make_pair(kind, id), index);
+  std::string key = kind;
+  key += '\0';
+  key += id;
+  const auto [it, inserted] = seen.emplace(std::move(key), index);
   if (!inserted) {
     report.add(io::Severity::kError, index, id,
                "duplicate " + kind + " id \"" + id + "\" (also feature " +
@@ -190,7 +193,8 @@ void check_unique_id(const std::string& kind, const std::string& id, long index,
 
 void check_geometry(const MapData& data, io::Diagnostics& diagnostics) {
   const Reporter report{data.semantic_file, diagnostics};
-  std::map<std::pair<std::string, std::string>, long> seen;
+  std::unordered_map<std::string, long> seen;
+  seen.reserve(data.areas.size() + data.lanes.size());
   for (const AreaData& area : data.areas) {
     check_area(area, report);
     check_unique_id(to_string(area.kind), area.id, area.feature_index, seen, report);

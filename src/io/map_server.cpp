@@ -10,6 +10,7 @@
 #include <sstream>
 #include <string>
 
+#include "io/limits.hpp"
 #include "io/parts.hpp"
 #include "laneplan/error.hpp"
 
@@ -18,7 +19,7 @@ namespace laneplan::io {
 namespace {
 
 // Origins farther out than this are not a map's (the semantic map's limit too).
-constexpr double kMaxCoordinate = 1e6;
+constexpr double kMaxCoordinate = limits::kMaxCoordinate;
 
 // --- map_server YAML ----------------------------------------------------------------
 
@@ -186,6 +187,17 @@ OccupancyYaml parse_occupancy_yaml(std::string_view text, const std::string& fil
 OccupancyData occupancy_from_image(const PgmImage& image, const OccupancyYaml& yaml,
                                    const std::string& yaml_file) {
   check_values(yaml, yaml_file);
+  // An image built in code gets the limit parse_pgm gives a file's header.
+  if (image.width > 0 && image.height > 0 &&
+      static_cast<std::uint64_t>(image.width) * static_cast<std::uint64_t>(image.height) >
+          limits::kMaxRasterCells) {
+    throw MapError(yaml_file, -1, "",
+                   "image " + yaml.image + " of " + std::to_string(image.width) + " x " +
+                       std::to_string(image.height) + " = " +
+                       std::to_string(static_cast<std::uint64_t>(image.width) * image.height) +
+                       " cells is above the limit of " +
+                       limits::power_text(limits::kMaxRasterCells) + " cells");
+  }
   const std::size_t cells = static_cast<std::size_t>(image.width) * image.height;
   if (image.width <= 0 || image.height <= 0 || image.maxval < 1 || image.maxval > 255 ||
       image.pixels.size() != cells) {
@@ -217,11 +229,13 @@ OccupancyData occupancy_from_image(const PgmImage& image, const OccupancyYaml& y
 }
 
 OccupancyData load_occupancy(const std::string& yaml_path) {
-  const OccupancyYaml yaml = parse_occupancy_yaml(read_file(yaml_path), yaml_path);
+  const OccupancyYaml yaml = parse_occupancy_yaml(
+      read_file(yaml_path, limits::kMaxYamlBytes, "map_server YAML"), yaml_path);
   // Like map_server: a relative image path is relative to the YAML's folder.
   const std::string image_path =
       (std::filesystem::path(yaml_path).parent_path() / yaml.image).string();
-  const PgmImage image = parse_pgm(read_file(image_path), image_path);
+  const PgmImage image =
+      parse_pgm(read_file(image_path, limits::kMaxFileBytes, "occupancy image"), image_path);
   OccupancyData out = occupancy_from_image(image, yaml, yaml_path);
   out.image_file = image_path;
   return out;

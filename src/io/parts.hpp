@@ -9,6 +9,7 @@
 #include <string_view>
 #include <vector>
 
+#include "io/limits.hpp"
 #include "laneplan/io.hpp"
 #include "laneplan/map_data.hpp"
 
@@ -71,7 +72,10 @@ OccupancyData occupancy_from_image(const PgmImage& image, const OccupancyYaml& y
 /// Reads a map_server YAML and its image. Throws MapError.
 OccupancyData load_occupancy(const std::string& yaml_path);
 
-/// Reads a whole file. Throws MapError naming the file when it cannot be read.
-std::string read_file(const std::string& path);
+/// Reads a whole file of at most max_bytes (io/limits.hpp), refused by its size on
+/// disk before it is read. Throws MapError naming the file when it cannot be read
+/// or is too large; `what` names the file in that message ("manifest").
+std::string read_file(const std::string& path, std::uint64_t max_bytes = limits::kMaxFileBytes,
+                      const char* what = "file");
 
 }  // namespace laneplan::io

@@ -5,6 +5,7 @@
 #include <sstream>
 #include <string>
 
+#include "io/limits.hpp"
 #include "io/parts.hpp"
 #include "laneplan/error.hpp"
 
@@ -12,9 +13,9 @@ namespace laneplan::io {
 
 namespace {
 
-// 2^28 cells is an 819 m x 819 m map at 5 cm (256 MB as int8): anything bigger is a
-// corrupt header, not a map, and must not reach the allocator.
-constexpr std::uint64_t kMaxCells = std::uint64_t{1} << 28;
+// Anything bigger is a corrupt header, not a map, and must not reach the allocator
+// (io/limits.hpp).
+constexpr std::uint64_t kMaxCells = limits::kMaxRasterCells;
 // Header numbers beyond this cannot be a valid width, height or maxval; stopping
 // early keeps the parser free of overflow.
 constexpr std::uint64_t kMaxHeaderNumber = 1'000'000'000;
@@ -132,7 +133,10 @@ void check_header(std::uint64_t width, std::uint64_t height, std::uint64_t maxva
   }
   if (width * height > kMaxCells) {
     reader.fail("image size " + std::to_string(width) + " x " + std::to_string(height) +
-                " is absurd (more than 2^28 cells)");
+                " is absurd: " + std::to_string(width * height) + " cells, above the limit of " +
+                limits::power_text(kMaxCells) + " cells (" +
+                limits::bytes_text(limits::kMaxAllocationBytes) + " at " +
+                std::to_string(limits::kBytesPerCell) + " bytes a cell)");
   }
   if (maxval == 0) reader.fail("maxval 0 is invalid; it must be 1..255");
   if (maxval > 65535) {

@@ -5,12 +5,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
+#include "io/limits.hpp"
 #include "io/parts.hpp"
 #include "laneplan/io.hpp"
 
@@ -20,9 +23,8 @@ namespace {
 
 using nlohmann::json;
 
-// Coordinates beyond this are a unit mistake (millimetres, lat/lon in another
-// projection) rather than a map, and would ruin the precision of the geometry.
-constexpr double kMaxCoordinate = 1e6;
+// Coordinates beyond this are a unit mistake (io/limits.hpp).
+constexpr double kMaxCoordinate = limits::kMaxCoordinate;
 
 // Thrown inside the geometry readers for the first problem of a geometry; caught
 // per feature so that the other features are still checked.
@@ -148,6 +150,14 @@ std::vector<Point2> read_lane_geometry(const json& coordinates) {
   return points;
 }
 
+// The features read so far. Deques: a vector of 10^6 lanes grown one at a time
+// would move every lane about twenty times (a fifth of the load); these are moved
+// once, into MapData, when the collection is known to be good.
+struct Features {
+  std::deque<AreaData> areas;
+  std::deque<LaneData> lanes;
+};
+
 // Collects the problems of one feature under its index and id.
 struct FeatureReport {
   const std::string& file;
@@ -265,7 +275,7 @@ void read_lane_properties(const json& properties, LaneData& lane, FeatureReport&
   }
 }
 
-void read_lane(const json& feature, const json& properties, FeatureReport& report, MapData& out) {
+void read_lane(const json& feature, const json& properties, FeatureReport& report, Features& out) {
   LaneData lane;
   lane.id = report.id;
   lane.feature_index = report.index;
@@ -280,7 +290,7 @@ void read_lane(const json& feature, const json& properties, FeatureReport& repor
   if (!report.failed) out.lanes.push_back(std::move(lane));
 }
 
-void read_area(const json& feature, AreaKind kind, FeatureReport& report, MapData& out) {
+void read_area(const json& feature, AreaKind kind, FeatureReport& report, Features& out) {
   AreaData area;
   area.kind = kind;
   area.id = report.id;
@@ -296,7 +306,7 @@ void read_area(const json& feature, AreaKind kind, FeatureReport& report, MapDat
   if (!report.failed) out.areas.push_back(std::move(area));
 }
 
-void read_feature(const json& feature, FeatureReport& report, MapData& out) {
+void read_feature(const json& feature, FeatureReport& report, Features& out) {
   if (!feature.is_object()) {
     report.error("a feature must be a GeoJSON Feature object, got " + describe(feature));
     return;
@@ -333,38 +343,95 @@ void read_feature(const json& feature, FeatureReport& report, MapData& out) {
   }
 }
 
-void read_collection(const json& root, const std::string& file, MapData& out,
-                     Diagnostics& diagnostics) {
-  const auto fail = [&](const std::string& message) {
-    diagnostics.push_back({Severity::kError, file, -1, "", message});
-  };
-  if (!root.is_object()) {
-    fail("the semantic file must be a GeoJSON FeatureCollection object, got " + describe(root));
-    return;
-  }
-  const auto type = root.find("type");
-  if (type == root.end() || !type->is_string() || type->get<std::string>() != "FeatureCollection") {
-    fail("the semantic file must be a GeoJSON FeatureCollection; its type is " +
-         (type == root.end() ? std::string("missing") : describe(*type)));
-    return;
-  }
-  const auto features = root.find("features");
-  if (features == root.end() || !features->is_array()) {
-    fail("the FeatureCollection must have a features array");
-    return;
-  }
-  for (std::size_t i = 0; i < features->size(); ++i) {
-    FeatureReport report{file, static_cast<long>(i), "", diagnostics};
-    read_feature((*features)[i], report, out);
-  }
-}
-
 // nlohmann prefixes its messages with "[json.exception.parse_error.101] ".
 std::string without_exception_tag(const std::string& what) {
   const std::size_t end = what.find("] ");
   return what.rfind("[json.exception.", 0) == 0 && end != std::string::npos ? what.substr(end + 2)
                                                                             : what;
 }
+
+// The checks of the collection itself; its features are read as they are parsed
+// (FeatureStream). Returns false after reporting when it is not a collection.
+bool check_collection(const json& root, const std::string& file, Diagnostics& diagnostics) {
+  const auto fail = [&](const std::string& message) {
+    diagnostics.push_back({Severity::kError, file, -1, "", message});
+    return false;
+  };
+  if (!root.is_object()) {
+    return fail("the semantic file must be a GeoJSON FeatureCollection object, got " +
+                describe(root));
+  }
+  const auto type = root.find("type");
+  if (type == root.end() || !type->is_string() || type->get<std::string>() != "FeatureCollection") {
+    return fail("the semantic file must be a GeoJSON FeatureCollection; its type is " +
+                (type == root.end() ? std::string("missing") : describe(*type)));
+  }
+  const auto features = root.find("features");
+  if (features == root.end() || !features->is_array()) {
+    return fail("the FeatureCollection must have a features array");
+  }
+  return true;
+}
+
+// The parser's callback: reads each element of the root's "features" array as soon
+// as it is parsed and then drops its tree, so that a file of 10^6 features never
+// holds more than one feature's tree (the whole tree would take ~10 times the
+// text), and the features array stays empty (nlohmann looks for a dropped element
+// from the array's start: a kept array would make that quadratic). What it reads
+// is kept apart until the collection itself is known to be good. A repeated
+// "features" key starts over, like the tree's last-one-wins.
+class FeatureStream {
+ public:
+  explicit FeatureStream(const std::string& file) : file_(file) {}
+
+  bool operator()(int depth, json::parse_event_t event, json& parsed) {
+    using Event = json::parse_event_t;
+    if (depth == 1) {
+      if (event == Event::key) {
+        in_features_ = parsed.is_string() && parsed.get_ref<const std::string&>() == "features";
+      } else if (event == Event::array_start && in_features_) {
+        reading_ = true;
+        index_ = 0;
+        data_.areas.clear();
+        data_.lanes.clear();
+        diagnostics_.clear();
+      } else if (event == Event::array_end || event == Event::object_end) {
+        reading_ = false;
+      }
+      return true;
+    }
+    if (depth != 2 || !reading_) return true;
+    if (event != Event::object_end && event != Event::array_end && event != Event::value) {
+      return true;
+    }
+    FeatureReport report{file_, index_++, "", diagnostics_};
+    try {
+      read_feature(parsed, report, data_);
+    } catch (const json::exception& e) {
+      // Not expected (every access is type-checked first); kept so that a missed
+      // case is a clear error instead of an escaping library exception.
+      report.error("unexpected GeoJSON structure: " + without_exception_tag(e.what()));
+    }
+    return false;  // drop the feature's tree
+  }
+
+  // Moves what was read into out and diagnostics.
+  void take(MapData& out, Diagnostics& diagnostics) {
+    out.areas.reserve(out.areas.size() + data_.areas.size());
+    out.lanes.reserve(out.lanes.size() + data_.lanes.size());
+    for (AreaData& area : data_.areas) out.areas.push_back(std::move(area));
+    for (LaneData& lane : data_.lanes) out.lanes.push_back(std::move(lane));
+    for (Diagnostic& d : diagnostics_) diagnostics.push_back(std::move(d));
+  }
+
+ private:
+  const std::string& file_;
+  bool in_features_ = false;  // the last key of the root object is "features"
+  bool reading_ = false;      // inside the root's features array
+  long index_ = 0;
+  Features data_;
+  Diagnostics diagnostics_;
+};
 
 // Where a SAX parse stops. nlohmann's out_of_range errors (a number that
 // overflows to infinity, the only way JSON text can hold a non-finite coordinate)
@@ -431,19 +498,20 @@ std::string parse_json(std::string_view text, nlohmann::json& out) {
 
 void parse_semantic(std::string_view text, const std::string& file, MapData& out,
                     Diagnostics& diagnostics) {
+  FeatureStream stream(file);
   json root;
-  if (std::string error = parse_json(text, root); !error.empty()) {
-    diagnostics.push_back({Severity::kError, file, -1, "", std::move(error)});
+  try {
+    // The callback is copied into the parser: it holds a reference to stream.
+    root = json::parse(text.begin(), text.end(),
+                       [&stream](int depth, json::parse_event_t event, json& parsed) {
+                         return stream(depth, event, parsed);
+                       });
+  } catch (const json::exception& e) {
+    diagnostics.push_back(
+        {Severity::kError, file, -1, "", "invalid JSON: " + parse_error_text(text, e)});
     return;
   }
-  try {
-    read_collection(root, file, out, diagnostics);
-  } catch (const json::exception& e) {
-    // Not expected (every access is type-checked first); kept so that a missed
-    // case is a clear error instead of an escaping library exception.
-    diagnostics.push_back({Severity::kError, file, -1, "",
-                           "unexpected GeoJSON structure: " + without_exception_tag(e.what())});
-  }
+  if (check_collection(root, file, diagnostics)) stream.take(out, diagnostics);
 }
 
 }  // namespace laneplan::io

@@ -17,6 +17,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "io/limits.hpp"
 #include "io/parts.hpp"
 #include "laneplan/error.hpp"
 #include "laneplan/io.hpp"
@@ -261,11 +262,12 @@ OccupancyFiles occupancy_files(const MapData& data, const std::string& stem,
                                const std::string& source_yaml) {
   OccupancyFiles files;
   if (!source_yaml.empty()) {
-    const OccupancyYaml yaml = parse_occupancy_yaml(read_file(source_yaml), source_yaml);
+    const OccupancyYaml yaml = parse_occupancy_yaml(
+        read_file(source_yaml, limits::kMaxYamlBytes, "map_server YAML"), source_yaml);
     const std::filesystem::path image =
         std::filesystem::path(source_yaml).parent_path() / yaml.image;
     files.image_name = stem + "_occupancy" + image.extension().string();
-    files.image_bytes = read_file(image.string());
+    files.image_bytes = read_file(image.string(), limits::kMaxFileBytes, "occupancy image");
     files.yaml_text = copied_yaml_text(yaml, files.image_name);
   } else if (data.occupancy) {
     check_occupancy(*data.occupancy);

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/grid_walk.hpp"
+#include "io/limits.hpp"
 #include "laneplan/error.hpp"
 
 namespace laneplan::detail {
@@ -14,8 +15,6 @@ namespace {
 
 /// The byte a cell holds: the layer stores StaticCell values as bytes.
 constexpr std::uint8_t byte(StaticCell c) { return static_cast<std::uint8_t>(c); }
-
-constexpr double kMaxCells = 268435456.0;  // 2^28: 256 MB of cells at one byte
 
 bool is_passable(AreaKind kind) { return kind != AreaKind::kObstacle; }
 
@@ -32,10 +31,11 @@ GridSpec grid_from_areas(const MapData& data, double resolution, double margin) 
   grid.origin = {b.min_x - margin, b.min_y - margin};
   const double w = std::ceil((b.max_x - b.min_x + 2 * margin) / resolution);
   const double h = std::ceil((b.max_y - b.min_y + 2 * margin) / resolution);
-  if (w * h > kMaxCells) {
+  if (w * h > static_cast<double>(io::limits::kMaxRasterCells)) {
     std::ostringstream out;
     out << "map of " << (b.max_x - b.min_x) << " m x " << (b.max_y - b.min_y) << " m needs " << w
-        << " x " << h << " cells at grid_resolution " << resolution << " m; more than 2^28 cells";
+        << " x " << h << " cells at grid_resolution " << resolution << " m; more than "
+        << io::limits::power_text(io::limits::kMaxRasterCells) << " cells";
     throw MapError(data.manifest_file, -1, "", out.str());
   }
   grid.width = std::max(1, static_cast<int>(w));
