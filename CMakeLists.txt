@@ -14,13 +14,30 @@ endif()
 # Tests and benchmarks are on for the project itself and off for a parent project.
 option(LANEPLAN_BUILD_TESTS "Build unit and property tests" ${PROJECT_IS_TOP_LEVEL})
 option(LANEPLAN_BUILD_BENCH "Build benchmarks" ${PROJECT_IS_TOP_LEVEL})
-option(LANEPLAN_BUILD_FUZZERS "Build libFuzzer targets (clang only)" OFF)
+option(LANEPLAN_BUILD_FUZZERS "Build libFuzzer targets (clang, with LANEPLAN_SANITIZE)" OFF)
 option(LANEPLAN_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
+option(LANEPLAN_TSAN "Build with ThreadSanitizer (not with LANEPLAN_SANITIZE)" OFF)
 option(LANEPLAN_WERROR "Treat compiler warnings as errors (CI turns it on)" OFF)
 
+if(LANEPLAN_SANITIZE AND LANEPLAN_TSAN)
+  message(FATAL_ERROR "LANEPLAN_SANITIZE and LANEPLAN_TSAN cannot be combined")
+endif()
 if(LANEPLAN_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(LANEPLAN_TSAN)
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
+endif()
+# The fuzzers share the sanitized build with the tests (preset asan): every
+# object gets libFuzzer's coverage instrumentation, or the fuzzers would be blind
+# to the library they explore; the sanitizer runtime stubs it out in the tests.
+if(LANEPLAN_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang" OR NOT LANEPLAN_SANITIZE)
+    message(FATAL_ERROR "LANEPLAN_BUILD_FUZZERS needs clang and LANEPLAN_SANITIZE (preset asan)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 # The project's warnings on one of its own targets (never on a consumer's).
@@ -121,11 +138,18 @@ laneplan_warnings(laneplan_demo)
 set_target_properties(laneplan_demo PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME demo)
 
 find_package(CLI11 2.0 REQUIRED CONFIG)
-add_executable(laneplan_cli src/cli/main.cpp src/cli/import_commands.cpp
-                            src/cli/batch_command.cpp src/cli/planner_flags.cpp)
+# The command line apart from main(): parsing and the commands, for the CLI and
+# for fuzz/fuzz_cli_args.cpp; internal, not installed.
+add_library(laneplan_cli_commands STATIC src/cli/arguments.cpp src/cli/command_line.cpp
+                                         src/cli/import_commands.cpp src/cli/batch_command.cpp
+                                         src/cli/planner_flags.cpp)
+target_include_directories(laneplan_cli_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(laneplan_cli_commands PUBLIC laneplan::laneplan CLI11::CLI11
+                                                   nlohmann_json::nlohmann_json)
+laneplan_warnings(laneplan_cli_commands)
+add_executable(laneplan_cli src/cli/main.cpp)
 set_target_properties(laneplan_cli PROPERTIES OUTPUT_NAME laneplan)
-target_include_directories(laneplan_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(laneplan_cli PRIVATE laneplan::laneplan CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(laneplan_cli PRIVATE laneplan_cli_commands)
 laneplan_warnings(laneplan_cli)
 
 # Tools that make data/ (the demo garage); not installed.

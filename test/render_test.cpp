@@ -274,8 +274,8 @@ TEST(RenderPng, ChunksCrcsAndColours) {
 }
 
 TEST(RenderPng, ColourDarkensMonotonicallyWithPotential) {
-  const int n = 257;
-  const PotentialMap m = filled(n, 1, [n](int c, int) {
+  constexpr int n = 257;
+  const PotentialMap m = filled(n, 1, [](int c, int) {
     return static_cast<std::uint16_t>(static_cast<long>(kPotentialScale) * c / (n - 1));
   });
   const DecodedPng d = decode_png(render_layer_png(m, PotentialLayer::kSemantic));

@@ -20,17 +20,17 @@ constexpr int kExitBad = 2;
 
 using Clock = std::chrono::steady_clock;
 
-import::ParameterList parse_params(const std::vector<std::string>& params){
-    import::ParameterList out;
-for (const std::string& p : params) {
-  const std::size_t eq = p.find('=');
-  if (eq == std::string::npos || eq == 0) {
-    throw UsageError("--param \"" + p + "\": expected KEY=VALUE (e.g. robot_radius=0.3)");
+laneplan::import::ParameterList parse_params(const std::vector<std::string>& params) {
+  import::ParameterList out;
+  for (const std::string& p : params) {
+    const std::size_t eq = p.find('=');
+    if (eq == std::string::npos || eq == 0) {
+      throw UsageError("--param \"" + p + "\": expected KEY=VALUE (e.g. robot_radius=0.3)");
+    }
+    out.emplace_back(p.substr(0, eq), p.substr(eq + 1));
   }
-  out.emplace_back(p.substr(0, eq), p.substr(eq + 1));
+  return out;
 }
-return out;
-}  // namespace
 
 bool parse_degrees(const std::string& token, double& value) {
   const char* first = token.data();
@@ -50,16 +50,6 @@ void parse_origin(const std::string& text, import::Lanelet2Options& options) {
   }
   options.origin_lat = lat;
   options.origin_lon = lon;
-}
-
-// OUT.yaml -> its folder and stem, for write_map.
-std::pair<std::string, std::string> split_output(const std::string& output) {
-  const std::filesystem::path path(output);
-  const std::string ext = path.extension().string();
-  if (ext != ".yaml" && ext != ".yml") {
-    throw UsageError("-o \"" + output + "\": the output is a map manifest, OUT.yaml");
-  }
-  return {path.parent_path().string(), path.stem().string()};
 }
 
 // Prints every diagnostic; true when there is no error.
@@ -82,7 +72,7 @@ void summary(const MapData& data, const std::string& output, Clock::time_point t
             << data.areas.size() << " areas (" << ms << " ms)\n";
 }
 
-}  // namespace laneplan::cli
+}  // namespace
 
 ImportCommands add_import_commands(CLI::App& app, ImportArgs& import_args, ExportArgs& export_args,
                                    const char* footer) {
@@ -122,13 +112,37 @@ ImportCommands add_import_commands(CLI::App& app, ImportArgs& import_args, Expor
   return c;
 }
 
-int run_import_nav2(const ImportArgs& args) {
-  const auto t0 = Clock::now();
+std::pair<std::string, std::string> split_output(const std::string& output) {
+  const std::filesystem::path path(output);
+  const std::string ext = path.extension().string();
+  if (ext != ".yaml" && ext != ".yml") {
+    throw UsageError("-o \"" + output + "\": the output is a map manifest, OUT.yaml");
+  }
+  return {path.parent_path().string(), path.stem().string()};
+}
+
+laneplan::import::Nav2Options nav2_options(const ImportArgs& args) {
   import::Nav2Options options;
   options.corridor_width = args.corridor;
   options.junction_radius = args.junction_radius;
   options.occupancy = args.occupancy;
   options.parameters = parse_params(args.params);
+  return options;
+}
+
+laneplan::import::Lanelet2Options lanelet2_options(const ImportArgs& args) {
+  import::Lanelet2Options options;
+  parse_origin(args.origin, options);
+  options.projector =
+      args.projector == "utm" ? import::Projector::kUtm : import::Projector::kLocalCartesian;
+  options.participant = args.participant;
+  options.parameters = parse_params(args.params);
+  return options;
+}
+
+int run_import_nav2(const ImportArgs& args) {
+  const auto t0 = Clock::now();
+  const import::Nav2Options options = nav2_options(args);
   const auto [dir, stem] = split_output(args.output);
   MapData data;
   if (!report(import::import_nav2(args.input, options, data))) return kExitBad;
@@ -143,12 +157,7 @@ int run_import_nav2(const ImportArgs& args) {
 
 int run_import_lanelet2(const ImportArgs& args) {
   const auto t0 = Clock::now();
-  import::Lanelet2Options options;
-  parse_origin(args.origin, options);
-  options.projector =
-      args.projector == "utm" ? import::Projector::kUtm : import::Projector::kLocalCartesian;
-  options.participant = args.participant;
-  options.parameters = parse_params(args.params);
+  const import::Lanelet2Options options = lanelet2_options(args);
   const auto [dir, stem] = split_output(args.output);
   MapData data;
   if (!report(import::import_lanelet2(args.input, options, data))) return kExitBad;

@@ -4,7 +4,10 @@
 #include <CLI/CLI.hpp>
 
 #include <string>
+#include <utility>
 #include <vector>
+
+#include "laneplan/import.hpp"
 
 namespace laneplan::cli {
 
@@ -38,6 +41,15 @@ ImportCommands add_import_commands(CLI::App& app, ImportArgs& import_args, Expor
                                    const char* footer);
 
 /// Runs the chosen one: 0 done, 2 with every problem printed and nothing written.
+/// The importers' options from the arguments; a bad --param or --origin is a
+/// UsageError.
+laneplan::import::Nav2Options nav2_options(const ImportArgs& args);
+laneplan::import::Lanelet2Options lanelet2_options(const ImportArgs& args);
+
+/// OUT.yaml -> its folder and stem, for write_map; another extension is a
+/// UsageError.
+std::pair<std::string, std::string> split_output(const std::string& output);
+
 int run_import_nav2(const ImportArgs& args);
 int run_import_lanelet2(const ImportArgs& args);
 int run_export_nav2(const ExportArgs& args);
