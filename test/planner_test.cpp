@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "laneplan/demo/garage.hpp"
 #include "laneplan/error.hpp"
 #include "laneplan/io.hpp"
 #include "laneplan/metrics.hpp"
@@ -623,6 +624,43 @@ TEST(Planner, BadOptionsThrowUsageError) {
   o.spacing = 0;
   EXPECT_THROW(Planner(map, o), UsageError);
   EXPECT_THROW(Planner(nullptr), UsageError);
+}
+
+// fuzz/regressions/plan/branch_and_bound_cut_radius_100_timeout: with cut_radius
+// 100 on the demo garage every lane is a candidate at both ends, and the pair loop
+// ran a bounded search for each of the |S| x |G| pairs (3.5 s in Release, over
+// libFuzzer's 10 s under ASan). A pair whose seed + tail already reaches the best
+// total cannot win, so it is skipped now: the same route, in milliseconds.
+TEST(Planner, BranchAndBoundSkipsPairsThatCannotWin) {
+  const auto map = Map::build(generate_garage(GarageSpec{}));
+  PlannerOptions o;
+  o.cut_radius = 100;
+  const Pose2 s{7.4053886826975175, 56.594494981185491, 0}, g{37.5, 64, 0};
+  const PlanResult multi = Planner(map, o).plan(s, g);
+  o.mode = SearchMode::kBranchAndBound;
+  const PlanResult bb = Planner(map, o).plan(s, g);
+  ASSERT_TRUE(multi.ok()) << multi.message;
+  ASSERT_TRUE(bb.ok()) << bb.message;
+  EXPECT_NEAR(bb.cost, multi.cost, 1e-9 * multi.cost);
+  EXPECT_NEAR(bb.length, multi.length, 1e-9 * multi.length);
+}
+
+// fuzz/regressions/plan/spacing_1e-9_int_overflow: spacing was (0, 100], and a
+// spacing of 1e-9 m made densify's step count (length / spacing) overflow an int
+// (billions of points had it not). Now [0.001, 100].
+TEST(Planner, SpacingBelowAMillimetreIsAUsageError) {
+  auto map = build(test::loop_map());
+  PlannerOptions o;
+  for (double bad : {1e-9, 1e-300, 0.000999}) {
+    o.spacing = bad;
+    EXPECT_THROW(Planner(map, o), UsageError) << bad;
+  }
+  o.spacing = 0.001;
+  const PlanResult r = Planner(map, o).plan({11, 2.3, 0}, {16, 1.6, 0});
+  ASSERT_TRUE(r.ok()) << r.message;
+  EXPECT_NEAR(r.length, 0.3 + 5 + 0.4, 1e-9);
+  EXPECT_NEAR(polyline_length(r.path), r.length, 1e-9);
+  EXPECT_GE(r.path.size(), 5700u);  // a point every millimetre
 }
 
 }  // namespace

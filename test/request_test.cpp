@@ -293,6 +293,52 @@ TEST(PlanRequest, ABlockInAnIntersectionReroutesItsGridPaths) {
   EXPECT_GT(same, 5);
 }
 
+// fuzz/regressions/plan/blocked_vertex_far_outside_the_grid: a valid polygon may
+// reach far past the map (|x|, |y| <= 1e9 m). Marking its cells on an
+// intersection's grid cast the cell index of such a vertex (2e10 cells of 0.05 m)
+// to int: undefined behaviour, caught by UBSan. The index is clamped to the grid
+// first now. A thin triangle from a corner of the start's intersection grid to
+// (-1e9, -1e9) cuts across the map; every path keeps robot_radius from it.
+TEST(PlanRequest, ABlockReachingFarPastTheGridIsMarkedOnIt) {
+  const auto map = demo();
+  SampleOptions inside;
+  inside.passages = inside.parkings = false;
+  inside.intersections = true;
+  const std::vector<Pose2> starts = free_poses(*map, 20, 43, inside);
+  const std::vector<Pose2> goals = free_poses(*map, 20, 44);
+  const Planner planner(map);
+  const double r_robot = map->options().robot_radius;
+  auto point_segment = [](Point2 p, Point2 a, Point2 b) {
+    const double dx = b.x - a.x, dy = b.y - a.y;
+    const double t =
+        std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / (dx * dx + dy * dy), 0.0, 1.0);
+    return std::hypot(p.x - a.x - t * dx, p.y - a.y - t * dy);
+  };
+  int planned = 0;
+  for (std::size_t q = 0; q < starts.size(); ++q) {
+    const auto area = map->locate({starts[q].x, starts[q].y});
+    ASSERT_TRUE(area && area->kind == AreaKind::kIntersection);
+    const PotentialMap* pm = nullptr;
+    for (const PotentialMap& p : map->potential_maps())
+      if (p.area == area->index) pm = &p;
+    ASSERT_NE(pm, nullptr);
+    const Point2 a{pm->origin.x + 0.05, pm->origin.y + 0.05}, b{a.x + 0.05, a.y}, c{-1e9, -1e9};
+    PlanRequest req;
+    req.start = starts[q];
+    req.goal = goals[q];
+    req.blocked = {{a, b, c}};
+    const PlanResult r = planner.plan(req);
+    if (!r.ok()) continue;
+    ++planned;
+    for (const PathPoint& p : r.path) {
+      const double d = std::min({point_segment({p.x, p.y}, a, b), point_segment({p.x, p.y}, b, c),
+                                 point_segment({p.x, p.y}, c, a)});
+      ASSERT_GT(d, r_robot - 1e-9) << "query " << q << " at (" << p.x << ", " << p.y << ")";
+    }
+  }
+  EXPECT_GT(planned, 5);
+}
+
 TEST(PlanRequest, StartInsideABlockIsAStatus) {
   const Planner planner(demo());
   PlanRequest req;

@@ -52,7 +52,8 @@ enum class ReverseMapping {
 struct PlannerOptions {
   /// Search mode. DEFAULT: kMultiSource
   SearchMode mode = SearchMode::kMultiSource;
-  /// Distance between output path points. Unit: metres. Range: (0, 100]. DEFAULT: 0.1
+  /// Distance between output path points (finer than a millimetre would be
+  /// millions of points a leg). Unit: metres. Range: [0.001, 100]. DEFAULT: 0.1
   double spacing = 0.1;
   /// Lanes within this distance of the closest one count as tied. Unit: metres.
   /// DEFAULT: 1e-6

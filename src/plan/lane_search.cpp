@@ -190,6 +190,12 @@ class LaneSearch {
   void pair_loops(bool bounded) {
     for (int i = 0; i < static_cast<int>(S_.size()); ++i) {
       for (int j = 0; j < static_cast<int>(G_.size()); ++j) {
+        // The pair costs at least seed + tail + the straight line between its two
+        // lane nodes (times the smallest cost per metre, as the A* heuristic): when
+        // that reaches the best total, its search cannot win. Without this, a wide
+        // cut_radius (hundreds of candidates a side) took seconds a query. The
+        // 1e-12 keeps a rounding hair from skipping a pair that wins.
+        if (bounded && lower_bound(i, j) * (1 - 1e-12) >= route_.cost) continue;
         ws().reset(boost::num_vertices(g_));
         seed(i, false);
         target(j);
@@ -208,6 +214,12 @@ class LaneSearch {
   static Workspace& ws() {
     static thread_local Workspace w;
     return w;
+  }
+
+  /// A lower bound of the total through start candidate i and goal candidate j.
+  double lower_bound(int i, int j) const {
+    const Point2 a = points_[end_vertex(S_[i].lane)], b = points_[start_vertex(G_[j].lane)];
+    return S_[i].cost + G_[j].cost + scale_ * fast_dist(a, b);
   }
 
   /// Start candidate i seeds end(lane) with its cost (plus h in A* mode, where

@@ -88,10 +88,17 @@ const char* to_string(IntersectionMode mode) {
   return mode == IntersectionMode::kExact ? "exact" : "piecewise";
 }
 
+namespace {
+/// The smallest PlannerOptions::spacing, metres.
+constexpr double kMinSpacing = 0.001;
+}  // namespace
+
 void validate(const PlannerOptions& o) {
-  if (!(o.spacing > 0 && o.spacing <= 100))
+  // Not just > 0: a leg has length / spacing points, so a spacing of 1e-9 m
+  // asks for billions of them (and overflowed the step count in densify).
+  if (!(o.spacing >= kMinSpacing && o.spacing <= 100))
     throw UsageError("planner option spacing = " + std::to_string(o.spacing) +
-                     " is out of range (0, 100] m");
+                     " is out of range [0.001, 100] m");
   if (!(o.tie_tolerance >= 0 && o.tie_tolerance <= 1))
     throw UsageError("planner option tie_tolerance = " + std::to_string(o.tie_tolerance) +
                      " is out of range [0, 1] m");

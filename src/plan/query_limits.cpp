@@ -79,8 +79,16 @@ Bounds2 box_of(const Ring& ring) {
 /// the boundary edge by edge over each edge's box.
 void mark_cells(PotentialMap& g, const BlockedArea& area, double d) {
   const double res = g.resolution;
-  auto col_of = [&](double x) { return static_cast<int>(std::floor((x - g.origin.x) / res)); };
-  auto row_of = [&](double y) { return static_cast<int>(std::floor((y - g.origin.y) / res)); };
+  // Clamped to [-1, size] before the cast: a polygon may reach far past the grid
+  // (validate_blocked allows |x|, |y| up to 1e9 m, 2e10 cells of 0.05 m), where
+  // the cell index overflowed an int.
+  // The callers clamp to [0, size - 1], so only the overflow changes.
+  auto cell_of = [&](double v, double origin, int size) {
+    const double c = std::floor((v - origin) / res);
+    return c >= -1.0 ? static_cast<int>(std::min(c, static_cast<double>(size))) : -1;
+  };
+  auto col_of = [&](double x) { return cell_of(x, g.origin.x, g.width); };
+  auto row_of = [&](double y) { return cell_of(y, g.origin.y, g.height); };
   auto mark_near = [&](Point2 a, Point2 b) {
     const int c0 = std::max(0, col_of(std::min(a.x, b.x) - d));
     const int c1 = std::min(g.width - 1, col_of(std::max(a.x, b.x) + d));
