@@ -1,8 +1,9 @@
 find_package(GTest REQUIRED)
 find_package(rapidcheck REQUIRED)
 include(GoogleTest)
-# One binary per *_prop.cpp, each with its own number of random cases under ctest
-# (RapidCheck defaults to 100); run a binary directly with RC_PARAMS to choose otherwise.
+# One binary per *_prop.cpp, each with its own number of random cases
+# (LANEPLAN_PROP_CASES, read by main.cpp; RapidCheck's default is 100), times the
+# environment's LANEPLAN_PROPTEST_SCALE at run time; RC_PARAMS="max_success=N" overrides.
 set(LANEPLAN_PROP_SUCCESS_planner 500)
 set(LANEPLAN_PROP_SUCCESS_intersection 150)  # whole-map flood fills: ~0.4 s a case
 file(GLOB LANEPLAN_PROPTEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_prop.cpp)
@@ -19,13 +20,13 @@ foreach(src ${LANEPLAN_PROPTEST_SOURCES})
     math(EXPR success "(${success} + 3) / 4")
   endif()
   set(target laneplan_${key}_proptests)
-  add_executable(${target} ${src})
-  target_link_libraries(${target} PRIVATE laneplan::demo GTest::gtest GTest::gtest_main
-                                          rapidcheck)
+  add_executable(${target} ${src} ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
+  target_link_libraries(${target} PRIVATE laneplan::demo GTest::gtest rapidcheck)
   # src/ for internals, test/ for checks shared with the unit tests.
   target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/test)
   laneplan_warnings(${target})
-  target_compile_definitions(${target} PRIVATE LANEPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60
-                       PROPERTIES TIMEOUT 1500 LABELS property ENVIRONMENT "RC_PARAMS=max_success=${success}")
+  target_compile_definitions(${target} PRIVATE LANEPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                LANEPLAN_PROP_CASES=${success})
+  # A run scaled up with LANEPLAN_PROPTEST_SCALE runs the binary directly: no timeout.
+  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1500 LABELS property)
 endforeach()
