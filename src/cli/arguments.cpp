@@ -56,8 +56,11 @@ Ring parse_polygon(const std::string& text) {
   while (in >> token) {
     const std::string option = "--block point " + std::to_string(ring.size());
     const Pose2 p = parse_pose(option, token);
-    if (std::count(token.begin(), token.end(), ',') != 1)
-      throw UsageError(option + " \"" + token + "\": expected X,Y");
+    if (std::count(token.begin(), token.end(), ',') != 1) {
+      std::string message = option;
+      message += " \"" + token + "\": expected X,Y";
+      throw UsageError(message);
+    }
     ring.push_back({p.x, p.y});
   }
   if (ring.size() < 3)

@@ -160,6 +160,18 @@ void fill_passable_mask(const PotentialMap& m, const SemanticMap& semantic,
   }
 }
 
+/// MapData built in code skips the loader's check of the grid sizes (io::read_map),
+/// so it is repeated here before an intersection's three layers are allocated.
+void check_cells(const MapData& data, const AreaData& a, const Bounds2& box, double cells,
+                 double res) {
+  if (cells <= static_cast<double>(io::limits::kMaxRasterCells)) return;
+  throw MapError(data.semantic_file, a.feature_index, a.id,
+                 "intersection of " + std::to_string(box.max_x - box.min_x) + " m x " +
+                     std::to_string(box.max_y - box.min_y) + " m needs " + std::to_string(cells) +
+                     " potential-map cells at grid_resolution " + std::to_string(res) +
+                     " m; more than " + io::limits::power_text(io::limits::kMaxRasterCells));
+}
+
 }  // namespace
 
 std::uint16_t quantised_potential(double d2, double sigma) {
@@ -204,17 +216,8 @@ std::vector<PotentialMap> build_potential_maps(const MapData& data, const MapOpt
     const long r0 = static_cast<long>(std::floor((box.min_y - options.margin - ay) / res + 1e-9));
     const long c1 = static_cast<long>(std::ceil((box.max_x + options.margin - ax) / res - 1e-9));
     const long r1 = static_cast<long>(std::ceil((box.max_y + options.margin - ay) / res - 1e-9));
-    // MapData built in code skips the loader's check (io::read_map), so it is
-    // repeated here before the three layers are allocated.
-    const double cells = static_cast<double>(std::max(c1 - c0, 1L)) * std::max(r1 - r0, 1L);
-    if (cells > static_cast<double>(io::limits::kMaxRasterCells)) {
-      throw MapError(data.semantic_file, a.feature_index, a.id,
-                     "intersection of " + std::to_string(box.max_x - box.min_x) + " m x " +
-                         std::to_string(box.max_y - box.min_y) + " m needs " +
-                         std::to_string(cells) + " potential-map cells at grid_resolution " +
-                         std::to_string(res) + " m; more than " +
-                         io::limits::power_text(io::limits::kMaxRasterCells));
-    }
+    check_cells(data, a, box, static_cast<double>(std::max(c1 - c0, 1L)) * std::max(r1 - r0, 1L),
+                res);
     m.width = static_cast<int>(std::max(c1 - c0, 1L));
     m.height = static_cast<int>(std::max(r1 - r0, 1L));
     m.origin = {ax + c0 * res, ay + r0 * res};
