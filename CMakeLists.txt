@@ -76,6 +76,7 @@ add_library(laneplan
   src/map/raster.cpp
   src/map/semantic_map.cpp
   src/map/road_network.cpp
+  src/map/contraction_hierarchy.cpp
   src/map/static_layer.cpp
   src/map/potential_map.cpp
   src/map/boundary_crossings.cpp
@@ -87,6 +88,7 @@ add_library(laneplan
   src/plan/candidates.cpp
   src/plan/intersection_access.cpp
   src/plan/lane_search.cpp
+  src/plan/hierarchy_search.cpp
   src/plan/fallback.cpp
   src/plan/assembly.cpp
   src/plan/query_limits.cpp

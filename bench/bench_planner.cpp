@@ -352,14 +352,14 @@ const int registered = [] {
       ->Unit(benchmark::kMillisecond)
       ->UseManualTime()
       ->Iterations(1);
-  for (SearchMode m :
-       {SearchMode::kMultiSource, SearchMode::kBranchAndBound, SearchMode::kBruteForce}) {
+  for (SearchMode m : {SearchMode::kHierarchy, SearchMode::kMultiSource,
+                       SearchMode::kBranchAndBound, SearchMode::kBruteForce}) {
     benchmark::RegisterBenchmark((std::string("BM_Case1Query/") + laneplan::to_string(m)).c_str(),
                                  BM_Case1Query, m)
         ->Unit(benchmark::kMicrosecond);
   }
-  for (SearchMode m :
-       {SearchMode::kMultiSource, SearchMode::kBranchAndBound, SearchMode::kBruteForce}) {
+  for (SearchMode m : {SearchMode::kHierarchy, SearchMode::kMultiSource,
+                       SearchMode::kBranchAndBound, SearchMode::kBruteForce}) {
     benchmark::RegisterBenchmark(
         (std::string("BM_Case1QueryDistribution/") + laneplan::to_string(m)).c_str(),
         BM_Case1QueryDistribution, m)

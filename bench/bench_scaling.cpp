@@ -1,9 +1,14 @@
-// Scaling benchmark: generated garages of about 10^2, 10^3,
-// 10^4 and 10^5 lanes; per size the build time, the peak memory, the Case 1 and
-// Case 2 query medians and, as the floor, a plain Boost.Graph Dijkstra on the same
-// lane graph between the same lanes.
+// Scaling benchmark: generated garages of about 10^2, 10^3, 10^4 and 10^5 lanes
+// and a graph-only map of 10^6 (size 4: a generated route graph, as the Nav2
+// importer makes it: one lane per edge, corridors as passages, junctions as
+// intersections, no occupancy grid). Per size: the build time (and the
+// contraction hierarchy's part of it), the peak memory, the Case 1 and Case 2
+// query medians with the hierarchy (the default) and without it (kMultiSource,
+// what a query with a closure runs), a Case 1 query that closes one lane, and,
+// as the floor, a plain Boost.Graph Dijkstra on the same lane graph between the
+// same lanes. Every hierarchy answer is checked against the plain search's cost.
 //
-//   bench_scaling --size S [--queries N]     one size (0..3) in this process: prints
+//   bench_scaling --size S [--queries N]     one size (0..4) in this process: prints
 //                                            one CSV row (peak memory is per process)
 //   bench_scaling --plot CSV --svg OUT.svg   the log-log plot of a CSV of rows
 //   bench_scaling --header                   the CSV header
@@ -30,6 +35,7 @@
 #include "laneplan/demo/sampling.hpp"
 #include "laneplan/map.hpp"
 #include "laneplan/planner.hpp"
+#include "map/contraction_hierarchy.hpp"
 #include "map/map_impl.hpp"
 
 namespace {
@@ -39,6 +45,7 @@ using laneplan::Map;
 using laneplan::Planner;
 using laneplan::PlanResult;
 using laneplan::Point2;
+using laneplan::Pose2;
 using Clock = std::chrono::steady_clock;
 
 /// The four sizes: the demo's layout (passages 75/4 m apart across, 128/3 m along)
@@ -142,30 +149,146 @@ struct Floor {
   }
 };
 
+/// Size 4: a route graph of nx x nx junctions `spacing` metres apart, every
+/// street two-way and cut into `pieces` edges (Nav2 style: one straight lane
+/// per directed edge, joined by node ids), a corridor passage along every
+/// street between its junctions and a square intersection at every junction.
+/// About 4 * pieces * nx^2 lanes.
+laneplan::MapData route_graph_map(int nx, double spacing, int pieces) {
+  laneplan::MapData m;
+  m.name = "route_graph";
+  m.parameters.connect = laneplan::ConnectMode::kNodes;
+  m.parameters.grid_resolution = 0.25;
+  const double half = 1.5;  // corridor half-width, metres (the importer's 3 m corridor)
+  const double r = 3.0;     // junction half-side (the importer's junction radius)
+  auto node = [&](int i, int j, int k, bool along_x) {
+    if (k == 0) return "j" + std::to_string(i) + "_" + std::to_string(j);
+    if (k == pieces)
+      return along_x ? "j" + std::to_string(i + 1) + "_" + std::to_string(j)
+                     : "j" + std::to_string(i) + "_" + std::to_string(j + 1);
+    return std::string(along_x ? "x" : "y") + std::to_string(i) + "_" + std::to_string(j) + "_" +
+           std::to_string(k);
+  };
+  auto rect = [](double x0, double y0, double x1, double y1) {
+    laneplan::PolygonData p;
+    p.outer = {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
+    return p;
+  };
+  auto add_area = [&](laneplan::AreaKind kind, laneplan::PolygonData poly) {
+    laneplan::AreaData a;
+    a.kind = kind;
+    a.id = "a" + std::to_string(m.areas.size());
+    a.feature_index = static_cast<long>(m.areas.size());
+    a.polygons.push_back(std::move(poly));
+    m.areas.push_back(std::move(a));
+  };
+  auto add_lane = [&](Point2 p, Point2 q, const std::string& from, const std::string& to) {
+    laneplan::LaneData l;
+    l.id = "e" + std::to_string(m.lanes.size());
+    l.feature_index = static_cast<long>(m.areas.size() + m.lanes.size());
+    l.points = {p, q};
+    l.from = from;
+    l.to = to;
+    m.lanes.push_back(std::move(l));
+  };
+  for (int i = 0; i < nx; ++i) {
+    for (int j = 0; j < nx; ++j) {
+      const double x = i * spacing, y = j * spacing;
+      add_area(laneplan::AreaKind::kIntersection, rect(x - r, y - r, x + r, y + r));
+      for (const bool along_x : {true, false}) {
+        if ((along_x ? i : j) + 1 >= nx) continue;
+        add_area(laneplan::AreaKind::kPassage,
+                 along_x ? rect(x + r, y - half, x + spacing - r, y + half)
+                         : rect(x - half, y + r, x + half, y + spacing - r));
+        for (int k = 0; k < pieces; ++k) {
+          const double t0 = spacing * k / pieces, t1 = spacing * (k + 1) / pieces;
+          const Point2 p = along_x ? Point2{x + t0, y} : Point2{x, y + t0};
+          const Point2 q = along_x ? Point2{x + t1, y} : Point2{x, y + t1};
+          add_lane(p, q, node(i, j, k, along_x), node(i, j, k + 1, along_x));
+          add_lane(q, p, node(i, j, k + 1, along_x), node(i, j, k, along_x));
+        }
+      }
+    }
+  }
+  return m;
+}
+
+laneplan::MapData size_map(int size, double& width, double& length) {
+  if (size == 4) {
+    constexpr int kJunctions = 101, kPieces = 25;
+    constexpr double kSpacing = 100;
+    width = length = (kJunctions - 1) * kSpacing;
+    return route_graph_map(kJunctions, kSpacing, kPieces);
+  }
+  const GarageSpec spec = size_spec(size);
+  width = spec.width;
+  length = spec.length;
+  return laneplan::generate_garage(spec);
+}
+
 struct Row {
   int size = 0;
   double width = 0, length = 0;
   std::size_t lanes = 0, intersections = 0, cells = 0;
-  double generate_ms = 0, build_ms = 0, prepare_ms = 0,
+  double generate_ms = 0, build_ms = 0, hierarchy_ms = 0, prepare_ms = 0,
          peak_mb = 0;  ///< prepare: Case 2 first pass
-  double case1_us = 0, case2_us = 0, floor_us = 0;
+  std::size_t shortcuts = 0;
+  double hierarchy_mb = 0;
+  double case1_us = 0, case1_plain_us = 0, closure_us = 0, case2_us = 0, case2_plain_us = 0,
+         floor_us = 0;
   double case1_ok = 0, case2_ok = 0;
   std::size_t queries = 0;
+  std::size_t mismatches = 0;   ///< hierarchy cost != plain cost (beyond 1e-9 relative)
+  std::size_t other_lanes = 0;  ///< same cost, other lanes: ties
 };
 
 const char* kHeader =
-    "size,width_m,length_m,lanes,intersections,static_cells,generate_ms,build_ms,case2_first_pass_"
-    "ms,"
-    "peak_rss_mb,case1_median_us,case2_median_us,bgl_floor_median_us,case1_ok,case2_ok,queries";
+    "size,width_m,length_m,lanes,intersections,static_cells,generate_ms,build_ms,hierarchy_ms,"
+    "shortcuts,hierarchy_mb,case2_first_pass_ms,peak_rss_mb,case1_median_us,case1_plain_median_us,"
+    "case1_closure_median_us,case2_median_us,case2_plain_median_us,bgl_floor_median_us,case1_ok,"
+    "case2_ok,queries,mismatches,tied_other_lanes";
+
+using Query = std::pair<Pose2, Pose2>;
+
+std::vector<Query> queries_of(const Map& map, std::size_t n, std::uint64_t seed,
+                              const laneplan::SampleOptions& where) {
+  const auto s = laneplan::sample_free_points(map, n, seed, where);
+  const auto g = laneplan::sample_free_points(map, n, seed + 1, where);
+  std::vector<Query> out;
+  for (std::size_t i = 0; i < std::min(s.size(), g.size()); ++i)
+    out.push_back({{s[i].x, s[i].y, 0}, {g[i].x, g[i].y, 0}});
+  return out;
+}
+
+/// Median over the queries of the per-query minimum of 3 passes (1 at size 4,
+/// where a plain search is a whole-graph sweep).
+double time_queries(const Planner& planner, const std::vector<Query>& q, int passes) {
+  return median_of_minimums(q.size(), passes, [&](std::size_t i) {
+    const PlanResult r = planner.plan(q[i].first, q[i].second);
+    (void)r;
+  });
+}
+
+/// Counts queries whose hierarchy cost differs from the plain search's, and ties
+/// on other lanes. Returns the share of queries that found a path.
+double compare(const Planner& h, const Planner& plain, const std::vector<Query>& q, Row& row) {
+  std::size_t ok = 0;
+  for (const Query& x : q) {
+    const PlanResult a = h.plan(x.first, x.second), b = plain.plan(x.first, x.second);
+    ok += a.ok() ? 1 : 0;
+    if (a.ok() != b.ok() || std::abs(a.cost - b.cost) > 1e-9 * std::max(1.0, b.cost))
+      ++row.mismatches;
+    else if (a.lanes != b.lanes)
+      ++row.other_lanes;
+  }
+  return q.empty() ? 0 : static_cast<double>(ok) / q.size();
+}
 
 Row run_size(int size, std::size_t queries) {
   Row row;
   row.size = size;
-  const GarageSpec spec = size_spec(size);
-  row.width = spec.width;
-  row.length = spec.length;
   auto t0 = Clock::now();
-  laneplan::MapData data = laneplan::generate_garage(spec);
+  laneplan::MapData data = size_map(size, row.width, row.length);
   row.generate_ms = ms_since(t0);
   t0 = Clock::now();
   const std::shared_ptr<const Map> map = Map::build(std::move(data));
@@ -173,54 +296,66 @@ Row run_size(int size, std::size_t queries) {
   row.lanes = map->lane_count();
   row.intersections = map->stats().intersections;
   row.cells = static_cast<std::size_t>(map->stats().grid_width) * map->stats().grid_height;
+  const auto& network = *laneplan::detail::impl_of(*map).network;
+  {  // The hierarchy's share of the build, built again alone.
+    t0 = Clock::now();
+    const laneplan::detail::ContractionHierarchy again(network.graph());
+    row.hierarchy_ms = ms_since(t0);
+  }
+  row.shortcuts = network.hierarchy().shortcut_count();
+  row.hierarchy_mb = static_cast<double>(network.hierarchy().bytes()) / 1e6;
+  const int passes = size == 4 ? 1 : 3;
 
-  const Planner planner(map);
+  laneplan::PlannerOptions po;
+  po.mode = laneplan::SearchMode::kMultiSource;
+  const Planner planner(map), plain(map, po);
   // Case 1: passages and parking areas.
-  const auto s1 = laneplan::sample_free_points(*map, queries, 20240601);
-  const auto g1 = laneplan::sample_free_points(*map, queries, 20240602);
-  const std::size_t n1 = std::min(s1.size(), g1.size());
-  std::size_t ok1 = 0;
-  for (std::size_t i = 0; i < n1; ++i)
-    ok1 += planner.plan({s1[i].x, s1[i].y, 0}, {g1[i].x, g1[i].y, 0}).ok() ? 1 : 0;
-  row.case1_us = median_of_minimums(n1, 3, [&](std::size_t i) {
-    const PlanResult r = planner.plan({s1[i].x, s1[i].y, 0}, {g1[i].x, g1[i].y, 0});
+  const std::vector<Query> q1 = queries_of(*map, queries, 20240601, {});
+  row.case1_ok = compare(planner, plain, q1, row);
+  row.case1_us = time_queries(planner, q1, passes);
+  row.case1_plain_us = time_queries(plain, q1, passes);
+  // A closure: the query closes one lane (any lane), so the plain search runs.
+  std::vector<laneplan::PlanRequest> closing;
+  for (std::size_t i = 0; i < q1.size(); ++i) {
+    laneplan::PlanRequest req;
+    req.start = q1[i].first;
+    req.goal = q1[i].second;
+    const std::string& name = map->lane((i * 7919) % map->lane_count()).name;
+    req.closed_lanes = {name.substr(0, name.rfind(':'))};  // the feature id
+    closing.push_back(std::move(req));
+  }
+  row.closure_us = median_of_minimums(closing.size(), passes, [&](std::size_t i) {
+    const PlanResult r = planner.plan(closing[i]);
     (void)r;
   });
-  row.case1_ok = n1 ? static_cast<double>(ok1) / n1 : 0;
   // Case 2: both inside intersections (pairs in one intersection included: rare).
   laneplan::SampleOptions inter;
   inter.passages = inter.parkings = false;
   inter.intersections = true;
-  const auto s2 = laneplan::sample_free_points(*map, queries, 20240603, inter);
-  const auto g2 = laneplan::sample_free_points(*map, queries, 20240604, inter);
-  const std::size_t n2 = std::min(s2.size(), g2.size());
+  const std::vector<Query> q2 = queries_of(*map, queries, 20240603, inter);
   // The first pass builds the crossing fields of every intersection it touches
   // (built on first use; Map::prepare_grids() would build all of them, and the
-  // whole-map fallback grid, which a 10^5-lane garage does not need here).
-  std::size_t ok2 = 0;
+  // whole-map fallback grid, which these queries do not need).
   t0 = Clock::now();
-  for (std::size_t i = 0; i < n2; ++i)
-    ok2 += planner.plan({s2[i].x, s2[i].y, 0}, {g2[i].x, g2[i].y, 0}).ok() ? 1 : 0;
+  row.case2_ok = compare(planner, plain, q2, row);
   row.prepare_ms = ms_since(t0);
-  row.case2_us = median_of_minimums(n2, 3, [&](std::size_t i) {
-    const PlanResult r = planner.plan({s2[i].x, s2[i].y, 0}, {g2[i].x, g2[i].y, 0});
-    (void)r;
-  });
-  row.case2_ok = n2 ? static_cast<double>(ok2) / n2 : 0;
+  row.case2_us = time_queries(planner, q2, passes);
+  row.case2_plain_us = time_queries(plain, q2, passes);
   // The floor on the Case 1 queries' closest lanes.
-  Floor floor(laneplan::detail::impl_of(*map).network->graph());
+  Floor floor(network.graph());
   std::vector<std::pair<laneplan::detail::GraphVertex, laneplan::detail::GraphVertex>> pairs;
-  for (std::size_t i = 0; i < n1; ++i) {
-    const auto a = map->closest_lanes(s1[i]), b = map->closest_lanes(g1[i]);
+  for (const Query& q : q1) {
+    const auto a = map->closest_lanes({q.first.x, q.first.y}),
+               b = map->closest_lanes({q.second.x, q.second.y});
     if (a.empty() || b.empty()) continue;
-    pairs.push_back({laneplan::detail::end_vertex(a.front().lane),
-                     laneplan::detail::start_vertex(b.front().lane)});
+    pairs.emplace_back(laneplan::detail::end_vertex(a.front().lane),
+                       laneplan::detail::start_vertex(b.front().lane));
   }
-  row.floor_us = median_of_minimums(pairs.size(), 3, [&](std::size_t i) {
+  row.floor_us = median_of_minimums(pairs.size(), passes, [&](std::size_t i) {
     volatile double d = floor.run(pairs[i].first, pairs[i].second);
     (void)d;
   });
-  row.queries = n1;
+  row.queries = q1.size();
   row.peak_mb = peak_rss_mb();
   return row;
 }
@@ -230,9 +365,11 @@ std::string to_csv(const Row& r) {
   o.setf(std::ios::fixed);
   o.precision(3);
   o << r.size << ',' << r.width << ',' << r.length << ',' << r.lanes << ',' << r.intersections
-    << ',' << r.cells << ',' << r.generate_ms << ',' << r.build_ms << ',' << r.prepare_ms << ','
-    << r.peak_mb << ',' << r.case1_us << ',' << r.case2_us << ',' << r.floor_us << ',' << r.case1_ok
-    << ',' << r.case2_ok << ',' << r.queries;
+    << ',' << r.cells << ',' << r.generate_ms << ',' << r.build_ms << ',' << r.hierarchy_ms << ','
+    << r.shortcuts << ',' << r.hierarchy_mb << ',' << r.prepare_ms << ',' << r.peak_mb << ','
+    << r.case1_us << ',' << r.case1_plain_us << ',' << r.closure_us << ',' << r.case2_us << ','
+    << r.case2_plain_us << ',' << r.floor_us << ',' << r.case1_ok << ',' << r.case2_ok << ','
+    << r.queries << ',' << r.mismatches << ',' << r.other_lanes;
   return o.str();
 }
 
@@ -246,7 +383,7 @@ int plot(const std::string& csv, const std::string& svg) {
   std::string line;
   std::getline(in, line);  // header
   struct P {
-    double lanes, build_ms, case1_ms, case2_ms, floor_ms;
+    double lanes, build_ms, case1_ms, case1_plain_ms, case2_ms, floor_ms;
   };
   std::vector<P> pts;
   while (std::getline(in, line)) {
@@ -254,15 +391,15 @@ int plot(const std::string& csv, const std::string& svg) {
     std::stringstream ss(line);
     std::string cell;
     while (std::getline(ss, cell, ',')) f.push_back(std::atof(cell.c_str()));
-    if (f.size() < 13) continue;
-    pts.push_back({f[3], f[7], f[10] / 1000, f[11] / 1000, f[12] / 1000});
+    if (f.size() < 19) continue;
+    pts.push_back({f[3], f[7], f[13] / 1000, f[14] / 1000, f[16] / 1000, f[18] / 1000});
   }
   if (pts.empty()) {
     std::cerr << "bench_scaling: no rows in " << csv << "\n";
     return 2;
   }
   const double W = 760, H = 420, L = 70, R = 210, T = 30, B = 50;
-  const double x0 = 1, x1 = 6, y0 = -3, y1 = 5;  // log10 lanes, log10 ms
+  const double x0 = 1, x1 = 7, y0 = -3, y1 = 5;  // log10 lanes, log10 ms
   auto X = [&](double lanes) { return L + (std::log10(lanes) - x0) / (x1 - x0) * (W - L - R); };
   auto Y = [&](double ms) {
     const double v = std::clamp(std::log10(std::max(ms, 1e-9)), y0, y1);
@@ -278,7 +415,7 @@ int plot(const std::string& csv, const std::string& svg) {
       << W << "\" height=\"" << H << "\" font-family=\"sans-serif\" font-size=\"12\">\n"
       << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
       << "<text x=\"" << L
-      << "\" y=\"18\">laneplan scaling on generated garages (log-log)</text>\n";
+      << "\" y=\"18\">laneplan scaling: generated garages, a route graph at 1e6 (log-log)</text>\n";
   for (int e = static_cast<int>(x0); e <= static_cast<int>(x1); ++e) {
     const double x = X(std::pow(10.0, e));
     out << "<line x1=\"" << x << "\" y1=\"" << T << "\" x2=\"" << x << "\" y2=\"" << H - B
@@ -298,6 +435,7 @@ int plot(const std::string& csv, const std::string& svg) {
     double P::*field;
   } series[] = {{"Map::build", "#1f77b4", &P::build_ms},
                 {"Case 1 query (median)", "#d62728", &P::case1_ms},
+                {"Case 1, no hierarchy", "#ff7f0e", &P::case1_plain_ms},
                 {"Case 2 query (median)", "#9467bd", &P::case2_ms},
                 {"BGL Dijkstra floor", "#2ca02c", &P::floor_ms}};
   int k = 0;
@@ -339,8 +477,8 @@ int main(int argc, char** argv) {
     return plot(*csv, *svg);
   }
   const std::string* size = value("--size");
-  if (!size || size->size() != 1 || (*size)[0] < '0' || (*size)[0] > '3') {
-    std::cerr << "usage: bench_scaling --size 0|1|2|3 [--queries N] | --header | --plot CSV "
+  if (!size || size->size() != 1 || (*size)[0] < '0' || (*size)[0] > '4') {
+    std::cerr << "usage: bench_scaling --size 0|1|2|3|4 [--queries N] | --header | --plot CSV "
                  "--svg OUT.svg\n";
     return 2;
   }

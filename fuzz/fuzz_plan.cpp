@@ -153,9 +153,9 @@ bool options_in_range(const PlannerOptions& o) {
 
 PlannerOptions consume_options(FuzzedDataProvider& in) {
   PlannerOptions o;
-  o.mode = in.PickValueInArray({laneplan::SearchMode::kMultiSource,
-                                laneplan::SearchMode::kBranchAndBound,
-                                laneplan::SearchMode::kBruteForce});
+  o.mode = in.PickValueInArray(
+      {laneplan::SearchMode::kHierarchy, laneplan::SearchMode::kMultiSource,
+       laneplan::SearchMode::kBranchAndBound, laneplan::SearchMode::kBruteForce});
   o.intersection_mode = in.PickValueInArray(
       {laneplan::IntersectionMode::kExact, laneplan::IntersectionMode::kPiecewise});
   o.reverse_mapping = in.PickValueInArray(

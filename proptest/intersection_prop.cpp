@@ -191,7 +191,7 @@ std::vector<Point2> endpoints(const Map& map, std::uint64_t seed, int n) {
 }
 
 PlanResult plan_with(const std::shared_ptr<const Map>& map, Point2 s, Point2 g, IntersectionMode im,
-                     SearchMode sm = SearchMode::kMultiSource, double on_lane_tolerance = 0.05) {
+                     SearchMode sm = SearchMode::kHierarchy, double on_lane_tolerance = 0.05) {
   PlannerOptions o;
   o.intersection_mode = im;
   o.mode = sm;
@@ -269,7 +269,8 @@ std::string check_query(const std::shared_ptr<const Map>& map_ptr, Point2 s, Poi
     why << "exact cost " << r.cost << " > piecewise " << rp.cost;
     return why.str();
   }
-  for (SearchMode m : {SearchMode::kBranchAndBound, SearchMode::kBruteForce}) {
+  for (SearchMode m :
+       {SearchMode::kMultiSource, SearchMode::kBranchAndBound, SearchMode::kBruteForce}) {
     const PlanResult rm = plan_with(map_ptr, s, g, IntersectionMode::kExact, m);
     if (!rm.ok() || std::abs(rm.cost - r.cost) > 1e-9 * std::max(1.0, r.cost)) {
       why << "search mode " << static_cast<int>(m) << " costs " << rm.cost << " vs " << r.cost;

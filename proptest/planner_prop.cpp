@@ -270,7 +270,7 @@ constexpr Variant kVariants[] = {{"projection_only", ReverseMapping::kProjection
                                  {"cut_radius 4", ReverseMapping::kPaperRules, 4.0},
                                  {"cut_radius 8", ReverseMapping::kPaperRules, 8.0}};
 
-PlannerOptions options_of(const Variant& v, SearchMode mode = SearchMode::kMultiSource) {
+PlannerOptions options_of(const Variant& v, SearchMode mode = SearchMode::kHierarchy) {
   PlannerOptions o;
   o.mode = mode;
   o.fallback = false;  // the oracle is the road network's
@@ -359,7 +359,8 @@ std::string check_variant(const Map& map, const Pose2& s, const Pose2& g, const 
   }
   if (std::abs(poly - r.length) > 1e-6) return "reported length differs from the polyline";
   // The three search modes agree.
-  for (SearchMode m : {SearchMode::kBranchAndBound, SearchMode::kBruteForce}) {
+  for (SearchMode m :
+       {SearchMode::kMultiSource, SearchMode::kBranchAndBound, SearchMode::kBruteForce}) {
     const PlannerOptions om = options_of(variant, m);
     const PlanResult rm =
         Planner(std::shared_ptr<const Map>(&map, [](const Map*) {}), om).plan(s, g);

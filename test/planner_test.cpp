@@ -41,7 +41,7 @@ void expect_endpoints(const PlanResult& r, Pose2 s, Pose2 g) {
 }
 
 PlanResult plan(std::shared_ptr<const Map> map, Pose2 s, Pose2 g,
-                SearchMode mode = SearchMode::kMultiSource, bool fallback = true) {
+                SearchMode mode = SearchMode::kHierarchy, bool fallback = true) {
   PlannerOptions o;
   o.mode = mode;
   o.fallback = fallback;
@@ -49,7 +49,7 @@ PlanResult plan(std::shared_ptr<const Map> map, Pose2 s, Pose2 g,
 }
 
 PlanResult plan_no_fallback(std::shared_ptr<const Map> map, Pose2 s, Pose2 g) {
-  return plan(std::move(map), s, g, SearchMode::kMultiSource, false);
+  return plan(std::move(map), s, g, SearchMode::kHierarchy, false);
 }
 
 // Every point of a fallback path is in free space, and it runs from s to g.
@@ -153,7 +153,7 @@ TEST(Planner, StartAndGoalOnLaneNodes) {
   // With reverse lanes the node maps onto the top lane too: a 6 m cut, then 14 m.
   auto with_reverse = build(test::loop_map());
   EXPECT_NEAR(plan(with_reverse, s, g).length, 6 + 14, 1e-9);
-  for (auto mode : {SearchMode::kBranchAndBound, SearchMode::kBruteForce})
+  for (auto mode : {SearchMode::kMultiSource, SearchMode::kBranchAndBound, SearchMode::kBruteForce})
     EXPECT_NEAR(plan(map, s, g, mode).length, r.length, 1e-9);
 }
 
@@ -396,8 +396,8 @@ TEST(Planner, CutRadiusAddsEveryLaneWithinIt) {
   EXPECT_EQ(Planner(map, o).plan(s, g).status, PlanStatus::kNoPath);
   o.cut_radius = 2.0;  // B is 2.06 m away
   EXPECT_EQ(Planner(map, o).plan(s, g).status, PlanStatus::kNoPath);
-  for (SearchMode m :
-       {SearchMode::kMultiSource, SearchMode::kBranchAndBound, SearchMode::kBruteForce}) {
+  for (SearchMode m : {SearchMode::kHierarchy, SearchMode::kMultiSource,
+                       SearchMode::kBranchAndBound, SearchMode::kBruteForce}) {
     o.cut_radius = 4.0;
     o.mode = m;
     const PlanResult r = Planner(map, o).plan(s, g);
@@ -425,6 +425,7 @@ TEST(Map, LanesOfAFeatureIdInPieceOrder) {
 }
 
 TEST(Planner, EnumsHaveNames) {
+  EXPECT_STREQ(to_string(SearchMode::kHierarchy), "hierarchy");
   EXPECT_STREQ(to_string(SearchMode::kMultiSource), "multi_source");
   EXPECT_STREQ(to_string(SearchMode::kBranchAndBound), "branch_and_bound");
   EXPECT_STREQ(to_string(SearchMode::kBruteForce), "brute_force");
@@ -470,7 +471,8 @@ TEST(Planner, DemoGarageStartsNextToTheOppositeLaneTakeTheShortTrip) {
                         {{47.770, 2.406, 0}, {55.579, 24.777, 0}, 30.01, 140.68},
                         {{23.299, 23.509, 0}, {4.520, 3.907, 0}, 40.70, 129.81}};
   for (const Trip& t : trips) {
-    for (SearchMode m : {SearchMode::kMultiSource, SearchMode::kBruteForce}) {
+    for (SearchMode m :
+         {SearchMode::kHierarchy, SearchMode::kMultiSource, SearchMode::kBruteForce}) {
       const PlanResult r = plan(map, t.s, t.g, m);
       ASSERT_TRUE(r.ok()) << r.message;
       EXPECT_EQ(r.plan_case, PlanCase::kCase1);
@@ -488,9 +490,11 @@ TEST(Planner, SearchModesAgree) {
                               {{15, 9, 0}, {16, 1, 0}},    {{10, 5, 0}, {10, 5.01, 0}},
                               {{1, 1, 0}, {19, 9, 0}},     {{17, 2, 0}, {3, 8, 0}}};
   for (const auto& q : queries) {
+    const double h = plan(map, q[0], q[1], SearchMode::kHierarchy).length;
     const double a = plan(map, q[0], q[1], SearchMode::kMultiSource).length;
     const double b = plan(map, q[0], q[1], SearchMode::kBranchAndBound).length;
     const double c = plan(map, q[0], q[1], SearchMode::kBruteForce).length;
+    EXPECT_NEAR(h, c, 1e-9);
     EXPECT_NEAR(a, c, 1e-9);
     EXPECT_NEAR(b, c, 1e-9);
   }
@@ -585,12 +589,15 @@ TEST(Planner, SearchModesAgreeWithCostsBelowOnePerMetre) {
       for (double xg = -0.5; xg <= 20.5; xg += 2.5) {
         for (const double y : {4.0, 7.0, 10.0}) {
           const Pose2 s{xs, y, 0}, g{xg, 14 - y, 0};
+          const PlanResult h = plan(map, s, g, SearchMode::kHierarchy, false);
           const PlanResult a = plan(map, s, g, SearchMode::kMultiSource, false);
           const PlanResult b = plan(map, s, g, SearchMode::kBranchAndBound, false);
           const PlanResult c = plan(map, s, g, SearchMode::kBruteForce, false);
+          ASSERT_EQ(h.ok(), c.ok()) << xs << " " << xg << " " << y;
           ASSERT_EQ(a.ok(), c.ok()) << xs << " " << xg << " " << y;
           ASSERT_EQ(b.ok(), c.ok());
           if (!c.ok()) continue;
+          EXPECT_NEAR(h.cost, c.cost, 1e-9) << xs << " " << xg << " " << y << " " << detour;
           EXPECT_NEAR(a.cost, c.cost, 1e-9) << xs << " " << xg << " " << y << " " << detour;
           EXPECT_NEAR(b.cost, c.cost, 1e-9) << xs << " " << xg << " " << y << " " << detour;
         }

@@ -20,15 +20,18 @@
 
 namespace laneplan {
 
-/// How the lane graph is searched. All three are exact and give the same length.
+/// How the lane graph is searched. All four are exact and give the same cost.
 enum class SearchMode {
-  kMultiSource,     ///< one search seeded with every start cut cost (default); A* with
-                    ///< the straight-line distance to the goal, exact
+  kHierarchy,       ///< the multi-source search on the map's contraction hierarchy
+                    ///< (default); a query that closes lanes or blocks areas runs
+                    ///< kMultiSource instead, since the hierarchy knows only the map
+  kMultiSource,     ///< one search seeded with every start cut cost; A* with the
+                    ///< straight-line distance to the goal, exact
   kBranchAndBound,  ///< the paper's pair loop, with the exact bound
   kBruteForce,      ///< every start/goal pair, full search, no bound (tests)
 };
 
-/// "multi_source", "branch_and_bound", "brute_force".
+/// "hierarchy", "multi_source", "branch_and_bound", "brute_force".
 const char* to_string(SearchMode mode);
 
 /// How a start or goal inside an intersection is joined to the road network.
@@ -50,8 +53,8 @@ enum class ReverseMapping {
 };
 
 struct PlannerOptions {
-  /// Search mode. DEFAULT: kMultiSource
-  SearchMode mode = SearchMode::kMultiSource;
+  /// Search mode. DEFAULT: kHierarchy
+  SearchMode mode = SearchMode::kHierarchy;
   /// Distance between output path points (finer than a millimetre would be
   /// millions of points a leg). Unit: metres. Range: [0.001, 100]. DEFAULT: 0.1
   double spacing = 0.1;

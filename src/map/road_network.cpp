@@ -10,6 +10,7 @@
 #include <unordered_map>
 
 #include "core/geometry.hpp"
+#include "map/contraction_hierarchy.hpp"
 #include "laneplan/error.hpp"
 
 namespace laneplan::detail {
@@ -72,6 +73,7 @@ RoadNetwork::RoadNetwork(const MapData& data, const MapOptions& options,
   connect(data, options);
   find_reverse(options);
   make_graph(segment_free);
+  hierarchy_ = std::make_unique<ContractionHierarchy>(graph_);
 }
 
 RoadNetwork::~RoadNetwork() = default;

@@ -37,7 +37,8 @@ inline GraphVertex end_vertex(LaneIndex i) { return 2 * static_cast<GraphVertex>
 inline LaneIndex lane_of(GraphVertex v) { return static_cast<LaneIndex>(v / 2); }
 inline bool is_end_vertex(GraphVertex v) { return (v & 1U) != 0; }
 
-class LaneTree;  // CGAL AABB tree of lane segments
+class LaneTree;              // CGAL AABB tree of lane segments
+class ContractionHierarchy;  // map/contraction_hierarchy.hpp
 
 /// True when the straight segment is clear of lethal cells.
 using SegmentFree = std::function<bool(Point2, Point2)>;
@@ -58,6 +59,8 @@ class RoadNetwork {
   const std::vector<LaneIndex>& predecessors(LaneIndex i) const { return predecessors_[i]; }
   const std::vector<LaneIndex>& reverse(LaneIndex i) const { return reverse_[i]; }
   const LaneGraph& graph() const { return graph_; }
+  /// The contraction hierarchy of graph(), built with it.
+  const ContractionHierarchy& hierarchy() const { return *hierarchy_; }
   /// Position of every graph vertex (lane start and end nodes), by vertex id.
   const std::vector<Point2>& vertex_points() const { return vertex_points_; }
   std::size_t connection_count() const { return connections_; }
@@ -93,6 +96,7 @@ class RoadNetwork {
   LaneGraph graph_;
   std::vector<Point2> vertex_points_;
   std::unique_ptr<LaneTree> tree_;
+  std::unique_ptr<ContractionHierarchy> hierarchy_;
   std::size_t connections_ = 0;
   std::size_t reverse_pairs_ = 0;
   double min_cost_per_metre_ = 1.0;

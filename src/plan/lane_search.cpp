@@ -1,6 +1,7 @@
-// Searches of the lane graph with Boost.Graph's dijkstra_shortest_paths_no_init on
-// per-thread buffers: one multi-source A* (default), or the pair loops of the
-// paper's branch and bound (exact bound) and of brute force.
+// Searches of the lane graph: the multi-source search on the contraction
+// hierarchy (default, plan/hierarchy_search.hpp), or, with Boost.Graph's
+// dijkstra_shortest_paths_no_init on per-thread buffers, one multi-source A* or
+// the pair loops of the paper's branch and bound (exact bound) and of brute force.
 #include "plan/lane_search.hpp"
 
 #include <algorithm>
@@ -10,7 +11,9 @@
 #include <boost/graph/dijkstra_shortest_paths.hpp>
 #include <boost/property_map/function_property_map.hpp>
 
+#include "map/contraction_hierarchy.hpp"
 #include "map/map_impl.hpp"
+#include "plan/hierarchy_search.hpp"
 
 namespace laneplan::detail {
 
@@ -185,6 +188,21 @@ class LaneSearch {
     if (best < route_.cost) extract(best_vertex, best);
   }
 
+  /// The same seeds and tails as multi_source, on the hierarchy: exact for any
+  /// tails (no heuristic), so for both intersection modes.
+  void hierarchy() {
+    std::vector<Seed> sources, targets;
+    sources.reserve(S_.size());
+    targets.reserve(G_.size());
+    for (int i = 0; i < static_cast<int>(S_.size()); ++i)
+      sources.push_back({end_vertex(S_[i].lane), S_[i].cost, i});
+    for (int j = 0; j < static_cast<int>(G_.size()); ++j)
+      targets.push_back({start_vertex(G_[j].lane), G_[j].cost, j});
+    HierarchyPath p =
+        search_hierarchy(impl_of(map_).network->hierarchy(), sources, targets, route_.cost);
+    if (p.found) route_ = Route{true, p.cost, p.source, p.target, std::move(p.vertices)};
+  }
+
   /// Every (start, goal) pair on its own: branch and bound (bound = best so far)
   /// or brute force (no bound).
   void pair_loops(bool bounded) {
@@ -282,7 +300,9 @@ Route search_lanes(const QueryLimits& q, const PlannerOptions& o, const std::vec
                    const std::vector<Candidate>& G, Point2 goal, double bound, bool astar) {
   LaneSearch search(q, S, G, goal, bound);
   search.direct();
-  if (o.mode == SearchMode::kMultiSource) {
+  if (o.mode == SearchMode::kHierarchy && q.none()) {
+    search.hierarchy();
+  } else if (o.mode == SearchMode::kMultiSource || o.mode == SearchMode::kHierarchy) {
     search.multi_source(astar);
   } else {
     search.pair_loops(o.mode == SearchMode::kBranchAndBound);

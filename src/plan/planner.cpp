@@ -70,6 +70,8 @@ const char* to_string(PlanCase plan_case) {
 
 const char* to_string(SearchMode mode) {
   switch (mode) {
+    case SearchMode::kHierarchy:
+      return "hierarchy";
     case SearchMode::kMultiSource:
       return "multi_source";
     case SearchMode::kBranchAndBound:
