@@ -189,13 +189,13 @@ void BM_FallbackGrid(benchmark::State& state) {
   const Demo& d = demo();
   const std::shared_ptr<const Map> map = Map::build(d.data);
   const laneplan::detail::MapImpl& m = laneplan::detail::impl_of(*map);
-  laneplan::PotentialMap grid;
+  laneplan::detail::TiledGrid grid;
   for (auto _ : state) {
     grid = laneplan::detail::build_fallback_grid(m.static_layer, *m.network, m.options);
-    benchmark::DoNotOptimize(grid.combined.data());
+    benchmark::DoNotOptimize(grid.combined.tile_pointers());
   }
-  state.counters["cells"] = static_cast<double>(grid.combined.size());
-  state.counters["bytes"] = static_cast<double>(grid.combined.size() * sizeof(std::uint16_t));
+  state.counters["cells"] = static_cast<double>(grid.width) * grid.height;
+  state.counters["bytes"] = static_cast<double>(grid.combined.bytes());
   state.SetLabel(d.label);
 }
 

@@ -76,9 +76,10 @@ GarageSpec size_spec(int size) {
       s.length = 1408;
       s.long_passages = 44;
       s.cross_passages = 33;
-      // At 0.05 m the static layer would have 465 M cells, over the 2^28-cell
-      // guard of StaticLayer::build (256 MB a layer): 0.1 m cells (116 M) here.
-      s.occupancy_resolution = 0.1;
+      // No occupancy image: at 0.05 m it would be 465 M dense cells (generate_garage
+      // refuses more than 2e8); the static layer is rasterised from the areas at
+      // grid_resolution, 0.05 m, in tiles.
+      s.occupancy_resolution = 0;
       break;
   }
   return s;
@@ -158,7 +159,9 @@ laneplan::MapData route_graph_map(int nx, double spacing, int pieces) {
   laneplan::MapData m;
   m.name = "route_graph";
   m.parameters.connect = laneplan::ConnectMode::kNodes;
-  m.parameters.grid_resolution = 0.25;
+  // 0.5 m cells: 10^6 lanes of 4 m in 3 m corridors cover 6 km^2 of a 100 km^2
+  // box; at 0.5 m their tiles (32 m) stay within the static layer's memory limit.
+  m.parameters.grid_resolution = 0.5;
   const double half = 1.5;  // corridor half-width, metres (the importer's 3 m corridor)
   const double r = 3.0;     // junction half-side (the importer's junction radius)
   auto node = [&](int i, int j, int k, bool along_x) {

@@ -18,6 +18,8 @@
 #include "laneplan/error.hpp"
 #include "laneplan/import.hpp"
 #include "laneplan/io.hpp"
+#include "laneplan/map.hpp"
+#include "map/map_impl.hpp"
 #include "temp_dir.hpp"
 
 namespace laneplan::io {
@@ -123,9 +125,10 @@ TEST(IoLimits, ManifestWhoseResolutionImpliesAHugeStaticLayerIsRefused) {
   const std::string manifest =
       dir.write("m/map.yaml",
                 "laneplan_map: 1\nsemantic: big.geojson\nparameters:\n  grid_resolution: 0.005\n");
+  // Beyond the 32-bit cell indices of the grid searches, whatever its memory.
   expect_refused([&] { load_map(manifest); }, manifest, -1,
                  {"span 2000 m x 2000 m", "grid_resolution 0.005 m", "400144 x 400144",
-                  "above the limit of 268435456 (2^28) cells", "raise grid_resolution"});
+                  "more than 2147483647 (2^31 - 1", "raise grid_resolution"});
   // validate lists it as one error of the manifest.
   MapData data;
   const Diagnostics diagnostics = read_map(manifest, data);
@@ -133,11 +136,45 @@ TEST(IoLimits, ManifestWhoseResolutionImpliesAHugeStaticLayerIsRefused) {
   EXPECT_NE(diagnostics[0].format().find("map.yaml:-:error: the map's areas and lanes span"),
             std::string::npos)
       << diagnostics[0].format();
+  // At 9 cm: 22234^2 = 4.9e8 cells, all near the passage: 121 104 tiles of 32 KiB
+  // (3.7 GiB) fit; at 8 cm 152 881 tiles (4.7 GiB) do not.
+  const std::string fits =
+      dir.write("m/fits.yaml",
+                "laneplan_map: 1\nsemantic: big.geojson\nparameters:\n  grid_resolution: 0.09\n");
+  MapData fitting;
+  EXPECT_TRUE(read_map(fits, fitting).empty());
+  const std::string over =
+      dir.write("m/over.yaml",
+                "laneplan_map: 1\nsemantic: big.geojson\nparameters:\n  grid_resolution: 0.08\n");
+  expect_refused([&] { load_map(over); }, over, -1,
+                 {"25013 x 25013", "152881 tiles of 64 x 64 cells near passable areas",
+                  "above the limit of 4 GiB", "raise grid_resolution"});
   // At 20 cm the same map is about 10^8 cells: it loads.
   const std::string coarse =
       dir.write("m/coarse.yaml",
                 "laneplan_map: 1\nsemantic: big.geojson\nparameters:\n  grid_resolution: 0.2\n");
   EXPECT_EQ(load_map(coarse).areas.size(), 1u);
+}
+
+// A huge box is no longer refused: two 10 m passages 20 km apart at 5 cm span
+// 400 218 x 218 cells (87 MB dense), but only the tiles near them hold cells.
+TEST(IoLimits, HugeBoxWithSmallPassableAreaBuildsInSmallMemory) {
+  const TempDir dir;
+  dir.write("m/far.geojson", R"({"type": "FeatureCollection", "features": [
+    {"type": "Feature", "properties": {"kind": "passage", "id": "A"},
+     "geometry": {"type": "Polygon", "coordinates": [[[0,0],[10,0],[10,10],[0,10],[0,0]]]}},
+    {"type": "Feature", "properties": {"kind": "passage", "id": "B"},
+     "geometry": {"type": "Polygon",
+                  "coordinates": [[[20000,0],[20010,0],[20010,10],[20000,10],[20000,0]]]}},
+    {"type": "Feature", "properties": {"kind": "lane", "id": "L"},
+     "geometry": {"type": "LineString", "coordinates": [[1,5],[9,5]]}}]})");
+  const std::string manifest =
+      dir.write("m/map.yaml",
+                "laneplan_map: 1\nsemantic: far.geojson\nparameters:\n  grid_resolution: 0.05\n");
+  const auto map = Map::build(load_map(manifest));
+  EXPECT_GT(static_cast<double>(map->stats().grid_width) * map->stats().grid_height, 8e7);
+  EXPECT_LT(detail::impl_of(*map).static_layer.bytes(), std::size_t{1} << 20);
+  EXPECT_EQ(map->static_cell({20005, 5}), StaticCell::kFree);
 }
 
 TEST(IoLimits, IntersectionWhosePotentialMapIsTooLargeIsRefusedNamingIt) {

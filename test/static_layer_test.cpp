@@ -1,5 +1,6 @@
 // Static layer: rasterised areas and obstacles, inflation, segment checks.
 #include <cmath>
+#include <random>
 
 #include <gtest/gtest.h>
 
@@ -69,7 +70,7 @@ TEST(StaticLayer, InflationMatchesBruteForce) {
           if (obst && (rr - row) * (rr - row) + (cc - col) * (cc - col) <= r * r + 1e-9)
             near = true;
         }
-      const StaticCell v = layer.cell(static_cast<std::size_t>(row) * g.width + col);
+      const StaticCell v = layer.cell(col, row);
       const bool obstacle = raw[static_cast<std::size_t>(row) * g.width + col];
       ASSERT_EQ(
           v, obstacle ? StaticCell::kObstacle : (near ? StaticCell::kInflated : StaticCell::kFree))
@@ -130,8 +131,108 @@ TEST(StaticLayer, AbsurdGridIsRefused) {
     FAIL() << "expected MapError";
   } catch (const MapError& e) {
     EXPECT_EQ(e.file(), "huge.yaml");
-    EXPECT_NE(std::string(e.what()).find("2^28"), std::string::npos);
+    // 2e7 x 2e7 cells: beyond the 32-bit cell indices of the grid searches.
+    EXPECT_NE(std::string(e.what()).find("2^31 - 1"), std::string::npos) << e.what();
   }
+}
+
+// The dense layer the tiles must reproduce: every cell rasterised into one byte
+// array and inflated by brute force over the disc of the radius.
+std::vector<std::uint8_t> dense_reference(const MapData& d, const detail::GridSpec& g,
+                                          double radius) {
+  const std::size_t n = static_cast<std::size_t>(g.width) * g.height;
+  std::vector<std::uint8_t> raw(n, 2);
+  if (d.occupancy)
+    for (std::size_t i = 0; i < n; ++i)
+      raw[i] = (d.occupancy->cells[i] >= 100 || d.occupancy->cells[i] < 0) ? 2 : 0;
+  for (const auto& a : d.areas)
+    if (!d.occupancy && a.kind != AreaKind::kObstacle)
+      for (const auto& p : a.polygons) detail::fill_polygon(p, g, raw, 0);
+  for (const auto& a : d.areas)
+    if (a.kind == AreaKind::kObstacle)
+      for (const auto& p : a.polygons) detail::fill_polygon(p, g, raw, 2);
+  const double k2 = (radius / g.resolution) * (radius / g.resolution) + 1e-9;
+  const int k = static_cast<int>(std::floor(radius / g.resolution + 1e-9));
+  std::vector<std::uint8_t> out = raw;
+  for (int r = 0; r < g.height; ++r) {
+    for (int c = 0; c < g.width; ++c) {
+      std::uint8_t& v = out[static_cast<std::size_t>(r) * g.width + c];
+      if (v != 0 || radius <= 0) continue;
+      for (int rr = r - k; rr <= r + k && v == 0; ++rr)
+        for (int cc = c - k; cc <= c + k && v == 0; ++cc) {
+          const bool obst = rr < 0 || cc < 0 || rr >= g.height || cc >= g.width ||
+                            raw[static_cast<std::size_t>(rr) * g.width + cc] == 2;
+          if (obst && (rr - r) * (rr - r) + (cc - c) * (cc - c) <= k2) v = 1;
+        }
+    }
+  }
+  return out;
+}
+
+PolygonData random_polygon(std::mt19937& rng, double w, double h) {
+  std::uniform_real_distribution<double> ux(-1, w + 1), uy(-1, h + 1), us(0.3, 6);
+  const double x = ux(rng), y = uy(rng), a = us(rng), b = us(rng);
+  if (rng() % 2) return rect(x, y, x + a, y + b);
+  PolygonData p;  // a triangle, either orientation
+  p.outer = {{x, y}, {x + a, y + 0.3 * b}, {x + 0.2 * a, y + b}};
+  return p;
+}
+
+// Tiled rasterisation and inflation give exactly the dense cells, with and without
+// an occupancy grid, on random maps spanning several tiles (and partial ones).
+TEST(StaticLayer, TiledLayerMatchesADenseReferenceOnRandomMaps) {
+  std::mt19937 rng(7);
+  for (int trial = 0; trial < 24; ++trial) {
+    const double w = 8 + rng() % 20, h = 5 + rng() % 15;
+    MapData d;
+    const int areas = 1 + static_cast<int>(rng() % 4);
+    for (int i = 0; i < areas; ++i)
+      d.areas.push_back(
+          area(AreaKind::kPassage, "P" + std::to_string(i), random_polygon(rng, w, h)));
+    for (int i = 0; i < 3; ++i)
+      d.areas.push_back(
+          area(AreaKind::kObstacle, "O" + std::to_string(i), random_polygon(rng, w, h)));
+    d = finish(d);
+    MapOptions o;
+    o.grid_resolution = trial % 3 == 0 ? 0.05 : 0.1;
+    o.robot_radius = 0.05 * static_cast<double>(rng() % 12);
+    if (trial % 4 == 3) {  // a random occupancy grid instead of the areas
+      OccupancyData occ;
+      occ.width = 70 + static_cast<int>(rng() % 90);
+      occ.height = 1 + static_cast<int>(rng() % 140);
+      occ.resolution = o.grid_resolution;
+      occ.cells.resize(static_cast<std::size_t>(occ.width) * occ.height);
+      for (std::size_t i = 0; i < occ.cells.size(); ++i)
+        occ.cells[i] = (i / 97) % 3 == 0 ? 100 : (rng() % 50 == 0 ? -1 : 0);
+      d.occupancy = occ;
+    }
+    const auto layer = detail::StaticLayer::build(d, o);
+    const auto& g = layer.grid();
+    const std::vector<std::uint8_t> want = dense_reference(d, g, o.robot_radius);
+    for (int r = 0; r < g.height; ++r)
+      for (int c = 0; c < g.width; ++c)
+        ASSERT_EQ(static_cast<int>(layer.cell(c, r)),
+                  want[static_cast<std::size_t>(r) * g.width + c])
+            << "trial " << trial << " cell " << c << "," << r;
+  }
+}
+
+// Two small areas 20 km apart at 5 cm: a box of 400 218 x 218 cells, but only the
+// tiles near the areas hold cells.
+TEST(StaticLayer, MemoryFollowsThePassableAreaNotTheBox) {
+  MapData d;
+  d.areas.push_back(area(AreaKind::kPassage, "A", rect(0, 0, 10, 10)));
+  d.areas.push_back(area(AreaKind::kPassage, "B", rect(20000, 0, 20010, 10)));
+  d = finish(d);
+  MapOptions o;
+  o.grid_resolution = 0.05;
+  const auto layer = detail::StaticLayer::build(d, o);
+  EXPECT_GT(static_cast<double>(layer.grid().width) * layer.grid().height, 8e7);
+  EXPECT_LT(layer.bytes(), std::size_t{1} << 20);  // the dense box: 87 MB
+  EXPECT_EQ(layer.at({5, 5}), StaticCell::kFree);
+  EXPECT_EQ(layer.at({20005, 5}), StaticCell::kFree);
+  EXPECT_EQ(layer.at({10000, 5}), StaticCell::kObstacle);
+  EXPECT_EQ(layer.at({0.1, 5}), StaticCell::kInflated);
 }
 
 TEST(Raster, FillsCellCentresInsideAndSkipsHoles) {

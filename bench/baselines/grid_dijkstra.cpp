@@ -30,8 +30,9 @@ GridSearch::GridSearch(const GridView& grid, std::vector<float> extra)
     throw std::invalid_argument("GridSearch: extra factors do not match the grid size");
   }
   free_.assign(n, 0);
-  for (std::size_t i = 0; i < n; ++i)
-    free_[i] = static_cast<StaticCell>(grid_.cells[i]) == StaticCell::kFree ? 1 : 0;
+  for (int r = 0; r < h; ++r)
+    for (int c = 0; c < w; ++c)
+      free_[static_cast<std::size_t>(r) * w + c] = grid_.at(c, r) == StaticCell::kFree ? 1 : 0;
   for (int k = 0; k < 8; ++k) {
     offset_[k] = static_cast<std::int64_t>(kDr[k]) * w + kDc[k];
     step_[k] = static_cast<float>(grid_.resolution * (k < 4 ? 1.0 : std::sqrt(2.0)));
@@ -59,7 +60,8 @@ GridSearch::GridSearch(const GridView& grid, std::vector<float> extra)
   }
   dist_.assign(n, std::numeric_limits<float>::infinity());
   from_.assign(n, 0);
-  grid_.cells = nullptr;  // not kept: the grid may be a temporary
+  grid_.tiles = nullptr;  // not kept: the grid may be a temporary
+  grid_.fills = nullptr;
 }
 
 std::int64_t GridSearch::cell_of(Point2 p) const {

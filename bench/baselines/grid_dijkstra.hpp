@@ -29,7 +29,7 @@ class GridSearch {
   /// extra: one factor per cell (row-major, static layer size) or empty for none.
   explicit GridSearch(const Map& map, std::vector<float> extra = {});
   /// On any grid of StaticCell values (e.g. a coarser copy of the static layer);
-  /// grid.cells is read here only.
+  /// The grid's cells are read here only.
   explicit GridSearch(const GridView& grid, std::vector<float> extra = {});
 
   const GridView& grid() const { return grid_; }

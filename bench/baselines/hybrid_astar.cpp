@@ -48,25 +48,32 @@ void check(const HybridAStarOptions& o) {
 }
 
 /// The static layer at a coarser cell size; a coarse cell is StaticCell::kFree when any cell
-/// whose centre lies in it is, so that the grid distance stays optimistic.
-GridView coarsen(const GridView& fine, double cell, std::vector<std::uint8_t>& cells) {
+/// whose centre lies in it is, so that the grid distance stays optimistic. Stored as one
+/// dense tile of GridView's layout (a power-of-two side), in `cells`, viewed through `tiles`.
+GridView coarsen(const GridView& fine, double cell, std::vector<std::uint8_t>& cells,
+                 std::vector<const std::uint8_t*>& tiles) {
   GridView g;
   g.resolution = cell;
   g.origin = fine.origin;
   g.width = std::max(1, static_cast<int>(std::ceil(fine.width * fine.resolution / cell)));
   g.height = std::max(1, static_cast<int>(std::ceil(fine.height * fine.resolution / cell)));
-  cells.assign(static_cast<std::size_t>(g.width) * g.height,
+  g.tile_shift = 0;
+  while ((1 << g.tile_shift) < std::max(g.width, g.height)) ++g.tile_shift;
+  g.tiles_per_row = 1;
+  cells.assign(std::size_t{1} << (2 * g.tile_shift),
                static_cast<std::uint8_t>(StaticCell::kObstacle));
   for (int r = 0; r < fine.height; ++r) {
     const int cr = std::min(g.height - 1, static_cast<int>((r + 0.5) * fine.resolution / cell));
     for (int c = 0; c < fine.width; ++c) {
       if (fine.at(c, r) != StaticCell::kFree) continue;
       const int cc = std::min(g.width - 1, static_cast<int>((c + 0.5) * fine.resolution / cell));
-      cells[static_cast<std::size_t>(cr) * g.width + cc] =
+      cells[(static_cast<std::size_t>(cr) << g.tile_shift) | static_cast<std::size_t>(cc)] =
           static_cast<std::uint8_t>(StaticCell::kFree);
     }
   }
-  g.cells = cells.data();
+  tiles.assign(1, cells.data());
+  g.tiles = tiles.data();
+  g.fills = cells.data();  // never read: the one tile is dense
   return g;
 }
 
@@ -100,7 +107,7 @@ HybridAStarPlanner::HybridAStarPlanner(std::shared_ptr<const Map> map, HybridASt
       options_((check(options), options)),
       field_(field_for(*map_, options_, std::move(field))),
       grid_(map_->static_layer()),
-      coarse_(coarsen(grid_, options_.heuristic_cell, coarse_cells_)),
+      coarse_(coarsen(grid_, options_.heuristic_cell, coarse_cells_, coarse_tiles_)),
       heuristic_search_(coarse_, options_.heuristic_deviation
                                      ? coarse_factors(grid_, coarse_, *field_, options_)
                                      : std::vector<float>{}) {

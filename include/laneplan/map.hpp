@@ -63,19 +63,34 @@ enum class StaticCell : std::uint8_t {
 /// "free", "inflated", "obstacle".
 const char* to_string(StaticCell cell);
 
-/// A read-only view of a grid layer.
+/// A read-only view of the static layer. The cells are stored in square tiles of
+/// 2^tile_shift cells a side (row-major, bottom row first), each either uniform
+/// (one value) or dense; read them with at().
 struct GridView {
   int width = 0;
   int height = 0;
-  double resolution = 0.0;              ///< metres per cell
-  Point2 origin;                        ///< lower-left corner of cell (0, 0)
-  const std::uint8_t* cells = nullptr;  ///< StaticCell values, row-major, bottom row first
+  double resolution = 0.0;  ///< metres per cell
+  Point2 origin;            ///< lower-left corner of cell (0, 0)
+  int tile_shift = 6;
+  std::size_t tiles_per_row = 0;
+  /// Per tile: its cells (StaticCell values, row-major within the tile), or null
+  /// when the tile is uniform.
+  const std::uint8_t* const* tiles = nullptr;
+  const std::uint8_t* fills = nullptr;  ///< per tile: its value when uniform
 
   bool in_bounds(int col, int row) const {
     return col >= 0 && row >= 0 && col < width && row < height;
   }
+  /// Cell (col, row), which must be in bounds.
   StaticCell at(int col, int row) const {
-    return static_cast<StaticCell>(cells[static_cast<std::size_t>(row) * width + col]);
+    const std::size_t t = static_cast<std::size_t>(row >> tile_shift) * tiles_per_row +
+                          static_cast<std::size_t>(col >> tile_shift);
+    const int mask = (1 << tile_shift) - 1;
+    const std::uint8_t* cells = tiles[t];
+    return static_cast<StaticCell>(
+        cells ? cells[(static_cast<std::size_t>(row & mask) << tile_shift) |
+                      static_cast<std::size_t>(col & mask)]
+              : fills[t]);
   }
 };
 

@@ -47,7 +47,7 @@ const GridCache& grids_of(const Map& map) {
   return *m.grids;
 }
 
-const PotentialMap& GridCache::fallback_grid() const {
+const TiledGrid& GridCache::fallback_grid() const {
   std::call_once(fallback_once_, [&] {
     fallback_ = build_fallback_grid(static_layer_, network_, options_);
     fallback_components_ = label_components(fallback_);
@@ -55,79 +55,96 @@ const PotentialMap& GridCache::fallback_grid() const {
   return fallback_;
 }
 
-const std::vector<std::uint32_t>& GridCache::fallback_components() const {
+const TiledRaster<std::uint32_t>& GridCache::fallback_components() const {
   fallback_grid();
   return fallback_components_;
 }
 
-PotentialMap build_fallback_grid(const StaticLayer& static_layer, const RoadNetwork& network,
-                                 const MapOptions& options) {
+namespace {
+
+/// Fills the fallback grid's blocks inside tile t of the static layer.
+void fill_fallback_tile(const StaticLayer& static_layer, const RoadNetwork& network, double sigma,
+                        std::size_t t, TiledGrid& m) {
+  const TiledRaster<std::uint8_t>& cells = static_layer.cells();
+  const auto free = [&](int c, int r) { return static_layer.cell(c, r) == StaticCell::kFree; };
+  int c0, r0, c1, r1;
+  cells.tile_box(t, c0, r0, c1, r1);
+  for (int br = r0; br < r1; br += kFallbackBlock) {
+    for (int bc = c0; bc < c1; bc += kFallbackBlock) {
+      const int bc1 = std::min(bc + kFallbackBlock, m.width);
+      const int br1 = std::min(br + kFallbackBlock, m.height);
+      bool any_free = false;
+      for (int r = br; r < br1 && !any_free; ++r)
+        for (int c = bc; c < bc1 && !any_free; ++c) any_free = free(c, r);
+      if (!any_free) continue;  // only lethal cells: no distance query
+      const Point2 centre{m.origin.x + 0.5 * (bc + bc1) * m.resolution,
+                          m.origin.y + 0.5 * (br + br1) * m.resolution};
+      const double d = network.distance(centre);
+      const std::uint16_t p =
+          std::isfinite(d) ? quantised_potential(d * d, sigma) : kPotentialScale;
+      for (int r = br; r < br1; ++r)
+        for (int c = bc; c < bc1; ++c)
+          if (free(c, r)) m.combined.set(c, r, p);
+    }
+  }
+}
+
+}  // namespace
+
+TiledGrid build_fallback_grid(const StaticLayer& static_layer, const RoadNetwork& network,
+                              const MapOptions& options) {
   const GridSpec& g = static_layer.grid();
-  PotentialMap m;
+  TiledGrid m;
   m.id = "fallback";
   m.width = g.width;
   m.height = g.height;
   m.resolution = g.resolution;
   m.origin = g.origin;
-  m.combined.assign(static_layer.cells().size(), kLethal);
-  const double sigma = options.potential_sigma;
-  for (int br = 0; br < g.height; br += kFallbackBlock) {
-    for (int bc = 0; bc < g.width; bc += kFallbackBlock) {
-      const int c1 = std::min(bc + kFallbackBlock, g.width);
-      const int r1 = std::min(br + kFallbackBlock, g.height);
-      bool any_free = false;
-      for (int r = br; r < r1 && !any_free; ++r)
-        for (int c = bc; c < c1 && !any_free; ++c)
-          any_free =
-              static_layer.cell(static_cast<std::size_t>(r) * g.width + c) == StaticCell::kFree;
-      if (!any_free) continue;  // only lethal cells: no distance query
-      const Point2 centre{g.origin.x + 0.5 * (bc + c1) * g.resolution,
-                          g.origin.y + 0.5 * (br + r1) * g.resolution};
-      const double d = network.distance(centre);
-      const std::uint16_t p =
-          std::isfinite(d) ? quantised_potential(d * d, sigma) : kPotentialScale;
-      for (int r = br; r < r1; ++r) {
-        for (int c = bc; c < c1; ++c) {
-          const std::size_t i = static_cast<std::size_t>(r) * g.width + c;
-          if (static_layer.cell(i) == StaticCell::kFree) m.combined[i] = p;
-        }
-      }
-    }
-  }
+  m.combined = TiledRaster<std::uint16_t>(g.width, g.height, kLethal);
+  const TiledRaster<std::uint8_t>& cells = static_layer.cells();
+  // The tiles share the static layer's: one without a free cell stays uniform kLethal.
+  for (std::size_t t = 0; t < cells.tile_count(); ++t)
+    if (cells.dense(t) || cells.fill(t) == static_cast<std::uint8_t>(StaticCell::kFree))
+      fill_fallback_tile(static_layer, network, options.potential_sigma, t, m);
   return m;
 }
 
-std::vector<std::uint32_t> label_components(const PotentialMap& map) {
-  const std::size_t n = map.combined.size();
-  const std::uint16_t* v = map.combined.data();
-  std::vector<std::uint32_t> label(n, 0);
+TiledRaster<std::uint32_t> label_components(const TiledGrid& grid) {
+  const TiledRaster<std::uint16_t>& v = grid.combined;
+  const int w = grid.width, h = grid.height;
+  TiledRaster<std::uint32_t> label(w, h, 0);
   std::vector<std::int32_t> stack;
-  const int w = map.width;
   std::uint32_t next = 0;
-  for (std::size_t start = 0; start < n; ++start) {
-    if (label[start] != 0 || v[start] == kLethal) continue;
-    label[start] = ++next;
-    stack.push_back(static_cast<std::int32_t>(start));
-    while (!stack.empty()) {
-      const std::int32_t u = stack.back();
-      stack.pop_back();
-      const int c = u % w, r = u / w;
-      for (int dr = -1; dr <= 1; ++dr) {
-        for (int dc = -1; dc <= 1; ++dc) {
-          if (dr == 0 && dc == 0) continue;
-          const int nc = c + dc, nr = r + dr;
-          if (!map.in_bounds(nc, nr)) continue;
-          const std::size_t x = map.index(nc, nr);
-          if (label[x] != 0 || v[x] == kLethal) continue;
-          if (dc != 0 && dr != 0 &&
-              (v[map.index(nc, r)] == kLethal || v[map.index(c, nr)] == kLethal))
-            continue;
-          label[x] = next;
-          stack.push_back(static_cast<std::int32_t>(x));
+  const auto open = [&](int c, int r) { return label.get(c, r) == 0 && v.get(c, r) != kLethal; };
+  for (int r0 = 0; r0 < h; ++r0) {
+    for (int c0 = 0; c0 < w; ++c0) {
+      const std::size_t t = v.tile_of(c0, r0);
+      if (!v.dense(t) && v.fill(t) == kLethal) {
+        c0 |= kTileMask;  // a lethal tile's row: skip it
+        continue;
+      }
+      if (!open(c0, r0)) continue;
+      label.set(c0, r0, ++next);
+      stack.push_back(static_cast<std::int32_t>(grid.index(c0, r0)));
+      while (!stack.empty()) {
+        const std::int32_t u = stack.back();
+        stack.pop_back();
+        const int c = u % w, r = u / w;
+        for (int dr = -1; dr <= 1; ++dr) {
+          for (int dc = -1; dc <= 1; ++dc) {
+            if (dr == 0 && dc == 0) continue;
+            const int nc = c + dc, nr = r + dr;
+            if (!grid.in_bounds(nc, nr) || !open(nc, nr)) continue;
+            if (dc != 0 && dr != 0 && (v.get(nc, r) == kLethal || v.get(c, nr) == kLethal))
+              continue;
+            label.set(nc, nr, next);
+            stack.push_back(static_cast<std::int32_t>(grid.index(nc, nr)));
+          }
         }
       }
     }
   }
+  label.collapse();
   return label;
 }
 

@@ -16,6 +16,8 @@
 #include <mutex>
 #include <vector>
 
+#include "core/tiled_raster.hpp"
+#include "grid/grid_search.hpp"
 #include "laneplan/map_options.hpp"
 #include "laneplan/potential_map.hpp"
 #include "map/map_impl.hpp"
@@ -42,10 +44,10 @@ class GridCache {
   /// The fields of intersections[i]'s crossings (built on first call).
   const IntersectionFields& fields(std::size_t i) const;
   /// The fallback grid (built on first call).
-  const PotentialMap& fallback_grid() const;
+  const TiledGrid& fallback_grid() const;
   /// Connected components of the fallback grid's passable cells (label_components),
   /// built with it.
-  const std::vector<std::uint32_t>& fallback_components() const;
+  const TiledRaster<std::uint32_t>& fallback_components() const;
 
  private:
   const std::vector<Intersection>& intersections_;
@@ -55,8 +57,8 @@ class GridCache {
   std::unique_ptr<std::once_flag[]> field_once_;
   mutable std::vector<IntersectionFields> fields_;
   mutable std::once_flag fallback_once_;
-  mutable PotentialMap fallback_;
-  mutable std::vector<std::uint32_t> fallback_components_;
+  mutable TiledGrid fallback_;
+  mutable TiledRaster<std::uint32_t> fallback_components_;
 };
 
 /// The map's grid cache, made on first call (thread-safe): nothing here is
@@ -68,15 +70,19 @@ const GridCache& grids_of(const Map& map);
 /// nearest lane (every lane, usable or not: the potential describes the road, not
 /// its state), sampled once per block of kFallbackBlock x kFallbackBlock cells at
 /// the block centre (sigma is metres, the cells centimetres: a block of 0.4 m moves
-/// the potential by at most a few per cent of p0). Only `combined` is filled.
+/// the potential by at most a few per cent of p0). Tiles of the static layer with no
+/// free cell stay uniform kLethal (no storage).
 inline constexpr int kFallbackBlock = 8;
-PotentialMap build_fallback_grid(const StaticLayer& static_layer, const RoadNetwork& network,
-                                 const MapOptions& options);
+static_assert(kTileSize % kFallbackBlock == 0, "a block lies in one tile");
+TiledGrid build_fallback_grid(const StaticLayer& static_layer, const RoadNetwork& network,
+                              const MapOptions& options);
 
 /// Connected components of the passable cells under the grid search's moves (8
 /// neighbours, a diagonal only where both side cells are passable): one label
 /// per cell, 0 for lethal cells, 1, 2, ... in order of each component's first cell.
 /// Two cells are joined by a grid path if and only if they share a non-zero label.
-std::vector<std::uint32_t> label_components(const PotentialMap& map);
+/// Tiled like the grid: uniform 0 where it is uniform kLethal, and a tile of one
+/// label collapsed.
+TiledRaster<std::uint32_t> label_components(const TiledGrid& grid);
 
 }  // namespace laneplan::detail

@@ -15,8 +15,11 @@ double polyline_cost(const PotentialMap& map, const std::vector<Point2>& points,
   return sum;
 }
 
-std::vector<Point2> staircase(const PotentialMap& map, const std::vector<std::int32_t>& cells,
-                              Point2 from, Point2 to) {
+namespace {
+
+template <typename Map>
+std::vector<Point2> staircase_on(const Map& map, const std::vector<std::int32_t>& cells,
+                                 Point2 from, Point2 to) {
   std::vector<Point2> raw;
   raw.reserve(cells.size() + 2);
   raw.push_back(from);
@@ -25,10 +28,11 @@ std::vector<Point2> staircase(const PotentialMap& map, const std::vector<std::in
   return raw;
 }
 
-std::vector<Point2> smooth_cells(const PotentialMap& map, const std::vector<std::int32_t>& cells,
-                                 Point2 from, Point2 to, double weight,
-                                 const std::function<bool(Point2, Point2)>& also_free) {
-  const std::vector<Point2> raw = staircase(map, cells, from, to);
+template <typename Map>
+std::vector<Point2> smooth_on(const Map& map, const std::vector<std::int32_t>& cells, Point2 from,
+                              Point2 to, double weight,
+                              const std::function<bool(Point2, Point2)>& also_free) {
+  const std::vector<Point2> raw = staircase_on(map, cells, from, to);
   // Prefix sums of the staircase's cost: prefix[j] - prefix[i] is the stretch i..j.
   std::vector<double> prefix(raw.size(), 0.0);
   for (std::size_t k = 1; k < raw.size(); ++k)
@@ -54,6 +58,25 @@ std::vector<Point2> smooth_cells(const PotentialMap& map, const std::vector<std:
   }
   if (out.size() == 1) out.push_back(to);
   return out;
+}
+
+}  // namespace
+
+std::vector<Point2> staircase(const PotentialMap& map, const std::vector<std::int32_t>& cells,
+                              Point2 from, Point2 to) {
+  return staircase_on(map, cells, from, to);
+}
+
+std::vector<Point2> smooth_cells(const PotentialMap& map, const std::vector<std::int32_t>& cells,
+                                 Point2 from, Point2 to, double weight,
+                                 const std::function<bool(Point2, Point2)>& also_free) {
+  return smooth_on(map, cells, from, to, weight, also_free);
+}
+
+std::vector<Point2> smooth_cells(const TiledGrid& map, const std::vector<std::int32_t>& cells,
+                                 Point2 from, Point2 to, double weight,
+                                 const std::function<bool(Point2, Point2)>& also_free) {
+  return smooth_on(map, cells, from, to, weight, also_free);
 }
 
 std::vector<Point2> blend_into(const PotentialMap& map, const std::vector<Point2>& poly, Point2 dir,

@@ -6,6 +6,7 @@
 #include <functional>
 #include <vector>
 
+#include "grid/grid_search.hpp"
 #include "laneplan/potential_map.hpp"
 #include "laneplan/types.hpp"
 
@@ -19,6 +20,9 @@ namespace laneplan::detail {
 /// (segment_cost) is no more than that of the stretch it replaces. The result
 /// starts at `from`, ends at `to`, and its cost never exceeds the staircase's.
 std::vector<Point2> smooth_cells(const PotentialMap& map, const std::vector<std::int32_t>& cells,
+                                 Point2 from, Point2 to, double weight,
+                                 const std::function<bool(Point2, Point2)>& also_free);
+std::vector<Point2> smooth_cells(const TiledGrid& map, const std::vector<std::int32_t>& cells,
                                  Point2 from, Point2 to, double weight,
                                  const std::function<bool(Point2, Point2)>& also_free);
 

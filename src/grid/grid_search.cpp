@@ -66,6 +66,11 @@ void check_map(const PotentialMap& map) {
   }
 }
 
+void check_map(const TiledGrid& map) {
+  if (map.combined.width() != map.width || map.combined.height() != map.height)
+    throw std::invalid_argument("grid search: combined layer size != width * height");
+}
+
 void check_weight(double w) {
   if (!(w >= 0.0 && w <= 1000.0)) {
     throw std::invalid_argument("grid search: weight must be in [0, 1000]");
@@ -79,37 +84,81 @@ GridCost octile(int dc, int dr) {
   return (hi - lo) * kCostScale + lo * kDiagonalUnits;
 }
 
-/// The search itself. `cost` and `parent` are sized n and initialised by the
-/// caller (the maximum of Cost, -1); parent may be null. Cost is GridCost, or
-/// uint32_t to halve the memory of a big grid: then a cost that does not fit
-/// stops the search and it returns false.
-template <typename Cost>
-bool search(const PotentialMap& map, const std::vector<std::int32_t>& sources,
+// Per-cell arrays of a search, addressed by cell index and by column and row: a
+// dense grid uses the index, a tiled one the column and row (no width * height
+// array on a whole-map grid: only the tiles a search touches are allocated).
+template <typename T>
+struct DenseStore {
+  std::vector<T> v;
+  DenseStore(std::size_t n, T fill) : v(n, fill) {}
+  T get(std::int32_t i, int, int) const { return v[i]; }
+  void set(std::int32_t i, int, int, T x) { v[i] = x; }
+};
+
+template <typename T>
+struct TiledStore {
+  TiledRaster<T> t;
+  TiledStore(int w, int h, T fill) : t(w, h, fill) {}
+  T get(std::int32_t, int c, int r) const { return t.get(c, r); }
+  void set(std::int32_t, int c, int r, T x) { t.set(c, r, x); }
+};
+
+/// The combined layer of a map and the per-cell stores that fit it.
+struct DenseAccess {
+  const PotentialMap& map;
+  std::uint16_t value(std::int32_t i, int, int) const { return map.combined[i]; }
+  std::int32_t cells() const { return static_cast<std::int32_t>(map.combined.size()); }
+  /// `used` false: a store that is never read (no allocation).
+  template <typename T>
+  DenseStore<T> store(T fill, bool used = true) const {
+    return DenseStore<T>(used ? map.combined.size() : 0, fill);
+  }
+};
+
+struct TiledAccess {
+  const TiledGrid& map;
+  std::uint16_t value(std::int32_t, int c, int r) const { return map.combined.get(c, r); }
+  std::int32_t cells() const {
+    return static_cast<std::int32_t>(static_cast<std::int64_t>(map.width) * map.height);
+  }
+  template <typename T>
+  TiledStore<T> store(T fill, bool used = true) const {
+    return used ? TiledStore<T>(map.width, map.height, fill) : TiledStore<T>(0, 0, fill);
+  }
+};
+
+DenseAccess access(const PotentialMap& map) { return {map}; }
+TiledAccess access(const TiledGrid& map) { return {map}; }
+
+/// The search itself. `cost` and `parent` hold the maximum of Cost and -1;
+/// parent may be null. Cost is GridCost, or uint32_t to halve the memory of a big
+/// grid: then a cost that does not fit stops the search and it returns false.
+template <typename Cost, typename Access, typename CostStore, typename ParentStore>
+bool search(const Access& g, const std::vector<std::int32_t>& sources,
             const std::vector<std::int32_t>& targets, const StepCosts& steps, bool astar,
-            Cost* cost, std::int32_t* parent) {
+            CostStore& cost, ParentStore* parent) {
   constexpr GridCost kCostMax = std::numeric_limits<Cost>::max();
-  const int width = map.width;
-  const int height = map.height;
-  const auto n = static_cast<std::int32_t>(map.combined.size());
-  const std::uint16_t* const value = map.combined.data();
+  const int width = g.map.width;
+  const int height = g.map.height;
+  const std::int32_t n = g.cells();
+  const auto value = [&](std::int32_t i) { return g.value(i, i % width, i / width); };
   std::int32_t offset[8];
   for (int s = 0; s < 8; ++s) offset[s] = kSteps[s].dr * width + kSteps[s].dc;
 
   // Targets still to settle; a per-cell flag so duplicates count once.
-  std::vector<std::uint8_t> pending;
+  auto pending = g.template store<std::uint8_t>(0, !targets.empty());
   std::size_t remaining = 0;
   std::int32_t only_target = -1;
   if (!targets.empty()) {
-    pending.assign(n, 0);
     for (std::int32_t t : targets) {
-      if (t < 0 || t >= n || value[t] == kLethal || pending[t]) continue;
-      pending[t] = 1;
+      if (t < 0 || t >= n || value(t) == kLethal || pending.get(t, t % width, t / width)) continue;
+      pending.set(t, t % width, t / width, 1);
       ++remaining;
       only_target = t;
     }
     if (remaining == 0) {
       for (std::int32_t s : sources)
-        if (s >= 0 && s < n && value[s] != kLethal) cost[s] = 0;
+        if (s >= 0 && s < n && value(s) != kLethal) cost.set(s, s % width, s / width, 0);
       return true;
     }
   }
@@ -121,46 +170,138 @@ bool search(const PotentialMap& map, const std::vector<std::int32_t>& sources,
 
   RadixHeap heap;
   for (std::int32_t s : sources) {
-    if (s < 0 || s >= n || value[s] == kLethal || cost[s] == 0) continue;
-    cost[s] = 0;
+    if (s < 0 || s >= n || value(s) == kLethal || cost.get(s, s % width, s / width) == 0) continue;
+    cost.set(s, s % width, s / width, 0);
     heap.push(h(s), s);
   }
   while (!heap.empty()) {
     const auto [key, u] = heap.pop();
-    const GridCost cu = cost[u];
+    const int c = u % width;
+    const int r = u / width;
+    const GridCost cu = cost.get(u, c, r);
     // Lazy deletion: an entry is pushed only on a strict improvement, so the entry
     // with key == cost[u] + h(u) is popped once, when u is settled; others are stale.
     if (key != cu + h(u)) continue;
-    if (remaining > 0 && pending[u]) {
-      pending[u] = 0;
+    if (remaining > 0 && pending.get(u, c, r)) {
+      pending.set(u, c, r, 0);
       if (--remaining == 0) break;
     }
-    const int c = u % width;
-    const int r = u / width;
-    const std::uint32_t pu = value[u];
+    const std::uint32_t pu = g.value(u, c, r);
     const bool inner = c > 0 && r > 0 && c + 1 < width && r + 1 < height;
     for (int s = 0; s < 8; ++s) {
       const Step& st = kSteps[s];
-      if (!inner) {
-        const int nc = c + st.dc, nr = r + st.dr;
-        if (nc < 0 || nr < 0 || nc >= width || nr >= height) continue;
-      }
+      const int nc = c + st.dc, nr = r + st.dr;
+      if (!inner && (nc < 0 || nr < 0 || nc >= width || nr >= height)) continue;
       const std::int32_t v = u + offset[s];
-      const std::uint32_t pv = value[v];
+      const std::uint32_t pv = g.value(v, nc, nr);
       if (pv == kLethal) continue;
-      if (st.diagonal && (value[u + st.dc] == kLethal || value[u + st.dr * width] == kLethal)) {
+      if (st.diagonal &&
+          (g.value(u + st.dc, nc, r) == kLethal || g.value(u + st.dr * width, c, nr) == kLethal)) {
         continue;  // would cut the corner of a lethal cell
       }
       const GridCost d = cu + steps.step(st.diagonal, pu + pv);
-      if (d < cost[v]) {
+      if (d < cost.get(v, nc, nr)) {
         if (d >= kCostMax) return false;  // only a 32-bit Cost can get here
-        cost[v] = static_cast<Cost>(d);
-        if (parent) parent[v] = u;
+        cost.set(v, nc, nr, static_cast<Cost>(d));
+        if (parent) parent->set(v, nc, nr, u);
         heap.push(d + h(v), v);
       }
     }
   }
   return true;
+}
+
+/// descend_field on any map and field store.
+template <typename Access, typename Field>
+std::vector<std::int32_t> descend(const Access& g, const StepCosts& steps, const Field& field,
+                                  std::int32_t from) {
+  constexpr std::uint32_t kMax32 = std::numeric_limits<std::uint32_t>::max();
+  const int w = g.map.width;
+  const auto at = [&](const auto& f, std::int32_t i) { return f.get(i, i % w, i / w); };
+  const std::int32_t n = g.cells();
+  std::vector<std::int32_t> path;
+  if (from < 0 || from >= n || at(field, from) == kMax32) return path;
+  std::int32_t u = from;
+  path.push_back(u);
+  // Each step strictly lowers the cost (steps cost >= kCostScale), so the walk
+  // ends within cost / kCostScale steps; the bound guards a corrupt field.
+  std::uint32_t fu = at(field, u);
+  while (fu != 0 && static_cast<std::int32_t>(path.size()) <= n) {
+    const int c = u % w, r = u / w;
+    const std::uint16_t pu = g.value(u, c, r);
+    std::int32_t next = -1;
+    std::uint32_t fnext = 0;
+    for (const Step& st : kSteps) {
+      const int nc = c + st.dc, nr = r + st.dr;
+      if (!g.map.in_bounds(nc, nr)) continue;
+      const auto v = static_cast<std::int32_t>(g.map.index(nc, nr));
+      const std::uint16_t pv = g.value(v, nc, nr);
+      const std::uint32_t fv = field.get(v, nc, nr);
+      if (pv == kLethal || fv == kMax32) continue;
+      if (st.diagonal &&
+          (g.value(static_cast<std::int32_t>(g.map.index(nc, r)), nc, r) == kLethal ||
+           g.value(static_cast<std::int32_t>(g.map.index(c, nr)), c, nr) == kLethal))
+        continue;
+      if (static_cast<GridCost>(fv) + steps.step(st.diagonal, pu + pv) == fu) {
+        next = v;
+        fnext = fv;
+        break;
+      }
+    }
+    if (next < 0) return {};  // not a field of this map and weight
+    u = next;
+    fu = fnext;
+    path.push_back(u);
+  }
+  if (fu != 0) return {};
+  return path;
+}
+
+/// A stored field (a vector) seen as a store.
+struct FieldView {
+  const std::vector<std::uint32_t>& v;
+  std::uint32_t get(std::int32_t i, int, int) const { return v[i]; }
+};
+
+/// grid_path on either kind of map.
+template <typename Map>
+GridPath path_on(const Map& map, std::int32_t from, std::int32_t to,
+                 const GridSearchOptions& options) {
+  check_map(map);
+  check_weight(options.weight);
+  GridPath out;
+  const auto g = access(map);
+  const std::int32_t n = g.cells();
+  const int w = map.width;
+  const auto value = [&](std::int32_t i) { return g.value(i, i % w, i / w); };
+  if (from < 0 || to < 0 || from >= n || to >= n || value(from) == kLethal || value(to) == kLethal)
+    return out;
+  const StepCosts steps(options.weight);
+  // Costs only, no parents: the path is read back by descending from `to` (cells on
+  // an optimal A* path are settled with exact costs, so the descent finds it).
+  constexpr std::uint32_t kMax32 = std::numeric_limits<std::uint32_t>::max();
+  {
+    auto cost = g.template store<std::uint32_t>(kMax32);
+    decltype(g.template store<std::int32_t>(-1))* no_parent = nullptr;
+    if (search<std::uint32_t>(g, {to}, {from}, steps, true, cost, no_parent)) {
+      const std::uint32_t cf = cost.get(from, from % w, from / w);
+      if (cf == kMax32) return out;
+      out.cells = descend(g, steps, cost, from);
+      out.cost = cf;
+      return out;
+    }
+  }
+  // Costs beyond 32 bits: a wide search with parents.
+  auto cost = g.template store<GridCost>(kUnreached);
+  auto parent = g.template store<std::int32_t>(-1);
+  search<GridCost>(g, {from}, {to}, steps, true, cost, &parent);
+  out.cost = cost.get(to, to % w, to / w);
+  if (out.cost == kUnreached) return out;
+  for (std::int32_t u = to; u != -1 && static_cast<std::int32_t>(out.cells.size()) <= n;
+       u = parent.get(u, u % w, u / w))
+    out.cells.push_back(u);
+  std::reverse(out.cells.begin(), out.cells.end());
+  return out;
 }
 
 }  // namespace
@@ -179,10 +320,11 @@ GridField grid_dijkstra(const PotentialMap& map, const std::vector<std::int32_t>
   check_weight(options.weight);
   GridField field;
   field.unit = metres_per_unit(map.resolution);
-  field.cost.assign(map.combined.size(), kUnreached);
-  field.parent.assign(map.combined.size(), -1);
-  search<GridCost>(map, sources, targets, StepCosts(options.weight), astar, field.cost.data(),
-                   field.parent.data());
+  DenseStore<GridCost> cost(map.combined.size(), kUnreached);
+  DenseStore<std::int32_t> parent(map.combined.size(), -1);
+  search<GridCost>(access(map), sources, targets, StepCosts(options.weight), astar, cost, &parent);
+  field.cost = std::move(cost.v);
+  field.parent = std::move(parent.v);
   return field;
 }
 
@@ -193,51 +335,27 @@ std::vector<std::uint32_t> grid_field32(const PotentialMap& map, std::int32_t so
   const auto n = static_cast<std::int32_t>(map.combined.size());
   if (source < 0 || source >= n || map.combined[source] == kLethal) return {};
   constexpr std::uint32_t kMax32 = std::numeric_limits<std::uint32_t>::max();
-  std::vector<std::uint32_t> out(map.combined.size(), kMax32);
-  if (search<std::uint32_t>(map, {source}, {}, StepCosts(options.weight), false, out.data(),
-                            nullptr))
-    return out;
+  DenseStore<std::uint32_t> out(map.combined.size(), kMax32);
+  DenseStore<std::int32_t>* no_parent = nullptr;
+  if (search<std::uint32_t>(access(map), {source}, {}, StepCosts(options.weight), false, out,
+                            no_parent))
+    return std::move(out.v);
   // Costs beyond 32 bits (a grid of many thousand cells a side): search wide, saturate.
-  std::vector<GridCost> cost(map.combined.size(), kUnreached);
-  search<GridCost>(map, {source}, {}, StepCosts(options.weight), false, cost.data(), nullptr);
-  for (std::size_t i = 0; i < cost.size(); ++i)
-    out[i] = static_cast<std::uint32_t>(std::min<GridCost>(cost[i], kMax32));
-  return out;
+  DenseStore<GridCost> cost(map.combined.size(), kUnreached);
+  search<GridCost>(access(map), {source}, {}, StepCosts(options.weight), false, cost, no_parent);
+  for (std::size_t i = 0; i < cost.v.size(); ++i)
+    out.v[i] = static_cast<std::uint32_t>(std::min<GridCost>(cost.v[i], kMax32));
+  return std::move(out.v);
 }
 
 GridPath grid_path(const PotentialMap& map, std::int32_t from, std::int32_t to,
                    const GridSearchOptions& options) {
-  check_map(map);
-  check_weight(options.weight);
-  GridPath out;
-  const auto n = static_cast<std::int32_t>(map.combined.size());
-  if (from < 0 || to < 0 || from >= n || to >= n || map.combined[from] == kLethal ||
-      map.combined[to] == kLethal)
-    return out;
-  const StepCosts steps(options.weight);
-  // Costs only, no parents: the path is read back by descending from `to` (cells on
-  // an optimal A* path are settled with exact costs, so the descent finds it).
-  constexpr std::uint32_t kMax32 = std::numeric_limits<std::uint32_t>::max();
-  std::vector<std::uint32_t> cost(map.combined.size(), kMax32);
-  if (search<std::uint32_t>(map, {to}, {from}, steps, true, cost.data(), nullptr)) {
-    if (cost[from] == kMax32) return out;
-    out.cells = descend_field(map, steps, cost, from);
-    out.cost = cost[from];
-    return out;
-  }
-  const GridField wide = grid_dijkstra(map, {from}, {to}, options, true);
-  out.cells = extract_cells(wide, to);
-  out.cost = wide.cost[to];
-  return out;
+  return path_on(map, from, to, options);
 }
 
-std::int32_t cell_of(const PotentialMap& map, Point2 p) {
-  if (map.width <= 0 || map.height <= 0 || !(map.resolution > 0.0)) return -1;
-  const double fc = std::floor((p.x - map.origin.x) / map.resolution);
-  const double fr = std::floor((p.y - map.origin.y) / map.resolution);
-  // Comparisons are false for NaN, so NaN falls through to -1.
-  if (!(fc >= 0.0 && fr >= 0.0 && fc < map.width && fr < map.height)) return -1;
-  return static_cast<std::int32_t>(map.index(static_cast<int>(fc), static_cast<int>(fr)));
+GridPath grid_path(const TiledGrid& map, std::int32_t from, std::int32_t to,
+                   const GridSearchOptions& options) {
+  return path_on(map, from, to, options);
 }
 
 std::vector<std::int32_t> extract_cells(const GridField& field, std::int32_t target) {
@@ -260,68 +378,74 @@ std::vector<std::int32_t> extract_cells(const GridField& field, std::int32_t tar
 std::vector<std::int32_t> descend_field(const PotentialMap& map, const StepCosts& steps,
                                         const std::vector<std::uint32_t>& field,
                                         std::int32_t from) {
-  constexpr std::uint32_t kMax32 = std::numeric_limits<std::uint32_t>::max();
-  const auto n = static_cast<std::int32_t>(map.combined.size());
-  std::vector<std::int32_t> path;
-  if (field.size() != map.combined.size() || from < 0 || from >= n || field[from] == kMax32)
-    return path;
-  const std::uint16_t* const value = map.combined.data();
-  std::int32_t u = from;
-  path.push_back(u);
-  // Each step strictly lowers the cost (steps cost >= kCostScale), so the walk
-  // ends within cost / kCostScale steps; the bound guards a corrupt field.
-  while (field[u] != 0 && static_cast<std::int32_t>(path.size()) <= n) {
-    const int c = u % map.width, r = u / map.width;
-    std::int32_t next = -1;
-    for (const Step& st : kSteps) {
-      const int nc = c + st.dc, nr = r + st.dr;
-      if (!map.in_bounds(nc, nr)) continue;
-      const auto v = static_cast<std::int32_t>(map.index(nc, nr));
-      if (value[v] == kLethal || field[v] == kMax32) continue;
-      if (st.diagonal && (value[map.index(nc, r)] == kLethal || value[map.index(c, nr)] == kLethal))
-        continue;
-      if (static_cast<GridCost>(field[v]) + steps.step(st.diagonal, value[u] + value[v]) ==
-          field[u]) {
-        next = v;
-        break;
-      }
-    }
-    if (next < 0) return {};  // not a field of this map and weight
-    u = next;
-    path.push_back(u);
-  }
-  if (field[u] != 0) return {};
-  return path;
+  if (field.size() != map.combined.size()) return {};
+  return descend(access(map), steps, FieldView{field}, from);
 }
 
 namespace {
 
-/// walk_segment on a potential map, with cell indices.
-template <typename Visit>
-bool walk_cells(const PotentialMap& map, Point2 a, Point2 b, Visit&& visit) {
+std::uint16_t value_at(const PotentialMap& map, int c, int r) {
+  return map.combined[map.index(c, r)];
+}
+std::uint16_t value_at(const TiledGrid& map, int c, int r) { return map.combined.get(c, r); }
+
+bool sized(const PotentialMap& map) {
+  return map.combined.size() == static_cast<std::size_t>(map.width) * map.height;
+}
+bool sized(const TiledGrid& map) {
+  return map.combined.width() == map.width && map.combined.height() == map.height;
+}
+
+/// walk_segment on a map, with the value of each cell.
+template <typename Map, typename Visit>
+bool walk_values(const Map& map, Point2 a, Point2 b, Visit&& visit) {
   return walk_segment(map.width, map.height, map.origin, map.resolution, a, b,
-                      [&](int c, int r, double len) {
-                        return visit(static_cast<std::int32_t>(map.index(c, r)), len);
-                      });
+                      [&](int c, int r, double len) { return visit(value_at(map, c, r), len); });
 }
 
-}  // namespace
-
-bool segment_passable(const PotentialMap& map, Point2 a, Point2 b) {
-  if (map.combined.size() != static_cast<std::size_t>(map.width) * map.height) return false;
-  return walk_cells(map, a, b, [&](std::int32_t i, double) { return map.combined[i] != kLethal; });
+template <typename Map>
+bool passable_on(const Map& map, Point2 a, Point2 b) {
+  if (!sized(map)) return false;
+  return walk_values(map, a, b, [&](std::uint16_t p, double) { return p != kLethal; });
 }
 
-double segment_cost(const PotentialMap& map, Point2 a, Point2 b, double weight) {
+template <typename Map>
+double cost_on(const Map& map, Point2 a, Point2 b, double weight) {
   double cost = 0.0;
   const double k = weight / static_cast<double>(kPotentialScale);
-  const bool ok = walk_cells(map, a, b, [&](std::int32_t i, double len) {
-    const std::uint16_t p = map.combined[i];
+  const bool ok = walk_values(map, a, b, [&](std::uint16_t p, double len) {
     if (p == kLethal) return false;
     cost += len * (1.0 + k * p);
     return true;
   });
   return ok ? cost : std::numeric_limits<double>::infinity();
 }
+
+template <typename Map>
+std::int32_t cell_on(const Map& map, Point2 p) {
+  if (map.width <= 0 || map.height <= 0 || !(map.resolution > 0.0)) return -1;
+  const double fc = std::floor((p.x - map.origin.x) / map.resolution);
+  const double fr = std::floor((p.y - map.origin.y) / map.resolution);
+  // Comparisons are false for NaN, so NaN falls through to -1.
+  if (!(fc >= 0.0 && fr >= 0.0 && fc < map.width && fr < map.height)) return -1;
+  return static_cast<std::int32_t>(map.index(static_cast<int>(fc), static_cast<int>(fr)));
+}
+
+}  // namespace
+
+bool segment_passable(const PotentialMap& map, Point2 a, Point2 b) {
+  return passable_on(map, a, b);
+}
+bool segment_passable(const TiledGrid& map, Point2 a, Point2 b) { return passable_on(map, a, b); }
+
+double segment_cost(const PotentialMap& map, Point2 a, Point2 b, double weight) {
+  return cost_on(map, a, b, weight);
+}
+double segment_cost(const TiledGrid& map, Point2 a, Point2 b, double weight) {
+  return cost_on(map, a, b, weight);
+}
+
+std::int32_t cell_of(const PotentialMap& map, Point2 p) { return cell_on(map, p); }
+std::int32_t cell_of(const TiledGrid& map, Point2 p) { return cell_on(map, p); }
 
 }  // namespace laneplan::detail

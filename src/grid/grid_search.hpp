@@ -20,8 +20,10 @@
 
 #include <cstdint>
 #include <limits>
+#include <string>
 #include <vector>
 
+#include "core/tiled_raster.hpp"
 #include "laneplan/potential_map.hpp"
 #include "laneplan/types.hpp"
 
@@ -33,6 +35,25 @@ inline constexpr GridCost kUnreached = std::numeric_limits<GridCost>::max();
 inline constexpr std::uint32_t kCostScale = 4096;
 /// ceil(kCostScale * sqrt(2)).
 inline constexpr std::uint32_t kDiagonalUnits = 5793;
+
+/// A whole-map grid (the fallback's): a PotentialMap's geometry and its combined
+/// layer in 64 x 64-cell tiles, uniform kLethal away from the free space. Cells
+/// are indexed r * width + c like a PotentialMap's; the searches on it allocate
+/// per-cell state only for the tiles they touch.
+struct TiledGrid {
+  std::string id;
+  int width = 0;
+  int height = 0;
+  double resolution = 0.05;
+  Point2 origin;
+  TiledRaster<std::uint16_t> combined;
+
+  bool in_bounds(int c, int r) const { return c >= 0 && r >= 0 && c < width && r < height; }
+  std::size_t index(int c, int r) const { return static_cast<std::size_t>(r) * width + c; }
+  Point2 cell_centre(int c, int r) const {
+    return {origin.x + (c + 0.5) * resolution, origin.y + (r + 0.5) * resolution};
+  }
+};
 
 struct GridSearchOptions {
   /// w of the step cost: length x (1 + w * p/p0). 0 gives plain 8-connected
@@ -106,10 +127,14 @@ struct GridPath {
 /// among equal-cost paths it may pick another.
 GridPath grid_path(const PotentialMap& map, std::int32_t from, std::int32_t to,
                    const GridSearchOptions& options = {});
+/// The same on a tiled grid: same cost and same cells as on its dense copy.
+GridPath grid_path(const TiledGrid& map, std::int32_t from, std::int32_t to,
+                   const GridSearchOptions& options = {});
 
 /// The index of the cell containing p (cells are half-open, [x, x + res)), or -1
 /// outside the grid (or for a NaN coordinate).
 std::int32_t cell_of(const PotentialMap& map, Point2 p);
+std::int32_t cell_of(const TiledGrid& map, Point2 p);
 
 /// The cell path from a source to `target` by following parents, source first;
 /// empty if target is out of range or unreached.
@@ -125,9 +150,11 @@ std::vector<std::int32_t> descend_field(const PotentialMap& map, const StepCosts
 /// True when both end points and every cell the closed segment ab touches (a
 /// corner crossing touches both side cells) lie in the grid and are passable.
 bool segment_passable(const PotentialMap& map, Point2 a, Point2 b);
+bool segment_passable(const TiledGrid& map, Point2 a, Point2 b);
 
 /// The continuous counterpart of a grid path's cost: the integral of
 /// (1 + w p/p0) along ab, p read per cell, in metres. ab must be passable.
 double segment_cost(const PotentialMap& map, Point2 a, Point2 b, double weight);
+double segment_cost(const TiledGrid& map, Point2 a, Point2 b, double weight);
 
 }  // namespace laneplan::detail

@@ -32,9 +32,18 @@ inline constexpr std::uint64_t kMaxYamlBytes = std::uint64_t{1} << 20;
 /// 8-byte cost and 4-byte parent, the 2-byte potential, the 1-byte static layer).
 inline constexpr std::uint64_t kBytesPerCell = 16;
 
-/// Cells of any raster: an image, the static layer, one potential map, the fallback
-/// grid. 2^28 cells x 16 bytes = the 4 GiB ceiling (an 819 m square at 5 cm).
+/// Cells of a dense raster: an image, one potential map. 2^28 cells x 16 bytes =
+/// the 4 GiB ceiling (an 819 m square at 5 cm).
 inline constexpr std::uint64_t kMaxRasterCells = kMaxAllocationBytes / kBytesPerCell;
+
+/// The tiled rasters (static layer, fallback grid, its searches) hold only the
+/// tiles near passable areas (src/io/grid_limits.hpp): 8 bytes a cell for the
+/// widest of them (a wide fallback search's 64-bit costs), 16 bytes a tile of index
+/// (a pointer and a uniform value). Their box is limited by the grid searches'
+/// 32-bit cell indices alone.
+inline constexpr std::uint64_t kTiledBytesPerCell = 8;
+inline constexpr std::uint64_t kTileIndexBytes = 16;
+inline constexpr std::uint64_t kMaxGridCells = (std::uint64_t{1} << 31) - 1;
 
 /// |x|, |y| of any coordinate or origin, in metres: larger values are a unit
 /// mistake (millimetres, degrees in another projection), not a map, and would ruin

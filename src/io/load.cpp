@@ -12,6 +12,7 @@
 #include <utility>
 
 #include "io/geometry_check.hpp"
+#include "io/grid_limits.hpp"
 #include "io/limits.hpp"
 #include "io/parts.hpp"
 #include "laneplan/error.hpp"
@@ -66,10 +67,10 @@ void check_nodes(const MapData& data, Diagnostics& diagnostics) {
 }
 
 // The grids Map::build will allocate from the map's numbers, checked before it
-// does: the static layer without an occupancy map (the bounds of every area and
-// lane plus a margin, at grid_resolution; src/map/static_layer.cpp) and one
-// potential map per intersection (its box plus 1 m, at grid_resolution;
-// src/map/potential_map.hpp). Both are refused above limits::kMaxRasterCells.
+// does: the static layer without an occupancy map (its tiles near passable areas,
+// by the rule StaticLayer::build applies: io/grid_limits.hpp) and one potential
+// map per intersection (its box plus 1 m, at grid_resolution, dense;
+// src/map/potential_map.hpp), refused above limits::kMaxRasterCells.
 constexpr double kPotentialMapMargin = 1.0;
 
 std::string metres(double value) {
@@ -97,25 +98,10 @@ void check_grids(const MapData& data, bool has_occupancy, Diagnostics& diagnosti
     return w * h > static_cast<double>(limits::kMaxRasterCells);
   };
   if (!has_occupancy) {
-    Bounds2 b;
-    for (const AreaData& area : data.areas)
-      for (const PolygonData& polygon : area.polygons)
-        for (const Point2& p : polygon.outer) b.extend(p);
-    for (const LaneData& lane : data.lanes)
-      for (const Point2& p : lane.points) b.extend(p);
     const double margin = data.parameters.robot_radius + 2 * res;
-    const double w = std::ceil((b.max_x - b.min_x + 2 * margin) / res);
-    const double h = std::ceil((b.max_y - b.min_y + 2 * margin) / res);
-    if (!b.empty() && too_many(w, h)) {
-      diagnostics.push_back({Severity::kError, data.manifest_file, -1, "",
-                             "the map's areas and lanes span " + metres(b.max_x - b.min_x) +
-                                 " m x " + metres(b.max_y - b.min_y) +
-                                 " m; without an occupancy map its static layer at "
-                                 "grid_resolution " +
-                                 metres(res) + " m needs " + cells_text(w, h) + ", " +
-                                 limit_text() +
-                                 "; raise grid_resolution or name an occupancy map"});
-    }
+    const std::string why =
+        limits::static_grid_problem(limits::estimate_static_grid(data, res, margin), res);
+    if (!why.empty()) diagnostics.push_back({Severity::kError, data.manifest_file, -1, "", why});
   }
   for (const AreaData& area : data.areas) {
     if (area.kind != AreaKind::kIntersection) continue;

@@ -1,6 +1,8 @@
 // Contraction by lazy priorities (edge difference + contracted neighbours +
-// level), witnesses by a local Dijkstra capped at kWitnessSettles vertices: a
-// missed witness only adds a shortcut, never a wrong distance.
+// level), witnesses by a local Dijkstra capped at a number of arc scans: a
+// missed witness only adds a shortcut, never a wrong distance. Costs are kept
+// per arc scanned, not per vertex settled, because the last vertices of a
+// grid-like garage form a dense core where one settle scans hundreds of arcs.
 #include "map/contraction_hierarchy.hpp"
 
 #include <algorithm>
@@ -14,10 +16,11 @@ namespace laneplan::detail {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-/// Vertices a witness search settles before it gives up (then: a shortcut).
-constexpr int kWitnessSettles = 64;
+/// Arcs a witness search scans before it gives up (then: a shortcut); the
+/// source's own arcs are always scanned, so a direct arc is always a witness.
+constexpr int kWitnessScans = 1000;
 /// The same while estimating a priority: cheaper, and only an estimate.
-constexpr int kEstimateSettles = 24;
+constexpr int kEstimateScans = 200;
 
 /// An arc of the graph still being contracted.
 struct Link {
@@ -39,9 +42,11 @@ class HierarchyBuilder {
         out_(n_),
         in_(n_),
         dist_(n_, kInf),
+        slot_(n_, -1),
         deleted_(n_, 0),
         level_(n_, 0),
-        contracted_(n_, false) {
+        contracted_(n_, false),
+        dirty_(n_, false) {
     add_graph_edges(g);
   }
 
@@ -55,17 +60,20 @@ class HierarchyBuilder {
       const std::uint32_t v = queue.top().second;
       queue.pop();
       if (contracted_[v]) continue;
-      // Lazy update: a priority that grew since it was queued goes back.
-      const double now = priority(v);
-      if (!queue.empty() && now > queue.top().first) {
-        queue.push({now, v});
-        continue;
+      // Lazy update: a priority that grew since it was queued goes back. Only
+      // a vertex whose neighbourhood changed since then needs the estimate again.
+      if (dirty_[v]) {
+        const double now = priority(v);
+        dirty_[v] = false;
+        if (!queue.empty() && now > queue.top().first) {
+          queue.push({now, v});
+          continue;
+        }
       }
       ch_.rank_[v] = next_rank++;
       for (const Link& l : out_[v]) up[v].push_back({l.other, l.edge, l.weight});
       for (const Link& l : in_[v]) down[v].push_back({l.other, l.edge, l.weight});
       contract(v);
-      for (std::uint32_t u : neighbours(v)) queue.push({priority(u), u});
     }
     compress(up, ch_.up_first_, ch_.up_);
     compress(down, ch_.down_first_, ch_.down_);
@@ -112,39 +120,71 @@ class HierarchyBuilder {
       for (const Link& out : out_[v])
         if (out.other != in.other) limit = std::max(limit, in.weight + out.weight);
       if (limit == 0) continue;
-      witness(in.other, v, limit, apply ? kWitnessSettles : kEstimateSettles);
+      witness(in.other, v, limit, apply ? kWitnessScans : kEstimateScans);
+      if (apply) mark(in.other);
       for (const Link& out : out_[v]) {
         if (out.other == in.other) continue;
         const double w = in.weight + out.weight;
         if (dist_[out.other] <= w) continue;
         ++count;
-        if (apply)
-          add_edge(in.other, out.other, w, static_cast<std::int32_t>(in.edge),
-                   static_cast<std::int32_t>(out.edge));
+        if (apply) add_shortcut(in, out, w);
       }
+      if (apply) unmark(in.other);
       clear_witness();
     }
     return count;
   }
 
+  /// slot_[x] = position of u -> x in out_[u], for O(1) lookups while u's
+  /// shortcuts are added.
+  void mark(std::uint32_t u) {
+    for (std::size_t k = 0; k < out_[u].size(); ++k)
+      slot_[out_[u][k].other] = static_cast<std::int32_t>(k);
+  }
+  void unmark(std::uint32_t u) {
+    for (const Link& l : out_[u]) slot_[l.other] = -1;
+  }
+
+  /// The shortcut in.other -> out.other through v; replaces a dearer arc. No
+  /// witness was found, so an existing arc is dearer than w.
+  void add_shortcut(const Link& in, const Link& out, double w) {
+    const std::uint32_t u = in.other, x = out.other;
+    const std::uint32_t e =
+        new_edge(u, x, w, static_cast<std::int32_t>(in.edge), static_cast<std::int32_t>(out.edge));
+    if (slot_[x] >= 0) {
+      out_[u][static_cast<std::size_t>(slot_[x])] = {x, e, w};
+      for (Link& r : in_[x])
+        if (r.other == u) r = {u, e, w};
+      return;
+    }
+    slot_[x] = static_cast<std::int32_t>(out_[u].size());
+    out_[u].push_back({x, e, w});
+    in_[x].push_back({u, e, w});
+  }
+
   /// Distances from s on the remaining graph without v, up to limit (dist_).
-  void witness(std::uint32_t s, std::uint32_t v, double limit, int settles) {
-    MinHeap heap;
+  void witness(std::uint32_t s, std::uint32_t v, double limit, int scans) {
+    auto& heap = heap_;
+    heap.clear();
+    const auto later = std::greater<>();
     dist_[s] = 0;
     touched_.push_back(s);
-    heap.push({0.0, s});
-    while (!heap.empty() && settles-- > 0) {
-      const auto [d, u] = heap.top();
-      heap.pop();
+    heap.emplace_back(0.0, s);
+    while (!heap.empty() && scans > 0) {
+      std::pop_heap(heap.begin(), heap.end(), later);
+      const auto [d, u] = heap.back();
+      heap.pop_back();
       if (d > dist_[u]) continue;
       if (d > limit) break;
+      scans -= static_cast<int>(out_[u].size());
       for (const Link& l : out_[u]) {
         if (l.other == v) continue;
         const double nd = d + l.weight;
         if (nd >= dist_[l.other] || nd > limit) continue;
         if (dist_[l.other] == kInf) touched_.push_back(l.other);
         dist_[l.other] = nd;
-        heap.push({nd, l.other});
+        heap.emplace_back(nd, l.other);
+        std::push_heap(heap.begin(), heap.end(), later);
       }
     }
   }
@@ -160,8 +200,9 @@ class HierarchyBuilder {
     return 2.0 * (added - removed) + deleted_[v] + level_[v];
   }
 
-  std::vector<std::uint32_t> neighbours(std::uint32_t v) const {
-    std::vector<std::uint32_t> out;
+  const std::vector<std::uint32_t>& neighbours(std::uint32_t v) {
+    std::vector<std::uint32_t>& out = near_;
+    out.clear();
     for (const Link& l : in_[v]) out.push_back(l.other);
     for (const Link& l : out_[v]) out.push_back(l.other);
     std::sort(out.begin(), out.end());
@@ -181,6 +222,7 @@ class HierarchyBuilder {
       drop(out_[u]);
       drop(in_[u]);
       ++deleted_[u];
+      dirty_[u] = true;
       level_[u] = std::max(level_[u], level_[v] + 1);
     }
     contracted_[v] = true;
@@ -205,9 +247,13 @@ class HierarchyBuilder {
   std::uint32_t n_;
   std::vector<std::vector<Link>> out_, in_;
   std::vector<double> dist_;
+  std::vector<std::int32_t> slot_;  ///< see mark()
   std::vector<std::uint32_t> touched_;
+  std::vector<std::pair<double, std::uint32_t>> heap_;  ///< the witness search's
+  std::vector<std::uint32_t> near_;                     ///< neighbours()'s buffer
   std::vector<int> deleted_, level_;
   std::vector<bool> contracted_;
+  std::vector<bool> dirty_;  ///< the queued priority is stale (a neighbour went)
 };
 
 ContractionHierarchy::ContractionHierarchy(const LaneGraph& g) { HierarchyBuilder(g, *this).run(); }

@@ -165,7 +165,13 @@ double Map::distance_to_network(Point2 p) const { return impl_->network->distanc
 
 GridView Map::static_layer() const {
   const detail::GridSpec& g = impl_->static_layer.grid();
-  return GridView{g.width, g.height, g.resolution, g.origin, impl_->static_layer.cells().data()};
+  const detail::TiledRaster<std::uint8_t>& cells = impl_->static_layer.cells();
+  GridView view{g.width, g.height, g.resolution, g.origin};
+  view.tile_shift = detail::kTileShift;
+  view.tiles_per_row = cells.tiles_x();
+  view.tiles = cells.tile_pointers();
+  view.fills = cells.fills();
+  return view;
 }
 bool Map::in_map(Point2 p) const { return impl_->static_layer.in_bounds(p); }
 StaticCell Map::static_cell(Point2 p) const { return impl_->static_layer.at(p); }

@@ -5,8 +5,8 @@
 
 namespace laneplan::detail {
 
-void fill_polygon(const PolygonData& polygon, const GridSpec& grid, std::vector<std::uint8_t>& mask,
-                  std::uint8_t value) {
+void polygon_spans(const PolygonData& polygon, const GridSpec& grid,
+                   const std::function<void(int, int, int)>& span) {
   if (grid.width <= 0 || grid.height <= 0 || polygon.outer.size() < 3) return;
   // Collect the edges of every ring once; even-odd over all rings makes holes.
   struct Edge {
@@ -48,10 +48,33 @@ void fill_polygon(const PolygonData& polygon, const GridSpec& grid, std::vector<
       const int c0 = std::max(0, static_cast<int>(std::ceil((xs[k] - grid.origin.x) / res - 0.5)));
       const int c1 = std::min(
           grid.width - 1, static_cast<int>(std::floor((xs[k + 1] - grid.origin.x) / res - 0.5)));
-      std::uint8_t* line = mask.data() + static_cast<std::size_t>(row) * grid.width;
-      for (int c = c0; c <= c1; ++c) line[c] = value;
+      if (c0 <= c1) span(row, c0, c1);
     }
   }
+}
+
+void fill_polygon(const PolygonData& polygon, const GridSpec& grid, std::vector<std::uint8_t>& mask,
+                  std::uint8_t value) {
+  polygon_spans(polygon, grid, [&](int row, int c0, int c1) {
+    std::uint8_t* line = mask.data() + static_cast<std::size_t>(row) * grid.width;
+    std::fill(line + c0, line + c1 + 1, value);
+  });
+}
+
+void fill_polygon(const PolygonData& polygon, const GridSpec& grid, TiledRaster<std::uint8_t>& mask,
+                  std::uint8_t value) {
+  int lo = grid.width, hi = -1, bottom = grid.height, top = -1;
+  polygon_spans(polygon, grid, [&](int row, int c0, int c1) {
+    mask.fill_row(row, c0, c1, value);
+    lo = std::min(lo, c0), hi = std::max(hi, c1), bottom = std::min(bottom, row), top = row;
+  });
+  // Tiles the polygon covers whole become uniform again: a large area costs its
+  // edge tiles only, even while the layer is built.
+  for (int tr = bottom >> kTileShift; tr <= top >> kTileShift && hi >= 0; ++tr)
+    for (int tc = lo >> kTileShift; tc <= hi >> kTileShift; ++tc) {
+      const std::size_t t = mask.tile_of(tc << kTileShift, tr << kTileShift);
+      if (mask.dense(t)) mask.collapse_tile(t);
+    }
 }
 
 }  // namespace laneplan::detail

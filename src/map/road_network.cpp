@@ -10,8 +10,8 @@
 #include <unordered_map>
 
 #include "core/geometry.hpp"
-#include "map/contraction_hierarchy.hpp"
 #include "laneplan/error.hpp"
+#include "map/contraction_hierarchy.hpp"
 
 namespace laneplan::detail {
 

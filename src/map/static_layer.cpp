@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <sstream>
+#include <vector>
 
 #include "core/grid_walk.hpp"
-#include "io/limits.hpp"
+#include "io/grid_limits.hpp"
 #include "laneplan/error.hpp"
 
 namespace laneplan::detail {
@@ -15,70 +15,73 @@ namespace {
 
 /// The byte a cell holds: the layer stores StaticCell values as bytes.
 constexpr std::uint8_t byte(StaticCell c) { return static_cast<std::uint8_t>(c); }
+constexpr std::uint8_t kFreeByte = byte(StaticCell::kFree);
+constexpr std::uint8_t kObstacleByte = byte(StaticCell::kObstacle);
 
 bool is_passable(AreaKind kind) { return kind != AreaKind::kObstacle; }
 
 GridSpec grid_from_areas(const MapData& data, double resolution, double margin) {
-  Bounds2 b;
-  for (const AreaData& area : data.areas)
-    for (const PolygonData& poly : area.polygons)
-      for (const Point2& p : poly.outer) b.extend(p);
-  for (const LaneData& lane : data.lanes)
-    for (const Point2& p : lane.points) b.extend(p);
+  const io::limits::StaticGridEstimate e =
+      io::limits::estimate_static_grid(data, resolution, margin);
+  const std::string why = io::limits::static_grid_problem(e, resolution);
+  if (!why.empty()) throw MapError(data.manifest_file, -1, "", why);
   GridSpec grid;
   grid.resolution = resolution;
-  if (b.empty()) return grid;
-  grid.origin = {b.min_x - margin, b.min_y - margin};
-  const double w = std::ceil((b.max_x - b.min_x + 2 * margin) / resolution);
-  const double h = std::ceil((b.max_y - b.min_y + 2 * margin) / resolution);
-  if (w * h > static_cast<double>(io::limits::kMaxRasterCells)) {
-    std::ostringstream out;
-    out << "map of " << (b.max_x - b.min_x) << " m x " << (b.max_y - b.min_y) << " m needs " << w
-        << " x " << h << " cells at grid_resolution " << resolution << " m; more than "
-        << io::limits::power_text(io::limits::kMaxRasterCells) << " cells";
-    throw MapError(data.manifest_file, -1, "", out.str());
-  }
-  grid.width = std::max(1, static_cast<int>(w));
-  grid.height = std::max(1, static_cast<int>(h));
+  if (e.bounds.empty()) return grid;
+  grid.origin = e.origin;
+  grid.width = static_cast<int>(e.width);
+  grid.height = static_cast<int>(e.height);
   return grid;
 }
 
 }  // namespace
 
+void StaticLayer::from_occupancy(const OccupancyData& occ) {
+  if (static_cast<std::size_t>(occ.width) * static_cast<std::size_t>(occ.height) !=
+      occ.cells.size()) {
+    throw MapError(occ.file, -1, "", "occupancy grid size does not match its cells");
+  }
+  grid_ = {occ.width, occ.height, occ.resolution, occ.origin};
+  cells_ = TiledRaster<std::uint8_t>(occ.width, occ.height, kObstacleByte);
+  // Tile by tile, each collapsed at once: at most one dense tile too many is held.
+  for (std::size_t t = 0; t < cells_.tile_count(); ++t) {
+    int c0, r0, c1, r1;
+    cells_.tile_box(t, c0, r0, c1, r1);
+    std::uint8_t* tile = cells_.materialise(t);
+    for (int r = r0; r < r1; ++r) {
+      const std::int8_t* src = occ.cells.data() + static_cast<std::size_t>(r) * occ.width;
+      std::uint8_t* line = tile + TiledRaster<std::uint8_t>::offset(0, r);
+      // map_server values: 100 occupied, -1 unknown (an obstacle for us), anything
+      // else below occupied_thresh, i.e. free.
+      for (int c = c0; c < c1; ++c)
+        line[c - c0] = (src[c] >= 100 || src[c] < 0) ? kObstacleByte : kFreeByte;
+    }
+    cells_.collapse_tile(t);
+  }
+}
+
 StaticLayer StaticLayer::build(const MapData& data, const MapOptions& options) {
   StaticLayer layer;
   if (data.occupancy) {
-    const OccupancyData& occ = *data.occupancy;
-    if (static_cast<std::size_t>(occ.width) * static_cast<std::size_t>(occ.height) !=
-        occ.cells.size()) {
-      throw MapError(occ.file, -1, "", "occupancy grid size does not match its cells");
-    }
-    layer.grid_ = {occ.width, occ.height, occ.resolution, occ.origin};
-    layer.cells_.resize(occ.cells.size());
-    for (std::size_t i = 0; i < occ.cells.size(); ++i) {
-      // map_server values: 100 occupied, -1 unknown (an obstacle for us), anything
-      // else below occupied_thresh, i.e. free.
-      layer.cells_[i] = (occ.cells[i] >= 100 || occ.cells[i] < 0) ? byte(StaticCell::kObstacle)
-                                                                  : byte(StaticCell::kFree);
-    }
+    layer.from_occupancy(*data.occupancy);
   } else {
     // A margin keeps the inflated rim of the outermost areas on the grid.
     const double margin = options.robot_radius + 2 * options.grid_resolution;
     layer.grid_ = grid_from_areas(data, options.grid_resolution, margin);
-    layer.cells_.assign(static_cast<std::size_t>(layer.grid_.width) * layer.grid_.height,
-                        byte(StaticCell::kObstacle));
+    layer.cells_ = TiledRaster<std::uint8_t>(layer.grid_.width, layer.grid_.height, kObstacleByte);
     for (const AreaData& area : data.areas) {
       if (!is_passable(area.kind)) continue;
       for (const PolygonData& poly : area.polygons)
-        fill_polygon(poly, layer.grid_, layer.cells_, byte(StaticCell::kFree));
+        fill_polygon(poly, layer.grid_, layer.cells_, kFreeByte);
     }
   }
   for (const AreaData& area : data.areas) {
     if (area.kind != AreaKind::kObstacle) continue;
     for (const PolygonData& poly : area.polygons)
-      fill_polygon(poly, layer.grid_, layer.cells_, byte(StaticCell::kObstacle));
+      fill_polygon(poly, layer.grid_, layer.cells_, kObstacleByte);
   }
   layer.inflate(options.robot_radius);
+  layer.cells_.collapse();
   return layer;
 }
 
@@ -91,39 +94,73 @@ void StaticLayer::inflate(double radius) {
   // Disc of cell offsets within the radius, as one half-width per row offset.
   std::vector<int> half(static_cast<std::size_t>(k) + 1);
   for (int dr = 0; dr <= k; ++dr) half[dr] = static_cast<int>(std::floor(std::sqrt(r2 - dr * dr)));
-  // The nearest obstacle cell of a free cell always has a non-obstacle 4-neighbour,
-  // so stamping from those boundary cells alone is exact.
-  auto obstacle = [&](int c, int r) {
-    return c < 0 || r < 0 || c >= w || r >= h ||
-           cells_[static_cast<std::size_t>(r) * w + c] == byte(StaticCell::kObstacle);
+  TiledRaster<std::uint8_t>& cells = cells_;
+  const auto obstacle = [&](int c, int r) {
+    return c < 0 || r < 0 || c >= w || r >= h || cells.get(c, r) == kObstacleByte;
   };
-  auto stamp = [&](int c, int r) {
+  // Tiles that may hold free cells: only those can change.
+  const auto may_free = [&](std::size_t t) { return cells.dense(t) || cells.fill(t) == kFreeByte; };
+  const auto may_free_box = [&](int c0, int r0, int c1, int r1) {
+    c0 = std::max(c0, 0), r0 = std::max(r0, 0), c1 = std::min(c1, w - 1), r1 = std::min(r1, h - 1);
+    for (int tr = r0 >> kTileShift; tr <= r1 >> kTileShift && c0 <= c1; ++tr)
+      for (int tc = c0 >> kTileShift; tc <= c1 >> kTileShift; ++tc)
+        if (may_free(cells.tile_of(tc << kTileShift, tr << kTileShift))) return true;
+    return false;
+  };
+  const auto stamp_row = [&](int r, int c0, int c1) {
+    while (c0 <= c1) {
+      const int end = std::min(c1, c0 | kTileMask);
+      const std::size_t t = cells.tile_of(c0, r);
+      if (may_free(t)) {
+        std::uint8_t* line = cells.materialise(t) + TiledRaster<std::uint8_t>::offset(0, r);
+        for (int cc = c0 & kTileMask; cc <= (end & kTileMask); ++cc)
+          if (line[cc] == kFreeByte) line[cc] = byte(StaticCell::kInflated);
+      }
+      c0 = end + 1;
+    }
+  };
+  const auto stamp = [&](int c, int r) {
     for (int dr = -k; dr <= k; ++dr) {
       const int rr = r + dr;
       if (rr < 0 || rr >= h) continue;
       const int hw = half[std::abs(dr)];
-      const int c0 = std::max(0, c - hw), c1 = std::min(w - 1, c + hw);
-      std::uint8_t* line = cells_.data() + static_cast<std::size_t>(rr) * w;
-      for (int cc = c0; cc <= c1; ++cc)
-        if (line[cc] == byte(StaticCell::kFree)) line[cc] = byte(StaticCell::kInflated);
+      stamp_row(rr, std::max(0, c - hw), std::min(w - 1, c + hw));
     }
   };
-  for (int r = 0; r < h; ++r) {
-    for (int c = 0; c < w; ++c) {
-      if (cells_[static_cast<std::size_t>(r) * w + c] != byte(StaticCell::kObstacle)) continue;
-      if (obstacle(c - 1, r) && obstacle(c + 1, r) && obstacle(c, r - 1) && obstacle(c, r + 1))
-        continue;
+  // The nearest obstacle cell of a free cell always has a non-obstacle 4-neighbour,
+  // so stamping from those boundary cells alone is exact.
+  const auto stamp_if_boundary = [&](int c, int r) {
+    if (!obstacle(c - 1, r) || !obstacle(c + 1, r) || !obstacle(c, r - 1) || !obstacle(c, r + 1))
       stamp(c, r);
+  };
+  for (std::size_t t = 0; t < cells.tile_count(); ++t) {
+    int c0, r0, c1, r1;
+    cells.tile_box(t, c0, r0, c1, r1);
+    if (cells.dense(t)) {
+      for (int r = r0; r < r1; ++r)
+        for (int c = c0; c < c1; ++c)
+          if (cells.get(c, r) == kObstacleByte) stamp_if_boundary(c, r);
+    } else if (cells.fill(t) == kObstacleByte) {
+      // A uniform obstacle tile: only its edge cells can touch anything else.
+      if (may_free_box(c0 - 1, r0, c0 - 1, r1 - 1))
+        for (int r = r0; r < r1; ++r) stamp_if_boundary(c0, r);
+      if (may_free_box(c1, r0, c1, r1 - 1))
+        for (int r = r0; r < r1; ++r) stamp_if_boundary(c1 - 1, r);
+      if (may_free_box(c0, r0 - 1, c1 - 1, r0 - 1))
+        for (int c = c0; c < c1; ++c) stamp_if_boundary(c, r0);
+      if (may_free_box(c0, r1, c1 - 1, r1))
+        for (int c = c0; c < c1; ++c) stamp_if_boundary(c, r1 - 1);
     }
   }
-  // Outside the grid counts as obstacle: stamp from the virtual cells around it.
+  // Outside the grid counts as obstacle: stamp from the virtual cells around it
+  // that can reach a free cell.
   for (int c = -1; c <= w; ++c) {
-    stamp(c, -1);
-    stamp(c, h);
+    if (may_free_box(c - k, 0, c + k, k - 1)) stamp(c, -1);
+    if (may_free_box(c - k, h - k, c + k, h - 1)) stamp(c, h);
   }
   for (int r = 0; r < h; ++r) {
-    stamp(-1, r);
-    stamp(w, r);
+    if (may_free_box(0, r - k, k - 1, r + k)) stamp(-1, r);
+    if (may_free_box(w - k, r - k, w - 1, r + k)) stamp(w, r);
   }
 }
 
@@ -137,15 +174,13 @@ StaticCell StaticLayer::at(Point2 p) const {
   if (!in_bounds(p)) return StaticCell::kObstacle;
   const int c = static_cast<int>((p.x - grid_.origin.x) / grid_.resolution);
   const int r = static_cast<int>((p.y - grid_.origin.y) / grid_.resolution);
-  return static_cast<StaticCell>(cells_[static_cast<std::size_t>(r) * grid_.width + c]);
+  return cell(c, r);
 }
 
 bool StaticLayer::segment_free(Point2 a, Point2 b) const {
   // Every cell the closed segment touches must be free (core/grid_walk.hpp).
-  return walk_segment(
-      grid_.width, grid_.height, grid_.origin, grid_.resolution, a, b, [&](int c, int r, double) {
-        return cells_[static_cast<std::size_t>(r) * grid_.width + c] == byte(StaticCell::kFree);
-      });
+  return walk_segment(grid_.width, grid_.height, grid_.origin, grid_.resolution, a, b,
+                      [&](int c, int r, double) { return cells_.get(c, r) == kFreeByte; });
 }
 
 }  // namespace laneplan::detail

@@ -1,10 +1,11 @@
 // The static layer: occupancy and semantic obstacles on one grid, inflated by
-// the robot radius. Plain grid code, no CGAL.
+// the robot radius, stored as 64 x 64-cell tiles (core/tiled_raster.hpp) so that
+// memory follows the passable area, not the bounding box. Plain grid code, no CGAL.
 #pragma once
 
 #include <cstdint>
-#include <vector>
 
+#include "core/tiled_raster.hpp"
 #include "laneplan/map.hpp"
 #include "laneplan/map_data.hpp"
 #include "map/raster.hpp"
@@ -17,14 +18,17 @@ class StaticLayer {
   /// obstacles), plus the semantic obstacles. Without: the union of the passable
   /// areas is free, minus the semantic obstacles. Then every cell whose centre is
   /// within robot_radius of an obstacle cell's centre (or of the grid's outside)
-  /// becomes StaticCell::kInflated. Throws MapError when the grid would be absurdly large.
+  /// becomes StaticCell::kInflated. Throws MapError when the tiles would not fit in
+  /// memory (io/grid_limits.hpp).
   static StaticLayer build(const MapData& data, const MapOptions& options);
 
   const GridSpec& grid() const { return grid_; }
-  /// StaticCell values as bytes, row-major, bottom row first.
-  const std::vector<std::uint8_t>& cells() const { return cells_; }
-  /// The value of cell i (row-major index).
-  StaticCell cell(std::size_t i) const { return static_cast<StaticCell>(cells_[i]); }
+  /// StaticCell values as bytes; uniform tiles hold no cells.
+  const TiledRaster<std::uint8_t>& cells() const { return cells_; }
+  /// The value of cell (c, r), which must be on the grid.
+  StaticCell cell(int c, int r) const { return static_cast<StaticCell>(cells_.get(c, r)); }
+  /// Memory the cells take.
+  std::size_t bytes() const { return cells_.bytes(); }
 
   bool in_bounds(Point2 p) const;
   /// StaticCell::kObstacle outside the grid.
@@ -33,9 +37,10 @@ class StaticLayer {
   bool segment_free(Point2 a, Point2 b) const;
 
  private:
+  void from_occupancy(const OccupancyData& occ);
   void inflate(double radius);
   GridSpec grid_;
-  std::vector<std::uint8_t> cells_;
+  TiledRaster<std::uint8_t> cells_;
 };
 
 }  // namespace laneplan::detail

@@ -153,7 +153,7 @@ std::vector<CellRect> merge_cells(const GridView& grid, StaticCell value) {
 
 void draw_cells(const Frame& f, const GridView& grid, StaticCell value, const char* id,
                 const char* fill, const char* extra, std::string& out) {
-  if (grid.cells == nullptr || grid.width <= 0 || grid.height <= 0) return;
+  if (grid.tiles == nullptr || grid.width <= 0 || grid.height <= 0) return;
   const std::vector<CellRect> rects = merge_cells(grid, value);
   if (rects.empty()) return;
   std::string d;

@@ -9,12 +9,13 @@ namespace laneplan::detail {
 
 bool fallback_path(const QueryLimits& q, Point2 a, Point2 b, FallbackPath& out) {
   const GridCache& grids = grids_of(q.map());
-  const std::vector<std::uint32_t>& component = grids.fallback_components();
-  const PotentialMap& open = grids.fallback_grid();
+  const TiledRaster<std::uint32_t>& component = grids.fallback_components();
+  const TiledGrid& open = grids.fallback_grid();
   const std::int32_t ca = cell_of(open, a), cb = cell_of(open, b);
+  const auto label = [&](std::int32_t i) { return component.get(i % open.width, i / open.width); };
   // Blocked areas only take cells away: apart without them, apart with them.
-  if (ca < 0 || cb < 0 || component[ca] == 0 || component[ca] != component[cb]) return false;
-  const PotentialMap& fg = q.fallback_grid();
+  if (ca < 0 || cb < 0 || label(ca) == 0 || label(ca) != label(cb)) return false;
+  const TiledGrid& fg = q.fallback_grid();
   const double w = q.map().options().potential_weight;
   GridSearchOptions gopt;
   gopt.weight = w;

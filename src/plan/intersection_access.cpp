@@ -27,6 +27,10 @@ double centre_offset(const PotentialMap& pm, std::int32_t cell, Point2 p) {
   return distance(p, pm.cell_centre(cell % pm.width, cell / pm.width));
 }
 
+double centre_offset(const TiledGrid& grid, std::int32_t cell, Point2 p) {
+  return distance(p, grid.cell_centre(cell % grid.width, cell / grid.width));
+}
+
 std::function<bool(Point2, Point2)> query_free(const QueryLimits& q) {
   return [&q](Point2 a, Point2 b) { return q.segment_free(a, b); };
 }

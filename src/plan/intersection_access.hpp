@@ -9,6 +9,7 @@
 #include <limits>
 #include <vector>
 
+#include "grid/grid_search.hpp"
 #include "laneplan/map.hpp"
 #include "laneplan/planner.hpp"
 #include "plan/candidates.hpp"
@@ -52,5 +53,6 @@ std::function<bool(Point2, Point2)> query_free(const QueryLimits& q);
 
 /// Distance from p to the centre of `cell` of grid pm.
 double centre_offset(const PotentialMap& pm, std::int32_t cell, Point2 p);
+double centre_offset(const TiledGrid& grid, std::int32_t cell, Point2 p);
 
 }  // namespace laneplan::detail

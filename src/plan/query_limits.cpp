@@ -77,7 +77,11 @@ Bounds2 box_of(const Ring& ring) {
 /// Marks lethal every cell of g whose centre is inside the area or within d of
 /// its boundary: the inside by rows (even-odd crossings at the centre line),
 /// the boundary edge by edge over each edge's box.
-void mark_cells(PotentialMap& g, const BlockedArea& area, double d) {
+void set_lethal(PotentialMap& g, int c, int r) { g.combined[g.index(c, r)] = kLethal; }
+void set_lethal(TiledGrid& g, int c, int r) { g.combined.set(c, r, kLethal); }
+
+template <typename Grid>
+void mark_cells(Grid& g, const BlockedArea& area, double d) {
   const double res = g.resolution;
   // Clamped to [-1, size] before the cast: a polygon may reach far past the grid
   // (validate_blocked allows |x|, |y| up to 1e9 m, 2e10 cells of 0.05 m), where
@@ -96,7 +100,7 @@ void mark_cells(PotentialMap& g, const BlockedArea& area, double d) {
     const int r1 = std::min(g.height - 1, row_of(std::max(a.y, b.y) + d));
     for (int r = r0; r <= r1; ++r)
       for (int c = c0; c <= c1; ++c)
-        if (point_segment(g.cell_centre(c, r), a, b) <= d) g.combined[g.index(c, r)] = kLethal;
+        if (point_segment(g.cell_centre(c, r), a, b) <= d) set_lethal(g, c, r);
   };
   const Ring& ring = area.ring;
   for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++)
@@ -118,13 +122,14 @@ void mark_cells(PotentialMap& g, const BlockedArea& area, double d) {
       const int c1 = std::min(g.width - 1, col_of(xs[k + 1] - 0.5 * res));
       for (int c = c0; c <= c1; ++c) {
         const double x = g.cell_centre(c, r).x;
-        if (x >= xs[k] && x <= xs[k + 1]) g.combined[g.index(c, r)] = kLethal;
+        if (x >= xs[k] && x <= xs[k + 1]) set_lethal(g, c, r);
       }
     }
   }
 }
 
-bool box_meets_grid(const Bounds2& box, const PotentialMap& g, double d) {
+template <typename Grid>
+bool box_meets_grid(const Bounds2& box, const Grid& g, double d) {
   return box.max_x + d >= g.origin.x && box.min_x - d <= g.origin.x + g.width * g.resolution &&
          box.max_y + d >= g.origin.y && box.min_y - d <= g.origin.y + g.height * g.resolution;
 }
@@ -145,8 +150,8 @@ PotentialMap combined_copy(const PotentialMap& g) {
 }  // namespace
 
 struct QueryLimits::Cache {
-  std::map<int, PotentialMap> grids;  ///< blocked intersections' copies
-  std::unique_ptr<PotentialMap> fallback;
+  std::map<int, PotentialMap> grids;    ///< blocked intersections' copies
+  std::unique_ptr<TiledGrid> fallback;  ///< the blocked query's copy
   struct Field {
     int x;
     std::int32_t cell;
@@ -248,11 +253,11 @@ const PotentialMap& QueryLimits::intersection_grid(int x) const {
   return cache().grids.emplace(x, std::move(copy)).first->second;
 }
 
-const PotentialMap& QueryLimits::fallback_grid() const {
-  const PotentialMap& g = grids_of(map_).fallback_grid();
+const TiledGrid& QueryLimits::fallback_grid() const {
+  const TiledGrid& g = grids_of(map_).fallback_grid();
   if (!has_blocks()) return g;
   if (!cache().fallback) {
-    cache().fallback = std::make_unique<PotentialMap>(combined_copy(g));
+    cache().fallback = std::make_unique<TiledGrid>(g);
     const double d = clearance_ + g.resolution * std::sqrt(0.5);
     for (const BlockedArea& a : blocks_)
       if (box_meets_grid(a.box, g, d)) mark_cells(*cache().fallback, a, d);

@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "grid/grid_search.hpp"
 #include "laneplan/map.hpp"
 #include "laneplan/planner.hpp"
 #include "laneplan/potential_map.hpp"
@@ -59,7 +60,7 @@ class QueryLimits {
   /// True when a blocked area reaches intersection x's grid.
   bool grid_changed(int x) const;
   /// The whole-map fallback grid for this query, by the same rule.
-  const PotentialMap& fallback_grid() const;
+  const TiledGrid& fallback_grid() const;
   bool fallback_changed() const { return has_blocks(); }
   /// grid_field32 from p's cell on intersection_grid(x): the exact cost between
   /// p's cell and every cell, both ways (the step costs are symmetric). Kept for
