@@ -127,6 +127,37 @@ struct TiledAccess {
   }
 };
 
+/// Cells up to which a tiled map is searched on a dense copy of its cells (the
+/// demo's 3.84 M cells: 7.7 MB, copied tile by tile in about a millisecond): a
+/// search reads and writes every cell it settles and its neighbours several
+/// times, and a tile lookup on each costs more than the copy.
+constexpr std::int64_t kDenseSearchCells = std::int64_t{1} << 24;
+
+/// The tiled grid as a PotentialMap with only `combined` filled.
+PotentialMap dense_copy(const TiledGrid& g) {
+  PotentialMap m;
+  m.id = g.id;
+  m.width = g.width;
+  m.height = g.height;
+  m.resolution = g.resolution;
+  m.origin = g.origin;
+  m.combined.resize(static_cast<std::size_t>(g.width) * g.height);
+  for (std::size_t t = 0; t < g.combined.tile_count(); ++t) {
+    int c0 = 0, r0 = 0, c1 = 0, r1 = 0;
+    g.combined.tile_box(t, c0, r0, c1, r1);
+    for (int r = r0; r < r1; ++r) {  // [c0, c1) x [r0, r1)
+      std::uint16_t* line = m.combined.data() + static_cast<std::size_t>(r) * g.width;
+      if (!g.combined.dense(t)) {
+        std::fill(line + c0, line + c1, g.combined.fill(t));
+        continue;
+      }
+      const std::uint16_t* src = g.combined.tile(t) + TiledRaster<std::uint16_t>::offset(c0, r);
+      std::copy(src, src + (c1 - c0), line + c0);
+    }
+  }
+  return m;
+}
+
 DenseAccess access(const PotentialMap& map) { return {map}; }
 TiledAccess access(const TiledGrid& map) { return {map}; }
 
@@ -263,14 +294,13 @@ struct FieldView {
   std::uint32_t get(std::int32_t i, int, int) const { return v[i]; }
 };
 
-/// grid_path on either kind of map.
-template <typename Map>
-GridPath path_on(const Map& map, std::int32_t from, std::int32_t to,
-                 const GridSearchOptions& options) {
+/// grid_path on either kind of map, through `g`: access(map) or TiledDenseAccess.
+template <typename Map, typename Access>
+GridPath path_with(const Map& map, const Access& g, std::int32_t from, std::int32_t to,
+                   const GridSearchOptions& options) {
   check_map(map);
   check_weight(options.weight);
   GridPath out;
-  const auto g = access(map);
   const std::int32_t n = g.cells();
   const int w = map.width;
   const auto value = [&](std::int32_t i) { return g.value(i, i % w, i / w); };
@@ -350,12 +380,16 @@ std::vector<std::uint32_t> grid_field32(const PotentialMap& map, std::int32_t so
 
 GridPath grid_path(const PotentialMap& map, std::int32_t from, std::int32_t to,
                    const GridSearchOptions& options) {
-  return path_on(map, from, to, options);
+  return path_with(map, access(map), from, to, options);
 }
 
 GridPath grid_path(const TiledGrid& map, std::int32_t from, std::int32_t to,
                    const GridSearchOptions& options) {
-  return path_on(map, from, to, options);
+  if (static_cast<std::int64_t>(map.width) * map.height <= kDenseSearchCells) {
+    const PotentialMap dense = dense_copy(map);
+    return path_with(dense, access(dense), from, to, options);
+  }
+  return path_with(map, access(map), from, to, options);
 }
 
 std::vector<std::int32_t> extract_cells(const GridField& field, std::int32_t target) {

@@ -18,9 +18,9 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 /// Arcs a witness search scans before it gives up (then: a shortcut); the
 /// source's own arcs are always scanned, so a direct arc is always a witness.
-constexpr int kWitnessScans = 1000;
+constexpr int kWitnessScans = 20000;
 /// The same while estimating a priority: cheaper, and only an estimate.
-constexpr int kEstimateScans = 200;
+constexpr int kEstimateScans = 500;
 
 /// An arc of the graph still being contracted.
 struct Link {
