@@ -84,23 +84,23 @@ class HierarchyBuilder {
     for (const auto e : boost::make_iterator_range(boost::edges(g))) {
       const auto u = static_cast<std::uint32_t>(boost::source(e, g));
       const auto x = static_cast<std::uint32_t>(boost::target(e, g));
-      if (u != x) add_edge(u, x, g[e].weight, -1, -1);
+      if (u != x) add_graph_edge(u, x, g[e].weight);
     }
   }
 
-  /// u -> x of weight w; keeps the cheaper of two parallel arcs.
-  void add_edge(std::uint32_t u, std::uint32_t x, double w, std::int32_t a, std::int32_t b) {
+  /// The lane-graph edge u -> x of weight w; of two parallel edges the cheaper stays.
+  void add_graph_edge(std::uint32_t u, std::uint32_t x, double w) {
     for (Link& l : out_[u]) {
       if (l.other != x) continue;
       if (w >= l.weight) return;
-      const std::uint32_t e = new_edge(u, x, w, a, b);
+      const std::uint32_t e = new_edge(u, x, w, -1, -1);
       l.edge = e;
       l.weight = w;
       for (Link& r : in_[x])
         if (r.other == u) r = {u, e, w};
       return;
     }
-    const std::uint32_t e = new_edge(u, x, w, a, b);
+    const std::uint32_t e = new_edge(u, x, w, -1, -1);
     out_[u].push_back({x, e, w});
     in_[x].push_back({u, e, w});
   }
