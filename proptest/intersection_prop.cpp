@@ -318,7 +318,13 @@ std::string check_request(const std::shared_ptr<const Map>& map, const Map& clos
     return r.status == want ? "" : std::string("a blocked end gives ") + to_string(r.status);
   }
   const bool connected = flood_connected(*map, s, g, &lim.oracle);
-  if (r.ok() != connected) {
+  // The flood fill's blocked cells are conservative (r + res·√2/2), a lane
+  // keeps exactly r: a route on lanes may pass a block where no cell chain
+  // does. Such a path is its own witness, checked segment by segment below;
+  // a grid-only (fallback) path must agree with the flood fill.
+  const bool lane_witness =
+      r.ok() && !connected && r.plan_case != PlanCase::kFallback && !r.lanes.empty();
+  if (r.ok() != connected && !lane_witness) {
     why << (r.ok() ? "a path" : "no path") << " (" << to_string(r.status) << ": " << r.message
         << ") but the flood fill says " << (connected ? "connected" : "not connected");
     return why.str();
@@ -347,14 +353,9 @@ std::string check_request(const std::shared_ptr<const Map>& map, const Map& clos
   return "";
 }
 
-RC_GTEST_PROP(IntersectionProperty, RequestsWithClosuresAndBlocksKeepEveryGuarantee, ()) {
-  const Case c = *gen_case();
-  const auto map = build_case(c);
-  RC_PRE(map != nullptr);
-  SampleOptions inter;
-  inter.passages = inter.parkings = false;
-  inter.intersections = true;
-  const oracle::RandomLimits lim = oracle::random_limits(*map, c.seed ^ 0xb10c, inter);
+/// Every query of one random request case; "" when all hold.
+std::string check_request_case(const Case& c, const std::shared_ptr<const Map>& map,
+                               const oracle::RandomLimits& lim) {
   MapData data = map->data();
   for (LaneData& l : data.lanes)
     if (std::find(lim.closed_ids.begin(), lim.closed_ids.end(),
@@ -370,11 +371,52 @@ RC_GTEST_PROP(IntersectionProperty, RequestsWithClosuresAndBlocksKeepEveryGuaran
       std::ostringstream out;
       out << describe(c) << " start (" << pts[i].x << ", " << pts[i].y << ") goal (" << pts[i + 1].x
           << ", " << pts[i + 1].y << "): " << why;
-      RC_FAIL(out.str());
+      return out.str();
     }
   }
+  return "";
+}
+
+oracle::RandomLimits request_limits(const Map& map, const Case& c) {
+  SampleOptions inter;
+  inter.passages = inter.parkings = false;
+  inter.intersections = true;
+  return oracle::random_limits(map, c.seed ^ 0xb10c, inter);
+}
+
+RC_GTEST_PROP(IntersectionProperty, RequestsWithClosuresAndBlocksKeepEveryGuarantee, ()) {
+  const Case c = *gen_case();
+  const auto map = build_case(c);
+  RC_PRE(map != nullptr);
+  const oracle::RandomLimits lim = request_limits(*map, c);
+  const std::string why = check_request_case(c, map, lim);
+  if (!why.empty()) RC_FAIL(why);
   RC_TAG(lim.closed_ids.empty() ? "no closures" : "closures",
          lim.oracle.blocked.empty() ? "no blocks" : "blocks");
+}
+
+// Request cases RapidCheck found, checked on every run.
+const Case kRequestRegressions[] = {
+    // A Case 2 route on lanes passes a block by more than robot_radius where
+    // the flood fill's conservative blocked cells close the gap.
+    {[] {
+       GarageSpec s;
+       s.width = 44;
+       s.length = 69;
+       s.long_passages = 2;
+       s.cross_passages = 3;
+       s.occupancy_resolution = 0.1;
+       return s;
+     }(),
+     0.0, 6553823423795864ull},
+};
+
+TEST(IntersectionProperty, RequestRegressions) {
+  for (const Case& c : kRequestRegressions) {
+    const auto map = build_case(c);
+    ASSERT_NE(map, nullptr);
+    EXPECT_EQ(check_request_case(c, map, request_limits(*map, c)), "");
+  }
 }
 
 std::string check_case(const Case& c, bool* skipped, std::vector<PlanCase>* cases) {
