@@ -96,6 +96,7 @@ add_library(laneplan
   src/plan/planner.cpp
   src/plan/metrics.cpp
   src/output/json.cpp
+  src/output/coverage_json.cpp
   src/output/svg.cpp
   src/output/png.cpp
   src/output/image.cpp
@@ -109,12 +110,16 @@ add_library(laneplan
   src/import/osm_xml.cpp
   src/import/lanelet2_import.cpp
   src/import/import_common.cpp
+  src/cover/postman.cpp
+  src/cover/lane_tour.cpp
+  src/cover/area_sweep.cpp
+  src/cover/mission.cpp
 )
 add_library(laneplan::laneplan ALIAS laneplan)
 # CGAL's arrangement iterators (behind the Boolean set operations) downcast face
 # pointers in a way UBSan's vptr check flags though it is sound (CGAL issues
 # #5241, #9140); only that check is left out, only in the one file using them.
-set_source_files_properties(src/import/area_ops.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=vptr)
+set_source_files_properties(src/import/area_ops.cpp src/cover/area_sweep.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=vptr)
 # include/laneplan/version.hpp, from the project version.
 configure_file(cmake/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/include/laneplan/version.hpp @ONLY)
 target_include_directories(laneplan
@@ -144,6 +149,7 @@ find_package(CLI11 2.0 REQUIRED CONFIG)
 # for fuzz/fuzz_cli_args.cpp; internal, not installed.
 add_library(laneplan_cli_commands STATIC src/cli/arguments.cpp src/cli/command_line.cpp
                                          src/cli/import_commands.cpp src/cli/batch_command.cpp
+                                         src/cli/cover_command.cpp
                                          src/cli/planner_flags.cpp)
 target_include_directories(laneplan_cli_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(laneplan_cli_commands PUBLIC laneplan::laneplan CLI11::CLI11

@@ -50,6 +50,13 @@ void check_plan(const laneplan::cli::PlanArgs& args) {
   if (args.repeat < 1) std::abort();  // CLI11's range check
 }
 
+/// What a cover command that passed check_arguments promises.
+void check_cover(const laneplan::cli::CoverArgs& args) {
+  if (args.lanes.empty() == args.areas.empty()) std::abort();
+  if (!(args.width > 0 && args.width <= 100)) std::abort();
+  if (!args.lanes.empty() && args.lanes != "all" && args.lanes != "passages") std::abort();
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -73,5 +80,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     return 0;
   }
   if (line.command == laneplan::cli::Command::kPlan) check_plan(line.plan);
+  if (line.command == laneplan::cli::Command::kCover) check_cover(line.cover);
   return 0;
 }

@@ -5,6 +5,7 @@
 #include <ostream>
 #include <string>
 
+#include "laneplan/coverage.hpp"
 #include "laneplan/map.hpp"
 #include "laneplan/metrics.hpp"
 #include "laneplan/planner.hpp"
@@ -36,6 +37,21 @@ struct SvgOptions {
 /// An SVG of the map (areas by kind, obstacles, lanes with arrows) and, when
 /// result is given and ok, the path with its cuts.
 std::string render_svg(const Map& map, const PlanResult* result, const SvgOptions& options = {});
+
+/// An SVG of the map and a lane tour, the path coloured by the order it is driven
+/// (blue first, red last).
+std::string render_svg(const Map& map, const LaneTour& tour, const SvgOptions& options = {});
+/// An SVG of the map and a mission: the boustrophedon cells, the swaths coloured
+/// by the order of the areas (blue first, red last), the transits on the lanes.
+std::string render_svg(const Map& map, const Mission& mission, const SvgOptions& options = {});
+
+/// The `laneplan cover --lanes` JSON object (docs/coverage.md): status, figures
+/// (length, cost, bound, gap, deadhead, ...), unreachable and route as
+/// {"lane": id, "piece": k}, path.
+std::string tour_to_json(const Map& map, const LaneTour& tour, double time_ms);
+/// The `laneplan cover --areas` JSON object (docs/coverage.md): status, figures,
+/// areas in the order swept, parts (sweep or transit), path with each point's part.
+std::string mission_to_json(const Map& map, const Mission& mission, double time_ms);
 
 struct PngOptions {
   /// Pixels per metre. Range: (0, 100]. DEFAULT: 4

@@ -101,6 +101,7 @@ Subcommands add_subcommands(CLI::App& app, CommandLine& line) {
   s.all.emplace_back(convert.import_lanelet2, Command::kImportLanelet2);
   s.all.emplace_back(convert.export_nav2, Command::kExportNav2);
   s.all.emplace_back(add_batch_command(app, line.batch), Command::kBatch);
+  s.all.emplace_back(add_cover_command(app, line.cover), Command::kCover);
   return s;
 }
 
@@ -173,6 +174,9 @@ void check_arguments(const CommandLine& line) {
       break;
     case Command::kBatch:
       validate(planner_options(line.batch.planner));
+      break;
+    case Command::kCover:
+      check_cover_arguments(line.cover);
       break;
     case Command::kImportNav2:
       nav2_options(line.import);

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "cli/batch_command.hpp"
+#include "cli/cover_command.hpp"
 #include "cli/import_commands.hpp"
 #include "cli/planner_flags.hpp"
 #include "laneplan/planner.hpp"
@@ -48,7 +49,8 @@ enum class Command {
   kBatch,
   kImportNav2,
   kImportLanelet2,
-  kExportNav2
+  kExportNav2,
+  kCover
 };
 
 struct CommandLine {
@@ -64,6 +66,7 @@ struct CommandLine {
   ImportArgs import;
   ExportArgs export_nav2;
   BatchArgs batch;
+  CoverArgs cover;
 };
 
 /// Parses argv (argv[0] is the program). Help and version go to out, syntax

@@ -14,13 +14,15 @@
 //   laneplan import lanelet2 MAP.osm --origin LAT,LON [--projector local_cartesian|utm]
 //                  [--participant vehicle] [--param KEY=VALUE]... -o OUT.yaml
 //   laneplan export nav2 MAP.yaml [-o GRAPH.geojson]
+//   laneplan cover MAP.yaml --lanes [all] | --areas ID[,ID]... [--width W]
+//                  [--angle DEG|auto] [--start X,Y] [-o FILE.json] [--svg FILE.svg]
 //   laneplan render MAP.yaml --layer static|semantic|combined --intersection ID
 //                  -o FILE.png|.pgm|.svg [--scale PX_PER_M]
 //
 // Exit codes (a contract scripts rely on): 0 path found / map valid / picture
-// written, 1 no path, 2 bad map, bad arguments (an unknown intersection id too)
-// or a file that cannot be read or written. Every failure is reported on stderr
-// as "laneplan: ..." naming the file; nothing escapes main as an exception.
+// written / tour or mission planned, 1 no path, 2 bad map, bad arguments (an unknown intersection
+// id too) or a file that cannot be read or written. Every failure is reported on stderr as
+// "laneplan: ..." naming the file; nothing escapes main as an exception.
 #include <sys/resource.h>
 
 #include <algorithm>
@@ -328,6 +330,8 @@ int run(int argc, char** argv) {
       return laneplan::cli::run_import_lanelet2(line.import);
     case Command::kExportNav2:
       return laneplan::cli::run_export_nav2(line.export_nav2);
+    case Command::kCover:
+      return laneplan::cli::run_cover_command(line.cover);
     case Command::kNone:
       break;
   }

@@ -12,40 +12,19 @@
 
 #include "laneplan/output.hpp"
 #include "output/json.hpp"
+#include "output/json_common.hpp"
 
 namespace laneplan {
 namespace {
 
-using Json = nlohmann::ordered_json;
-
-// JSON has no NaN or infinity; nlohmann would write null there, which breaks the
-// "number" type of the contract. A non-finite value is a bug upstream, but the
-// output must stay parseable with the promised types, so it is written as 0.
-double finite_or_zero(double v) { return std::isfinite(v) ? v : 0.0; }
-
-// Shortest text that reads back to the same double (std::to_chars), like
-// nlohmann's, several times faster: a batch answer writes 10^4 numbers.
-void append_num(std::string& out, double v) {
-  char buf[64];
-  const auto res = std::to_chars(buf, buf + sizeof buf, finite_or_zero(v));
-  if (res.ec == std::errc()) {
-    out.append(buf, res.ptr);
-  } else {
-    out += '0';
-  }
-}
-
-std::string num(double v) {
-  std::string out;
-  append_num(out, v);
-  return out;
-}
-
-// Strings come from user files (ids in messages); invalid UTF-8 is replaced
-// rather than thrown on, so a writer never fails on its input.
-std::string dump(const Json& j) { return j.dump(-1, ' ', false, Json::error_handler_t::replace); }
-
-std::string str(const std::string& s) { return dump(Json(s)); }
+using detail::json::append_num;
+using detail::json::dump;
+using detail::json::feature_id;
+using detail::json::finite_or_zero;
+using detail::json::Json;
+using detail::json::num;
+using detail::json::route_json;
+using detail::json::str;
 
 // d_e and theta_e are NaN on a map without lanes: not defined, so null.
 Json number_or_null(double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); }
@@ -56,23 +35,6 @@ Json metrics_json(const PathMetrics& metrics) {
   j["d_e"] = number_or_null(metrics.d_e);
   j["theta_e"] = number_or_null(metrics.theta_e);
   return j;
-}
-
-/// The feature id of a lane (properties.id, or "#<index>").
-std::string feature_id(const Map& map, const Lane& lane) {
-  const LaneData& f = map.data().lanes[lane.source];
-  return f.id.empty() ? "#" + std::to_string(f.feature_index) : f.id;
-}
-
-/// The lanes travelled, each {"lane": feature id, "piece": k}.
-Json route_json(const Map& map, const std::vector<LaneIndex>& lanes) {
-  Json route = Json::array();
-  for (LaneIndex i : lanes) {
-    if (i < 0 || static_cast<std::size_t>(i) >= map.lane_count()) continue;
-    const Lane& l = map.lane(i);
-    route.push_back(Json{{"lane", feature_id(map, l)}, {"piece", l.piece}});
-  }
-  return route;
 }
 
 Json legs_json(const Map& map, const PlanResult& result) {

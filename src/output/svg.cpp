@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -269,13 +270,11 @@ double legend_item(double x, double y, double px, const char* colour, const char
   return x + (18.0 + 0.6 * kLegendFontPx * std::string(label).size() + 14.0) * px;
 }
 
-void draw_header(const Frame& f, const Map& map, const PlanResult* result, double scale,
-                 std::string& out) {
+void draw_header(const Frame& f, const std::string& title, double scale, std::string& out) {
   const double px = 1.0 / scale;
   out += "<g id=\"header\" font-family=\"sans-serif\" fill=\"#111\">\n";
   out += "<text x=\"" + fmt(8 * px) + "\" y=\"" + fmt(19 * px) + "\" font-size=\"" +
-         fmt(kTitleFontPx * px) + "\" font-weight=\"bold\">" + xml_escape(title_text(map, result)) +
-         "</text>\n";
+         fmt(kTitleFontPx * px) + "\" font-weight=\"bold\">" + xml_escape(title) + "</text>\n";
   out += "<g font-size=\"" + fmt(kLegendFontPx * px) + "\">\n";
   const double y = 40 * px;
   double x = 8 * px;
@@ -302,7 +301,11 @@ void check(const SvgOptions& options) {
 
 }  // namespace
 
-std::string render_svg(const Map& map, const PlanResult* result, const SvgOptions& options) {
+namespace {
+
+/// The map drawn with `overlay` on top of it and `title` in the header.
+std::string render_map(const Map& map, const std::string& title, const SvgOptions& options,
+                       const std::function<void(const Frame&, std::string&)>& overlay) {
   check(options);
   const Frame f = make_frame(map, options.scale);
   std::string out;
@@ -311,7 +314,7 @@ std::string render_svg(const Map& map, const PlanResult* result, const SvgOption
   out += "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"" +
          fmt(f.width * options.scale) + "\" height=\"" + fmt(f.height * options.scale) +
          "\" viewBox=\"0 0 " + fmt(f.width) + ' ' + fmt(f.height) + "\">\n";
-  out += "<title>" + xml_escape(title_text(map, result)) + "</title>\n";
+  out += "<title>" + xml_escape(title) + "</title>\n";
   out += "<defs>\n" + arrow_marker("arrow", kLaneColour) +
          arrow_marker("arrow-closed", kClosedLaneColour) +
          arrow_marker("arrow-blocked", kBlockedLaneColour) + "</defs>\n";
@@ -328,10 +331,109 @@ std::string render_svg(const Map& map, const PlanResult* result, const SvgOption
   }
   draw_areas_of_kind(f, map, AreaKind::kObstacle, "stroke=\"#000\" stroke-width=\"0.03\"", out);
   draw_lanes(f, map, out);
-  if (result != nullptr) draw_result(f, *result, out);
-  draw_header(f, map, result, options.scale, out);
+  overlay(f, out);
+  draw_header(f, title, options.scale, out);
   out += "</svg>\n";
   return out;
+}
+
+/// Colour of step k of n, blue through green to red: the order of driving.
+std::string order_colour(std::size_t k, std::size_t n) {
+  const double t = n <= 1 ? 0.0 : static_cast<double>(k) / static_cast<double>(n - 1);
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "hsl(%d,85%%,42%%)", static_cast<int>(std::lround(240 * (1 - t))));
+  return buf;
+}
+
+/// The path in up to 64 pieces coloured by the order they are driven in.
+void draw_ordered_path(const Frame& f, const Path& path, const char* id, std::string& out) {
+  if (path.size() < 2) return;
+  const std::size_t pieces = std::min<std::size_t>(64, path.size() - 1);
+  out += std::string("<g id=\"") + id + "\">\n";
+  for (std::size_t k = 0; k < pieces; ++k) {
+    const std::size_t a = k * (path.size() - 1) / pieces, b = (k + 1) * (path.size() - 1) / pieces;
+    std::vector<Point2> pts;
+    for (std::size_t i = a; i <= b; ++i) pts.push_back({path[i].x, path[i].y});
+    const std::string colour = order_colour(k, pieces);
+    draw_polyline(f, pts, (std::string(id) + "-" + std::to_string(k)).c_str(), colour.c_str(), 0.2,
+                  out);
+  }
+  out += "</g>\n";
+}
+
+void draw_marker(const Frame& f, Point2 p, const char* id, const char* colour, std::string& out) {
+  out += std::string("<circle id=\"") + id + "\" cx=\"" + fmt(f.x(p.x)) + "\" cy=\"" +
+         fmt(f.y(p.y)) + "\" r=\"0.5\" fill=\"" + colour +
+         "\" stroke=\"white\" stroke-width=\"0.1\"/>\n";
+}
+
+std::string fixed(double v, const char* format) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, format, v);
+  return buf;
+}
+
+void draw_mission(const Frame& f, const Mission& m, std::string& out) {
+  out += "<g id=\"cells\" fill=\"none\" stroke=\"#555\" stroke-width=\"0.03\">\n";
+  for (const AreaCoverage& a : m.areas)
+    for (const Ring& cell : a.cells) {
+      std::string d;
+      append_ring(f, cell, d);
+      out += "<path d=\"" + d + "\"/>\n";
+    }
+  out += "</g>\n<g id=\"sweeps\">\n";
+  for (std::size_t k = 0; k < m.areas.size(); ++k) {
+    const std::string colour = order_colour(k, m.areas.size());
+    for (std::size_t i = 0; i < m.areas[k].swaths.size(); ++i)
+      draw_polyline(f, m.areas[k].swaths[i],
+                    (xml_escape(m.areas[k].id) + "-swath-" + std::to_string(i)).c_str(),
+                    colour.c_str(), 0.12, out);
+  }
+  out += "</g>\n<g id=\"transits\">\n";
+  for (std::size_t k = 0; k < m.parts.size(); ++k) {
+    const MissionPart& part = m.parts[k];
+    if (part.kind != PartKind::kTransit) continue;
+    std::vector<Point2> pts;
+    for (std::size_t i = part.first_point; i <= part.last_point && i < m.path.size(); ++i)
+      pts.push_back({m.path[i].x, m.path[i].y});
+    draw_polyline(f, pts, ("transit-" + std::to_string(k)).c_str(), kPathColour, 0.25, out);
+  }
+  out += "</g>\n";
+  if (!m.path.empty()) {
+    draw_marker(f, {m.path.front().x, m.path.front().y}, "start", kStartColour, out);
+    draw_marker(f, {m.path.back().x, m.path.back().y}, "goal", kGoalColour, out);
+  }
+}
+
+}  // namespace
+
+std::string render_svg(const Map& map, const PlanResult* result, const SvgOptions& options) {
+  return render_map(map, title_text(map, result), options, [&](const Frame& f, std::string& out) {
+    if (result != nullptr) draw_result(f, *result, out);
+  });
+}
+
+std::string render_svg(const Map& map, const LaneTour& tour, const SvgOptions& options) {
+  std::string title = "laneplan \u2014 lane tour: status " + std::string(to_string(tour.status));
+  if (tour.ok())
+    title += ", " + fixed(tour.length, "%.1f m") + ", bound " + fixed(tour.bound, "%.1f") +
+             ", gap " + fixed(tour.gap, "%.1f") + " (blue first, red last)";
+  return render_map(map, title, options, [&](const Frame& f, std::string& out) {
+    draw_ordered_path(f, tour.path, "tour", out);
+    if (!tour.path.empty())
+      draw_marker(f, {tour.path.front().x, tour.path.front().y}, "start", kStartColour, out);
+  });
+}
+
+std::string render_svg(const Map& map, const Mission& mission, const SvgOptions& options) {
+  std::string title = "laneplan \u2014 mission: status " + std::string(to_string(mission.status));
+  if (mission.ok())
+    title += ", " + std::to_string(mission.areas.size()) + " areas, coverage " +
+             fixed(100 * mission.coverage, "%.1f %%") + ", sweep " +
+             fixed(mission.sweep_length, "%.0f m") + ", transit " +
+             fixed(mission.transit_length, "%.0f m");
+  return render_map(map, title, options,
+                    [&](const Frame& f, std::string& out) { draw_mission(f, mission, out); });
 }
 
 }  // namespace laneplan

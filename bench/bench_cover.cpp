@@ -1,0 +1,88 @@
+// Coverage on the demo garage (docs/performance.md, "Coverage"):
+//
+//   BM_LaneTour/passages   the tour of every passage lane (plan_lane_tour)
+//   BM_LaneTour/all        the tour of every lane
+//   BM_LaneTourFromStart   the passage tour from (8.3, 20), legs included
+//   BM_Mission/parking     every parking area (40) swept at W = 0.7 m, auto angle,
+//                          as one mission from (8.3, 20) and back (order by
+//                          insertion moves: beyond the exact limit of 12)
+//   BM_Mission/twelve      the first 12 parking areas, order exact (DP)
+//
+// Grids are prepared beforehand (Map::prepare_grids). Counters: the tour's
+// length, bound and gap; the mission's coverage and transit. No assertion on time.
+#include <benchmark/benchmark.h>
+
+#include <string>
+#include <vector>
+
+#include "laneplan/coverage.hpp"
+#include "laneplan/demo/garage.hpp"
+#include "laneplan/map.hpp"
+#include "laneplan/planner.hpp"
+
+namespace {
+
+using laneplan::Map;
+using laneplan::Planner;
+
+const std::shared_ptr<const Map>& demo() {
+  static const std::shared_ptr<const Map> map = [] {
+    auto m = Map::build(laneplan::generate_garage(laneplan::GarageSpec{}));
+    m->prepare_grids();
+    return m;
+  }();
+  return map;
+}
+
+void tour(benchmark::State& state, laneplan::LaneTourOptions o) {
+  const Planner planner(demo());
+  laneplan::LaneTour t;
+  for (auto _ : state) {
+    t = laneplan::plan_lane_tour(planner, o);
+    benchmark::DoNotOptimize(t.path.data());
+  }
+  state.counters["length_m"] = t.length;
+  state.counters["bound"] = t.bound;
+  state.counters["gap"] = t.gap;
+  state.counters["parts"] = static_cast<double>(t.parts);
+  state.counters["required"] = static_cast<double>(t.required);
+}
+
+void BM_LaneTour(benchmark::State& state) {
+  laneplan::LaneTourOptions o;
+  o.lanes = state.range(0) == 0 ? laneplan::TourLanes::kPassages : laneplan::TourLanes::kAll;
+  state.SetLabel(laneplan::to_string(o.lanes));
+  tour(state, o);
+}
+BENCHMARK(BM_LaneTour)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+void BM_LaneTourFromStart(benchmark::State& state) {
+  laneplan::LaneTourOptions o;
+  o.start = laneplan::Pose2{8.3, 20.0, 0};
+  tour(state, o);
+}
+BENCHMARK(BM_LaneTourFromStart)->Unit(benchmark::kMillisecond);
+
+void BM_Mission(benchmark::State& state) {
+  const Planner planner(demo());
+  laneplan::MissionOptions o;
+  for (const laneplan::AreaData& a : demo()->data().areas)
+    if (a.kind == laneplan::AreaKind::kParking) o.areas.push_back(a.id);
+  if (state.range(0) > 0) o.areas.resize(static_cast<std::size_t>(state.range(0)));
+  o.start = laneplan::Pose2{8.3, 20.0, 0};
+  state.SetLabel(std::to_string(o.areas.size()) + " areas");
+  laneplan::Mission m;
+  for (auto _ : state) {
+    m = laneplan::plan_mission(planner, o);
+    benchmark::DoNotOptimize(m.path.data());
+  }
+  state.counters["coverage"] = m.coverage;
+  state.counters["sweep_m"] = m.sweep_length;
+  state.counters["transit_m"] = m.transit_length;
+  state.counters["turns"] = m.turns;
+}
+BENCHMARK(BM_Mission)->Arg(0)->Arg(12)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,190 @@
+// Lane tours (plan_lane_tour): the postman solver on small graphs against
+// exhaustive answers, the demo garage's tour, tours from a start, and the lanes
+// that no closed route can drive.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "cover/postman.hpp"
+#include "laneplan/coverage.hpp"
+#include "laneplan/demo/garage.hpp"
+#include "laneplan/io.hpp"
+#include "laneplan/planner.hpp"
+#include "test_maps.hpp"
+#include "tour_oracle.hpp"
+
+namespace laneplan {
+namespace {
+
+using cover::Arc;
+
+std::shared_ptr<const Map> demo() {
+  static const auto map = Map::build(io::load_map(LANEPLAN_SOURCE_DIR "/data/garage/garage.yaml"));
+  return map;
+}
+
+// --- the solver on random small graphs ---------------------------------------------------
+
+/// Floyd-Warshall over the arcs (an oracle that shares nothing with the solver).
+std::vector<std::vector<double>> all_pairs(std::size_t n, const std::vector<Arc>& arcs) {
+  std::vector<std::vector<double>> d(n, std::vector<double>(n, test::kTourInf));
+  for (std::size_t v = 0; v < n; ++v) d[v][v] = 0;
+  for (const Arc& a : arcs) d[a.from][a.to] = std::min(d[a.from][a.to], a.weight);
+  for (std::size_t k = 0; k < n; ++k)
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t j = 0; j < n; ++j) d[i][j] = std::min(d[i][j], d[i][k] + d[k][j]);
+  return d;
+}
+
+TEST(Postman, BoundAndOptimumOnRandomStronglyConnectedGraphs) {
+  std::mt19937_64 rng(7);
+  int optimal = 0, joined = 0;
+  double worst = 1;
+  for (int round = 0; round < 300; ++round) {
+    const std::size_t n = 4 + rng() % 6;
+    std::vector<Arc> arcs;
+    for (std::size_t v = 0; v < n; ++v)  // a ring keeps it strongly connected
+      arcs.push_back({v, (v + 1) % n, static_cast<double>(1 + rng() % 9)});
+    for (int extra = 0; extra < static_cast<int>(n); ++extra)
+      arcs.push_back({rng() % n, rng() % n, static_cast<double>(1 + rng() % 9)});
+    std::vector<std::size_t> req;
+    for (std::size_t k = 0; k < arcs.size(); ++k)
+      if (rng() % 3 == 0 && req.size() < 9) req.push_back(k);
+    if (req.empty()) req.push_back(0);
+    const cover::PostmanTour t = cover::solve_postman(n, arcs, req);
+    ASSERT_TRUE(t.unreachable.empty());
+    // The walk is closed, follows the arcs and drives every required arc.
+    ASSERT_FALSE(t.walk.empty());
+    double cost = 0;
+    for (std::size_t i = 0; i < t.walk.size(); ++i) {
+      EXPECT_EQ(arcs[t.walk[i]].to, arcs[t.walk[(i + 1) % t.walk.size()]].from);
+      cost += arcs[t.walk[i]].weight;
+    }
+    EXPECT_NEAR(cost, t.cost, 1e-9);
+    for (std::size_t k : req) EXPECT_NE(std::find(t.walk.begin(), t.walk.end(), k), t.walk.end());
+    // Oracle: d between required arcs' heads and tails, assignment and ATSP.
+    const auto d = all_pairs(n, arcs);
+    std::vector<std::vector<double>> m(req.size(), std::vector<double>(req.size()));
+    double base = 0;
+    for (std::size_t i = 0; i < req.size(); ++i) {
+      base += arcs[req[i]].weight;
+      for (std::size_t j = 0; j < req.size(); ++j) m[i][j] = d[arcs[req[i]].to][arcs[req[j]].from];
+    }
+    const double bound = base + test::assignment_dp(m);
+    const double opt = base + test::atsp_held_karp(m);
+    EXPECT_NEAR(t.bound, bound, 1e-9) << "round " << round;
+    EXPECT_GE(t.cost, opt - 1e-9) << "round " << round;
+    if (t.parts == 1) {
+      EXPECT_NEAR(t.cost, t.bound, 1e-9) << "round " << round;
+    }
+    optimal += std::abs(t.cost - opt) < 1e-9;
+    joined += t.parts > 1;
+    worst = std::max(worst, t.cost / opt);
+  }
+  std::printf("postman on 300 random graphs: %d optimal, %d joined, worst %.4f\n", optimal, joined,
+              worst);
+  EXPECT_GT(joined, 10);  // the joining was exercised
+  EXPECT_GT(optimal, 250);
+  EXPECT_LE(worst, 1.1);
+}
+
+TEST(Postman, RequiredArcsOffTheMainComponentAreListed) {
+  // 0 -> 1 -> 0 (a cycle), 1 -> 2 (a dead end), 3 -> 4 -> 3 (a smaller cycle).
+  const std::vector<Arc> arcs = {{0, 1, 1}, {1, 0, 1}, {1, 2, 1}, {3, 4, 0.5}, {4, 3, 0.5}};
+  const cover::PostmanTour t = cover::solve_postman(5, arcs, {0, 2, 3});
+  EXPECT_EQ(t.unreachable, (std::vector<std::size_t>{2, 3}));
+  EXPECT_EQ(t.walk, (std::vector<std::size_t>{0, 1}));
+  EXPECT_DOUBLE_EQ(t.bound, 2.0);
+  EXPECT_THROW(cover::solve_postman(2, arcs, {0}), std::invalid_argument);
+  EXPECT_TRUE(cover::solve_postman(5, arcs, {}).walk.empty());
+}
+
+// --- the demo garage ----------------------------------------------------------------------
+
+TEST(LaneTour, DemoDrivesEveryPassageLaneInItsDirection) {
+  const Planner planner(demo());
+  const LaneTour t = plan_lane_tour(planner);
+  const auto req = test::tour_required(*demo(), TourLanes::kPassages);
+  EXPECT_EQ(test::check_tour_route(*demo(), t, req), "");
+  EXPECT_TRUE(t.unreachable.empty());
+  EXPECT_EQ(t.required, req.size());
+  EXPECT_GE(t.tour_cost, t.bound - 1e-6);
+  EXPECT_NEAR(t.gap, t.tour_cost - t.bound, 1e-6);
+  EXPECT_NEAR(t.length, t.required_length + t.deadhead, 1e-6);
+  // Joining parts costs little here (docs/coverage.md has the figures).
+  EXPECT_LT(t.gap, 0.06 * t.bound);
+  for (const PathPoint& p : t.path) ASSERT_EQ(demo()->static_cell({p.x, p.y}), StaticCell::kFree);
+}
+
+TEST(LaneTour, AllLanesIncludesTheTurns) {
+  const Planner planner(demo());
+  const LaneTour passages = plan_lane_tour(planner);
+  LaneTourOptions o;
+  o.lanes = TourLanes::kAll;
+  const LaneTour all = plan_lane_tour(planner, o);
+  const auto req = test::tour_required(*demo(), TourLanes::kAll);
+  EXPECT_EQ(test::check_tour_route(*demo(), all, req), "");
+  EXPECT_GT(all.required, passages.required);
+  EXPECT_GE(all.bound, passages.bound);
+}
+
+TEST(LaneTour, FromAStartLeavesAndReturnsThere) {
+  const Planner planner(demo());
+  LaneTourOptions o;
+  o.start = Pose2{8.3, 20.0, 0};
+  const LaneTour t = plan_lane_tour(planner, o);
+  const auto req = test::tour_required(*demo(), TourLanes::kPassages);
+  ASSERT_EQ(test::check_tour_route(*demo(), t, req), "");
+  EXPECT_DOUBLE_EQ(t.path.front().x, 8.3);
+  EXPECT_DOUBLE_EQ(t.path.front().y, 20.0);
+  ASSERT_TRUE(t.leg_out && t.leg_back);
+  EXPECT_TRUE(t.leg_out->ok() && t.leg_back->ok());
+  // The legs replace one connection of the closed tour.
+  EXPECT_GE(t.cost, t.tour_cost - 0.5);
+  EXPECT_LE(t.cost, t.tour_cost + t.leg_out->cost + t.leg_back->cost);
+}
+
+TEST(LaneTour, BadStartsAreStatuses) {
+  const Planner planner(demo());
+  LaneTourOptions o;
+  o.start = Pose2{-50, -50, 0};
+  EXPECT_EQ(plan_lane_tour(planner, o).status, PlanStatus::kStartOutsideMap);
+  o.start = Pose2{0.1, 0.1, 0};  // in the wall
+  EXPECT_EQ(plan_lane_tour(planner, o).status, PlanStatus::kStartInObstacle);
+}
+
+TEST(LaneTour, ADeadEndLaneIsListedNotDriven) {
+  // Two loops' worth of lanes in one passage strip and a lane that leads nowhere.
+  MapData d;
+  d.areas.push_back(test::area(AreaKind::kPassage, "P", test::rect(0, 0, 40, 20)));
+  d.lanes.push_back(test::lane("a", {{5, 5}, {35, 5}}));
+  d.lanes.push_back(test::lane("b", {{35, 5}, {35, 15}}));
+  d.lanes.push_back(test::lane("c", {{35, 15}, {5, 15}}));
+  d.lanes.push_back(test::lane("d", {{5, 15}, {5, 5}}));
+  d.lanes.push_back(test::lane("dead", {{20, 8}, {20, 12}}));
+  MapOptions o;
+  o.connect_angle_deg = 95;  // the square's corners connect
+  const auto map = test::build(test::finish(std::move(d)), o);
+  const LaneTour t = plan_lane_tour(Planner(map));
+  ASSERT_TRUE(t.ok()) << t.message;
+  ASSERT_EQ(t.unreachable.size(), 1u);
+  EXPECT_EQ(map->lane(t.unreachable[0]).name, "dead:0");
+  EXPECT_EQ(t.lanes.size(), 4u);
+  EXPECT_NEAR(t.tour_cost, 80.0, 1e-9);
+  EXPECT_EQ(t.parts, 1u);
+  EXPECT_NEAR(t.gap, 0.0, 1e-9);
+}
+
+TEST(LaneTour, NoLaneIsNoPath) {
+  MapData d;
+  d.areas.push_back(test::area(AreaKind::kPassage, "P", test::rect(0, 0, 10, 10)));
+  const LaneTour t = plan_lane_tour(Planner(test::build(test::finish(std::move(d)))));
+  EXPECT_EQ(t.status, PlanStatus::kNoPath);
+  EXPECT_FALSE(t.message.empty());
+}
+
+}  // namespace
+}  // namespace laneplan
