@@ -10,7 +10,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <limits>
 #include <memory>
 #include <string>
@@ -45,7 +44,8 @@ bool in_ring(const Ring& ring, Point2 p) {
 bool in_area(const AreaData& area, Point2 p) {
   for (const PolygonData& poly : area.polygons) {
     if (!in_ring(poly.outer, p)) continue;
-    if (std::none_of(poly.holes.begin(), poly.holes.end(), [&](const Ring& h) { return in_ring(h, p); }))
+    if (std::none_of(poly.holes.begin(), poly.holes.end(),
+                     [&](const Ring& h) { return in_ring(h, p); }))
       return true;
   }
   return false;
@@ -53,7 +53,8 @@ bool in_area(const AreaData& area, Point2 p) {
 
 double segment_distance(Point2 p, Point2 a, Point2 b) {
   const double dx = b.x - a.x, dy = b.y - a.y, len2 = dx * dx + dy * dy;
-  const double t = len2 > 0 ? std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / len2, 0.0, 1.0) : 0.0;
+  const double t =
+      len2 > 0 ? std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / len2, 0.0, 1.0) : 0.0;
   return std::hypot(p.x - a.x - t * dx, p.y - a.y - t * dy);
 }
 
@@ -64,12 +65,15 @@ struct Oracle {
 
 /// Cells whose centre is in the area and not kObstacle; covered when a path
 /// segment passes within width/2 of the centre.
-Oracle own_coverage(const Map& map, std::size_t index, const std::vector<Point2>& path, double width) {
+Oracle own_coverage(const Map& map, std::size_t index, const std::vector<Point2>& path,
+                    double width) {
   const AreaData& area = map.data().areas[index];
   const GridView g = map.static_layer();
   double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
   for (const PolygonData& poly : area.polygons)
-    for (const Point2& p : poly.outer) x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x), y1 = std::max(y1, p.y);
+    for (const Point2& p : poly.outer)
+      x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x),
+      y1 = std::max(y1, p.y);
   const int c0 = std::max(0, static_cast<int>((x0 - g.origin.x) / g.resolution) - 1);
   const int r0 = std::max(0, static_cast<int>((y0 - g.origin.y) / g.resolution) - 1);
   const int c1 = std::min(g.width, static_cast<int>((x1 - g.origin.x) / g.resolution) + 2);
@@ -99,7 +103,8 @@ Oracle own_coverage(const Map& map, std::size_t index, const std::vector<Point2>
 /// The uncovered cells of `path` that no path in free space could cover either:
 /// no free cell comes within width/2 of their centre (a gap between two parked
 /// cars narrower than the inflated robot, a corner behind a pillar).
-std::size_t out_of_reach(const Map& map, std::size_t index, const std::vector<Point2>& path, double width) {
+std::size_t out_of_reach(const Map& map, std::size_t index, const std::vector<Point2>& path,
+                         double width) {
   const GridView g = map.static_layer();
   const int k = static_cast<int>(std::ceil(width / 2 / g.resolution)) + 1;
   std::size_t n = 0;
@@ -111,7 +116,8 @@ std::size_t out_of_reach(const Map& map, std::size_t index, const std::vector<Po
       for (int dc = -k; dc <= k && !reach; ++dc) {
         if (!g.in_bounds(c + dc, r + dr) || g.at(c + dc, r + dr) != StaticCell::kFree) continue;
         // Distance from p to the free cell's square.
-        const double x0 = g.origin.x + (c + dc) * g.resolution, y0 = g.origin.y + (r + dr) * g.resolution;
+        const double x0 = g.origin.x + (c + dc) * g.resolution,
+                     y0 = g.origin.y + (r + dr) * g.resolution;
         const double dx = std::max({x0 - p.x, 0.0, p.x - x0 - g.resolution});
         const double dy = std::max({y0 - p.y, 0.0, p.y - y0 - g.resolution});
         reach = std::hypot(dx, dy) <= width / 2;
@@ -123,8 +129,12 @@ std::size_t out_of_reach(const Map& map, std::size_t index, const std::vector<Po
 
 /// Every property the sweep promises, but coverage; returns the own coverage.
 double check_sweep(const Map& map, std::size_t index, const AreaSweep& s, double width) {
-  const std::string what = "area " + map.data().areas[index].id + " angle " + std::to_string(s.angle);
+  const std::string what =
+      "area " + map.data().areas[index].id + " angle " + std::to_string(s.angle);
   EXPECT_FALSE(s.path.empty()) << what;
+  EXPECT_FALSE(s.free.empty()) << what;
+  EXPECT_FALSE(s.cells.empty()) << what;
+  EXPECT_EQ(s.unreachable_cells, 0u) << what;
   EXPECT_GE(s.angle, 0.0) << what;
   EXPECT_LT(s.angle, kPi) << what;
   EXPECT_EQ(s.swaths.size(), s.swath_cell.size()) << what;
@@ -136,7 +146,8 @@ double check_sweep(const Map& map, std::size_t index, const AreaSweep& s, double
     }
   }
   double len = 0.0;
-  for (std::size_t i = 1; i < s.path.size(); ++i) len += std::hypot(s.path[i].x - s.path[i - 1].x, s.path[i].y - s.path[i - 1].y);
+  for (std::size_t i = 1; i < s.path.size(); ++i)
+    len += std::hypot(s.path[i].x - s.path[i - 1].x, s.path[i].y - s.path[i - 1].y);
   EXPECT_NEAR(len, s.length, 1e-6 * (1 + len)) << what;
   // Consecutive swaths of a cell: parallel to the swath direction, at most W apart.
   const Point2 dir{std::cos(s.angle), std::sin(s.angle)};
@@ -150,8 +161,8 @@ double check_sweep(const Map& map, std::size_t index, const AreaSweep& s, double
     const double gap = std::abs((sw[0].x - prev[0].x) * -dir.y + (sw[0].y - prev[0].y) * dir.x);
     EXPECT_LE(gap, width + 1e-6) << what << " swaths " << i - 1 << ", " << i;
   }
-  // The turn count is the joins between swaths.
-  EXPECT_EQ(s.turns, std::max(0, static_cast<int>(s.swaths.size()) - 1)) << what;
+  // The turn count is the joins between swaths and the spurs' reversals.
+  EXPECT_EQ(s.turns, std::max(0, static_cast<int>(s.swaths.size()) - 1) + 2 * s.spurs) << what;
   const Oracle own = own_coverage(map, index, s.path, width);
   const cover::CoverageFigures fig = cover::measure_coverage(map, index, s.path, width);
   EXPECT_EQ(fig.cells, own.cells) << what;
@@ -182,7 +193,8 @@ SweepParams params(std::optional<double> angle, double width = kW) {
 
 /// Every parking area at auto, 0 and pi/2: the properties, coverage >= min_ratio,
 /// and auto no worse in turns than either axis.
-void check_parking(const Map& map, double min_ratio, const std::string& label, bool of_reachable = false) {
+void check_parking(const Map& map, double min_ratio, const std::string& label,
+                   bool of_reachable = false) {
   const std::vector<std::size_t> areas = parking_areas(map);
   ASSERT_FALSE(areas.empty());
   std::vector<std::pair<double, std::string>> ratios;
@@ -197,11 +209,13 @@ void check_parking(const Map& map, double min_ratio, const std::string& label, b
     check_sweep(map, i, half, kW);
     const cover::CoverageFigures fig = cover::measure_coverage(map, i, a.path, kW);
     const std::size_t lost = out_of_reach(map, i, a.path, kW);
-    const double reachable = fig.cells == lost ? 1.0 : static_cast<double>(fig.covered) / (fig.cells - lost);
+    const double reachable =
+        fig.cells == lost ? 1.0 : static_cast<double>(fig.covered) / (fig.cells - lost);
     if (ra < min_ratio)
-      std::printf("  %s: %.4f of %zu cells, %zu uncovered of which %zu out of reach, %.4f of the "
-                  "reachable, %zu cells unreachable\n",
-                  id.c_str(), ra, fig.cells, fig.cells - fig.covered, lost, reachable, a.unreachable_cells);
+      std::printf(
+          "  %s: %.4f of %zu cells, %zu uncovered of which %zu out of reach, %.4f of the "
+          "reachable, %zu cells unreachable\n",
+          id.c_str(), ra, fig.cells, fig.cells - fig.covered, lost, reachable, a.unreachable_cells);
     EXPECT_GE(of_reachable ? reachable : ra, min_ratio) << label << " " << id << " auto";
     if (!of_reachable) {
       EXPECT_GE(r0, min_ratio) << label << " " << id << " angle 0";
@@ -221,6 +235,21 @@ void check_parking(const Map& map, double min_ratio, const std::string& label, b
 
 TEST(AreaSweep, DemoParkingAreasAreCovered) { check_parking(demo(), 0.95, "demo"); }
 
+// Oblique directions on the demo's staircases (straightened for them): still
+// free, still covered.
+TEST(AreaSweep, DemoAtObliqueAngles) {
+  const Map& map = demo();
+  const std::vector<std::size_t> areas = parking_areas(map);
+  for (std::size_t k = 0; k < areas.size(); k += 5) {
+    for (const double angle : {0.3, 2.5}) {
+      const AreaSweep s = cover::sweep_area(map, areas[k], params(angle));
+      EXPECT_NEAR(s.angle, angle, 1e-12);
+      EXPECT_GE(check_sweep(map, areas[k], s, kW), 0.95)
+          << map.data().areas[areas[k]].id << " " << angle;
+    }
+  }
+}
+
 TEST(AreaSweep, GeneratedGaragesWithParkedCars) {
   for (const std::uint64_t seed : {0u, 3u, 7u}) {
     GarageSpec spec;
@@ -237,11 +266,14 @@ TEST(AreaSweep, GeneratedGaragesWithParkedCars) {
 // robot radius (a staircase on the grid) minus the inflated pillar.
 MapData rotated_map(bool pillar_everywhere = false) {
   const double t = kPi / 6, c = std::cos(t), s = std::sin(t);
-  const auto rot = [&](double x, double y) { return Point2{10 + c * x - s * y, 5 + s * x + c * y}; };
+  const auto rot = [&](double x, double y) {
+    return Point2{10 + c * x - s * y, 5 + s * x + c * y};
+  };
   MapData d;
   PolygonData lot{{rot(0, 0), rot(12, 0), rot(12, 5), rot(0, 5)}, {}};
   PolygonData pillar{{rot(5.6, 2.1), rot(6.4, 2.1), rot(6.4, 2.9), rot(5.6, 2.9)}, {}};
-  if (pillar_everywhere) pillar = PolygonData{{rot(-1, -1), rot(13, -1), rot(13, 6), rot(-1, 6)}, {}};
+  if (pillar_everywhere)
+    pillar = PolygonData{{rot(-1, -1), rot(13, -1), rot(13, 6), rot(-1, 6)}, {}};
   d.areas.push_back(test::area(AreaKind::kParking, "LOT", lot));
   d.areas.push_back(test::area(AreaKind::kObstacle, "PILLAR", pillar));
   return test::finish(std::move(d));
@@ -255,19 +287,10 @@ TEST(AreaSweep, RotatedAreaWithPillar) {
   const double rl = check_sweep(*map, 0, along, kW);
   const AreaSweep zero = cover::sweep_area(*map, 0, params(0.0));
   const double rz = check_sweep(*map, 0, zero, kW);
-  std::printf("rotated: auto %.3f rad %d turns %zu cells %.4f; 30 deg %d turns %zu cells %.4f; "
-              "0: %d turns %.4f\n",
-              a.angle, a.turns, a.cells.size(), ra, along.turns, along.cells.size(), rl, zero.turns, rz);
-  if (std::getenv("AS_DEBUG")) {
-    for (const Ring& r : along.free) {
-      std::printf("free ring %zu:", r.size());
-      for (std::size_t i = 0; i < r.size(); ++i) {
-        const Point2 p = r[i], q = r[(i + 1) % r.size()];
-        std::printf(" (%.3f,%.3f)%.2fdeg", p.x, p.y, std::atan2(q.y - p.y, q.x - p.x) * 180 / kPi);
-      }
-      std::printf("\n");
-    }
-  }
+  std::printf(
+      "rotated: auto %.3f rad %d turns %zu cells %.4f; 30 deg %d turns %zu cells %.4f; "
+      "0: %d turns %.4f\n",
+      a.angle, a.turns, a.cells.size(), ra, along.turns, along.cells.size(), rl, zero.turns, rz);
   EXPECT_GE(ra, 0.95);
   EXPECT_GE(rl, 0.95);
   EXPECT_GE(rz, 0.95);
@@ -276,7 +299,8 @@ TEST(AreaSweep, RotatedAreaWithPillar) {
   EXPECT_GE(along.cells.size(), 3u);
 }
 
-void expect_usage_error(const Map& map, std::size_t index, const SweepParams& p, const std::string& part) {
+void expect_usage_error(const Map& map, std::size_t index, const SweepParams& p,
+                        const std::string& part) {
   try {
     cover::sweep_area(map, index, p);
     ADD_FAILURE() << "no error for " << part;
@@ -293,7 +317,8 @@ TEST(AreaSweep, BadInput) {
   const std::string id = map.data().areas[parking].id;
   expect_usage_error(map, obstacle, params(std::nullopt), map.data().areas[obstacle].id);
   expect_usage_error(map, obstacle, params(std::nullopt), "obstacle");
-  expect_usage_error(map, map.data().areas.size(), params(std::nullopt), std::to_string(map.data().areas.size()));
+  expect_usage_error(map, map.data().areas.size(), params(std::nullopt),
+                     std::to_string(map.data().areas.size()));
   for (const double w : {0.0, -1.0, std::numeric_limits<double>::quiet_NaN(), 1e9})
     expect_usage_error(map, parking, params(std::nullopt, w), id);
   expect_usage_error(map, parking, params(std::nullopt, 0.0), "(0, 100]");
@@ -301,6 +326,11 @@ TEST(AreaSweep, BadInput) {
   expect_usage_error(map, parking, params(std::nullopt, 50.0), "50 m is larger than");
   const auto covered = test::build(rotated_map(true));
   expect_usage_error(*covered, 0, params(std::nullopt), "\"LOT\" has no free space");
+  // An area without an id is named by its feature index.
+  MapData unnamed = rotated_map(true);
+  unnamed.areas[0].id.clear();
+  expect_usage_error(*test::build(std::move(unnamed)), 0, params(std::nullopt),
+                     "area #0 has no free space");
 }
 
 TEST(AreaSweep, MeasureCoverageOfNothing) {
@@ -320,8 +350,12 @@ TEST(AreaSweep, TimePerArea) {
   for (const bool automatic : {true, false}) {
     const auto t0 = std::chrono::steady_clock::now();
     int turns = 0;
-    for (const std::size_t i : areas) turns += cover::sweep_area(map, i, params(automatic ? std::nullopt : std::optional<double>(kPi / 2))).turns;
-    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    for (const std::size_t i : areas)
+      turns += cover::sweep_area(map, i,
+                                 params(automatic ? std::nullopt : std::optional<double>(kPi / 2)))
+                   .turns;
+    const double ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     std::printf("%s: %zu areas in %.1f ms (%.2f ms per area), %d turns in all\n",
                 automatic ? "auto" : "angle pi/2", areas.size(), ms, ms / areas.size(), turns);
   }

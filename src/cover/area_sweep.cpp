@@ -26,6 +26,33 @@
 #include "core/geometry.hpp"
 #include "laneplan/error.hpp"
 
+// The algorithm, per area:
+//  1. Free region. The static layer is the inflated obstacle map, so its free
+//     cells are the ground truth: the boundary of the free cells in the area's
+//     box is traced along cell edges (cells touching only at a corner kept apart,
+//     as Map::segment_free does), every edge moved kMargin into the free side, and
+//     the rings intersected exactly (Epeck, Polygon_set_2) with the area polygon.
+//     For swath directions off the axes, a copy has its staircases straightened
+//     (chords through the reflex corners, free on the grid).
+//  2. Cells. Rotated so that the swath direction is +y, the region's edges go into
+//     an arrangement; CGAL::decompose gives what every vertex sees straight above
+//     and below, and walls to those features inside the region are inserted: the
+//     bounded faces inside the region are trapezoids. Neighbouring trapezoids merge
+//     across a wall where each is the other's only neighbour on that side (no
+//     split or merge of the region's vertical slices there): boustrophedon cells,
+//     each between a bottom and a top chain.
+//  3. Swaths. In a cell of x-extent L, ceil(L / W) + 1 swaths evenly spaced, the
+//     first and last on the cell's ends, joined up-step-down along the chain each
+//     ends on; where the chain on the other side strays more than W/2 from both
+//     swaths (a boundary steep to the swaths), a spur runs along it and back.
+//  4. Order. Greedy nearest over (cell, one of four ways through it), from the
+//     start giving the least sum of straight moves; each move between cells is a
+//     straight segment when free, else an A* path over the free cells, shortened.
+//  5. Check. Every point and segment of the path is checked on the static layer;
+//     what fails is replaced by a grid move or dropped (counted in `repairs`).
+//  Auto angle: 0, pi/2 and the directions of the region's longest edges, the one
+//  with the fewest turns, then the shortest path.
+
 namespace laneplan::cover {
 namespace {
 
@@ -57,8 +84,10 @@ constexpr int kAbove = 1, kBelow = -1, kVerticalEdge = 2, kWall = 0;
 constexpr double kMargin = 0.003;
 /// Longest run of ring vertices one straightening chord may skip.
 constexpr std::size_t kMaxShortcut = 160;
-/// Most candidate directions tried by the auto angle (the longest edges' directions).
+/// Most candidate directions tried by the auto angle (the longest edges' directions),
+/// and the least length of edges in a direction, as a share of the longest's.
 constexpr std::size_t kMaxCandidates = 12;
+constexpr double kMinCandidateShare = 0.1;
 
 double cross(Point2 o, Point2 a, Point2 b) {
   return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
@@ -123,8 +152,12 @@ struct Window {
 Window window_of(const GridView& g, const Bounds2& b, double pad) {
   Window w;
   if (b.empty() || g.width <= 0 || g.height <= 0) return w;
-  const auto col = [&](double x) { return static_cast<int>(std::floor((x - g.origin.x) / g.resolution)); };
-  const auto row = [&](double y) { return static_cast<int>(std::floor((y - g.origin.y) / g.resolution)); };
+  const auto col = [&](double x) {
+    return static_cast<int>(std::floor((x - g.origin.x) / g.resolution));
+  };
+  const auto row = [&](double y) {
+    return static_cast<int>(std::floor((y - g.origin.y) / g.resolution));
+  };
   w.c0 = std::clamp(col(b.min_x - pad), 0, g.width);
   w.r0 = std::clamp(row(b.min_y - pad), 0, g.height);
   w.c1 = std::clamp(col(b.max_x + pad) + 1, 0, g.width);
@@ -155,10 +188,10 @@ std::vector<Ring> trace_free(const GridView& g, const Window& w, double margin) 
   for (int r = 0; r < nh; ++r) {
     for (int c = 0; c < nw; ++c) {
       if (!is_free(c, r)) continue;
-      if (!is_free(c, r - 1)) out[vid(c, r)] |= 1;              // bottom, going E
-      if (!is_free(c + 1, r)) out[vid(c + 1, r)] |= 2;          // right, going N
-      if (!is_free(c, r + 1)) out[vid(c + 1, r + 1)] |= 4;      // top, going W
-      if (!is_free(c - 1, r)) out[vid(c, r + 1)] |= 8;          // left, going S
+      if (!is_free(c, r - 1)) out[vid(c, r)] |= 1;          // bottom, going E
+      if (!is_free(c + 1, r)) out[vid(c + 1, r)] |= 2;      // right, going N
+      if (!is_free(c, r + 1)) out[vid(c + 1, r + 1)] |= 4;  // top, going W
+      if (!is_free(c - 1, r)) out[vid(c, r + 1)] |= 8;      // left, going S
     }
   }
   const std::vector<std::uint8_t> exists = out;
@@ -289,14 +322,14 @@ std::vector<PolygonData> intersect(const std::vector<PolygonData>& area,
 /// a reflex one), the farthest later vertex (at most kMaxShortcut on) whose chord
 /// is free on the static layer, passes no skipped vertex on its inner side by
 /// more than 0.9 kMargin (the vertices are kMargin inside free cells, and the
-/// reflex ones sit on lethal cells' corners) and cuts none off by more than 1.2
+/// reflex ones sit on lethal cells' corners) and cuts none off by more than 1.6
 /// cells. Why: a staircase along an edge that is not axis-aligned zigzags across
 /// a swath direction along that edge and splits the region into many thin cells;
 /// the chords through its reflex corners do not.
 Ring simplify(const Map& map, const Ring& ring) {
   const std::size_t n = ring.size();
   if (n < 5) return ring;
-  const double in = 1.2 * map.static_layer().resolution, out = 0.9 * kMargin;
+  const double in = 1.6 * map.static_layer().resolution, out = 0.9 * kMargin;
   std::size_t s = 0;
   while (s < n && cross(ring[(s + n - 1) % n], ring[s], ring[(s + 1) % n]) >= 0) ++s;
   if (s == n) s = 0;
@@ -382,7 +415,8 @@ void insert_region(Arrangement& arr, const std::vector<PolygonData>& region) {
       if (p == q) continue;
       // The free side is on the left of the ring's direction.
       const int data = q.x > p.x ? kAbove : (q.x < p.x ? kBelow : kVerticalEdge);
-      curves.emplace_back(SegmentTraits::X_monotone_curve_2(EPoint(p.x, p.y), EPoint(q.x, q.y)), data);
+      curves.emplace_back(SegmentTraits::X_monotone_curve_2(EPoint(p.x, p.y), EPoint(q.x, q.y)),
+                          data);
     }
   };
   for (const PolygonData& p : region) {
@@ -457,9 +491,9 @@ std::vector<Trapezoid> trapezoids_of(Arrangement& arr) {
         if (other >= 0) (s.y > q.y ? t.left : t.right).insert(other);
       } else if (data != kVerticalEdge) {
         if (he->direction() == CGAL::ARR_LEFT_TO_RIGHT)
-          t.bottom.push_back({s, q});
+          t.bottom.emplace_back(s, q);
         else
-          t.top.push_back({q, s});
+          t.top.emplace_back(q, s);
       }
     } while (++he != first);
     const auto by_x = [](const auto& a, const auto& b) { return a.first.x < b.first.x; };
@@ -472,7 +506,8 @@ std::vector<Trapezoid> trapezoids_of(Arrangement& arr) {
 void append_chain(std::vector<Point2>& chain, const std::vector<std::pair<Point2, Point2>>& segs) {
   for (const auto& [a, b] : segs) {
     for (const Point2 p : {a, b})
-      if (chain.empty() || std::abs(chain.back().x - p.x) > 1e-12 || std::abs(chain.back().y - p.y) > 1e-12)
+      if (chain.empty() || std::abs(chain.back().x - p.x) > 1e-12 ||
+          std::abs(chain.back().y - p.y) > 1e-12)
         chain.push_back(p);
   }
 }
@@ -557,7 +592,8 @@ ChainPos locate(const std::vector<Point2>& chain, double x, bool bottom) {
 }
 
 /// The chain's vertices strictly between two positions, in the order from a to b.
-std::vector<Point2> between(const std::vector<Point2>& chain, const ChainPos& a, const ChainPos& b) {
+std::vector<Point2> between(const std::vector<Point2>& chain, const ChainPos& a,
+                            const ChainPos& b) {
   const bool forward = a.k + a.t <= b.k + b.t;
   const ChainPos& lo = forward ? a : b;
   const ChainPos& hi = forward ? b : a;
@@ -581,7 +617,32 @@ std::vector<double> swath_xs(const SweepCell& cell, double width) {
 struct CellRun {
   std::vector<Point2> path;
   std::vector<std::vector<Point2>> swaths;
+  int spurs = 0;
 };
+
+double segment_distance(Point2 p, Point2 a, Point2 b) {
+  const double dx = b.x - a.x, dy = b.y - a.y, len2 = dx * dx + dy * dy;
+  const double t =
+      len2 > 0 ? std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / len2, 0.0, 1.0) : 0.0;
+  return std::hypot(p.x - a.x - t * dx, p.y - a.y - t * dy);
+}
+
+/// True when some point of the polyline (sampled every width/4) is farther than
+/// width/2 from both swaths: the boundary there is steep to the swaths and only a
+/// spur along it covers the band beside it.
+bool needs_spur(const std::vector<Point2>& chain, const std::vector<Point2>& s1,
+                const std::vector<Point2>& s2, double width) {
+  const double reach = 0.5 * width - 1e-3;
+  for (std::size_t i = 0; i + 1 < chain.size(); ++i) {
+    const int steps = 1 + static_cast<int>(distance(chain[i], chain[i + 1]) / (0.25 * width));
+    for (int k = 0; k <= steps; ++k) {
+      const Point2 p = detail::lerp(chain[i], chain[i + 1], static_cast<double>(k) / steps);
+      if (segment_distance(p, s1[0], s1[1]) > reach && segment_distance(p, s2[0], s2[1]) > reach)
+        return true;
+    }
+  }
+  return false;
+}
 
 /// The cell swept from its left (or right, `reverse`) end, first swath upwards
 /// (or downwards, `start_top`), joined along the boundary chains.
@@ -596,10 +657,25 @@ CellRun run_cell(const SweepCell& cell, double width, bool reverse, bool start_t
     run.swaths.push_back({a, b});
     run.path.push_back(a);
     run.path.push_back(b);
+    if (i > 0) {
+      // The chain this swath ends on was not followed from the previous swath
+      // (that step ran along the other chain): follow it back and return where
+      // it strays from both swaths.
+      const std::vector<Point2>& chain = up ? cell.top : cell.bottom;
+      const ChainPos here = up ? hi : lo, there = locate(chain, xs[i - 1], !up);
+      std::vector<Point2> back{here.p};
+      for (const Point2& p : between(chain, here, there)) back.push_back(p);
+      back.push_back(there.p);
+      if (needs_spur(back, run.swaths[i - 1], run.swaths[i], width)) {
+        run.path.insert(run.path.end(), back.begin() + 1, back.end());
+        run.path.insert(run.path.end(), back.rbegin() + 1, back.rend());
+        ++run.spurs;
+      }
+    }
     if (i + 1 < xs.size()) {
       // To the next swath along the chain this one ended on.
       const std::vector<Point2>& chain = up ? cell.top : cell.bottom;
-      const ChainPos from = up ? hi : lo, to = locate(chain, xs[i + 1], up ? false : true);
+      const ChainPos from = up ? hi : lo, to = locate(chain, xs[i + 1], !up);
       for (const Point2& p : between(chain, from, to)) run.path.push_back(p);
     }
     up = !up;
@@ -622,7 +698,9 @@ std::vector<Point2> grid_move(const Map& map, Point2 a, Point2 b, const Window& 
   int ac, ar, bc, br;
   if (!cell(a, ac, ar) || !cell(b, bc, br)) return {};
   const int nw = w.width();
-  const auto id = [&](int c, int r) { return static_cast<std::size_t>(r - w.r0) * nw + (c - w.c0); };
+  const auto id = [&](int c, int r) {
+    return static_cast<std::size_t>(r - w.r0) * nw + (c - w.c0);
+  };
   const auto passable = [&](int c, int r) {
     return c >= w.c0 && r >= w.r0 && c < w.c1 && r < w.r1 && g.at(c, r) == StaticCell::kFree;
   };
@@ -630,9 +708,10 @@ std::vector<Point2> grid_move(const Map& map, Point2 a, Point2 b, const Window& 
   std::vector<float> cost(n, std::numeric_limits<float>::infinity());
   std::vector<std::int32_t> parent(n, -1);
   using Item = std::pair<float, std::int32_t>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
   const auto h = [&](int c, int r) {
-    const float dx = static_cast<float>(std::abs(c - bc)), dy = static_cast<float>(std::abs(r - br));
+    const auto dx = static_cast<float>(std::abs(c - bc));
+    const auto dy = static_cast<float>(std::abs(r - br));
     return std::max(dx, dy) + 0.41421356f * std::min(dx, dy);
   };
   cost[id(ac, ar)] = 0.0f;
@@ -649,7 +728,8 @@ std::vector<Point2> grid_move(const Map& map, Point2 a, Point2 b, const Window& 
         if ((dc == 0 && dr == 0) || !passable(uc + dc, ur + dr)) continue;
         if (dc != 0 && dr != 0 && (!passable(uc + dc, ur) || !passable(uc, ur + dr))) continue;
         const std::size_t v = id(uc + dc, ur + dr);
-        const float nc = cost[static_cast<std::size_t>(u)] + (dc != 0 && dr != 0 ? 1.41421356f : 1.0f);
+        const float nc =
+            cost[static_cast<std::size_t>(u)] + (dc != 0 && dr != 0 ? 1.41421356f : 1.0f);
         if (nc < cost[v]) {
           cost[v] = nc;
           parent[v] = u;
@@ -660,9 +740,10 @@ std::vector<Point2> grid_move(const Map& map, Point2 a, Point2 b, const Window& 
   }
   if (!std::isfinite(cost[goal])) return {};
   std::vector<Point2> raw{b};
-  for (std::int32_t v = static_cast<std::int32_t>(goal); v >= 0; v = parent[static_cast<std::size_t>(v)]) {
-    raw.push_back({g.origin.x + (w.c0 + v % nw + 0.5) * g.resolution,
-                   g.origin.y + (w.r0 + v / nw + 0.5) * g.resolution});
+  for (auto v = static_cast<std::int32_t>(goal); v >= 0; v = parent[static_cast<std::size_t>(v)]) {
+    const int col = w.c0 + v % nw, row = w.r0 + v / nw;  // v is a window cell index
+    raw.push_back(
+        {g.origin.x + (col + 0.5) * g.resolution, g.origin.y + (row + 0.5) * g.resolution});
   }
   raw.push_back(a);
   std::reverse(raw.begin(), raw.end());
@@ -703,7 +784,8 @@ double path_length(const std::vector<Point2>& path) {
 
 /// Cells (and their ways through) in greedy nearest order, from the start that
 /// gives the shortest sum of straight moves.
-std::vector<std::pair<std::size_t, int>> order_cells(const std::vector<std::array<CellRun, 4>>& runs) {
+std::vector<std::pair<std::size_t, int>> order_cells(
+    const std::vector<std::array<CellRun, 4>>& runs) {
   const std::size_t n = runs.size();
   std::vector<std::pair<std::size_t, int>> best;
   double best_cost = std::numeric_limits<double>::infinity();
@@ -715,7 +797,8 @@ std::vector<std::pair<std::size_t, int>> order_cells(const std::vector<std::arra
       done[s] = true;
       double total = 0.0;
       for (std::size_t step = 1; step < n; ++step) {
-        const Point2 at = runs[order.back().first][static_cast<std::size_t>(order.back().second)].path.back();
+        const Point2 at =
+            runs[order.back().first][static_cast<std::size_t>(order.back().second)].path.back();
         double d_best = std::numeric_limits<double>::infinity();
         std::pair<std::size_t, int> pick{0, 0};
         for (std::size_t c = 0; c < n; ++c) {
@@ -795,23 +878,26 @@ Plan plan_direction(const Map& map, const std::vector<PolygonData>& region, cons
     }
     Ring ring;
     for (const Point2& p : d.cells[c].bottom) ring.push_back(frame.from(p));
-    for (auto it = d.cells[c].top.rbegin(); it != d.cells[c].top.rend(); ++it) ring.push_back(frame.from(*it));
+    for (auto it = d.cells[c].top.rbegin(); it != d.cells[c].top.rend(); ++it)
+      ring.push_back(frame.from(*it));
     for (const auto& s : run.swaths) {
       sweep.swaths.push_back(s);
       sweep.swath_cell.push_back(sweep.cells.size());
     }
     sweep.cells.push_back(std::move(ring));
+    sweep.spurs += run.spurs;
     sweep.path.insert(sweep.path.end(), run.path.begin(), run.path.end());
   }
   sweep.path = enforce_free(map, sweep.path, near, sweep.repairs);
-  sweep.turns = std::max(0, static_cast<int>(sweep.swaths.size()) - 1);
+  sweep.turns = std::max(0, static_cast<int>(sweep.swaths.size()) - 1) + 2 * sweep.spurs;
   sweep.length = path_length(sweep.path);
   plan.valid = !sweep.path.empty();
   return plan;
 }
 
 /// Directions of the free region's outer edges folded into [0, pi), the longest
-/// (summed over edges within 1e-3 rad) first, at most kMaxCandidates, with 0 and pi/2.
+/// (summed over edges within 1e-3 rad) first, at most kMaxCandidates and none
+/// below kMinCandidateShare of the longest, with 0 and pi/2.
 std::vector<double> candidate_angles(const std::vector<PolygonData>& region) {
   std::vector<std::pair<double, double>> dirs;  // angle, length
   for (const PolygonData& p : region) {
@@ -820,7 +906,7 @@ std::vector<double> candidate_angles(const std::vector<PolygonData>& region) {
       double t = std::atan2(b.y - a.y, b.x - a.x);
       if (t < 0) t += kPi;
       if (t >= kPi - 1e-3) t = 0.0;
-      dirs.push_back({t, distance(a, b)});
+      dirs.emplace_back(t, distance(a, b));
     }
   }
   std::sort(dirs.begin(), dirs.end());
@@ -829,12 +915,13 @@ std::vector<double> candidate_angles(const std::vector<PolygonData>& region) {
     if (!merged.empty() && t - merged.back().second < 1e-3)
       merged.back().first += len;
     else
-      merged.push_back({len, t});
+      merged.emplace_back(len, t);
   }
   std::sort(merged.begin(), merged.end(), std::greater<>());
   std::vector<double> out{0.0, kPi / 2};
   for (const auto& [len, t] : merged) {
-    if (out.size() >= kMaxCandidates + 2) break;
+    // Short directions (the chords at a pillar's rounded corner) never win.
+    if (out.size() >= kMaxCandidates + 2 || len < kMinCandidateShare * merged.front().first) break;
     const bool axis = std::abs(t) < 1e-3 || std::abs(t - kPi / 2) < 1e-3;
     if (!axis) out.push_back(t);
   }
@@ -864,10 +951,13 @@ double narrowest(const std::vector<PolygonData>& polygons) {
   return best;
 }
 
+/// a folded into [0, pi); within 1e-9 of an axis, exactly on it (the exact
+/// rotation, and the unstraightened region, are kept for the axes).
 double fold_angle(double a) {
   double t = std::fmod(a, kPi);
   if (t < 0) t += kPi;
-  if (t >= kPi) t = 0.0;
+  if (t < 1e-9 || t > kPi - 1e-9) return 0.0;
+  if (std::abs(t - kPi / 2) < 1e-9) return kPi / 2;
   return t;
 }
 
@@ -881,7 +971,8 @@ AreaSweep sweep_area(const Map& map, std::size_t area_index, const SweepParams& 
                      " areas");
   }
   const AreaData& area = data.areas[area_index];
-  if (area.kind == AreaKind::kObstacle) throw UsageError(name + " is an obstacle: nothing to sweep");
+  if (area.kind == AreaKind::kObstacle)
+    throw UsageError(name + " is an obstacle: nothing to sweep");
   if (!std::isfinite(params.width) || params.width <= 0.0 || params.width > 100.0) {
     throw UsageError(name + ": width " + num(params.width) + " m is not in (0, 100]");
   }
@@ -889,13 +980,13 @@ AreaSweep sweep_area(const Map& map, std::size_t area_index, const SweepParams& 
     throw UsageError(name + ": angle " + num(*params.angle) + " is not finite");
   const double across = narrowest(area.polygons);
   if (params.width > across) {
-    throw UsageError("width " + num(params.width) + " m is larger than " + name + " (" + num(across) +
-                     " m across at its narrowest): no swath fits");
+    throw UsageError("width " + num(params.width) + " m is larger than " + name + " (" +
+                     num(across) + " m across at its narrowest): no swath fits");
   }
   const Bounds2 box = bounds_of(area.polygons);
   const GridView grid = map.static_layer();
-  std::vector<PolygonData> region =
-      intersect(area.polygons, nest(trace_free(grid, window_of(grid, box, grid.resolution), kMargin)));
+  std::vector<PolygonData> region = intersect(
+      area.polygons, nest(trace_free(grid, window_of(grid, box, grid.resolution), kMargin)));
   if (region.empty()) {
     throw UsageError(name + " has no free space (all of it is an obstacle or within robot_radius " +
                      num(map.options().robot_radius) + " m of one)");
@@ -914,8 +1005,9 @@ AreaSweep sweep_area(const Map& map, std::size_t area_index, const SweepParams& 
     const bool axis = angle == 0.0 || angle == kPi / 2;
     Plan plan = plan_direction(map, axis ? region : straight, box, angle, params.width);
     if (!plan.valid) continue;
-    const bool better = !best.valid || plan.sweep.turns < best.sweep.turns ||
-                        (plan.sweep.turns == best.sweep.turns && plan.sweep.length < best.sweep.length);
+    const bool better =
+        !best.valid || plan.sweep.turns < best.sweep.turns ||
+        (plan.sweep.turns == best.sweep.turns && plan.sweep.length < best.sweep.length);
     if (better) {
       best = std::move(plan);
       best.sweep.free.clear();
@@ -927,8 +1019,8 @@ AreaSweep sweep_area(const Map& map, std::size_t area_index, const SweepParams& 
   return std::move(best.sweep);
 }
 
-CoverageFigures measure_coverage(const Map& map, std::size_t area_index, const std::vector<Point2>& path,
-                                 double width) {
+CoverageFigures measure_coverage(const Map& map, std::size_t area_index,
+                                 const std::vector<Point2>& path, double width) {
   const MapData& data = map.data();
   if (area_index >= data.areas.size()) {
     throw UsageError(area_name(data, area_index) + " is out of range: the map has " +
@@ -944,7 +1036,8 @@ CoverageFigures measure_coverage(const Map& map, std::size_t area_index, const s
     return Point2{g.origin.x + (c + 0.5) * g.resolution, g.origin.y + (r + 0.5) * g.resolution};
   };
   // 0: not counted, 1: counted, 2: counted and covered.
-  std::vector<std::uint8_t> state(static_cast<std::size_t>(std::max(0, nw)) * std::max(0, w.height()), 0);
+  std::vector<std::uint8_t> state(
+      static_cast<std::size_t>(std::max(0, nw)) * std::max(0, w.height()), 0);
   CoverageFigures fig;
   for (int r = w.r0; r < w.r1; ++r)
     for (int c = w.c0; c < w.c1; ++c)
@@ -964,7 +1057,8 @@ CoverageFigures measure_coverage(const Map& map, std::size_t area_index, const s
         std::uint8_t& s = state[static_cast<std::size_t>(r - w.r0) * nw + (c - w.c0)];
         if (s != 1) continue;
         const Point2 p = centre(c, r);
-        const double t = len2 > 0 ? std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / len2, 0.0, 1.0) : 0.0;
+        const double t =
+            len2 > 0 ? std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / len2, 0.0, 1.0) : 0.0;
         if (std::hypot(p.x - a.x - t * dx, p.y - a.y - t * dy) <= half + 1e-9) s = 2;
       }
   };
@@ -976,10 +1070,12 @@ CoverageFigures measure_coverage(const Map& map, std::size_t area_index, const s
       if (s == 2) ++fig.covered;
       if (s == 1) fig.uncovered.push_back(centre(c, r));
     }
-  fig.ratio = fig.cells == 0 ? 1.0 : static_cast<double>(fig.covered) / static_cast<double>(fig.cells);
+  fig.ratio =
+      fig.cells == 0 ? 1.0 : static_cast<double>(fig.covered) / static_cast<double>(fig.cells);
   const double swept = path_length(path) * width;
   const double covered_area = static_cast<double>(fig.covered) * g.resolution * g.resolution;
-  fig.overlap = covered_area > 0 ? swept / covered_area - 1.0 : std::numeric_limits<double>::infinity();
+  fig.overlap =
+      covered_area > 0 ? swept / covered_area - 1.0 : std::numeric_limits<double>::infinity();
   return fig;
 }
 

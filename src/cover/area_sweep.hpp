@@ -30,11 +30,16 @@ struct AreaSweep {
   std::vector<Ring> cells;                  ///< the boustrophedon cells, in the order swept
   std::vector<std::vector<Point2>> swaths;  ///< every swath, in driving order
   std::vector<Point2> path;  ///< the sweep: swaths joined in order, first point = where it starts
-  int turns = 0;             ///< direction reversals at swath ends (and cell changes)
-  double length = 0.0;       ///< metres, of path
+  /// Direction reversals at swath ends (and cell changes): swaths - 1, plus 2 per spur.
+  int turns = 0;
+  double length = 0.0;  ///< metres, of path
   /// Per swath: the index into `cells` of the cell it sweeps (swaths of one cell
   /// are consecutive and parallel, at most width apart).
   std::vector<std::size_t> swath_cell;
+  /// Spurs: where the boundary runs steeply to the swaths between two swaths on
+  /// the side the path does not step along, the path follows it there and back
+  /// (else the band beside it, up to W/2 x slope wide, stays uncovered).
+  int spurs = 0;
   /// Cells left out because no free move reaches them from the rest (0 normally).
   std::size_t unreachable_cells = 0;
   /// Path pieces the final check had to repair (0 normally; see sweep_area).
@@ -61,7 +66,8 @@ struct CoverageFigures {
   /// straight swath over free space; can be below 0 when the path clips
   /// corners (a strip's end caps also cover cells); +inf when nothing is covered.
   double overlap = 0.0;
-  std::vector<Point2> uncovered;  ///< centres of the cells not covered (for "what is not covered and why")
+  std::vector<Point2>
+      uncovered;  ///< centres of the cells not covered (for "what is not covered and why")
 };
 
 /// Coverage of area `area_index` by `path` (a polyline) with cleaning width `width`.
