@@ -6,7 +6,9 @@ find_package(Python 3.8 REQUIRED COMPONENTS Interpreter Development.Module)
 set(PYBIND11_FINDPYTHON ON)
 find_package(pybind11 2.6 CONFIG REQUIRED)
 
-pybind11_add_module(laneplan_python MODULE
+# NO_EXTRAS: no link-time optimisation (the module only wraps calls into the
+# library, and an LTO link of it takes half a minute on 2 cores) and no strip.
+pybind11_add_module(laneplan_python MODULE NO_EXTRAS
   src/module.cpp
   src/errors.cpp
   src/map_bindings.cpp

@@ -4,7 +4,9 @@
 // command line.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numeric>
+#include <random>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -124,6 +126,37 @@ TEST(Mission, EveryParkingAreaOfTheDemoWithAStart) {
   for (const AreaCoverage& a : m.areas) EXPECT_GE(a.coverage, 0.95) << a.id;
   EXPECT_GE(m.coverage, 0.95);
   EXPECT_NEAR(m.length, m.sweep_length + m.transit_length, 1e-3 * m.length);
+}
+
+TEST(Mission, InsertionOrderAgainstTheExactOrder) {
+  // Beyond exact_limit the order is a heuristic: measured against the DP on
+  // random sets of 11 parking areas (docs/coverage.md quotes the figures).
+  const Planner planner(demo());
+  std::vector<std::string> ids = parking_ids(*demo());
+  std::mt19937_64 rng(11);
+  double worst = 1, sum = 0;
+  const int sets = 8;
+  for (int k = 0; k < sets; ++k) {
+    std::shuffle(ids.begin(), ids.end(), rng);
+    MissionOptions o;
+    o.areas.assign(ids.begin(), ids.begin() + 11);
+    o.start = Pose2{8.3, 20.0, 0};
+    const Mission exact = plan_mission(planner, o);
+    o.exact_limit = 1;
+    const Mission heuristic = plan_mission(planner, o);
+    ASSERT_TRUE(exact.ok() && heuristic.ok());
+    EXPECT_TRUE(exact.order_exact);
+    EXPECT_FALSE(heuristic.order_exact);
+    EXPECT_GE(heuristic.transit_cost, exact.transit_cost - 1e-6);
+    const double ratio = heuristic.transit_cost / exact.transit_cost;
+    worst = std::max(worst, ratio);
+    sum += ratio;
+  }
+  std::printf(
+      "insertion order / exact order, transit cost, %d sets of 11 areas: mean %.4f, "
+      "worst %.4f\n",
+      sets, sum / sets, worst);
+  EXPECT_LE(worst, 1.05);
 }
 
 TEST(Mission, BadInputIsAnErrorOrAStatus) {

@@ -86,7 +86,8 @@ struct MissionOptions {
   /// and ends at the last. DEFAULT: absent
   std::optional<Pose2> start;
   /// Up to this many areas the order is exact (dynamic programming); beyond,
-  /// nearest neighbour improved by 2-opt and direction flips. Range: [1, 16].
+  /// nearest neighbour, local search (runs moved or reversed, directions flipped)
+  /// and 40 restarts from random double-bridge changes. Range: [1, 16].
   /// DEFAULT: 12
   int exact_limit = 12;
 };

@@ -108,7 +108,7 @@ Splice best_splice(const Planner& planner, const TourGraph& t, const std::vector
     if (!t.is_gap[k]) continue;
     const Point2 in = map.lane(t.lane[k]).start;
     const Point2 from = map.lane(detail::lane_of(t.arcs[k].from)).end;
-    order.push_back({per_metre * (distance(p, in) + distance(from, p)) - t.arcs[k].weight, i});
+    order.emplace_back(per_metre * (distance(p, in) + distance(from, p)) - t.arcs[k].weight, i);
   }
   std::sort(order.begin(), order.end());
   std::map<LaneIndex, PlanResult> outs, backs;

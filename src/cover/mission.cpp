@@ -2,8 +2,10 @@
 // transit cost (exact by dynamic programming up to MissionOptions::exact_limit
 // areas, insertion moves beyond), each transit a Planner::plan.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
+#include <random>
 #include <string>
 #include <utility>
 
@@ -24,6 +26,15 @@ std::string area_name(const AreaData& a) {
   return a.id.empty() ? "#" + std::to_string(a.feature_index) : a.id;
 }
 
+[[noreturn]] void bad_area(const std::string& id, const std::string& where, const char* what) {
+  std::string message = "area \"";
+  message += id;
+  message += "\" in ";
+  message += where;
+  message += what;
+  throw UsageError(message);
+}
+
 /// The area index of every id, in the order given.
 std::vector<std::size_t> resolve_areas(const Map& map, const std::vector<std::string>& ids) {
   if (ids.empty()) throw UsageError("cover --areas: no area id given");
@@ -35,11 +46,10 @@ std::vector<std::size_t> resolve_areas(const Map& map, const std::vector<std::st
       if (area_name(areas[i]) == id) found = i;
     const std::string where =
         map.data().semantic_file.empty() ? "the map" : map.data().semantic_file;
-    if (found == areas.size()) throw UsageError("unknown area id \"" + id + "\" in " + where);
-    if (areas[found].kind == AreaKind::kObstacle)
-      throw UsageError("area \"" + id + "\" in " + where + " is an obstacle, not swept");
+    if (found == areas.size()) bad_area(id, where, ": no area has this id");
+    if (areas[found].kind == AreaKind::kObstacle) bad_area(id, where, " is an obstacle, not swept");
     if (std::find(out.begin(), out.end(), found) != out.end())
-      throw UsageError("area \"" + id + "\" is given twice");
+      bad_area(id, where, " is given twice");
     out.push_back(found);
   }
   return out;
@@ -147,9 +157,8 @@ std::vector<std::size_t> exact_order(const Costs& c, std::size_t n) {
   return order;
 }
 
-/// Beyond the exact limit: nearest neighbour, then moves of one area to its
-/// best place and direction while any lowers the cost.
-std::vector<std::size_t> heuristic_order(const Costs& c, std::size_t n) {
+/// Nearest neighbour from the start (or the cheapest first sweep).
+std::vector<std::size_t> nearest_order(const Costs& c, std::size_t n) {
   std::vector<std::size_t> order;
   std::vector<char> used(n, 0);
   for (std::size_t k = 0; k < n; ++k) {
@@ -163,22 +172,71 @@ std::vector<std::size_t> heuristic_order(const Costs& c, std::size_t n) {
     used[best / 2] = 1;
     order.push_back(best);
   }
-  for (bool better = true; better;) {
-    better = false;
-    for (std::size_t k = 0; k < order.size(); ++k) {
-      std::vector<std::size_t> rest = order;
-      const std::size_t area = rest[k] / 2;
-      rest.erase(rest.begin() + static_cast<long>(k));
-      const double now = order_cost(c, order);
-      for (std::size_t pos = 0; pos <= rest.size() && !better; ++pos)
-        for (std::size_t dir = 0; dir < 2 && !better; ++dir) {
-          std::vector<std::size_t> trial = rest;
-          trial.insert(trial.begin() + static_cast<long>(pos), 2 * area + dir);
-          if (order_cost(c, trial) < now - 1e-9) order = std::move(trial), better = true;
-        }
-    }
-  }
   return order;
+}
+
+/// The order with order[i .. j] driven backwards: the same sweeps in reverse,
+/// each in the other direction (state ^ 1).
+std::vector<std::size_t> reversed_run(std::vector<std::size_t> order, std::size_t i,
+                                      std::size_t j) {
+  std::reverse(order.begin() + static_cast<long>(i), order.begin() + static_cast<long>(j) + 1);
+  for (std::size_t k = i; k <= j; ++k) order[k] ^= 1U;
+  return order;
+}
+
+/// One improving move, if any: a run of 1-3 sweeps moved elsewhere (as it is
+/// or backwards), or a run reversed in place (2-opt).
+bool improve_once(const Costs& c, std::vector<std::size_t>& order) {
+  const std::size_t n = order.size();
+  const double now = order_cost(c, order);
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i; j < n; ++j) {
+      std::vector<std::size_t> trial = reversed_run(order, i, j);
+      if (order_cost(c, trial) < now - 1e-9) return order = std::move(trial), true;
+    }
+  for (std::size_t len = 1; len <= 3 && len < n; ++len)
+    for (std::size_t i = 0; i + len <= n; ++i) {
+      std::vector<std::size_t> run(order.begin() + static_cast<long>(i),
+                                   order.begin() + static_cast<long>(i + len));
+      std::vector<std::size_t> rest = order;
+      rest.erase(rest.begin() + static_cast<long>(i), rest.begin() + static_cast<long>(i + len));
+      for (int back = 0; back < 2; ++back) {
+        if (back) run = reversed_run(run, 0, run.size() - 1);
+        for (std::size_t pos = 0; pos <= rest.size(); ++pos) {
+          std::vector<std::size_t> trial = rest;
+          trial.insert(trial.begin() + static_cast<long>(pos), run.begin(), run.end());
+          if (order_cost(c, trial) < now - 1e-9) return order = std::move(trial), true;
+        }
+      }
+    }
+  return false;
+}
+
+/// Beyond the exact limit: nearest neighbour, then local search (run moves and
+/// reversals) restarted from kKicks random double-bridge changes of the best
+/// order (a fixed seed: the same answer every run).
+std::vector<std::size_t> heuristic_order(const Costs& c, std::size_t n) {
+  constexpr int kKicks = 40;
+  std::vector<std::size_t> best = nearest_order(c, n);
+  while (improve_once(c, best)) {
+  }
+  std::mt19937 rng(1);
+  for (int kick = 0; kick < kKicks && n >= 8; ++kick) {
+    std::array<std::size_t, 3> cut{};
+    for (std::size_t& x : cut) x = 1 + rng() % (n - 1);
+    std::sort(cut.begin(), cut.end());
+    if (cut[0] == cut[1] || cut[1] == cut[2]) continue;
+    std::vector<std::size_t> trial(best.begin(), best.begin() + static_cast<long>(cut[0]));
+    trial.insert(trial.end(), best.begin() + static_cast<long>(cut[2]), best.end());
+    trial.insert(trial.end(), best.begin() + static_cast<long>(cut[1]),
+                 best.begin() + static_cast<long>(cut[2]));
+    trial.insert(trial.end(), best.begin() + static_cast<long>(cut[0]),
+                 best.begin() + static_cast<long>(cut[1]));
+    while (improve_once(c, trial)) {
+    }
+    if (order_cost(c, trial) < order_cost(c, best) - 1e-9) best = std::move(trial);
+  }
+  return best;
 }
 
 // --- the mission's path ---------------------------------------------------------------------
@@ -271,6 +329,7 @@ Mission plan_mission(const Planner& planner, const MissionOptions& options) {
   params.width = options.width;
   params.angle = options.angle;
   std::vector<cover::AreaSweep> sweeps;
+  sweeps.reserve(areas.size());
   for (std::size_t a : areas) sweeps.push_back(cover::sweep_area(map, a, params));
   Mission m;
   if (options.start) {  // a start the planner refuses is the mission's status

@@ -19,7 +19,6 @@ namespace {
 
 using detail::json::append_num;
 using detail::json::dump;
-using detail::json::feature_id;
 using detail::json::finite_or_zero;
 using detail::json::Json;
 using detail::json::num;
