@@ -78,29 +78,37 @@ double cost_scale(const std::vector<Arc>& arcs) {
   return std::min(1e6, 1e17 / total);
 }
 
-/// Copies of each arc the balancing adds (its flow).
+/// Copies of each arc the balancing adds (its flow). The flow graph holds only
+/// the main component's vertices, and arc capacities above the total flow, so
+/// every vertex stays reachable from the source while any unit is left: Boost
+/// adds the distances of unreachable vertices (the maximum of long) to their
+/// potentials, which overflows.
 std::vector<long> balance(std::size_t n, const std::vector<Arc>& arcs,
                           const std::vector<std::size_t>& required,
                           const std::vector<char>& inside) {
-  FlowGraph g(n + 2);
-  const std::size_t source = n, sink = n + 1;
+  std::vector<std::size_t> index(n, SIZE_MAX);
+  std::size_t m = 0;
+  for (std::size_t k = 0; k < arcs.size(); ++k)
+    if (inside[k])
+      for (std::size_t v : {arcs[k].from, arcs[k].to})
+        if (index[v] == SIZE_MAX) index[v] = m++;
+  FlowGraph g(m + 2);
+  const std::size_t source = m, sink = m + 1;
   const double scale = cost_scale(arcs);
-  const long cap = static_cast<long>(required.size());
+  const long cap = static_cast<long>(required.size()) + 1;
   std::vector<FlowEdge> edge(arcs.size());
-  std::vector<char> has(arcs.size(), 0);
-  for (std::size_t k = 0; k < arcs.size(); ++k) {
-    if (!inside[k]) continue;
-    edge[k] = add_flow_edge(g, arcs[k].from, arcs[k].to, cap, std::lround(arcs[k].weight * scale));
-    has[k] = 1;
-  }
+  for (std::size_t k = 0; k < arcs.size(); ++k)
+    if (inside[k])
+      edge[k] = add_flow_edge(g, index[arcs[k].from], index[arcs[k].to], cap,
+                              std::lround(arcs[k].weight * scale));
   for (std::size_t k : required) {
-    add_flow_edge(g, source, arcs[k].to, 1, 0);
-    add_flow_edge(g, arcs[k].from, sink, 1, 0);
+    add_flow_edge(g, source, index[arcs[k].to], 1, 0);
+    add_flow_edge(g, index[arcs[k].from], sink, 1, 0);
   }
   boost::successive_shortest_path_nonnegative_weights(g, source, sink);
   std::vector<long> flow(arcs.size(), 0);
   for (std::size_t k = 0; k < arcs.size(); ++k)
-    if (has[k])
+    if (inside[k])
       flow[k] = boost::get(boost::edge_capacity, g, edge[k]) -
                 boost::get(boost::edge_residual_capacity, g, edge[k]);
   return flow;
