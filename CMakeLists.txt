@@ -138,6 +138,7 @@ set_target_properties(laneplan PROPERTIES POSITION_INDEPENDENT_CODE ON)
 add_library(laneplan_demo
   src/demo/garage.cpp
   src/demo/sampling.cpp
+  src/demo/transform.cpp
 )
 add_library(laneplan::demo ALIAS laneplan_demo)
 target_include_directories(laneplan_demo PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -59,3 +59,9 @@ target_link_libraries(smooth_picture PRIVATE laneplan::demo)
 target_include_directories(smooth_picture PRIVATE ${PROJECT_SOURCE_DIR}/src)
 laneplan_warnings(smooth_picture)
 target_compile_definitions(smooth_picture PRIVATE LANEPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The demo garage turned, moved and mirrored: the table of docs/testing.md.
+add_executable(turned turned.cpp)
+target_link_libraries(turned PRIVATE laneplan::demo)
+laneplan_warnings(turned)
+target_compile_definitions(turned PRIVATE LANEPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -28,7 +28,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   for (const auto& lane : map.lanes) {
     if (lane.points.size() < 2 || lane.from.empty() || lane.to.empty()) std::abort();
     for (const auto& p : lane.points) {
-      if (!(std::fabs(p.x) <= 1e6 && std::fabs(p.y) <= 1e6)) std::abort();
+      if (!(std::fabs(p.x) <= 2.1e7 && std::fabs(p.y) <= 2.1e7)) std::abort();
     }
   }
   for (const auto& area : map.areas) {

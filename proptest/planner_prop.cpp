@@ -129,17 +129,21 @@ std::vector<std::pair<double, LaneIndex>> by_distance(const Map& map, Point2 p) 
   return out;
 }
 
-/// The closest lanes (all within 1e-6 m of the minimum), or with k > 0 the k
+/// The geometry tolerance of docs/design.md §3.15, written here: ties of distances
+/// and a foot within it of a lane end (measured along the lane) counts as at the end.
+constexpr double kTol = 1e-5;
+
+/// The closest lanes (all within kTol of the minimum), or with k > 0 the k
 /// nearest (ties at the k-th kept), or with radius > 0 every lane within it.
 std::vector<LaneIndex> near_lanes(const Map& map, Point2 p, std::size_t k, double radius) {
   const auto sorted = by_distance(map, p);
   std::vector<LaneIndex> out;
   if (sorted.empty()) return out;
   const double limit = radius > 0 ? radius
-                       : k > 0    ? sorted[std::min(k, sorted.size()) - 1].first + 1e-6
-                                  : sorted.front().first + 1e-6;
+                       : k > 0    ? sorted[std::min(k, sorted.size()) - 1].first + kTol
+                                  : sorted.front().first + kTol;
   for (const auto& [d, i] : sorted)
-    if (d <= limit) out.push_back(i);
+    if (d <= limit + (radius > 0 ? kTol : 0)) out.push_back(i);
   return out;
 }
 
@@ -185,7 +189,10 @@ double oracle_length(const Map& map, Point2 ps, Point2 pg, OracleRules rules = {
     for (const auto& [k, reverse_only] : lanes) {
       const Lane& l = map.lane(k);
       const double dx = l.end.x - l.start.x, dy = l.end.y - l.start.y;
-      const double t = ((p.x - l.start.x) * dx + (p.y - l.start.y) * dy) / (dx * dx + dy * dy);
+      const double len = std::hypot(dx, dy);
+      double t = ((p.x - l.start.x) * dx + (p.y - l.start.y) * dy) / (len * len);
+      if (std::abs(t * len) <= kTol) t = 0;  // level with an end: at the end
+      if (std::abs((1 - t) * len) <= kTol) t = 1;
       if (rules.projection_only && reverse_only && (t < 0 || t > 1)) continue;
       auto add = [&](LaneIndex i, double ti) {
         const Lane& li = map.lane(i);
@@ -228,8 +235,8 @@ double oracle_length(const Map& map, Point2 ps, Point2 pg, OracleRules rules = {
   double best = inf;
   for (const Hit& s : S)
     for (const Hit& g : G)
-      if (s.lane == g.lane && s.t <= g.t)
-        best = std::min(best, s.cut + (g.t - s.t) * map.lane(s.lane).cost + g.cut);
+      if (s.lane == g.lane && (g.t - s.t) * map.lane(s.lane).length >= -kTol)
+        best = std::min(best, s.cut + std::max(0.0, g.t - s.t) * map.lane(s.lane).cost + g.cut);
   // dist[i] = cost to be at the end of lane i.
   const std::size_t n = map.lane_count();
   std::vector<double> dist(n, inf);

@@ -95,8 +95,8 @@ TEST(IoCoverage, OccupancyYamlBuiltInCodeIsCheckedLikeAFile) {
   yaml.resolution = std::numeric_limits<double>::quiet_NaN();
   expect_refused(yaml, "resolution nan must be a positive number (m/cell)");
   yaml = good_yaml();
-  yaml.origin_y = -2e6;
-  expect_refused(yaml, "origin [0, -2e+06] is absurd (|c| > 1e6 m)");
+  yaml.origin_y = -3e7;
+  expect_refused(yaml, "origin [0, -3e+07] is absurd (|c| > 2.1e7 m)");
   yaml = good_yaml();
   yaml.origin_yaw = 0.5;
   expect_refused(yaml, "origin yaw 0.5 is not supported, only 0");

@@ -154,7 +154,7 @@ TEST(IoLoad, BadFeatureIsAnErrorNamingTheFeature) {
   const TempDir dir;
   const std::string semantic =
       dir.write("m/s.geojson", collection(lane_feature("L1", "[[0,0],[1,0]]") + ", " +
-                                          lane_feature("L9", "[[0,0],[1e7,0]]")));
+                                          lane_feature("L9", "[[0,0],[3e7,0]]")));
   const std::string manifest = dir.write("m/map.yaml", "laneplan_map: 1\nsemantic: s.geojson\n");
   expect_load_error(manifest, semantic, 1, "is absurd");
   try {

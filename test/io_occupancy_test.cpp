@@ -227,7 +227,7 @@ TEST(IoOccupancy, RefusesBadOrigin) {
                     "origin must be a list [x, y, yaw]");
   expect_yaml_error("image: a.pgm\nresolution: 1\norigin: [0, .inf, 0]\n",
                     "origin y must be a finite number");
-  expect_yaml_error("image: a.pgm\nresolution: 1\norigin: [3e6, 0, 0]\n", "is absurd");
+  expect_yaml_error("image: a.pgm\nresolution: 1\norigin: [3e7, 0, 0]\n", "is absurd");
 }
 
 TEST(IoOccupancy, RefusesBadNegate) {

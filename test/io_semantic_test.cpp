@@ -233,10 +233,10 @@ TEST(IoSemantic, NonFiniteCoordinateIsAnError) {
 
 TEST(IoSemantic, AbsurdCoordinateIsAnError) {
   expect_feature_error(
-      parse(collection(
-          {feature(R"({"kind": "passage", "id": "P"})",
-                   R"({"type": "Polygon", "coordinates": [[[0,0],[1,0],[1,2000000.5],[0,1]]]})")})),
-      0, "P", {"outer ring, vertex 2 coordinate y = 2e+06 is absurd (|c| > 1e6 m)"});
+      parse(collection({feature(
+          R"({"kind": "passage", "id": "P"})",
+          R"({"type": "Polygon", "coordinates": [[[0,0],[1,0],[1,25000000.5],[0,1]]]})")})),
+      0, "P", {"outer ring, vertex 2 coordinate y = 2.5e+07 is absurd (|c| > 2.1e7 m)"});
 }
 
 TEST(IoSemantic, PositionWithTooFewOrTooManyNumbersIsAnError) {

@@ -484,6 +484,29 @@ TEST(Planner, DemoGarageStartsNextToTheOppositeLaneTakeTheShortTrip) {
   }
 }
 
+// A turning lane of pieces shorter than d_min: Eq. (2) also links each piece to
+// the one after next, by a gap as long as the piece between. The graph leaves such
+// gaps out, so the route lists every piece driven, in every search mode.
+TEST(Planner, DemoGarageRouteListsEveryPieceOfATurningLane) {
+  auto map =
+      Map::build(io::load_map(std::string(LANEPLAN_SOURCE_DIR) + "/data/garage/garage.yaml"));
+  for (SearchMode m : {SearchMode::kHierarchy, SearchMode::kMultiSource,
+                       SearchMode::kBranchAndBound, SearchMode::kBruteForce}) {
+    const PlanResult r = plan(map, {8.3, 20, 0}, {66.7, 105, 0}, m);
+    ASSERT_TRUE(r.ok()) << r.message;
+    std::vector<int> pieces;
+    for (LaneIndex i : r.lanes)
+      if (map->data().lanes[map->lane(i).source].id == "X-1-2-N-E")
+        pieces.push_back(map->lane(i).piece);
+    EXPECT_EQ(pieces, (std::vector<int>{0, 1, 2, 3, 4, 5})) << to_string(m);
+    for (std::size_t k = 1; k < r.lanes.size(); ++k) {
+      const auto& next = map->successors(r.lanes[k - 1]);
+      EXPECT_NE(std::find(next.begin(), next.end(), r.lanes[k]), next.end())
+          << map->lane(r.lanes[k - 1]).name << " -> " << map->lane(r.lanes[k]).name;
+    }
+  }
+}
+
 TEST(Planner, SearchModesAgree) {
   auto map = build(test::loop_map());
   const Pose2 queries[][2] = {{{12, 2.5, 0}, {8, 2.5, 0}}, {{3, 4, 0}, {17, 6, 0}},

@@ -153,7 +153,7 @@ class Map {
   const std::vector<LaneIndex>& reverse_lanes(LaneIndex i) const;
   /// Every lane within tie_tolerance of the minimal distance to p (all lanes, usable
   /// or not), sorted by lane index. Empty when the map has no lane.
-  std::vector<LaneDistance> closest_lanes(Point2 p, double tie_tolerance = 1e-6) const;
+  std::vector<LaneDistance> closest_lanes(Point2 p, double tie_tolerance = 1e-5) const;
   /// The k nearest lanes to p (ties at the k-th kept), sorted by distance then index.
   std::vector<LaneDistance> nearest_lanes(Point2 p, std::size_t k) const;
   /// Every lane whose segment comes within radius of p (all lanes, usable or not),

@@ -20,7 +20,7 @@ struct PathMetrics {
 };
 
 /// Metrics of a path of poses. For each point the closest lane is every lane within
-/// 1e-6 m of the minimum; theta_e takes the smallest angle among them, so the
+/// 1e-5 m of the minimum; theta_e takes the smallest angle among them, so the
 /// result does not depend on feature order. Empty path: all zero. No lane: d_e and
 /// theta_e are NaN (written as null in JSON and "n/a" in text).
 PathMetrics compute_metrics(const Map& map, const std::vector<Pose2>& path);

@@ -59,8 +59,8 @@ struct PlannerOptions {
   /// millions of points a leg). Unit: metres. Range: [0.001, 100]. DEFAULT: 0.1
   double spacing = 0.1;
   /// Lanes within this distance of the closest one count as tied. Unit: metres.
-  /// DEFAULT: 1e-6
-  double tie_tolerance = 1e-6;
+  /// DEFAULT: 1e-5 (the geometry tolerance, docs/design.md §3.15)
+  double tie_tolerance = 1e-5;
   /// When no cut from the closest lanes is obstacle-free, try this many nearest
   /// lanes (and their reverse lanes). Range: [1, 1000]. DEFAULT: 4
   int widen_lanes = 4;

@@ -104,7 +104,7 @@ class Map:
     """Every semantic area, obstacles included, in file order."""
     def locate(self, x: float, y: float) -> Optional[Area]:
         """The passable area containing (x, y), or None."""
-    def closest_lanes(self, x: float, y: float, tie_tolerance: float = 1e-6) -> list[LaneDistance]:
+    def closest_lanes(self, x: float, y: float, tie_tolerance: float = 1e-5) -> list[LaneDistance]:
         """Every lane within tie_tolerance of the minimal distance, by lane index."""
     def prepare_grids(self) -> None:
         """Builds the intersection cost fields and the fallback grid now."""
@@ -168,7 +168,7 @@ class Planner:
         fallback: bool = True,
         smooth: bool = False,
         *,
-        tie_tolerance: float = 1e-6,
+        tie_tolerance: float = 1e-5,
         widen_lanes: int = 4,
         reverse_mapping: str = "paper_rules",
         cut_radius: float = 0.0,

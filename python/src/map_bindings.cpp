@@ -203,7 +203,7 @@ void bind_map(py::module_& m) {
           [](const PyMap& self, double x, double y, double tie_tolerance) {
             return self.map->closest_lanes({x, y}, tie_tolerance);
           },
-          py::arg("x"), py::arg("y"), py::arg("tie_tolerance") = 1e-6,
+          py::arg("x"), py::arg("y"), py::arg("tie_tolerance") = 1e-5,
           "Every lane within tie_tolerance of the minimal distance to (x, y), usable or not, "
           "sorted by lane index; empty when the map has no lane.")
       .def(

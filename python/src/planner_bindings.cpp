@@ -322,7 +322,7 @@ void bind_planner(py::module_& m) {
            }),
            py::arg("map"), py::arg("mode") = "hierarchy", py::arg("spacing") = 0.1,
            py::arg("fallback") = true, py::arg("smooth") = false, py::kw_only(),
-           py::arg("tie_tolerance") = 1e-6, py::arg("widen_lanes") = 4,
+           py::arg("tie_tolerance") = 1e-5, py::arg("widen_lanes") = 4,
            py::arg("reverse_mapping") = "paper_rules", py::arg("cut_radius") = 0.0,
            py::arg("on_lane_tolerance") = 0.05, py::arg("intersection_mode") = "exact",
            py::arg("smooth_max_offset") = 0.3, py::arg("smooth_max_heading") = 0.5235987755982988,

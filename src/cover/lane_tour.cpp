@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "core/geometry.hpp"
+#include "core/tolerance.hpp"
 #include "cover/postman.hpp"
 #include "laneplan/coverage.hpp"
 #include "map/map_impl.hpp"
@@ -53,13 +54,26 @@ bool in_intersection(const Map& map, Point2 p) {
   return false;
 }
 
+/// The lane's midpoint in an intersection, boundary and the geometry tolerance
+/// included (docs/design.md §3.15): a lane drawn along an intersection's edge
+/// stays on the same side of the test however the map is turned. The midpoint is
+/// also probed kLengthTolerance along and across the lane.
+bool midpoint_in_intersection(const Map& map, const Lane& l) {
+  const Point2 m = detail::lerp(l.start, l.end, 0.5);
+  const double ux = std::cos(l.heading) * detail::kLengthTolerance;
+  const double uy = std::sin(l.heading) * detail::kLengthTolerance;
+  for (const Point2 p : {m, Point2{m.x + ux, m.y + uy}, Point2{m.x - ux, m.y - uy},
+                         Point2{m.x - uy, m.y + ux}, Point2{m.x + uy, m.y - ux}})
+    if (in_intersection(map, p)) return true;
+  return false;
+}
+
 std::vector<std::size_t> required_arcs(const Map& map, const TourGraph& t, TourLanes which) {
   std::vector<std::size_t> out;
   for (const Lane& l : map.lanes()) {
     const std::size_t arc = t.arc_of_lane[static_cast<std::size_t>(l.index)];
     if (!l.usable() || arc == SIZE_MAX) continue;
-    if (which == TourLanes::kPassages && in_intersection(map, detail::lerp(l.start, l.end, 0.5)))
-      continue;
+    if (which == TourLanes::kPassages && midpoint_in_intersection(map, l)) continue;
     out.push_back(arc);
   }
   return out;

@@ -1,5 +1,7 @@
 #include "cover/postman.hpp"
 
+#include "core/tolerance.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -36,13 +38,18 @@ std::vector<int> strong_components_of(std::size_t n, const std::vector<Arc>& arc
 int main_component(const std::vector<Arc>& arcs, const std::vector<std::size_t>& required,
                    const std::vector<int>& comp) {
   std::unordered_map<int, double> weight;
-  int best = -1;
+  std::vector<int> order;  // components by their first required arc
   for (std::size_t k : required) {
     const Arc& a = arcs[k];
     if (comp[a.from] != comp[a.to]) continue;
-    const double w = weight[comp[a.from]] += a.weight;
-    if (best < 0 || w > weight[best]) best = comp[a.from];
+    if (!weight.count(comp[a.from])) order.push_back(comp[a.from]);
+    weight[comp[a.from]] += a.weight;
   }
+  // Components of equal weight (within the tolerance, as two mirror halves of a
+  // map are): the first wins, whatever rounding says (docs/design.md §3.15).
+  int best = -1;
+  for (int c : order)
+    if (best < 0 || detail::above(weight[c], weight[best])) best = c;
   return best;
 }
 
@@ -152,10 +159,14 @@ ShortestPaths dijkstra(const OutArcs& out, const std::vector<Arc>& arcs, std::si
     for (std::size_t i = out.begin[v]; i < out.begin[v + 1]; ++i) {
       const Arc& a = arcs[out.arc[i]];
       const double nd = d + a.weight;
-      if (nd < sp.dist[a.to]) {
+      if (detail::below(nd, sp.dist[a.to])) {
         sp.dist[a.to] = nd;
         sp.via[a.to] = out.arc[i];
         heap.push({nd, a.to});
+      } else if (detail::tied(nd, sp.dist[a.to]) && out.arc[i] < sp.via[a.to]) {
+        // Tied paths: the lower arc index wins, whatever order rounding pops them
+        // in, so the tour is the same however the map is turned (design.md §3.15).
+        sp.via[a.to] = out.arc[i];
       }
     }
   }
@@ -226,7 +237,7 @@ void join_cycles(const std::vector<Arc>& arcs, const std::vector<std::size_t>& r
         if (cycle[i] == cycle[j]) continue;
         const double delta = dh.cost(arcs, req, i, next[j]) + dh.cost(arcs, req, j, next[i]) -
                              dh.cost(arcs, req, i, next[i]) - dh.cost(arcs, req, j, next[j]);
-        if (delta < best) best = delta, bi = i, bj = j;
+        if (detail::below(delta, best)) best = delta, bi = i, bj = j;
       }
     if (best == kInf) throw std::logic_error("solve_postman: cycles that cannot be joined");
     std::swap(next[bi], next[bj]);

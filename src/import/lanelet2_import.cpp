@@ -429,8 +429,8 @@ class Importer {
         }
         if (!(std::fabs(p.x) <= kMaxCoordinate && std::fabs(p.y) <= kMaxCoordinate)) {
           std::ostringstream s;
-          s << "lies at (" << p.x << ", " << p.y
-            << ") m from the origin, beyond the map limit of 1e6 m: is the origin right?";
+          s << "lies at (" << p.x << ", " << p.y << ") m from the origin, beyond the map limit of "
+            << io::limits::kMaxCoordinateText << " m: is the origin right?";
           report_.error(-1, osm_name("node", node.id), s.str());
           continue;
         }

@@ -70,8 +70,8 @@ std::optional<Point2> read_point(const json& geometry, long index, const std::st
         std::abs(c[i].get<double>()) > kMaxCoordinate) {
       report.error(index, id,
                    "node coordinate " + std::to_string(i) +
-                       " must be a finite number of metres with |value| <= 1e6, got " +
-                       describe(c[i]));
+                       " must be a finite number of metres with |value| <= " +
+                       io::limits::kMaxCoordinateText + ", got " + describe(c[i]));
       return std::nullopt;
     }
   }

@@ -45,10 +45,13 @@ inline constexpr std::uint64_t kTiledBytesPerCell = 8;
 inline constexpr std::uint64_t kTileIndexBytes = 16;
 inline constexpr std::uint64_t kMaxGridCells = (std::uint64_t{1} << 31) - 1;
 
-/// |x|, |y| of any coordinate or origin, in metres: larger values are a unit
-/// mistake (millimetres, degrees in another projection), not a map, and would ruin
-/// the precision of the geometry.
-inline constexpr double kMaxCoordinate = 1e6;
+/// |x|, |y| of any coordinate or origin, in metres: room for UTM northings
+/// (< 1e7 m) and EPSG:3857 (|c| <= 2.0037e7 m). Larger values are a unit mistake
+/// (millimetres, a wrong origin), not a map. Far from the origin a double still
+/// resolves 4e-9 m, far below the geometry tolerance (docs/design.md §3.15).
+inline constexpr double kMaxCoordinate = 2.1e7;
+/// kMaxCoordinate as messages write it.
+inline constexpr const char* kMaxCoordinateText = "2.1e7";
 
 /// "268435456 (2^28)": a count with its power of two when it is one, for messages.
 inline std::string power_text(std::uint64_t value) {

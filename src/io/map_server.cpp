@@ -53,9 +53,9 @@ void read_origin(const YAML::Node& node, OccupancyYaml& out, const std::string& 
   out.origin_y = yaml_number(node[1], "origin y", file);
   out.origin_yaw = yaml_number(node[2], "origin yaw", file);
   if (std::abs(out.origin_x) > kMaxCoordinate || std::abs(out.origin_y) > kMaxCoordinate) {
-    yaml_fail(
-        file, node,
-        "origin [" + node[0].Scalar() + ", " + node[1].Scalar() + "] is absurd (|c| > 1e6 m)");
+    yaml_fail(file, node,
+              "origin [" + node[0].Scalar() + ", " + node[1].Scalar() + "] is absurd (|c| > " +
+                  std::string(limits::kMaxCoordinateText) + " m)");
   }
   // A rotated grid would need every consumer to rotate cells; no map we know uses it.
   if (out.origin_yaw != 0.0) {
@@ -107,7 +107,7 @@ void check_values(const OccupancyYaml& yaml, const std::string& file) {
   }
   if (!(std::abs(yaml.origin_x) <= kMaxCoordinate && std::abs(yaml.origin_y) <= kMaxCoordinate)) {
     fail("origin [" + number_text(yaml.origin_x) + ", " + number_text(yaml.origin_y) +
-         "] is absurd (|c| > 1e6 m)");
+         "] is absurd (|c| > " + std::string(limits::kMaxCoordinateText) + " m)");
   }
   if (yaml.origin_yaw != 0.0) {
     fail("origin yaw " + number_text(yaml.origin_yaw) + " is not supported, only 0");

@@ -72,7 +72,7 @@ Point2 read_position(const json& position, const std::string& where) {
     // z is ignored, so only x and y need to be plausible map coordinates.
     if (i < 2 && std::abs(values[i]) > kMaxCoordinate) {
       throw GeometryError(where + " coordinate " + kAxis[i] + " = " + number_text(values[i]) +
-                          " is absurd (|c| > 1e6 m)");
+                          " is absurd (|c| > " + std::string(limits::kMaxCoordinateText) + " m)");
     }
   }
   return {values[0], values[1]};

@@ -41,15 +41,17 @@
 #include <string>
 #include <vector>
 
+#include "core/tolerance.hpp"
 #include "laneplan/map.hpp"
 #include "laneplan/map_data.hpp"
 
 namespace laneplan::detail {
 
-/// Distance (m) within which a point counts as on a boundary.
-inline constexpr double kBoundaryTolerance = 2e-9;
+/// Distance (m) within which a point counts as on a boundary: the geometry
+/// tolerance (docs/design.md §3.15).
+inline constexpr double kBoundaryTolerance = kLengthTolerance;
 /// Distance (m) along a lane within which two candidates are one point.
-inline constexpr double kMergeTolerance = 1e-9;
+inline constexpr double kMergeTolerance = kLengthTolerance;
 
 enum class CrossingKind : std::uint8_t {
   kEntry,  ///< the lane goes from outside to inside the intersection here

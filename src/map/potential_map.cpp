@@ -5,6 +5,7 @@
 #include <limits>
 #include <string>
 
+#include "core/tolerance.hpp"
 #include "io/limits.hpp"
 #include "laneplan/error.hpp"
 #include "map/lane_buckets.hpp"
@@ -128,7 +129,7 @@ std::vector<Edge> edges_near(const MapData& data, const PotentialMap& m) {
 /// kTol of a crossing (or rows along a horizontal edge) ask locate_all themselves.
 void fill_passable_mask(const PotentialMap& m, const SemanticMap& semantic,
                         const std::vector<Edge>& edges, std::vector<std::uint8_t>& passable) {
-  constexpr double kTol = 1e-6;  // metres; far above the rounding of a crossing
+  constexpr double kTol = kLengthTolerance;  // far above the rounding of a crossing
   passable.assign(static_cast<std::size_t>(m.width) * m.height, 0);
   std::vector<double> xs;
   for (int r = 0; r < m.height; ++r) {

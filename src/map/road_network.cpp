@@ -10,6 +10,7 @@
 #include <unordered_map>
 
 #include "core/geometry.hpp"
+#include "core/tolerance.hpp"
 #include "laneplan/error.hpp"
 #include "map/contraction_hierarchy.hpp"
 
@@ -160,8 +161,8 @@ void RoadNetwork::connect_by_geometry(const MapOptions& options) {
         if (it == cells.end()) continue;
         for (LaneIndex j : it->second) {
           const Lane& lj = lanes_[j];
-          if (detail::distance(lj.start, li.end) < dmin &&
-              angle_between(lj.heading, li.heading) < amin)
+          if (below(detail::distance(lj.start, li.end), dmin) &&
+              below(angle_between(lj.heading, li.heading), amin, kAngleTolerance))
             link(li.index, j);
         }
       }
@@ -193,7 +194,6 @@ void RoadNetwork::connect_by_nodes(const MapData& data) {
 void RoadNetwork::find_reverse(const MapOptions& options) {
   const double dthr = options.reverse_distance;
   const double athr = options.reverse_angle_deg * kPi / 180.0;
-  constexpr double kTie = 1e-6;
   std::vector<LaneIndex> cand;
   for (const Lane& li : lanes_) {
     const K::Segment_2 si(K::Point_2(li.start.x, li.start.y), K::Point_2(li.end.x, li.end.y));
@@ -209,24 +209,22 @@ void RoadNetwork::find_reverse(const MapOptions& options) {
             contains(successors_[li.index], j))
           continue;
         const Lane& lj = lanes_[j];
-        if (angle_between(li.heading, lj.heading) <= athr) continue;
-        const double px = lj.end.x - lj.start.x, py = lj.end.y - lj.start.y;
-        const double len = std::hypot(px, py);
-        if (len <= 0) continue;
-        const double p0x = p.x - lj.start.x, p0y = p.y - lj.start.y;
-        const double p1x = p.x - lj.end.x, p1y = p.y - lj.end.y;
-        // Foot of the perpendicular inside L_j, closed interval (docs/design.md §3.2).
-        if (!(px * p0x + py * p0y >= 0 && px * p1x + py * p1y <= 0)) continue;
-        const double d = std::abs(p0x * py - p0y * px) / len;
-        if (!(d < dthr)) continue;
+        if (!above(angle_between(li.heading, lj.heading), athr, kAngleTolerance)) continue;
+        // Foot of the perpendicular inside L_j, closed interval, its ends within
+        // the tolerance (docs/design.md §3.2, §3.15).
+        const Projection foot = project(p, lj.start, lj.end);
+        if (!(foot.length > 0) || !foot.inside()) continue;
+        const double d = line_distance(p, lj.start, lj.end);
+        if (!below(d, dthr)) continue;
+        // Lanes that intersect or touch (within the tolerance) are not reverse.
         const K::Segment_2 sj(K::Point_2(lj.start.x, lj.start.y), K::Point_2(lj.end.x, lj.end.y));
-        if (CGAL::do_intersect(si, sj)) continue;
+        if (CGAL::squared_distance(si, sj) <= kLengthTolerance * kLengthTolerance) continue;
         hits.emplace_back(d, j);
         best = std::min(best, d);
       }
       // Ties keep every tied lane, so the result does not depend on feature order.
       for (const auto& [d, j] : hits) {
-        if (d > best + kTie) continue;
+        if (!at_most(d, best)) continue;
         if (!contains(reverse_[li.index], j)) reverse_[li.index].push_back(j);
         if (!contains(reverse_[j], li.index)) reverse_[j].push_back(li.index);
       }
@@ -259,10 +257,33 @@ void RoadNetwork::make_graph(const SegmentFree& segment_free) {
       if (!l.usable() || !lj.usable()) continue;
       if (!segment_free(l.end, lj.start)) continue;
       const double gap = detail::distance(l.end, lj.start);
+      if (gap_along_lanes(l.index, j, gap, segment_free)) continue;
       max_gap_ = std::max(max_gap_, gap);
       boost::add_edge(end_vertex(l.index), start_vertex(j), LaneEdge{gap, EdgeKind::kGap}, g);
     }
   }
+}
+
+bool RoadNetwork::gap_along_lanes(LaneIndex i, LaneIndex j, double gap,
+                                  const SegmentFree& segment_free) const {
+  // Depth-first over successors, pruned at the gap's length: a short gap skips
+  // few pieces (each at least kMinVertexGap long).
+  constexpr int kMaxDepth = 16;
+  const std::function<bool(LaneIndex, double, int)> walk = [&](LaneIndex u, double spent,
+                                                               int depth) {
+    for (LaneIndex k : successors_[u]) {
+      const Lane& lk = lanes_[k];
+      if (k == j || !lk.usable()) continue;
+      const double before = spent + detail::distance(lanes_[u].end, lk.start) + lk.cost;
+      if (!at_most(before, gap) || !segment_free(lanes_[u].end, lk.start)) continue;
+      if (contains(successors_[k], j) && segment_free(lk.end, lanes_[j].start) &&
+          at_most(before + detail::distance(lk.end, lanes_[j].start), gap))
+        return true;
+      if (depth < kMaxDepth && walk(k, before, depth + 1)) return true;
+    }
+    return false;
+  };
+  return walk(i, 0.0, 1);
 }
 
 LaneDistance RoadNetwork::distance_to(LaneIndex i, Point2 p) const {
@@ -325,7 +346,7 @@ std::vector<LaneDistance> RoadNetwork::nearest(Point2 p, std::size_t k) const {
   if (out.size() > k) {
     const double kth = out[k - 1].distance;
     std::size_t n = k;
-    while (n < out.size() && out[n].distance <= kth + 1e-6) ++n;
+    while (n < out.size() && at_most(out[n].distance, kth)) ++n;
     out.resize(n);
   }
   return out;
@@ -336,7 +357,7 @@ std::vector<LaneDistance> RoadNetwork::within(Point2 p, double radius) const {
   if (tree_->empty() || !(radius >= 0)) return out;
   for (LaneIndex j : candidates(p, radius)) {  // sorted by index
     const LaneDistance d = distance_to(j, p);
-    if (d.distance <= radius) out.push_back(d);
+    if (at_most(d.distance, radius)) out.push_back(d);
   }
   return out;
 }

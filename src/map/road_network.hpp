@@ -88,6 +88,11 @@ class RoadNetwork {
   void link(LaneIndex i, LaneIndex j);
   void find_reverse(const MapOptions& options);
   void make_graph(const SegmentFree& segment_free);
+  /// True when usable lanes from lane i's end to lane j's start, through their
+  /// connections, cost no more than the gap between them (within the geometry
+  /// tolerance): the gap only duplicates them (pieces shorter than d_min), so the
+  /// graph leaves it out and a route lists every piece it drives.
+  bool gap_along_lanes(LaneIndex i, LaneIndex j, double gap, const SegmentFree& segment_free) const;
   /// Lanes whose segment comes within radius of p (a superset, from the AABB tree).
   std::vector<LaneIndex> candidates(Point2 p, double radius) const;
 

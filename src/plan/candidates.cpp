@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "core/geometry.hpp"
+#include "core/tolerance.hpp"
 
 namespace laneplan::detail {
 
@@ -55,10 +56,11 @@ void add_candidates(const QueryLimits& q, const PlannerOptions& o, Point2 p, con
   const Map& map = q.map();
   const LaneIndex k = k_in.lane;
   const Lane& lane = map.lane(k);
-  const double dx = lane.end.x - lane.start.x, dy = lane.end.y - lane.start.y;
-  const double len2 = dx * dx + dy * dy;
-  const double t = len2 > 0 ? ((p.x - lane.start.x) * dx + (p.y - lane.start.y) * dy) / len2 : 0;
-  if (k_in.reverse_only && o.reverse_mapping == ReverseMapping::kProjectionOnly && (t < 0 || t > 1))
+  // The foot snapped onto an end within the tolerance (docs/design.md §3.15): a
+  // point level with a lane end takes the end's rule however the map is turned.
+  const Projection foot = project(p, lane.start, lane.end);
+  const double t = foot.t;
+  if (k_in.reverse_only && o.reverse_mapping == ReverseMapping::kProjectionOnly && !foot.inside())
     return;
   auto add = [&](LaneIndex i, double ti) {
     if (!q.usable(i)) return;
@@ -73,7 +75,7 @@ void add_candidates(const QueryLimits& q, const PlannerOptions& o, Point2 p, con
     c.cost = end == End::kStart ? c.cut + (1 - ti) * l.cost : ti * l.cost + c.cut;
     out.push_back(c);
   };
-  if (t > 0 && t < 1) {
+  if (foot.interior()) {
     add(k, t);
   } else if (end == End::kStart) {
     if (t <= 0) {

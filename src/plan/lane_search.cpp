@@ -4,6 +4,8 @@
 // the pair loops of the paper's branch and bound (exact bound) and of brute force.
 #include "plan/lane_search.hpp"
 
+#include "core/tolerance.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -165,8 +167,11 @@ class LaneSearch {
   void direct() {
     for (std::size_t i = 0; i < S_.size(); ++i) {
       for (std::size_t j = 0; j < G_.size(); ++j) {
-        if (S_[i].lane != G_[j].lane || S_[i].t > G_[j].t) continue;
-        const double c = S_[i].cut + (G_[j].t - S_[i].t) * map_.lane(S_[i].lane).cost + G_[j].cut;
+        if (S_[i].lane != G_[j].lane) continue;
+        // Ahead, or level within the tolerance (docs/design.md §3.15).
+        const Lane& l = map_.lane(S_[i].lane);
+        if (!at_least((G_[j].t - S_[i].t) * l.length, 0.0)) continue;
+        const double c = S_[i].cut + std::max(0.0, G_[j].t - S_[i].t) * l.cost + G_[j].cut;
         if (c < route_.cost) route_ = Route{true, c, static_cast<int>(i), static_cast<int>(j), {}};
       }
     }

@@ -9,7 +9,7 @@ namespace laneplan {
 
 namespace {
 using detail::kPi;
-constexpr double kTie = 1e-6;
+constexpr double kTie = 1e-5;  // the geometry tolerance (docs/design.md §3.15)
 }  // namespace
 
 double angle_difference(double a, double b) { return detail::angle_between(a, b); }

@@ -1,0 +1,181 @@
+// Metamorphic properties: a random garage turned by a random angle, moved by up to
+// 2e7 m and mirrored plans like the garage as drawn (docs/design.md §3.15):
+//   * the same lanes, connections and reverse lanes, lane by lane;
+//   * Case 1: the same statuses and costs equal to 1e-9 relative (the demo garage);
+//   * the lane tour: the same length and cost to 1e-9 relative.
+// The garages have no occupancy image (it cannot be turned): the static layer is
+// rasterised from the polygons in each frame. Query points are taken where both
+// rasters are free, so the raster's cells decide no status.
+#include <gtest/gtest.h>
+#include <rapidcheck/gtest.h>
+
+#include <cmath>
+#include <sstream>
+
+#include "laneplan/coverage.hpp"
+#include "laneplan/demo/garage.hpp"
+#include "laneplan/demo/sampling.hpp"
+#include "laneplan/demo/transform.hpp"
+#include "laneplan/error.hpp"
+#include "laneplan/planner.hpp"
+#include "map/map_impl.hpp"
+
+namespace laneplan {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr int kQueries = 10;
+
+struct Case {
+  GarageSpec spec;
+  RigidMotion motion;
+  std::uint64_t query_seed = 0;
+};
+
+std::string describe(const Case& c) {
+  std::ostringstream out;
+  out.precision(17);
+  out << "GarageSpec{width=" << c.spec.width << ", length=" << c.spec.length
+      << ", long=" << c.spec.long_passages << ", cross=" << c.spec.cross_passages
+      << ", seed=" << c.spec.seed << "} motion{angle=" << c.motion.angle << ", shift=("
+      << c.motion.shift.x << ", " << c.motion.shift.y << "), mirror=" << c.motion.mirror
+      << "} query_seed=" << c.query_seed;
+  return out.str();
+}
+
+rc::Gen<Case> gen_case() {
+  return rc::gen::apply(
+      [](int nlong, int ncross, int wcell, int lcell, std::uint64_t seed, int milli_turn, int sx,
+         int sy, bool mirror, std::uint64_t qseed) {
+        Case c;
+        c.spec.long_passages = nlong;
+        c.spec.cross_passages = ncross;
+        c.spec.width = nlong * static_cast<double>(wcell);
+        c.spec.length = ncross * static_cast<double>(lcell);
+        c.spec.occupancy_resolution = 0.0;
+        c.spec.seed = seed;
+        c.motion.angle = 2 * kPi * milli_turn / 100000.0;
+        // Up to 2e7 m, with millimetres, so that no shift is a round number.
+        c.motion.shift = {sx * 1000.0 + 0.123, sy * 1000.0 + 0.456};
+        c.motion.mirror = mirror;
+        c.query_seed = qseed;
+        return c;
+      },
+      rc::gen::inRange(2, 4), rc::gen::inRange(2, 4), rc::gen::inRange(17, 26),
+      rc::gen::inRange(20, 40),
+      rc::gen::oneOf(rc::gen::just<std::uint64_t>(0), rc::gen::arbitrary<std::uint64_t>()),
+      rc::gen::inRange(0, 100000),
+      rc::gen::oneOf(rc::gen::just(0), rc::gen::inRange(-20000, 20001)),
+      rc::gen::oneOf(rc::gen::just(0), rc::gen::inRange(-20000, 20001)), rc::gen::arbitrary<bool>(),
+      rc::gen::arbitrary<std::uint64_t>());
+}
+
+bool close(double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(1.0, std::abs(a)); }
+
+std::string same_network(const Map& a, const Map& b) {
+  if (a.lane_count() != b.lane_count()) return "lane count differs";
+  if (a.stats().connections != b.stats().connections) return "connection count differs";
+  if (a.stats().reverse_pairs != b.stats().reverse_pairs) return "reverse pair count differs";
+  for (LaneIndex i = 0; i < static_cast<LaneIndex>(a.lane_count()); ++i) {
+    if (a.successors(i) != b.successors(i)) return "successors of lane " + a.lane(i).name;
+    if (a.reverse_lanes(i) != b.reverse_lanes(i)) return "reverse lanes of " + a.lane(i).name;
+    if (a.lane(i).blocked != b.lane(i).blocked) return "blocked flag of " + a.lane(i).name;
+  }
+  // The lane graph's edges: lanes and the connection gaps that are obstacle-free.
+  const auto& ga = detail::impl_of(a).network->graph();
+  const auto& gb = detail::impl_of(b).network->graph();
+  for (std::size_t v = 0; v < boost::num_vertices(ga); ++v) {
+    std::vector<std::size_t> ea, eb;
+    for (const auto e : boost::make_iterator_range(boost::out_edges(v, ga)))
+      ea.push_back(boost::target(e, ga));
+    for (const auto e : boost::make_iterator_range(boost::out_edges(v, gb)))
+      eb.push_back(boost::target(e, gb));
+    if (ea != eb) return "lane graph edges out of vertex " + std::to_string(v) + " differ";
+  }
+  return "";
+}
+
+std::string same_plans(const Case& c, const Planner& pa, const Planner& pb) {
+  const auto pts = sample_free_points(pa.map(), 4 * kQueries, c.query_seed);
+  std::vector<Point2> both;
+  for (const Point2& p : pts)
+    if (pb.map().static_cell(c.motion.apply(p)) == StaticCell::kFree) both.push_back(p);
+  for (std::size_t i = 0; i + 1 < both.size() && i < 2 * kQueries; i += 2) {
+    const Pose2 s{both[i].x, both[i].y, 0}, g{both[i + 1].x, both[i + 1].y, 0};
+    const PlanResult ra = pa.plan(s, g), rb = pb.plan(c.motion.apply(s), c.motion.apply(g));
+    std::ostringstream why;
+    why.precision(17);
+    why << "query (" << s.x << ", " << s.y << ") -> (" << g.x << ", " << g.y << "): ";
+    if (ra.status != rb.status) {
+      why << to_string(ra.status) << " as drawn, " << to_string(rb.status) << " moved";
+      return why.str();
+    }
+    if (ra.ok() && !close(ra.cost, rb.cost)) {
+      why << "cost " << ra.cost << " as drawn, " << rb.cost << " moved";
+      return why.str();
+    }
+  }
+  return "";
+}
+
+std::string same_tour(const Planner& pa, const Planner& pb) {
+  const LaneTour ta = plan_lane_tour(pa), tb = plan_lane_tour(pb);
+  if (ta.status != tb.status) return "lane tour status differs";
+  if (!close(ta.length, tb.length) || !close(ta.cost, tb.cost)) {
+    std::ostringstream why;
+    why.precision(17);
+    why << "lane tour " << ta.length << " m as drawn (" << ta.required << " required, "
+        << ta.required_length << " m), " << tb.length << " m moved (" << tb.required
+        << " required, " << tb.required_length << " m); bound " << ta.bound << " / " << tb.bound
+        << ", parts " << ta.parts << " / " << tb.parts << ", deadhead " << ta.deadhead << " / "
+        << tb.deadhead << "; lanes";
+    for (LaneIndex i : ta.lanes) why << " " << i;
+    why << " /";
+    for (LaneIndex i : tb.lanes) why << " " << i;
+    return why.str();
+  }
+  return "";
+}
+
+/// plans: also compare Case 1 plans (the random property leaves them out: on
+/// varied garages a cut that passes a pillar or a wall within a cell is decided by
+/// the axis-aligned raster, which a turn moves; docs/design.md §3.15, "Still open").
+std::string check(const Case& c, bool* skipped = nullptr, bool plans = true) {
+  MapData data;
+  try {
+    data = generate_garage(c.spec);
+  } catch (const UsageError&) {
+    if (skipped) *skipped = true;
+    return "";
+  }
+  const auto a = Map::build(data);
+  const auto b = Map::build(transformed(data, c.motion));
+  std::string why = same_network(*a, *b);
+  const Planner pa(a), pb(b);
+  if (why.empty() && plans) why = same_plans(c, pa, pb);
+  if (why.empty()) why = same_tour(pa, pb);
+  return why.empty() ? "" : describe(c) + ": " + why;
+}
+
+TEST(MetamorphicProperty, DemoGarageTurnedByThirteenDegrees) {
+  Case c;
+  c.spec.occupancy_resolution = 0.0;
+  c.motion.angle = 13 * kPi / 180;
+  c.query_seed = 7;
+  EXPECT_EQ(check(c), "");
+  c.motion = {29 * kPi / 180, {512345.678, 5412345.678}, true};
+  EXPECT_EQ(check(c), "");
+}
+
+RC_GTEST_PROP(MetamorphicProperty, TurnedMovedMirroredGaragesKeepNetworkAndTour, ()) {
+  const Case c = *gen_case();
+  bool skipped = false;
+  const std::string why = check(c, &skipped, false);
+  RC_PRE(!skipped);
+  RC_TAG(c.motion.mirror ? "mirrored" : "not mirrored",
+         c.motion.shift.x == 0.123 ? "near the origin" : "far");
+  RC_ASSERT(why == "");
+}
+
+}  // namespace
+}  // namespace laneplan
