@@ -31,7 +31,9 @@
 //     cells are the ground truth: the boundary of the free cells in the area's
 //     box is traced along cell edges (cells touching only at a corner kept apart,
 //     as Map::segment_free does), every edge moved kMargin into the free side, and
-//     the rings intersected exactly (Epeck, Polygon_set_2) with the area polygon.
+//     the rings intersected exactly (Epeck, Polygon_set_2) with the area polygon,
+//     less the obstacle polygons grown by robot_radius (the raster stops up to half
+//     a cell short of a polygon, and its cells do not turn with the map).
 //     For swath directions off the axes, a copy has its staircases straightened
 //     (chords through the reflex corners, free on the grid).
 //  2. Cells. Rotated so that the swath direction is +y, the region's edges go into
@@ -296,15 +298,83 @@ std::vector<EPolygonWithHoles> to_epolygons(const std::vector<PolygonData>& poly
   return out;
 }
 
-/// area ∩ free, exactly, as double polygons (outer counter-clockwise, holes clockwise).
+/// Sides of the polygon that stands for the robot's disc: circumscribed, so that
+/// an edge grown by it covers the disc (its radius r / cos(pi / n), 2 % more).
+constexpr int kDiscSides = 16;
+
+/// Convex hull of points (Andrew's monotone chain), counter-clockwise.
+std::vector<Point2> convex_hull(std::vector<Point2> pts) {
+  std::sort(pts.begin(), pts.end(),
+            [](Point2 a, Point2 b) { return a.x != b.x ? a.x < b.x : a.y < b.y; });
+  std::vector<Point2> hull(2 * pts.size());
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    while (k >= 2 && cross(hull[k - 2], hull[k - 1], pts[i]) <= 0) --k;
+    hull[k++] = pts[i];
+  }
+  for (std::size_t i = pts.size() - 1, t = k + 1; i-- > 0;) {
+    while (k >= t && cross(hull[k - 2], hull[k - 1], pts[i]) <= 0) --k;
+    hull[k++] = pts[i];
+  }
+  hull.resize(k > 1 ? k - 1 : k);
+  return hull;
+}
+
+/// The obstacle polygons near the box grown by the robot's disc: each polygon and
+/// every edge's capsule (the edge's ends with the disc's vertices, hulled). The
+/// sweep's region leaves them out, so that no swath comes within robot_radius of a
+/// polygon by exact distance, whatever the raster's cells say (design.md §3.15).
+std::vector<EPolygonWithHoles> grown_obstacles(const MapData& data, const Bounds2& box,
+                                               double radius) {
+  std::vector<EPolygonWithHoles> out;
+  if (!(radius > 0)) return out;
+  const double rr = radius / std::cos(kPi / kDiscSides);
+  std::vector<Point2> disc;
+  for (int k = 0; k < kDiscSides; ++k)
+    disc.push_back(
+        {rr * std::cos(2 * kPi * k / kDiscSides), rr * std::sin(2 * kPi * k / kDiscSides)});
+  const auto near = [&](const Ring& ring) {
+    const Bounds2 b = bounds_of({PolygonData{ring, {}}});
+    return b.max_x >= box.min_x - rr && b.min_x <= box.max_x + rr && b.max_y >= box.min_y - rr &&
+           b.min_y <= box.max_y + rr;
+  };
+  const auto add_edges = [&](const Ring& ring) {
+    for (std::size_t i = 0; i < ring.size(); ++i) {
+      std::vector<Point2> pts;
+      for (const Point2 end : {ring[i], ring[(i + 1) % ring.size()]})
+        for (const Point2& d : disc) pts.push_back({end.x + d.x, end.y + d.y});
+      const EPolygon capsule = to_epolygon(convex_hull(std::move(pts)));
+      if (capsule.size() >= 3) out.emplace_back(capsule);
+    }
+  };
+  for (const AreaData& a : data.areas) {
+    if (a.kind != AreaKind::kObstacle) continue;
+    for (const PolygonData& p : a.polygons) {
+      if (!near(p.outer)) continue;
+      for (EPolygonWithHoles& e : to_epolygons({p})) out.push_back(std::move(e));
+      add_edges(p.outer);
+      for (const Ring& h : p.holes) add_edges(h);
+    }
+  }
+  return out;
+}
+
+/// area ∩ free − grown obstacles, exactly, as double polygons (outer
+/// counter-clockwise, holes clockwise).
 std::vector<PolygonData> intersect(const std::vector<PolygonData>& area,
-                                   const std::vector<PolygonData>& free) {
+                                   const std::vector<PolygonData>& free,
+                                   const std::vector<EPolygonWithHoles>& grown) {
   const std::vector<EPolygonWithHoles> a = to_epolygons(area), f = to_epolygons(free);
   EPolygonSet set;
   set.join(a.begin(), a.end());
   EPolygonSet free_set;
   free_set.join(f.begin(), f.end());
   set.intersection(free_set);
+  if (!grown.empty()) {
+    EPolygonSet blocked;
+    blocked.join(grown.begin(), grown.end());
+    set.difference(blocked);
+  }
   std::vector<EPolygonWithHoles> result;
   set.polygons_with_holes(std::back_inserter(result));
   std::vector<PolygonData> out;
@@ -986,7 +1056,8 @@ AreaSweep sweep_area(const Map& map, std::size_t area_index, const SweepParams& 
   const Bounds2 box = bounds_of(area.polygons);
   const GridView grid = map.static_layer();
   std::vector<PolygonData> region = intersect(
-      area.polygons, nest(trace_free(grid, window_of(grid, box, grid.resolution), kMargin)));
+      area.polygons, nest(trace_free(grid, window_of(grid, box, grid.resolution), kMargin)),
+      grown_obstacles(data, box, map.options().robot_radius));
   if (region.empty()) {
     throw UsageError(name + " has no free space (all of it is an obstacle or within robot_radius " +
                      num(map.options().robot_radius) + " m of one)");
