@@ -265,6 +265,38 @@ double oracle_length(const Map& map, Point2 ps, Point2 pg, OracleRules rules = {
   return best;
 }
 
+/// The route read as the road it drives: consecutive lanes are successors, and the
+/// start cut, the first lane from its match, the gaps between successors, every
+/// lane between, the last lane to its match and the goal cut add up to the
+/// length. "" or why not.
+std::string route_adds_up(const Map& map, const PlanResult& r) {
+  if (r.lanes.empty() || r.start_cut.size() < 2 || r.goal_cut.size() < 2) return "no route or cut";
+  for (std::size_t k = 1; k < r.lanes.size(); ++k) {
+    const auto& next = map.successors(r.lanes[k - 1]);
+    if (std::find(next.begin(), next.end(), r.lanes[k]) == next.end())
+      return "route entry " + std::to_string(k) + " is no successor of the one before";
+  }
+  const auto dist = [](Point2 a, Point2 b) { return std::hypot(a.x - b.x, a.y - b.y); };
+  const Point2 ms = r.start_cut.back(), mg = r.goal_cut.front();
+  double sum = dist(r.start_cut.front(), ms) + dist(mg, r.goal_cut.back());
+  if (r.lanes.size() == 1) {
+    sum += dist(ms, mg);
+  } else {
+    sum += dist(ms, map.lane(r.lanes.front()).end) + dist(map.lane(r.lanes.back()).start, mg);
+    for (std::size_t k = 1; k < r.lanes.size(); ++k) {
+      const Lane& a = map.lane(r.lanes[k - 1]);
+      const Lane& b = map.lane(r.lanes[k]);
+      sum += dist(a.end, b.start) + (k + 1 < r.lanes.size() ? b.length : 0.0);
+    }
+  }
+  if (std::abs(sum - r.length) > 1e-6 * std::max(1.0, r.length)) {
+    std::ostringstream why;
+    why << "route pieces, gaps and cuts add up to " << sum << ", length " << r.length;
+    return why.str();
+  }
+  return "";
+}
+
 /// Every invariant of one query. Returns "" or the first violation.
 /// The planner's options and the oracle's rules of one mapping variant.
 struct Variant {
@@ -322,6 +354,10 @@ std::string check_variant(const Map& map, const Pose2& s, const Pose2& g, const 
   if (!has_costs(map) && std::abs(r.length - oracle) > 1e-9 * std::max(1.0, oracle)) {
     why << "length " << r.length << " != oracle " << oracle;
     return why.str();
+  }
+  if (r.plan_case == PlanCase::kCase1) {
+    const std::string route = route_adds_up(map, r);
+    if (!route.empty()) return route;
   }
   if (r.path.front().x != s.x || r.path.front().y != s.y) return "path does not start at p_s";
   if (r.path.back().x != g.x || r.path.back().y != g.y) return "path does not end at p_g";

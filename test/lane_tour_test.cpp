@@ -11,6 +11,7 @@
 #include "cover/postman.hpp"
 #include "laneplan/coverage.hpp"
 #include "laneplan/demo/garage.hpp"
+#include "laneplan/demo/transform.hpp"
 #include "laneplan/io.hpp"
 #include "laneplan/planner.hpp"
 #include "test_maps.hpp"
@@ -117,6 +118,37 @@ TEST(LaneTour, DemoDrivesEveryPassageLaneInItsDirection) {
   // Joining parts costs little here (docs/coverage.md has the figures).
   EXPECT_LT(t.gap, 0.06 * t.bound);
   for (const PathPoint& p : t.path) ASSERT_EQ(demo()->static_cell({p.x, p.y}), StaticCell::kFree);
+}
+
+// The tour's lanes, in order, are the road it drives: each the previous one's
+// successor (round to the first), and their lengths with the gaps between them add
+// up to the tour's length; the same on a garage of 3 x 4 blocks turned by 30°.
+void expect_lanes_add_up(const Map& map, const LaneTour& t) {
+  ASSERT_TRUE(t.ok()) << t.message;
+  double sum = 0;
+  for (std::size_t k = 0; k < t.lanes.size(); ++k) {
+    const Lane& a = map.lane(t.lanes[k]);
+    const Lane& b = map.lane(t.lanes[(k + 1) % t.lanes.size()]);
+    const auto& next = map.successors(a.index);
+    EXPECT_NE(std::find(next.begin(), next.end(), b.index), next.end())
+        << a.name << " -> " << b.name;
+    sum += a.length + std::hypot(b.start.x - a.end.x, b.start.y - a.end.y);
+  }
+  EXPECT_NEAR(sum, t.length, 1e-6 * t.length);
+}
+
+TEST(LaneTour, LanesAddUpToTheLength) {
+  expect_lanes_add_up(*demo(), plan_lane_tour(Planner(demo())));
+  GarageSpec spec;
+  spec.long_passages = 4;
+  spec.cross_passages = 5;
+  spec.width = 4 * 19.0;
+  spec.length = 5 * 24.0;
+  spec.occupancy_resolution = 0;
+  RigidMotion turn;
+  turn.angle = 30 * 3.14159265358979323846 / 180;
+  const auto turned = Map::build(transformed(generate_garage(spec), turn));
+  expect_lanes_add_up(*turned, plan_lane_tour(Planner(turned)));
 }
 
 TEST(LaneTour, AllLanesIncludesTheTurns) {
