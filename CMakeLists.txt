@@ -65,6 +65,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 add_library(laneplan
   src/core/types.cpp
   src/core/error.cpp
+  src/core/polygon_ops.cpp
   src/io/diagnostics.cpp
   src/io/manifest.cpp
   src/io/semantic.cpp
@@ -104,7 +105,6 @@ add_library(laneplan
   src/output/picture.cpp
   src/batch/request_json.cpp
   src/batch/batch.cpp
-  src/import/area_ops.cpp
   src/import/nav2_graph.cpp
   src/import/nav2_import.cpp
   src/import/nav2_export.cpp
@@ -119,8 +119,8 @@ add_library(laneplan
 add_library(laneplan::laneplan ALIAS laneplan)
 # CGAL's arrangement iterators (behind the Boolean set operations) downcast face
 # pointers in a way UBSan's vptr check flags though it is sound (CGAL issues
-# #5241, #9140); only that check is left out, only in the one file using them.
-set_source_files_properties(src/import/area_ops.cpp src/cover/area_sweep.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=vptr)
+# #5241, #9140); only that check is left out, only in the files using them.
+set_source_files_properties(src/core/polygon_ops.cpp src/cover/area_sweep.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=vptr)
 # include/laneplan/version.hpp, from the project version.
 configure_file(cmake/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/include/laneplan/version.hpp @ONLY)
 target_include_directories(laneplan

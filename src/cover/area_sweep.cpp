@@ -5,11 +5,7 @@
 #include <CGAL/Arr_segment_traits_2.h>
 #include <CGAL/Arr_vertical_decomposition_2.h>
 #include <CGAL/Arrangement_2.h>
-#include <CGAL/Boolean_set_operations_2.h>
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
-#include <CGAL/Polygon_2.h>
-#include <CGAL/Polygon_set_2.h>
-#include <CGAL/Polygon_with_holes_2.h>
 
 #include <algorithm>
 #include <array>
@@ -24,6 +20,7 @@
 #include <utility>
 
 #include "core/geometry.hpp"
+#include "core/polygon_ops.hpp"
 #include "laneplan/error.hpp"
 
 // The algorithm, per area:
@@ -63,9 +60,6 @@ using detail::kPi;
 
 using Kernel = CGAL::Exact_predicates_exact_constructions_kernel;
 using EPoint = Kernel::Point_2;
-using EPolygon = CGAL::Polygon_2<Kernel>;
-using EPolygonWithHoles = CGAL::Polygon_with_holes_2<Kernel>;
-using EPolygonSet = CGAL::Polygon_set_2<Kernel>;
 
 // Curve data: +1 free region above the segment, -1 below, 2 a vertical boundary
 // edge, 0 a wall of the decomposition. Absolute, so splitting keeps it right.
@@ -262,42 +256,6 @@ std::vector<PolygonData> nest(const std::vector<Ring>& rings) {
 
 // --- CGAL polygons ----------------------------------------------------------
 
-EPolygon to_epolygon(const Ring& ring) {
-  EPolygon polygon;
-  for (const Point2& p : ring) {
-    const EPoint q(p.x, p.y);
-    if (polygon.is_empty() || polygon.vertex(polygon.size() - 1) != q) polygon.push_back(q);
-  }
-  while (polygon.size() > 1 && polygon.vertex(0) == polygon.vertex(polygon.size() - 1))
-    polygon.erase(polygon.vertices_end() - 1);
-  return polygon;
-}
-
-Ring to_ring(const EPolygon& polygon) {
-  Ring ring;
-  for (auto it = polygon.vertices_begin(); it != polygon.vertices_end(); ++it)
-    ring.push_back({CGAL::to_double(it->x()), CGAL::to_double(it->y())});
-  return ring;
-}
-
-std::vector<EPolygonWithHoles> to_epolygons(const std::vector<PolygonData>& polygons) {
-  std::vector<EPolygonWithHoles> out;
-  for (const PolygonData& data : polygons) {
-    EPolygon outer = to_epolygon(data.outer);
-    if (outer.size() < 3 || !outer.is_simple()) continue;
-    if (outer.is_clockwise_oriented()) outer.reverse_orientation();
-    EPolygonWithHoles polygon(outer);
-    for (const Ring& ring : data.holes) {
-      EPolygon hole = to_epolygon(ring);
-      if (hole.size() < 3 || !hole.is_simple()) continue;
-      if (hole.is_counterclockwise_oriented()) hole.reverse_orientation();
-      polygon.add_hole(hole);
-    }
-    out.push_back(std::move(polygon));
-  }
-  return out;
-}
-
 /// Sides of the polygon that stands for the robot's disc: circumscribed, so that
 /// an edge grown by it covers the disc (its radius r / cos(pi / n), 2 % more).
 constexpr int kDiscSides = 16;
@@ -308,9 +266,9 @@ std::vector<Point2> convex_hull(std::vector<Point2> pts) {
             [](Point2 a, Point2 b) { return a.x != b.x ? a.x < b.x : a.y < b.y; });
   std::vector<Point2> hull(2 * pts.size());
   std::size_t k = 0;
-  for (std::size_t i = 0; i < pts.size(); ++i) {
-    while (k >= 2 && cross(hull[k - 2], hull[k - 1], pts[i]) <= 0) --k;
-    hull[k++] = pts[i];
+  for (const Point2& p : pts) {
+    while (k >= 2 && cross(hull[k - 2], hull[k - 1], p) <= 0) --k;
+    hull[k++] = p;
   }
   for (std::size_t i = pts.size() - 1, t = k + 1; i-- > 0;) {
     while (k >= t && cross(hull[k - 2], hull[k - 1], pts[i]) <= 0) --k;
@@ -320,16 +278,17 @@ std::vector<Point2> convex_hull(std::vector<Point2> pts) {
   return hull;
 }
 
-/// The obstacle polygons near the box grown by the robot's disc: each polygon and
-/// every edge's capsule (the edge's ends with the disc's vertices, hulled). The
-/// sweep's region leaves them out, so that no swath comes within robot_radius of a
-/// polygon by exact distance, whatever the raster's cells say (design.md §3.15).
-std::vector<EPolygonWithHoles> grown_obstacles(const MapData& data, const Bounds2& box,
-                                               double radius) {
-  std::vector<EPolygonWithHoles> out;
+/// The obstacle polygons near the box grown by the robot's disc: each polygon
+/// (holes kept: a wall around the map has the map as its hole) and every edge's capsule (the edge's
+/// ends with the disc's vertices, hulled). The sweep's region leaves their union out, so that no
+/// swath comes within robot_radius of a polygon by exact distance, whatever the raster's cells say
+/// (design.md §3.15).
+std::vector<PolygonData> grown_obstacles(const MapData& data, const Bounds2& box, double radius) {
+  std::vector<PolygonData> out;
   if (!(radius > 0)) return out;
   const double rr = radius / std::cos(kPi / kDiscSides);
   std::vector<Point2> disc;
+  disc.reserve(kDiscSides);
   for (int k = 0; k < kDiscSides; ++k)
     disc.push_back(
         {rr * std::cos(2 * kPi * k / kDiscSides), rr * std::sin(2 * kPi * k / kDiscSides)});
@@ -343,15 +302,14 @@ std::vector<EPolygonWithHoles> grown_obstacles(const MapData& data, const Bounds
       std::vector<Point2> pts;
       for (const Point2 end : {ring[i], ring[(i + 1) % ring.size()]})
         for (const Point2& d : disc) pts.push_back({end.x + d.x, end.y + d.y});
-      const EPolygon capsule = to_epolygon(convex_hull(std::move(pts)));
-      if (capsule.size() >= 3) out.emplace_back(capsule);
+      out.push_back({convex_hull(std::move(pts)), {}});
     }
   };
   for (const AreaData& a : data.areas) {
     if (a.kind != AreaKind::kObstacle) continue;
     for (const PolygonData& p : a.polygons) {
       if (!near(p.outer)) continue;
-      for (EPolygonWithHoles& e : to_epolygons({p})) out.push_back(std::move(e));
+      out.push_back(p);
       add_edges(p.outer);
       for (const Ring& h : p.holes) add_edges(h);
     }
@@ -359,33 +317,14 @@ std::vector<EPolygonWithHoles> grown_obstacles(const MapData& data, const Bounds
   return out;
 }
 
-/// area ∩ free − grown obstacles, exactly, as double polygons (outer
-/// counter-clockwise, holes clockwise).
-std::vector<PolygonData> intersect(const std::vector<PolygonData>& area,
-                                   const std::vector<PolygonData>& free,
-                                   const std::vector<EPolygonWithHoles>& grown) {
-  const std::vector<EPolygonWithHoles> a = to_epolygons(area), f = to_epolygons(free);
-  EPolygonSet set;
-  set.join(a.begin(), a.end());
-  EPolygonSet free_set;
-  free_set.join(f.begin(), f.end());
-  set.intersection(free_set);
-  if (!grown.empty()) {
-    EPolygonSet blocked;
-    blocked.join(grown.begin(), grown.end());
-    set.difference(blocked);
-  }
-  std::vector<EPolygonWithHoles> result;
-  set.polygons_with_holes(std::back_inserter(result));
-  std::vector<PolygonData> out;
-  for (const EPolygonWithHoles& p : result) {
-    if (p.is_unbounded()) continue;
-    PolygonData data;
-    data.outer = to_ring(p.outer_boundary());
-    for (auto h = p.holes_begin(); h != p.holes_end(); ++h) data.holes.push_back(to_ring(*h));
-    out.push_back(std::move(data));
-  }
-  return out;
+/// area ∩ free − the grown obstacles, by the floor's exact Boolean operations
+/// (core/polygon_ops.hpp): outer rings counter-clockwise, holes clockwise.
+std::vector<PolygonData> free_region(const std::vector<PolygonData>& area,
+                                     const std::vector<PolygonData>& free,
+                                     const std::vector<PolygonData>& grown) {
+  std::vector<PolygonData> region = detail::intersection(area, free);
+  if (!grown.empty()) region = detail::difference(region, detail::union_of_sets({grown}));
+  return region;
 }
 
 /// The ring with its staircases straightened: from each kept vertex (starting at
@@ -1055,7 +994,7 @@ AreaSweep sweep_area(const Map& map, std::size_t area_index, const SweepParams& 
   }
   const Bounds2 box = bounds_of(area.polygons);
   const GridView grid = map.static_layer();
-  std::vector<PolygonData> region = intersect(
+  std::vector<PolygonData> region = free_region(
       area.polygons, nest(trace_free(grid, window_of(grid, box, grid.resolution), kMargin)),
       grown_obstacles(data, box, map.options().robot_radius));
   if (region.empty()) {

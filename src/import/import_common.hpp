@@ -4,12 +4,29 @@
 
 #include <string>
 
-#include "import/area_ops.hpp"
+#include "core/polygon_ops.hpp"
 #include "laneplan/import.hpp"
 #include "laneplan/io.hpp"
 #include "laneplan/map_data.hpp"
 
 namespace laneplan::import::detail {
+
+// The floor's polygon operations (core/polygon_ops.hpp), named here as well.
+using laneplan::detail::area_of;
+using laneplan::detail::AreaSet;
+using laneplan::detail::centroid;
+using laneplan::detail::clean_ring;
+using laneplan::detail::corridor_ring;
+using laneplan::detail::difference;
+using laneplan::detail::disc_ring;
+using laneplan::detail::inside;
+using laneplan::detail::intersection;
+using laneplan::detail::is_simple;
+using laneplan::detail::join;
+using laneplan::detail::split_pinches;
+using laneplan::detail::union_minus;
+using laneplan::detail::union_of;
+using laneplan::detail::union_of_sets;
 
 /// Adds diagnostics for one input file.
 struct Reporter {

@@ -19,7 +19,7 @@
 #include <sstream>
 #include <unordered_map>
 
-#include "import/area_ops.hpp"
+#include "core/polygon_ops.hpp"
 #include "import/import_common.hpp"
 #include "import/osm_xml.hpp"
 #include "io/limits.hpp"
@@ -681,7 +681,7 @@ class Importer {
   }
 
  public:
-  // area_ops on cleaned operands: its inputs must be simple polygons, which a
+  // polygon_ops on cleaned operands: its inputs must be simple polygons, which a
   // rounded result with a pinch is not.
   AreaSet join(const AreaSet& a, const AreaSet& b) {
     return clean(detail::join(clean(a), clean(b)));

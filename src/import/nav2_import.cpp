@@ -6,7 +6,7 @@
 #include <set>
 
 #include "core/geometry.hpp"
-#include "import/area_ops.hpp"
+#include "core/polygon_ops.hpp"
 #include "import/import_common.hpp"
 #include "import/nav2_graph.hpp"
 #include "io/parts.hpp"

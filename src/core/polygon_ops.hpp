@@ -1,5 +1,6 @@
-// Boolean operations on areas for the importers: corridors and lanelet outlines
-// unioned into passages, junctions cut out of them. Exact constructions inside
+// The geometry floor's Boolean operations on plain polygons (docs/design.md
+// §3.15): the importers' corridors and lanelet outlines unioned into passages and
+// junctions cut out of them; the sweeps' free region. Exact constructions inside
 // (CGAL Epeck), since unions of many overlapping polygons create new vertices
 // that inexact constructions would place off their edges. Plain types outside.
 #pragma once
@@ -9,7 +10,7 @@
 
 #include "laneplan/map_data.hpp"
 
-namespace laneplan::import::detail {
+namespace laneplan::detail {
 
 /// A set of polygons with holes; empty is the empty set.
 using AreaSet = std::vector<PolygonData>;
@@ -68,4 +69,4 @@ Ring disc_ring(Point2 centre, double radius, int sides = 16);
 /// The rectangle of width `width` along segment a-b (a != b).
 Ring corridor_ring(Point2 a, Point2 b, double width);
 
-}  // namespace laneplan::import::detail
+}  // namespace laneplan::detail

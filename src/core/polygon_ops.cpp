@@ -1,4 +1,4 @@
-#include "import/area_ops.hpp"
+#include "core/polygon_ops.hpp"
 
 #include <CGAL/Boolean_set_operations_2.h>
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
@@ -11,11 +11,8 @@
 
 #include "core/geometry.hpp"
 
-namespace laneplan::import::detail {
+namespace laneplan::detail {
 namespace {
-
-using laneplan::detail::distance;
-using laneplan::detail::kPi;
 
 using Kernel = CGAL::Exact_predicates_exact_constructions_kernel;
 using Polygon = CGAL::Polygon_2<Kernel>;
@@ -295,4 +292,4 @@ Ring corridor_ring(Point2 a, Point2 b, double width) {
   return {{a.x - nx, a.y - ny}, {b.x - nx, b.y - ny}, {b.x + nx, b.y + ny}, {a.x + nx, a.y + ny}};
 }
 
-}  // namespace laneplan::import::detail
+}  // namespace laneplan::detail
