@@ -286,12 +286,8 @@ std::vector<Point2> convex_hull(std::vector<Point2> pts) {
 std::vector<PolygonData> grown_obstacles(const MapData& data, const Bounds2& box, double radius) {
   std::vector<PolygonData> out;
   if (!(radius > 0)) return out;
-  const double rr = radius / std::cos(kPi / kDiscSides);
-  std::vector<Point2> disc;
-  disc.reserve(kDiscSides);
-  for (int k = 0; k < kDiscSides; ++k)
-    disc.push_back(
-        {rr * std::cos(2 * kPi * k / kDiscSides), rr * std::sin(2 * kPi * k / kDiscSides)});
+  const double rr = radius / std::cos(kPi / kDiscSides);  // the disc polygon's reach
+  const Ring disc = detail::disc_ring({0.0, 0.0}, radius, kDiscSides);
   const auto near = [&](const Ring& ring) {
     const Bounds2 b = bounds_of({PolygonData{ring, {}}});
     return b.max_x >= box.min_x - rr && b.min_x <= box.max_x + rr && b.max_y >= box.min_y - rr &&

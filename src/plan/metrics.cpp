@@ -4,12 +4,13 @@
 #include <limits>
 
 #include "core/geometry.hpp"
+#include "core/tolerance.hpp"
 
 namespace laneplan {
 
 namespace {
 using detail::kPi;
-constexpr double kTie = 1e-5;  // the geometry tolerance (docs/design.md §3.15)
+constexpr double kTie = detail::kLengthTolerance;  // the ties of docs/design.md §3.15
 }  // namespace
 
 double angle_difference(double a, double b) { return detail::angle_between(a, b); }
