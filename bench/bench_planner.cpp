@@ -6,7 +6,7 @@
 //                                     median/p90/p99/max as counters
 //   BM_Case1QueryScaling/<k>          the same on generated garages k times wider and
 //                                     longer (k = 1, 2, 4)
-//   BM_CombinationDistribution/<combination>/<exact|piecewise>
+//   BM_CombinationDistribution/<combination>/<exact|piecewise|exact/grid_only>
 //                                     1000 queries with start and/or goal inside
 //                                     intersections: case2,
 //                                     passage_to_intersection, intersection_to_passage,
@@ -284,7 +284,7 @@ void BM_Case1QueryScaling(benchmark::State& state) {
 }
 
 void BM_CombinationDistribution(benchmark::State& state, std::string combination,
-                                laneplan::IntersectionMode mode) {
+                                laneplan::IntersectionMode mode, bool line_of_sight) {
   const Scene& scene = demo_scene();
   scene.map->prepare_grids();
   static std::map<std::string, std::vector<Query>> cache;
@@ -297,6 +297,7 @@ void BM_CombinationDistribution(benchmark::State& state, std::string combination
   }
   PlannerOptions options;
   options.intersection_mode = mode;
+  options.line_of_sight = line_of_sight;
   const laneplan::Planner planner(scene.map, options);
   Distribution d;
   for (auto _ : state) d = measure(planner, it->second);
@@ -342,11 +343,18 @@ const int registered = [] {
          {laneplan::IntersectionMode::kExact, laneplan::IntersectionMode::kPiecewise}) {
       benchmark::RegisterBenchmark(
           (std::string("BM_CombinationDistribution/") + c + "/" + laneplan::to_string(m)).c_str(),
-          BM_CombinationDistribution, std::string(c), m)
+          BM_CombinationDistribution, std::string(c), m, true)
           ->Unit(benchmark::kMicrosecond)
           ->UseManualTime()
           ->Iterations(1);
     }
+    // The grid paths alone (PlannerOptions::line_of_sight off), for the ratio.
+    benchmark::RegisterBenchmark(
+        (std::string("BM_CombinationDistribution/") + c + "/exact/grid_only").c_str(),
+        BM_CombinationDistribution, std::string(c), laneplan::IntersectionMode::kExact, false)
+        ->Unit(benchmark::kMicrosecond)
+        ->UseManualTime()
+        ->Iterations(1);
   }
   benchmark::RegisterBenchmark("BM_FallbackDistribution", BM_FallbackDistribution)
       ->Unit(benchmark::kMillisecond)

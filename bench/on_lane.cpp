@@ -1,9 +1,10 @@
-// The departure of PlannerOptions::on_lane_tolerance from the paper's Case 2,
-// measured: random queries with start and goal inside intersections, planned
-// with the tolerance off (the paper) and at its default; how many change, by how
-// much, and that none gets dearer. Prints a Markdown table for docs/design.md.
+// The departures from the paper's Case 2, measured: random queries with start
+// and goal inside intersections, planned with one option set as the paper (the
+// on-lane joins off: on_lane_tolerance 0; or the grid paths alone:
+// line_of_sight false) and with every default; how many change, by how much,
+// and that none gets dearer. Prints a Markdown table for docs/design.md.
 //
-//   build/release/bench/on_lane [--queries N]
+//   build/release/bench/on_lane [--queries N] [--option on_lane|line_of_sight]
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -25,9 +26,8 @@ struct Row {
   std::vector<double> saving;  ///< paper cost - default cost, where it changed
 };
 
-Row measure(const std::shared_ptr<const laneplan::Map>& map, std::size_t n) {
-  laneplan::PlannerOptions paper;
-  paper.on_lane_tolerance = 0.0;
+Row measure(const std::shared_ptr<const laneplan::Map>& map, std::size_t n,
+            const laneplan::PlannerOptions& paper) {
   const laneplan::Planner a(map, paper), b(map);
   laneplan::SampleOptions where;
   where.passages = where.parkings = false;
@@ -63,24 +63,30 @@ void print(const char* name, const Row& r) {
 
 int main(int argc, char** argv) {
   std::size_t n = 1000;
+  laneplan::PlannerOptions paper;
+  paper.on_lane_tolerance = 0.0;
   for (int i = 1; i + 1 < argc; ++i) {
     if (std::strcmp(argv[i], "--queries") == 0) n = std::strtoul(argv[i + 1], nullptr, 10);
+    if (std::strcmp(argv[i], "--option") == 0 && std::strcmp(argv[i + 1], "line_of_sight") == 0) {
+      paper.on_lane_tolerance = laneplan::PlannerOptions{}.on_lane_tolerance;
+      paper.line_of_sight = false;
+    }
   }
   const std::string root = LANEPLAN_SOURCE_DIR;
   std::printf(
       "| map | queries | both ok | cheaper with the default | saving median / max (cost) | dearer "
       "|\n");
   std::printf("|---|---|---|---|---|---|\n");
-  print(
-      "demo garage",
-      measure(laneplan::Map::build(laneplan::io::load_map(root + "/data/garage/garage.yaml")), n));
+  print("demo garage",
+        measure(laneplan::Map::build(laneplan::io::load_map(root + "/data/garage/garage.yaml")), n,
+                paper));
   const std::string graph = root + "/../shared/data/nav2/warehouse_graph.geojson";
   if (std::filesystem::exists(graph)) {
     laneplan::import::Nav2Options o;
     o.occupancy = root + "/../shared/data/nav2/warehouse.yaml";
     laneplan::MapData data;
     laneplan::import::import_nav2(graph, o, data);
-    print("Nav2 warehouse (imported)", measure(laneplan::Map::build(std::move(data)), n));
+    print("Nav2 warehouse (imported)", measure(laneplan::Map::build(std::move(data)), n, paper));
   }
   return 0;
 }

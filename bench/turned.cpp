@@ -3,7 +3,9 @@
 // the reverse pairs, how many Case 1 costs are equal (1e-9 relative), how many
 // Case 2 and mixed costs are within 2 %, and the worst ratio.
 //
-//   build/release/bench/turned [--queries N] [--map MANIFEST]
+//   build/release/bench/turned [--queries N] [--map MANIFEST] [--grid-only]
+//
+// --grid-only plans with PlannerOptions::line_of_sight off (the grid paths alone).
 //
 // The occupancy image is dropped (it cannot be turned); the static layer is then
 // rasterised from the polygons, as for any map without one.
@@ -98,7 +100,13 @@ void compare(const PlanResult& a, const PlanResult& b, int kind, Tally& t, const
     std::fprintf(stderr, "cost (%.6f, %.6f) -> (%.6f, %.6f): %.9f vs %.9f\n", q.start.x, q.start.y,
                  q.goal.x, q.goal.y, a.cost, b.cost);
   }
-  if (dev <= 1.02) ++t.within2[kind];
+  if (dev <= 1.02)
+    ++t.within2[kind];
+  else if (std::getenv("TURNED_VERBOSE"))
+    std::fprintf(stderr,
+                 "kind %d (%.6f, %.6f) -> (%.6f, %.6f): %.6f vs %.6f (%.3f) lanes %zu/%zu\n", kind,
+                 q.start.x, q.start.y, q.goal.x, q.goal.y, a.cost, b.cost, dev, a.lanes.size(),
+                 b.lanes.size());
   t.worst[kind] = std::max(t.worst[kind], dev);
 }
 
@@ -109,14 +117,17 @@ double pct(std::size_t k, std::size_t n) { return n ? 100.0 * k / n : 100.0; }
 int main(int argc, char** argv) {
   std::size_t n = 200;
   std::string manifest = LANEPLAN_SOURCE_DIR "/data/garage/garage.yaml";
-  for (int i = 1; i + 1 < argc; i += 2) {
+  PlannerOptions options;
+  for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--grid-only")) options.line_of_sight = false;
+    if (i + 1 >= argc) continue;
     if (!std::strcmp(argv[i], "--queries")) n = std::strtoul(argv[i + 1], nullptr, 10);
     if (!std::strcmp(argv[i], "--map")) manifest = argv[i + 1];
   }
   MapData data = io::load_map(manifest);
   data.occupancy.reset();
   const auto base = Map::build(data);
-  const Planner pb(base);
+  const Planner pb(base, options);
   const auto queries = make_queries(*base, n);
   std::vector<PlanResult> ref;
   for (const Query& q : queries) ref.push_back(pb.plan(q.start, q.goal));
@@ -151,7 +162,7 @@ int main(int argc, char** argv) {
       std::printf("| %s | refused: %s |||||||\n", c.name, e.what());
       continue;
     }
-    const Planner p(map);
+    const Planner p(map, options);
     Tally t;
     for (std::size_t i = 0; i < queries.size(); ++i) {
       const Query& q = queries[i];

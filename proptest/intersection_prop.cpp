@@ -7,7 +7,8 @@
 //  * no path point lies in, and no path segment touches, a non-free cell;
 //  * between the two access parts every segment follows its lane's direction;
 //  * the exact mode's cost <= the piecewise mode's; all search modes agree on it;
-//  * the on-lane joins (PlannerOptions::on_lane_tolerance) never make it dearer;
+//  * the on-lane joins (PlannerOptions::on_lane_tolerance) and the straight
+//    segments in sight (PlannerOptions::line_of_sight) never make it dearer;
 //  * the same query twice gives the same path.
 // RapidCheck prints the failing case; keep it in kRegressions below.
 #include <gtest/gtest.h>
@@ -191,11 +192,13 @@ std::vector<Point2> endpoints(const Map& map, std::uint64_t seed, int n) {
 }
 
 PlanResult plan_with(const std::shared_ptr<const Map>& map, Point2 s, Point2 g, IntersectionMode im,
-                     SearchMode sm = SearchMode::kHierarchy, double on_lane_tolerance = 0.05) {
+                     SearchMode sm = SearchMode::kHierarchy, double on_lane_tolerance = 0.05,
+                     bool line_of_sight = true) {
   PlannerOptions o;
   o.intersection_mode = im;
   o.mode = sm;
   o.on_lane_tolerance = on_lane_tolerance;
+  o.line_of_sight = line_of_sight;
   return Planner(map, o).plan({s.x, s.y, 0.0}, {g.x, g.y, 0.0});
 }
 
@@ -283,6 +286,14 @@ std::string check_query(const std::shared_ptr<const Map>& map_ptr, Point2 s, Poi
   if (paper.ok() && r.plan_case != PlanCase::kFallback &&
       r.cost > paper.cost + 1e-9 * std::max(1.0, paper.cost)) {
     why << "cost " << r.cost << " with on-lane joins > " << paper.cost << " without";
+    return why.str();
+  }
+  // Line of sight only lowers access costs: never dearer than the grid alone.
+  const PlanResult grid =
+      plan_with(map_ptr, s, g, IntersectionMode::kExact, SearchMode::kHierarchy, 0.05, false);
+  if (grid.ok() && r.plan_case != PlanCase::kFallback &&
+      r.cost > grid.cost + 1e-9 * std::max(1.0, grid.cost)) {
+    why << "cost " << r.cost << " with line of sight > " << grid.cost << " without";
     return why.str();
   }
   const PlanResult again = plan_with(map_ptr, s, g, IntersectionMode::kExact);

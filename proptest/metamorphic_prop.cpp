@@ -2,6 +2,8 @@
 // 2e7 m and mirrored plans like the garage as drawn (docs/design.md §3.15):
 //   * the same lanes, connections and reverse lanes, lane by lane;
 //   * Case 1: the same statuses and costs equal to 1e-9 relative (the demo garage);
+//   * Case 2 and mixed: the same statuses, every cost within 5 % and 95 % of them
+//     within 2 % (the demo garage; the grid inside intersections does not turn);
 //   * the lane tour: the same length and cost to 1e-9 relative.
 // The garages have no occupancy image (it cannot be turned): the static layer is
 // rasterised from the polygons in each frame. Query points are taken where both
@@ -9,6 +11,7 @@
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -25,6 +28,10 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr int kQueries = 10;
+/// Point pairs inside intersections: three queries each (Case 2 or one
+/// intersection, and the two mixed ones); enough that the grid paths alone
+/// (PlannerOptions::line_of_sight off) fail the 5 % bound on the demo garage.
+constexpr int kNearPairs = 250;
 
 struct Case {
   GarageSpec spec;
@@ -95,6 +102,16 @@ std::string same_network(const Map& a, const Map& b) {
   return "";
 }
 
+/// Starts `why` with the query; false (and the two statuses in `why`) when they differ.
+bool same_status(const PlanResult& ra, const PlanResult& rb, Point2 s, Point2 g,
+                 std::ostringstream& why) {
+  why.precision(17);
+  why << "query (" << s.x << ", " << s.y << ") -> (" << g.x << ", " << g.y << "): ";
+  if (ra.status == rb.status) return true;
+  why << to_string(ra.status) << " as drawn, " << to_string(rb.status) << " moved";
+  return false;
+}
+
 std::string same_plans(const Case& c, const Planner& pa, const Planner& pb) {
   const auto pts = sample_free_points(pa.map(), 4 * kQueries, c.query_seed);
   std::vector<Point2> both;
@@ -104,17 +121,54 @@ std::string same_plans(const Case& c, const Planner& pa, const Planner& pb) {
     const Pose2 s{both[i].x, both[i].y, 0}, g{both[i + 1].x, both[i + 1].y, 0};
     const PlanResult ra = pa.plan(s, g), rb = pb.plan(c.motion.apply(s), c.motion.apply(g));
     std::ostringstream why;
-    why.precision(17);
-    why << "query (" << s.x << ", " << s.y << ") -> (" << g.x << ", " << g.y << "): ";
-    if (ra.status != rb.status) {
-      why << to_string(ra.status) << " as drawn, " << to_string(rb.status) << " moved";
-      return why.str();
-    }
+    if (!same_status(ra, rb, {s.x, s.y}, {g.x, g.y}, why)) return why.str();
     if (ra.ok() && !close(ra.cost, rb.cost)) {
       why << "cost " << ra.cost << " as drawn, " << rb.cost << " moved";
       return why.str();
     }
   }
+  return "";
+}
+
+/// Start, goal or both inside intersections: the grid does not turn with the map,
+/// so costs may move, by at most 5 % and on 95 % of the queries by at most 2 %.
+std::string near_plans(const Case& c, const Planner& pa, const Planner& pb) {
+  SampleOptions inside;
+  inside.passages = inside.parkings = false;
+  inside.intersections = true;
+  // Points free on both rasters, so the raster's cells decide no status.
+  const auto free_both = [&](std::vector<Point2> pts) {
+    pts.erase(std::remove_if(pts.begin(), pts.end(),
+                             [&](Point2 p) {
+                               return pb.map().static_cell(c.motion.apply(p)) != StaticCell::kFree;
+                             }),
+              pts.end());
+    return pts;
+  };
+  const auto in = free_both(sample_free_points(pa.map(), 2 * kNearPairs, c.query_seed + 1, inside));
+  const auto out = free_both(sample_free_points(pa.map(), 2 * kNearPairs, c.query_seed + 2));
+  std::size_t n = 0, within2 = 0;
+  for (std::size_t i = 0; i + 1 < in.size() && i < out.size(); i += 2) {
+    for (const auto& [s, g] : {std::pair{in[i], in[i + 1]}, std::pair{in[i], out[i]},
+                               std::pair{out[i + 1], in[i + 1]}}) {
+      const PlanResult ra = pa.plan({s.x, s.y, 0}, {g.x, g.y, 0});
+      const Point2 ms = c.motion.apply(s), mg = c.motion.apply(g);
+      const PlanResult rb = pb.plan({ms.x, ms.y, 0}, {mg.x, mg.y, 0});
+      std::ostringstream why;
+      if (!same_status(ra, rb, s, g, why)) return why.str();
+      if (!ra.ok()) continue;
+      const double dev = std::max(ra.cost / rb.cost, rb.cost / ra.cost);
+      if (dev > 1.05) {
+        why << "cost " << ra.cost << " as drawn, " << rb.cost << " moved";
+        return why.str();
+      }
+      ++n;
+      if (dev <= 1.02) ++within2;
+    }
+  }
+  if (n < kNearPairs) return "only " + std::to_string(n) + " intersection queries planned";
+  if (within2 < 0.95 * n)
+    return std::to_string(within2) + " of " + std::to_string(n) + " intersection costs within 2 %";
   return "";
 }
 
@@ -153,6 +207,7 @@ std::string check(const Case& c, bool* skipped = nullptr, bool plans = true) {
   std::string why = same_network(*a, *b);
   const Planner pa(a), pb(b);
   if (why.empty() && plans) why = same_plans(c, pa, pb);
+  if (why.empty() && plans) why = near_plans(c, pa, pb);
   if (why.empty()) why = same_tour(pa, pb);
   return why.empty() ? "" : describe(c) + ": " + why;
 }

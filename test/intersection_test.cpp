@@ -46,9 +46,10 @@ std::shared_ptr<const Map> small_garage() {
 }
 
 PlanResult plan(const std::shared_ptr<const Map>& map, Point2 s, Point2 g,
-                IntersectionMode mode = IntersectionMode::kExact) {
+                IntersectionMode mode = IntersectionMode::kExact, bool line_of_sight = true) {
   PlannerOptions o;
   o.intersection_mode = mode;
+  o.line_of_sight = line_of_sight;
   return Planner(map, o).plan({s.x, s.y, 0.0}, {g.x, g.y, 0.0});
 }
 
@@ -90,6 +91,38 @@ double network_cost(const Map& map, LaneIndex a, double ta, LaneIndex b, double 
     }
   }
   return best;
+}
+
+/// The cost of the straight segment ab on pm, by a walk of its own: the parameters
+/// of every grid line ab crosses, sorted, each piece priced (1 + w p/p0) by the
+/// cell of its midpoint. +inf when a piece's cell is lethal or off the grid, or the
+/// static layer blocks ab.
+double straight_cost(const Map& map, const PotentialMap& pm, Point2 a, Point2 b) {
+  if (!map.segment_free(a, b)) return kInf;
+  std::vector<double> ts{0.0, 1.0};
+  const auto lines = [&](double from, double to, double origin) {
+    if (from == to) return;
+    const double lo = std::min(from, to), hi = std::max(from, to);
+    for (double k = std::ceil((lo - origin) / pm.resolution); origin + k * pm.resolution < hi; ++k)
+      ts.push_back((origin + k * pm.resolution - from) / (to - from));
+  };
+  lines(a.x, b.x, pm.origin.x);
+  lines(a.y, b.y, pm.origin.y);
+  std::sort(ts.begin(), ts.end());
+  const double len = std::hypot(b.x - a.x, b.y - a.y), w = map.options().potential_weight;
+  double cost = 0;
+  for (std::size_t k = 1; k < ts.size(); ++k) {
+    const double t = 0.5 * (ts[k - 1] + ts[k]);
+    const int c =
+        static_cast<int>(std::floor((a.x + t * (b.x - a.x) - pm.origin.x) / pm.resolution));
+    const int r =
+        static_cast<int>(std::floor((a.y + t * (b.y - a.y) - pm.origin.y) / pm.resolution));
+    if (c < 0 || r < 0 || c >= pm.width || r >= pm.height) return kInf;
+    const std::uint16_t v = pm.combined[static_cast<std::size_t>(r) * pm.width + c];
+    if (v == kLethal) return kInf;
+    cost += (ts[k] - ts[k - 1]) * len * (1.0 + w * v / kPotentialScale);
+  }
+  return cost;
 }
 
 /// Grid cost from p to every crossing of its intersection, by a query-time search
@@ -194,7 +227,7 @@ TEST(Intersections, Case2TotalIsTheBruteForceOptimum) {
   int checked = 0;
   for (std::size_t i = 0; i + 1 < pts.size(); i += 2) {
     if (area_of(*map, pts[i]) == area_of(*map, pts[i + 1])) continue;
-    const PlanResult r = plan(map, pts[i], pts[i + 1]);
+    const PlanResult r = plan(map, pts[i], pts[i + 1], IntersectionMode::kExact, false);
     ASSERT_TRUE(r.ok()) << r.message;
     ASSERT_EQ(r.plan_case, PlanCase::kCase2);
     const double want = oracle_case2(*map, pts[i], pts[i + 1]);
@@ -202,6 +235,66 @@ TEST(Intersections, Case2TotalIsTheBruteForceOptimum) {
     ++checked;
   }
   EXPECT_GE(checked, 15);
+}
+
+/// The cost of a driven polyline by the oracle's own walk, piece by piece.
+double walked_cost(const Map& map, const PotentialMap& pm, const std::vector<Point2>& poly) {
+  double sum = 0;
+  for (std::size_t k = 1; k < poly.size(); ++k) sum += straight_cost(map, pm, poly[k - 1], poly[k]);
+  return sum;
+}
+
+/// The oracle's grid cost to the crossing at `point` (kInf if none is there).
+double grid_cost_at(const Map& map, Point2 p, Point2 point) {
+  const std::size_t slot = slot_of(map, p);
+  const auto& cs = detail::impl_of(map).intersections[slot].crossings.crossings;
+  const std::vector<double> g = grid_costs(map, p, slot);
+  for (std::size_t i = 0; i < cs.size(); ++i)
+    if (cs[i].point.x == point.x && cs[i].point.y == point.y) return g[i];
+  return kInf;
+}
+
+// With line of sight (the default): never dearer than the grid paths alone, some
+// queries cheaper, and the total adds up: each access costs either the oracle's
+// grid cost to its crossing or, when it is the straight segment (blended), the
+// oracle's walk of the driven cut; plus the lanes between.
+TEST(Intersections, Case2LineOfSightIsNeverDearerAndAddsUp) {
+  const auto map = small_garage();
+  const auto pts = points_in(*map, true, 60, 21);
+  int checked = 0, cheaper = 0, walked = 0;
+  for (std::size_t i = 0; i + 1 < pts.size(); i += 2) {
+    const Point2 s = pts[i], g = pts[i + 1];
+    if (area_of(*map, s) == area_of(*map, g)) continue;
+    const PlanResult r = plan(map, s, g);
+    ASSERT_TRUE(r.ok()) << r.message;
+    const double grid_only = oracle_case2(*map, s, g);
+    EXPECT_LE(r.cost, grid_only + 1e-9 * grid_only) << i;
+    if (r.cost < grid_only - 1e-9) ++cheaper;
+    ASSERT_FALSE(r.lanes.empty());
+    const Point2 xs = r.start_cut.back(), xg = r.goal_cut.front();
+    const detail::MapImpl& m = detail::impl_of(*map);
+    const PotentialMap& ps = *m.intersections[slot_of(*map, s)].potential;
+    const PotentialMap& pg = *m.intersections[slot_of(*map, g)].potential;
+    const double as[2] = {grid_cost_at(*map, s, xs), walked_cost(*map, ps, r.start_cut)};
+    const double ag[2] = {grid_cost_at(*map, g, xg), walked_cost(*map, pg, r.goal_cut)};
+    if (as[0] == kInf || ag[0] == kInf) continue;  // an on-lane join
+    const LaneIndex ls = r.lanes.front(), lg = r.lanes.back();
+    const auto t_of = [&](LaneIndex l, Point2 p) {
+      const Lane& ln = map->lane(l);
+      return std::hypot(p.x - ln.start.x, p.y - ln.start.y) / ln.length;
+    };
+    const double net = network_cost(*map, ls, t_of(ls, xs), lg, t_of(lg, xg));
+    bool adds_up = false;
+    for (double a : as)
+      for (double b : ag) adds_up = adds_up || std::abs(r.cost - (a + net + b)) < 1e-9 * r.cost;
+    EXPECT_TRUE(adds_up) << i << ": " << r.cost << " vs " << as[0] << "|" << as[1] << " + " << net
+                         << " + " << ag[0] << "|" << ag[1];
+    if (std::abs(r.cost - (as[1] + net + ag[1])) < 1e-9 * r.cost) ++walked;
+    ++checked;
+  }
+  EXPECT_GE(checked, 15);
+  EXPECT_GT(cheaper, 0);
+  EXPECT_GT(walked, 0);
 }
 
 TEST(Intersections, PiecewiseIsNeverCheaperAndSometimesDearer) {
@@ -376,6 +469,43 @@ TEST(Intersections, SameIntersectionPrefersTheDirectGridPath) {
     ++checked;
   }
   EXPECT_GE(checked, 5);
+}
+
+// In one intersection the direct path costs the grid path's or, when the other
+// end is in sight and that is cheaper, the straight segment's (then it is that
+// segment); with line_of_sight off, the grid path's alone.
+TEST(Intersections, SameIntersectionDirectPathIsTheGridOrTheSegment) {
+  const auto map = small_garage();
+  const auto pts = points_in(*map, true, 800, 63);
+  int checked = 0, straight = 0;
+  for (std::size_t i = 0; i + 1 < pts.size(); i += 2) {
+    const Point2 a = pts[i], b = pts[i + 1];
+    if (area_of(*map, a) != area_of(*map, b)) continue;
+    const PotentialMap& pm = *detail::impl_of(*map).intersections[slot_of(*map, a)].potential;
+    const std::int32_t ca = detail::cell_of(pm, a), cb = detail::cell_of(pm, b);
+    detail::GridSearchOptions go;
+    go.weight = map->options().potential_weight;
+    const detail::GridField f = detail::grid_dijkstra(pm, {ca}, {cb}, go);
+    const auto to_centre = [&](std::int32_t c, Point2 p) {
+      const Point2 m = pm.cell_centre(c % pm.width, c / pm.width);
+      return std::hypot(p.x - m.x, p.y - m.y);
+    };
+    const double grid = f.metres(cb) + to_centre(ca, a) + to_centre(cb, b);
+    const double line = straight_cost(*map, pm, a, b);
+    const PlanResult off = plan(map, a, b, IntersectionMode::kExact, false);
+    const PlanResult on = plan(map, a, b);
+    ASSERT_TRUE(off.ok() && on.ok()) << i;
+    if (!off.lanes.empty() || !on.lanes.empty()) continue;  // on-lane joins won
+    EXPECT_NEAR(off.cost, grid, 1e-9 * grid) << i;
+    EXPECT_NEAR(on.cost, std::min(grid, line), 1e-9 * grid) << i;
+    if (line <= grid) {
+      ++straight;
+      EXPECT_NEAR(on.length, std::hypot(b.x - a.x, b.y - a.y), 1e-9) << i;
+    }
+    ++checked;
+  }
+  EXPECT_GE(checked, 20);
+  EXPECT_GT(straight, 0);
 }
 
 TEST(GridPath, SmoothingNeverRaisesTheCostNorEntersALethalCell) {

@@ -82,6 +82,14 @@ struct PlannerOptions {
   double on_lane_tolerance = 0.05;
   /// Start or goal inside an intersection. DEFAULT: kExact
   IntersectionMode intersection_mode = IntersectionMode::kExact;
+  /// Beyond the paper: inside an intersection, a crossing of its boundary (or, in
+  /// one intersection, the other end) in line of sight of the point (the straight
+  /// segment passable on the potential map and obstacle-free) is also reached by
+  /// that segment, costing its integral of (1 + w p/p0), where that is below the
+  /// 8-connected grid path's cost. The grid's cost depends on the map's orientation
+  /// (up to 8 % over the segment); the segment's does not (docs/design.md §3.15).
+  /// false: the grid paths alone, as the paper. DEFAULT: true
+  bool line_of_sight = true;
   /// When the road network gives no path (disconnected, closed lanes, a point
   /// that cannot be joined to a lane) but start and goal are connected in the
   /// inflated free space, plan on the whole-map grid and report kFallback.

@@ -174,6 +174,7 @@ class Planner:
         cut_radius: float = 0.0,
         on_lane_tolerance: float = 0.05,
         intersection_mode: str = "exact",
+        line_of_sight: bool = True,
         smooth_max_offset: float = 0.3,
         smooth_max_heading: float = 0.5235987755982988,
         smooth_pull: float = 0.001,

@@ -300,8 +300,8 @@ void bind_planner(py::module_& m) {
       .def(py::init([](std::shared_ptr<PyMap> map, const std::string& mode, double spacing,
                        bool fallback, bool smooth, double tie_tolerance, int widen_lanes,
                        const std::string& reverse, double cut_radius, double on_lane_tolerance,
-                       const std::string& intersection, double smooth_max_offset,
-                       double smooth_max_heading, double smooth_pull) {
+                       const std::string& intersection, bool line_of_sight,
+                       double smooth_max_offset, double smooth_max_heading, double smooth_pull) {
              if (!map) throw UsageError("Planner: map is None");
              PlannerOptions o;
              o.mode = search_mode(mode);
@@ -314,6 +314,7 @@ void bind_planner(py::module_& m) {
              o.cut_radius = cut_radius;
              o.on_lane_tolerance = on_lane_tolerance;
              o.intersection_mode = intersection_mode(intersection);
+             o.line_of_sight = line_of_sight;
              o.smooth_max_offset = smooth_max_offset;
              o.smooth_max_heading = smooth_max_heading;
              o.smooth_pull = smooth_pull;
@@ -325,8 +326,8 @@ void bind_planner(py::module_& m) {
            py::arg("tie_tolerance") = 1e-5, py::arg("widen_lanes") = 4,
            py::arg("reverse_mapping") = "paper_rules", py::arg("cut_radius") = 0.0,
            py::arg("on_lane_tolerance") = 0.05, py::arg("intersection_mode") = "exact",
-           py::arg("smooth_max_offset") = 0.3, py::arg("smooth_max_heading") = 0.5235987755982988,
-           py::arg("smooth_pull") = 0.001,
+           py::arg("line_of_sight") = true, py::arg("smooth_max_offset") = 0.3,
+           py::arg("smooth_max_heading") = 0.5235987755982988, py::arg("smooth_pull") = 0.001,
            "Options as laneplan::PlannerOptions (docs/planning.md); mode is \"hierarchy\", "
            "\"multi_source\", \"branch_and_bound\" or \"brute_force\". Options out of range "
            "raise UsageError.")

@@ -4,7 +4,8 @@
 //                [--format json|geojson|csv] [-o FILE] [--svg FILE] [--png FILE] [--png-scale
 //                PX_PER_M] [--repeat N]
 //                [--intersection-mode exact|piecewise] [--reverse-mapping paper|projection]
-//                [--cut-radius R] [--no-fallback] [--via X,Y[,THETA]]... [--close LANE_ID]...
+//                [--cut-radius R] [--no-line-of-sight] [--no-fallback] [--via X,Y[,THETA]]...
+//                [--close LANE_ID]...
 //                [--block "X1,Y1 X2,Y2 X3,Y3 ..."]... [--smooth]
 //   laneplan batch MAP.yaml --queries Q.jsonl [--threads N] [-o R.jsonl]
 //   laneplan validate MAP.yaml

@@ -15,6 +15,9 @@ void add_planner_flags(CLI::App& cmd, PlannerFlags& flags) {
                  "Also map start and goal onto every lane within R metres whose cut is "
                  "obstacle-free (default 0: off)")
       ->check(CLI::Range(0.0, 100.0));
+  cmd.add_flag("--no-line-of-sight", flags.no_line_of_sight,
+               "Inside intersections, the grid paths alone (the paper): no straight "
+               "segment to a crossing in sight");
   cmd.add_flag("--no-fallback", flags.no_fallback,
                "Fail instead of planning on the whole-map grid when the road network "
                "gives no path");
@@ -30,6 +33,7 @@ PlannerOptions planner_options(const PlannerFlags& flags) {
   options.reverse_mapping = flags.reverse_mapping == "projection" ? ReverseMapping::kProjectionOnly
                                                                   : ReverseMapping::kPaperRules;
   options.cut_radius = flags.cut_radius;
+  options.line_of_sight = !flags.no_line_of_sight;
   options.fallback = !flags.no_fallback;
   options.smooth = flags.smooth;
   return options;

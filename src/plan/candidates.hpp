@@ -20,11 +20,14 @@ struct Candidate {
   LaneIndex lane = kNoLane;
   double t = 0.0;
   Point2 match;
-  double cut = 0.0;   ///< access cost the search counts: the cut's length, or the
-                      ///< grid cost (0 in piecewise mode)
-  double cost = 0.0;  ///< start: seed at end(lane); goal: tail from start(lane)
-  int field = -1;     ///< crossing index of a grid access, -1 for a straight cut
-  double grid = 0.0;  ///< grid access cost (weighted metres), when field >= 0
+  double cut = 0.0;       ///< access cost the search counts: the cut's length, or the
+                          ///< grid cost (0 in piecewise mode)
+  double cost = 0.0;      ///< start: seed at end(lane); goal: tail from start(lane)
+  int field = -1;         ///< crossing index of a grid access, -1 for a straight cut
+  double grid = 0.0;      ///< grid access cost (weighted metres), when field >= 0
+  bool straight = false;  ///< the grid access is the straight segment (line of sight),
+                          ///< blended into the lane within `budget`
+  double budget = 0.0;    ///< when straight: the grid path's cost, the blend's limit
 };
 
 /// The access cost a candidate really has (the objective's share).

@@ -37,6 +37,30 @@ std::function<bool(Point2, Point2)> query_free(const QueryLimits& q) {
 
 namespace {
 
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+/// The cost of the straight segment ab inside intersection grid pm when it is in
+/// line of sight (passable on pm, obstacle-free for the query), +inf otherwise.
+double sight_cost(const QueryLimits& q, const PotentialMap& pm, Point2 a, Point2 b) {
+  const double cost = segment_cost(pm, a, b, q.map().options().potential_weight);
+  return cost < kInf && q.segment_free(a, b) ? cost : kInf;
+}
+
+/// The direction an access path from p arrives at its crossing: along the lane for
+/// a start (it drives on), against it for a goal (whose path, reversed, leaves it).
+Point2 arrival(const Lane& lane, End end) {
+  const Point2 dir{std::cos(lane.heading), std::sin(lane.heading)};
+  return end == End::kStart ? dir : Point2{-dir.x, -dir.y};
+}
+
+/// A straight candidate's path from p to its crossing: the segment, blended into
+/// the lane where the blend costs no more than the grid path (c.budget).
+std::vector<Point2> straight_access(const QueryLimits& q, const PotentialMap& pm, Point2 p,
+                                    const Candidate& c, End end) {
+  return blend_into(pm, {p, c.match}, arrival(q.map().lane(c.lane), end),
+                    q.map().options().potential_weight, c.budget, query_free(q));
+}
+
 /// The crossings of `want` kind the query may use, with their grid cost from p's
 /// cell: from each crossing's stored field, or under blocked areas from the one
 /// field of p's cell on the query's grid (the same number: steps are symmetric).
@@ -64,6 +88,13 @@ void add_crossings(const QueryLimits& q, const PlannerOptions& o, Point2 p, int 
     cand.match = c.point;
     cand.field = static_cast<int>(k);
     cand.grid = units * unit + centre_offset(pm, cell, p) + centre_offset(pm, f.cell, c.point);
+    // In sight: the segment (blended within the grid path's cost) where cheaper.
+    if (o.line_of_sight && sight_cost(q, pm, p, c.point) < cand.grid) {
+      cand.straight = true;
+      cand.budget = cand.grid;
+      cand.grid =
+          polyline_cost(pm, straight_access(q, pm, p, cand, end), map.options().potential_weight);
+    }
     cand.cut = o.intersection_mode == IntersectionMode::kExact ? cand.grid : 0.0;
     cand.cost = end == End::kStart ? cand.cut + (1 - c.t) * l.cost : c.t * l.cost + cand.cut;
     out.push_back(cand);
@@ -111,21 +142,24 @@ std::vector<Candidate> intersection_candidates(const QueryLimits& q, const Plann
 std::vector<Point2> access_polyline(const QueryLimits& q, Point2 p, int x, const Candidate& c,
                                     End end) {
   const PotentialMap& pm = q.intersection_grid(x);
+  if (c.straight) {
+    std::vector<Point2> poly = straight_access(q, pm, p, c, end);
+    if (end == End::kGoal) std::reverse(poly.begin(), poly.end());
+    return poly;
+  }
   const double w = q.map().options().potential_weight;
   const std::vector<std::int32_t> cells = access_cells(q, p, x, c);
   const auto free = query_free(q);
-  const Lane& lane = q.map().lane(c.lane);
-  const Point2 dir{std::cos(lane.heading), std::sin(lane.heading)};
   // Smoothed and blended from p towards the crossing; a goal's path is the
-  // reverse, arriving at p after leaving the lane: blend against -dir, then turn.
+  // reverse, arriving at p after leaving the lane: blend against the lane, then turn.
   const double budget = polyline_cost(pm, staircase(pm, cells, p, c.match), w);
   std::vector<Point2> poly = smooth_cells(pm, cells, p, c.match, w, free);
-  poly = blend_into(pm, poly, end == End::kStart ? dir : Point2{-dir.x, -dir.y}, w, budget, free);
+  poly = blend_into(pm, poly, arrival(q.map().lane(c.lane), end), w, budget, free);
   if (end == End::kGoal) std::reverse(poly.begin(), poly.end());
   return poly;
 }
 
-DirectPath direct_path(const QueryLimits& q, int x, Point2 a, Point2 b) {
+DirectPath direct_path(const QueryLimits& q, int x, Point2 a, Point2 b, bool line_of_sight) {
   const PotentialMap& pm = q.intersection_grid(x);
   const std::int32_t ca = cell_of(pm, a), cb = cell_of(pm, b);
   GridSearchOptions gopt;
@@ -136,11 +170,17 @@ DirectPath direct_path(const QueryLimits& q, int x, Point2 a, Point2 b) {
   if (!out.cells.empty())
     out.cost = static_cast<double>(gp.cost) * metres_per_unit(pm.resolution) +
                centre_offset(pm, ca, a) + centre_offset(pm, cb, b);
+  if (line_of_sight) {
+    const double straight = sight_cost(q, pm, a, b);
+    out.straight = straight < kInf && straight <= out.cost;
+    if (out.straight) out.cost = straight;
+  }
   return out;
 }
 
 std::vector<Point2> direct_polyline(const QueryLimits& q, int x, const DirectPath& path, Point2 a,
                                     Point2 b) {
+  if (path.straight) return {a, b};
   const PotentialMap& pm = q.intersection_grid(x);
   return smooth_cells(pm, path.cells, a, b, q.map().options().potential_weight, query_free(q));
 }

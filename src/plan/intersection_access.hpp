@@ -24,8 +24,10 @@ int intersection_index(const Map& map, Point2 p);
 
 /// The exits (start) or entries (goal) of intersection `x` as candidates, each
 /// with its grid cost from p's cell plus the straight bits from p to its cell
-/// centre and from the crossing's cell centre to the crossing. Empty when p's cell
-/// is lethal or reaches no crossing.
+/// centre and from the crossing's cell centre to the crossing; with
+/// PlannerOptions::line_of_sight, the straight segment's cost instead where the
+/// crossing is in sight and that is cheaper. Empty when p's cell is lethal or
+/// reaches no crossing.
 /// Under blocked areas that reach the intersection, the costs come from one
 /// field of p's cell on the query's grid (QueryLimits::point_field) instead.
 std::vector<Candidate> intersection_candidates(const QueryLimits& q, const PlannerOptions& o,
@@ -33,17 +35,20 @@ std::vector<Candidate> intersection_candidates(const QueryLimits& q, const Plann
 
 /// The smoothed grid path between p and candidate c of intersection `x`, in travel
 /// order (p first for a start, the crossing first for a goal), joined to the lane
-/// without a kink where the budget allows (grid/grid_path.hpp).
+/// without a kink where the budget allows (grid/grid_path.hpp); for a straight
+/// candidate, the segment itself (a cut, as in Case 1).
 std::vector<Point2> access_polyline(const QueryLimits& q, Point2 p, int x, const Candidate& c,
                                     End end);
 
-/// The direct grid path between two points of intersection `x`.
+/// The direct path between two points of intersection `x`: the grid path, or with
+/// `line_of_sight` the straight segment where it is in sight and not dearer.
 struct DirectPath {
   double cost = std::numeric_limits<double>::infinity();  ///< weighted metres; inf: none
   std::vector<std::int32_t> cells;
+  bool straight = false;  ///< the straight segment a -> b (cells unused)
 };
-DirectPath direct_path(const QueryLimits& q, int x, Point2 a, Point2 b);
-/// Its smoothed polyline from a to b.
+DirectPath direct_path(const QueryLimits& q, int x, Point2 a, Point2 b, bool line_of_sight);
+/// Its polyline from a to b: the segment, or the smoothed grid path.
 std::vector<Point2> direct_polyline(const QueryLimits& q, int x, const DirectPath& path, Point2 a,
                                     Point2 b);
 

@@ -242,7 +242,8 @@ Found search_stage(const detail::QueryLimits& q, const PlannerOptions& o, const 
                    const std::vector<Candidate>& S, const std::vector<Candidate>& G) {
   Found f;
   const bool exact = o.intersection_mode == IntersectionMode::kExact;
-  if (e.xs >= 0 && e.xs == e.xg) f.direct = detail::direct_path(q, e.xs, e.ps, e.pg);
+  if (e.xs >= 0 && e.xs == e.xg)
+    f.direct = detail::direct_path(q, e.xs, e.ps, e.pg, o.line_of_sight);
   if (S.empty() || G.empty()) return f;
   f.route = detail::search_lanes(q, o, S, G, e.pg, exact ? f.direct.cost : kInf, exact);
   // Piecewise: the route was chosen by graph length; its real total decides
