@@ -97,6 +97,7 @@ add_library(laneplan
   src/plan/smoothing.cpp
   src/plan/planner.cpp
   src/plan/metrics.cpp
+  src/plan/route.cpp
   src/output/json.cpp
   src/output/coverage_json.cpp
   src/output/svg.cpp

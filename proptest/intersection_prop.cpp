@@ -25,6 +25,7 @@
 #include "laneplan/metrics.hpp"
 #include "laneplan/planner.hpp"
 #include "request_oracle.hpp"
+#include "route_check.hpp"
 
 namespace laneplan {
 namespace {
@@ -221,6 +222,7 @@ std::string check_query(const std::shared_ptr<const Map>& map_ptr, Point2 s, Poi
     why << "cost " << r.cost << " below the length " << r.length;
     return why.str();
   }
+  if (const std::string route = test::route_is_driven(map, r); !route.empty()) return route;
   // Access part, lanes, access part: kNoLane points only before the first and
   // after the last lane point.
   int phase = 0;  // 0 start access, 1 lanes, 2 goal access
@@ -341,6 +343,7 @@ std::string check_request(const std::shared_ptr<const Map>& map, const Map& clos
     return why.str();
   }
   if (!r.ok()) return r.path.empty() ? "" : "failed plan with a path";
+  if (const std::string route = test::route_is_driven(*map, r); !route.empty()) return route;
   for (std::size_t i = 1; i < r.path.size(); ++i) {
     const Point2 a{r.path[i - 1].x, r.path[i - 1].y}, b{r.path[i].x, r.path[i].y};
     if (!map->segment_free(a, b)) return "a segment touches a non-free cell";

@@ -20,6 +20,7 @@
 #include "laneplan/metrics.hpp"
 #include "laneplan/planner.hpp"
 #include "request_oracle.hpp"
+#include "route_check.hpp"
 
 namespace laneplan {
 namespace {
@@ -359,6 +360,7 @@ std::string check_variant(const Map& map, const Pose2& s, const Pose2& g, const 
     const std::string route = route_adds_up(map, r);
     if (!route.empty()) return route;
   }
+  if (const std::string route = test::route_is_driven(map, r); !route.empty()) return route;
   if (r.path.front().x != s.x || r.path.front().y != s.y) return "path does not start at p_s";
   if (r.path.back().x != g.x || r.path.back().y != g.y) return "path does not end at p_g";
   if (r.length < straight - 1e-9) return "length below straight-line distance";

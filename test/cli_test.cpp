@@ -92,7 +92,12 @@ TEST(CliPlan, GoodQueryPrintsTheJsonContract) {
   ASSERT_TRUE(j.is_object());
   EXPECT_EQ(j.size(), 11u);
   EXPECT_EQ(j["status"], "ok");
-  EXPECT_EQ(j["route"], json::parse(R"([{"lane": "A", "piece": 0}, {"lane": "A", "piece": 1}])"));
+  // Every part driven, in order, with its length: the cuts (0.5 m each) and the two
+  // pieces of lane A (7 m of the first from the start's foot, 6 m of the second).
+  EXPECT_EQ(j["route"], json::parse(R"([{"off_lane": "start_access", "length": 0.5},
+                                        {"lane": "A", "piece": 0, "length": 7.0},
+                                        {"lane": "A", "piece": 1, "length": 6.0},
+                                        {"off_lane": "goal_access", "length": 0.5}])"));
   EXPECT_EQ(j["legs"].size(), 1u);
   EXPECT_TRUE(j["curvature"]["max"].is_number());
   EXPECT_EQ(j["case"], "case1");

@@ -71,6 +71,8 @@ PlanResult straight_result() {
   leg.length = r.length;
   leg.first_point = 0;
   leg.last_point = 4;
+  leg.start_cut = r.start_cut;
+  leg.goal_cut = r.goal_cut;
   leg.lanes = r.lanes;
   r.legs = {leg};
   r.curvature = {2.5, 0.75};
@@ -95,8 +97,11 @@ TEST(OutputJson, HasExactlyTheContractKeysAndTypes) {
   EXPECT_EQ(keys(j),
             (std::set<std::string>{"status", "message", "case", "length", "cost", "metrics",
                                    "time_us", "route", "legs", "curvature", "path"}));
-  // The lanes travelled by feature id and piece, in order.
-  EXPECT_EQ(j["route"], json::parse(R"([{"lane": "A", "piece": 0}, {"lane": "A", "piece": 1}])"));
+  // Every part driven, in order: the cuts, and the lanes by feature id and piece.
+  EXPECT_EQ(j["route"], json::parse(R"([{"off_lane": "start_access", "length": 0.5},
+                                        {"lane": "A", "piece": 0, "length": 7.0},
+                                        {"lane": "A", "piece": 1, "length": 6.0},
+                                        {"off_lane": "goal_access", "length": 0.5}])"));
   ASSERT_EQ(j["legs"].size(), 1u);
   EXPECT_EQ(keys(j["legs"][0]),
             (std::set<std::string>{"status", "message", "case", "length", "cost", "first_point",
@@ -186,7 +191,7 @@ TEST(OutputJson, BatchLineIsOneCompactLineWithTheIdFirst) {
   EXPECT_EQ(keys(j), (std::set<std::string>{"id", "status", "message", "case", "length", "cost",
                                             "time_us", "route", "legs", "curvature", "path"}));
   EXPECT_EQ(j["time_us"].get<double>(), 7.5);
-  EXPECT_EQ(j["route"][1], json::parse(R"({"lane": "A", "piece": 1})"));
+  EXPECT_EQ(j["route"][2], json::parse(R"({"lane": "A", "piece": 1, "length": 6.0})"));
   ASSERT_EQ(j["path"].size(), r.path.size());
   EXPECT_EQ(j["path"][2][0].get<double>(), 10.0);
   EXPECT_TRUE(json::parse(plan_to_json_line(*map, r, ""))["id"].is_null());
@@ -230,24 +235,36 @@ TEST(OutputGeojson, FeatureCollectionWithPathAndBothCuts) {
   EXPECT_EQ(leg["properties"]["role"], "leg");
   EXPECT_EQ(leg["properties"]["leg"], 0);
   EXPECT_EQ(leg["geometry"]["coordinates"], coords);
-  EXPECT_EQ(path["properties"]["route"][0], json::parse(R"({"lane": "A", "piece": 0})"));
+  EXPECT_EQ(path["properties"]["route"][1],
+            json::parse(R"({"lane": "A", "piece": 0, "length": 7.0})"));
 }
 
 TEST(OutputGeojson, EveryLegIsDrawn) {
   const auto map = Map::build(two_lane_passage());
   PlanResult r = straight_result();
+  // Via (10, 1.5) on lane A: a cut of no length at each side of it.
   r.legs.resize(2);
   r.legs[0].last_point = 2;
+  r.legs[0].lanes = {0};
+  r.legs[0].goal_cut = {{10, 1.5}, {10, 1.5}};
+  r.legs[1] = r.legs[0];
   r.legs[1].first_point = 2;
   r.legs[1].last_point = 4;
+  r.legs[1].start_cut = {{10, 1.5}, {10, 1.5}};
   r.legs[1].lanes = {1};
+  r.legs[1].goal_cut = r.goal_cut;
   const json j = json::parse(plan_to_geojson(*map, r, PathMetrics{}));
   ASSERT_EQ(j["features"].size(), 5u);
   EXPECT_EQ(j["features"][3]["geometry"]["coordinates"],
             json::parse("[[3, 1], [3, 1.5], [10, 1.5]]"));
   EXPECT_EQ(j["features"][4]["geometry"]["coordinates"],
             json::parse("[[10, 1.5], [16, 1.5], [16, 1]]"));
-  EXPECT_EQ(j["features"][4]["properties"]["route"], json::parse(R"([{"lane": "A", "piece": 1}])"));
+  EXPECT_EQ(j["features"][3]["properties"]["route"],
+            json::parse(R"([{"off_lane": "start_access", "length": 0.5},
+                            {"lane": "A", "piece": 0, "length": 7.0}])"));
+  EXPECT_EQ(j["features"][4]["properties"]["route"],
+            json::parse(R"([{"lane": "A", "piece": 1, "length": 6.0},
+                            {"off_lane": "goal_access", "length": 0.5}])"));
 }
 
 TEST(OutputGeojson, FailedPlanStillCarriesItsStatus) {

@@ -119,9 +119,11 @@ class PathMetrics:
     """Mean heading error, radians; NaN on a map without lanes."""
     points: int
 
-class RouteStep(TypedDict):
-    lane: str
-    piece: int
+class RouteStep(TypedDict, total=False):
+    lane: str  # a lane piece: its feature id ...
+    piece: int  # ... and piece
+    off_lane: str  # or a part off the lanes: "start_access", "gap", "goal_access", "off_network"
+    length: float  # metres of the raw geometry
 
 class PlanResult:
     """The answer to one query."""

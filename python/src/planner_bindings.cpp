@@ -12,6 +12,7 @@
 #include "laneplan/batch.hpp"
 #include "laneplan/error.hpp"
 #include "laneplan/metrics.hpp"
+#include "laneplan/route.hpp"
 
 namespace laneplan::python {
 namespace {
@@ -153,14 +154,20 @@ py::array_t<std::int32_t> path_lanes_array(const Path& path) {
   return out;
 }
 
-py::list route_list(const Map& map, const std::vector<LaneIndex>& lanes) {
+/// The route as driven (laneplan/route.hpp), as the CLI's JSON writes it.
+py::list route_list(const Map& map, const PlanResult& result) {
   py::list route;
-  for (LaneIndex i : lanes) {
-    if (i < 0 || static_cast<std::size_t>(i) >= map.lane_count()) continue;
-    const Lane& l = map.lane(i);
+  for (const RouteStep& s : driven_route(map, result)) {
     py::dict d;
-    d["lane"] = lane_feature_id(map, l);
-    d["piece"] = l.piece;
+    if (s.kind == RouteStepKind::kLane) {
+      if (s.lane < 0 || static_cast<std::size_t>(s.lane) >= map.lane_count()) continue;
+      const Lane& l = map.lane(s.lane);
+      d["lane"] = lane_feature_id(map, l);
+      d["piece"] = l.piece;
+    } else {
+      d["off_lane"] = to_string(s.kind);
+    }
+    d["length"] = s.length;
     route.append(std::move(d));
   }
   return route;
@@ -277,9 +284,10 @@ void bind_planner(py::module_& m) {
           },
           "PathMetrics of the path (computed on first access).")
       .def_property_readonly(
-          "route", [](const PyPlanResult& s) { return route_list(*s.map, s.r.lanes); },
-          "The lanes travelled, in order: [{\"lane\": feature id, \"piece\": k}, ...] as in "
-          "the CLI's JSON.")
+          "route", [](const PyPlanResult& s) { return route_list(*s.map, s.r); },
+          "The route as driven, in order: lane pieces {\"lane\": feature id, \"piece\": k, "
+          "\"length\": m} and the parts off the lanes {\"off_lane\": kind, \"length\": m}, as "
+          "in the CLI's JSON.")
       .def_property_readonly(
           "path", [](const PyPlanResult& s) { return path_array(s.r.path); },
           "(N, 3) float64 array of (x, y, theta), a point every `spacing` metres; empty "

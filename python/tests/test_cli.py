@@ -57,3 +57,13 @@ def test_cli_agrees_with_options(garage):
     j = cli_plan((8.3, 20.0), (66.7, 105.0), "--no-fallback", "--smooth", "--via", "30,60",
                  "--close", "L1-S2-N", "--block", "10,40 12,40 12,42")
     agree(r, j)
+
+
+def test_cli_agrees_without_line_of_sight(garage):
+    # Start and goal inside two intersections of the demo garage (Case 2).
+    start, goal = (25.259933, 7.812709), (8.931925, 5.402219)
+    grid = laneplan.Planner(garage, line_of_sight=False).plan(start, goal)
+    agree(grid, cli_plan(start, goal, "--no-line-of-sight"))
+    sight = laneplan.Planner(garage).plan(start, goal)
+    assert grid.case == sight.case == "case2"
+    assert sight.cost <= grid.cost

@@ -14,7 +14,9 @@ def test_ok(tiny):
     assert r.case == "case1"
     assert r.length == pytest.approx(14.0)
     assert r.cost == pytest.approx(14.0)
-    assert r.route == [{"lane": "A", "piece": 0}, {"lane": "A", "piece": 1}]
+    # Start and goal on lane A: no cut, the two pieces as driven.
+    assert r.route == [{"lane": "A", "piece": 0, "length": 7.0},
+                       {"lane": "A", "piece": 1, "length": 7.0}]
     assert r.path.shape == (141, 3) and r.path.dtype == np.float64
     assert np.allclose(r.path[0], (3, 1.5, 0)) and np.allclose(r.path[-1], (17, 1.5, 0))
     assert r.path_lanes.dtype == np.int32 and r.path_lanes.shape == (141,)
@@ -69,8 +71,9 @@ def test_via_closed_blocked(tiny):
     planner = laneplan.Planner(tiny)
     r = planner.plan((3, 1.5), (3, 4.5), via=[(17, 1.5, 0.0)])
     assert r.ok, r.message
-    lanes = [step["lane"] for step in r.route]
+    lanes = [step["lane"] for step in r.route if "lane" in step]
     assert lanes[0] == "A" and lanes[-1] == "B"
+    assert sum(step["length"] for step in r.route) == pytest.approx(r.length)
     # A blocked polygon as a list of points or an (N, 2) array: the same answer.
     square = [(12, 1), (13, 1), (13, 2), (12, 2)]
     a = planner.plan((3, 1.5), (17, 1.5), blocked=[square])

@@ -39,7 +39,7 @@ Json leg_json(const Map& map, const std::optional<PlanResult>& leg) {
   return Json{{"case", to_string(leg->plan_case)},
               {"length", finite_or_zero(leg->length)},
               {"cost", finite_or_zero(leg->cost)},
-              {"route", route_json(map, leg->lanes)}};
+              {"route", route_json(map, driven_route(map, *leg))}};
 }
 
 Json area_json(const AreaCoverage& a) {
@@ -68,7 +68,7 @@ Json part_json(const Map& map, const Mission& m, const MissionPart& p) {
     j["to"] = p.area < m.areas.size() ? Json(m.areas[p.area].id) : Json("start");
     j["case"] = to_string(p.transit->plan_case);
     j["cost"] = finite_or_zero(p.transit->cost);
-    j["route"] = route_json(map, p.transit->lanes);
+    j["route"] = route_json(map, driven_route(map, *p.transit));
   }
   return j;
 }

@@ -46,7 +46,7 @@ Json legs_json(const Map& map, const PlanResult& result) {
                         {"cost", finite_or_zero(leg.cost)},
                         {"first_point", leg.first_point},
                         {"last_point", leg.last_point},
-                        {"route", route_json(map, leg.lanes)}});
+                        {"route", route_json(map, driven_route(map, leg))}});
   return legs;
 }
 
@@ -121,7 +121,7 @@ std::string plan_to_json(const Map& map, const PlanResult& result, const PathMet
   out << "  \"metrics\": " << dump(metrics_json(metrics)) << ",\n";
   out << "  \"time_us\": {\"median\": " << num(times.median) << ", \"min\": " << num(times.min)
       << ", \"max\": " << num(times.max) << ", \"runs\": " << times.runs << "},\n";
-  out << "  \"route\": " << dump(route_json(map, result.lanes)) << ",\n";
+  out << "  \"route\": " << dump(route_json(map, driven_route(map, result))) << ",\n";
   out << "  \"legs\": [";
   const Json legs = legs_json(map, result);
   for (std::size_t i = 0; i < legs.size(); ++i)
@@ -155,7 +155,7 @@ std::string plan_to_json_line(const Map& map, const PlanResult& result,
   out += ",\"length\":" + num(result.length);
   out += ",\"cost\":" + num(result.cost);
   out += ",\"time_us\":" + num(result.timing.total_us);
-  out += ",\"route\":" + dump(route_json(map, result.lanes));
+  out += ",\"route\":" + dump(route_json(map, driven_route(map, result)));
   out += ",\"legs\":" + dump(legs_json(map, result));
   out += ",\"curvature\":" + dump(curvature_json(result.curvature));
   out += ",\"path\":[";
@@ -184,7 +184,7 @@ std::string plan_to_geojson(const Map& map, const PlanResult& result, const Path
   path_props["cost"] = finite_or_zero(result.cost);
   path_props["metrics"] = metrics_json(metrics);
   path_props["lanes"] = lane_names(map, result.lanes);
-  path_props["route"] = route_json(map, result.lanes);
+  path_props["route"] = route_json(map, driven_route(map, result));
   path_props["curvature"] = curvature_json(result.curvature);
 
   // A failed plan still yields its path feature (geometry null) so that the
@@ -205,7 +205,7 @@ std::string plan_to_geojson(const Map& map, const PlanResult& result, const Path
                {"case", to_string(leg.plan_case)},
                {"length", finite_or_zero(leg.length)},
                {"cost", finite_or_zero(leg.cost)},
-               {"route", route_json(map, leg.lanes)}};
+               {"route", route_json(map, driven_route(map, leg))}};
     features.push_back(feature(line_geometry(points), std::move(props)));
   }
 

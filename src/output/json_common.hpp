@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "laneplan/map.hpp"
+#include "laneplan/route.hpp"
 
 namespace laneplan::detail::json {
 
@@ -60,6 +61,24 @@ inline Json route_json(const Map& map, const std::vector<LaneIndex>& lanes) {
     if (i < 0 || static_cast<std::size_t>(i) >= map.lane_count()) continue;
     const Lane& l = map.lane(i);
     route.push_back(Json{{"lane", feature_id(map, l)}, {"piece", l.piece}});
+  }
+  return route;
+}
+
+/// A plan's route as driven (laneplan/route.hpp): lane steps as
+/// {"lane": feature id, "piece": k, "length": m}, the parts off the lanes as
+/// {"off_lane": "start_access" | "gap" | "goal_access" | "off_network", "length": m}.
+inline Json route_json(const Map& map, const std::vector<RouteStep>& steps) {
+  Json route = Json::array();
+  for (const RouteStep& s : steps) {
+    if (s.kind != RouteStepKind::kLane) {
+      route.push_back(Json{{"off_lane", to_string(s.kind)}, {"length", finite_or_zero(s.length)}});
+      continue;
+    }
+    if (s.lane < 0 || static_cast<std::size_t>(s.lane) >= map.lane_count()) continue;
+    const Lane& l = map.lane(s.lane);
+    route.push_back(Json{
+        {"lane", feature_id(map, l)}, {"piece", l.piece}, {"length", finite_or_zero(s.length)}});
   }
   return route;
 }

@@ -34,8 +34,10 @@ void append_route(const Map& map, const Route& route, const Candidate& cs, const
       pieces.push_back({map.lane(lane_of(u)).end, lv.start, lv.index});
     }
   }
+  // The route ends at start(goal lane): its part up to the match is a new entry,
+  // even when the lane before is the same one (a lane whose end joins its start).
   pieces.push_back({map.lane(cg.lane).start, cg.match, cg.lane});
-  if (lanes.back() != cg.lane) lanes.push_back(cg.lane);
+  lanes.push_back(cg.lane);
 }
 
 namespace {
