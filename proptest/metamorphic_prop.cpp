@@ -132,7 +132,7 @@ std::string same_plans(const Case& c, const Planner& pa, const Planner& pb) {
 
 /// Start, goal or both inside intersections: the grid does not turn with the map,
 /// so costs may move, by at most 5 % and on 95 % of the queries by at most 2 %.
-std::string near_plans(const Case& c, const Planner& pa, const Planner& pb) {
+std::string near_plans(const Case& c, const Planner& pa, const Planner& pb, int pairs) {
   SampleOptions inside;
   inside.passages = inside.parkings = false;
   inside.intersections = true;
@@ -145,8 +145,8 @@ std::string near_plans(const Case& c, const Planner& pa, const Planner& pb) {
               pts.end());
     return pts;
   };
-  const auto in = free_both(sample_free_points(pa.map(), 2 * kNearPairs, c.query_seed + 1, inside));
-  const auto out = free_both(sample_free_points(pa.map(), 2 * kNearPairs, c.query_seed + 2));
+  const auto in = free_both(sample_free_points(pa.map(), 2 * pairs, c.query_seed + 1, inside));
+  const auto out = free_both(sample_free_points(pa.map(), 2 * pairs, c.query_seed + 2));
   std::size_t n = 0, within2 = 0;
   for (std::size_t i = 0; i + 1 < in.size() && i < out.size(); i += 2) {
     for (const auto& [s, g] : {std::pair{in[i], in[i + 1]}, std::pair{in[i], out[i]},
@@ -166,7 +166,8 @@ std::string near_plans(const Case& c, const Planner& pa, const Planner& pb) {
       if (dev <= 1.02) ++within2;
     }
   }
-  if (n < kNearPairs) return "only " + std::to_string(n) + " intersection queries planned";
+  if (n < static_cast<std::size_t>(pairs))
+    return "only " + std::to_string(n) + " intersection queries planned";
   if (within2 < 0.95 * n)
     return std::to_string(within2) + " of " + std::to_string(n) + " intersection costs within 2 %";
   return "";
@@ -191,9 +192,11 @@ std::string same_tour(const Planner& pa, const Planner& pb) {
   return "";
 }
 
-/// plans: also compare Case 1 plans (the random property leaves them out: on
-/// varied garages a cut that passes a pillar or a wall within a cell is decided by
-/// the axis-aligned raster, which a turn moves; docs/design.md §3.15, "Still open").
+/// plans: also compare Case 1, Case 2 and mixed plans (the random property leaves
+/// them out: on varied garages a cut that passes a pillar or a wall within a cell
+/// is decided by the axis-aligned raster, which a turn moves; tried with 20 pairs
+/// of intersection points a garage, 200 cases: a mixed query's cut blocked in one
+/// frame doubled its cost; docs/design.md §3.15, "Still open").
 std::string check(const Case& c, bool* skipped = nullptr, bool plans = true) {
   MapData data;
   try {
@@ -207,7 +210,7 @@ std::string check(const Case& c, bool* skipped = nullptr, bool plans = true) {
   std::string why = same_network(*a, *b);
   const Planner pa(a), pb(b);
   if (why.empty() && plans) why = same_plans(c, pa, pb);
-  if (why.empty() && plans) why = near_plans(c, pa, pb);
+  if (why.empty() && plans) why = near_plans(c, pa, pb, kNearPairs);
   if (why.empty()) why = same_tour(pa, pb);
   return why.empty() ? "" : describe(c) + ": " + why;
 }

@@ -86,9 +86,10 @@ struct PlannerOptions {
   /// one intersection, the other end) in line of sight of the point (the straight
   /// segment passable on the potential map and obstacle-free) is also reached by
   /// that segment, costing its integral of (1 + w p/p0), where that is below the
-  /// 8-connected grid path's cost. The grid's cost depends on the map's orientation
-  /// (up to 8 % over the segment); the segment's does not (docs/design.md §3.15).
-  /// false: the grid paths alone, as the paper. DEFAULT: true
+  /// 8-connected grid path's cost. The grid's cost depends on the map's
+  /// orientation (up to 8 % over the segment); the segment's does not
+  /// (docs/design.md §3.8). false: the grid paths alone, as the paper.
+  /// DEFAULT: true
   bool line_of_sight = true;
   /// When the road network gives no path (disconnected, closed lanes, a point
   /// that cannot be joined to a lane) but start and goal are connected in the

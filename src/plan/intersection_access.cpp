@@ -61,6 +61,46 @@ std::vector<Point2> straight_access(const QueryLimits& q, const PotentialMap& pm
                     q.map().options().potential_weight, c.budget, query_free(q));
 }
 
+/// The cells from p's cell to the crossing of candidate c, p's first.
+std::vector<std::int32_t> access_cells(const QueryLimits& q, Point2 p, int x, const Candidate& c) {
+  const auto i = static_cast<std::size_t>(x);
+  const PotentialMap& pm = q.intersection_grid(x);
+  const CrossingField& f = grids_of(q.map()).fields(i).fields[c.field];
+  const StepCosts steps(q.map().options().potential_weight);
+  if (!q.grid_changed(x)) return descend_field(pm, steps, f.cost, cell_of(pm, p));
+  std::vector<std::int32_t> cells = descend_field(pm, steps, q.point_field(x, p), f.cell);
+  std::reverse(cells.begin(), cells.end());
+  return cells;
+}
+
+/// A grid candidate's path as driven, from p towards its crossing: the cells down
+/// the field, shortened, and blended into the lane where the blend costs no more
+/// than the staircase (grid/grid_path.hpp).
+std::vector<Point2> grid_access(const QueryLimits& q, Point2 p, int x, const Candidate& c,
+                                End end) {
+  const PotentialMap& pm = q.intersection_grid(x);
+  const double w = q.map().options().potential_weight;
+  const std::vector<std::int32_t> cells = access_cells(q, p, x, c);
+  const auto free = query_free(q);
+  const double budget = polyline_cost(pm, staircase(pm, cells, p, c.match), w);
+  std::vector<Point2> poly = smooth_cells(pm, cells, p, c.match, w, free);
+  return blend_into(pm, poly, arrival(q.map().lane(c.lane), end), w, budget, free);
+}
+
+/// PlannerOptions::line_of_sight: a crossing in sight is reached by the segment
+/// (blended within the grid path's cost) where that is cheaper, and then costs
+/// exactly the path access_polyline gives. A crossing out of sight keeps the grid's
+/// cost: its shortened path depends on which of the equal-cost staircases a field
+/// gives, and that changes with blocked areas anywhere on the grid.
+void line_of_sight(const QueryLimits& q, const PotentialMap& pm, Point2 p, End end,
+                   Candidate& cand) {
+  if (!(sight_cost(q, pm, p, cand.match) < cand.grid)) return;
+  cand.straight = true;
+  cand.budget = cand.grid;
+  cand.grid =
+      polyline_cost(pm, straight_access(q, pm, p, cand, end), q.map().options().potential_weight);
+}
+
 /// The crossings of `want` kind the query may use, with their grid cost from p's
 /// cell: from each crossing's stored field, or under blocked areas from the one
 /// field of p's cell on the query's grid (the same number: steps are symmetric).
@@ -88,29 +128,11 @@ void add_crossings(const QueryLimits& q, const PlannerOptions& o, Point2 p, int 
     cand.match = c.point;
     cand.field = static_cast<int>(k);
     cand.grid = units * unit + centre_offset(pm, cell, p) + centre_offset(pm, f.cell, c.point);
-    // In sight: the segment (blended within the grid path's cost) where cheaper.
-    if (o.line_of_sight && sight_cost(q, pm, p, c.point) < cand.grid) {
-      cand.straight = true;
-      cand.budget = cand.grid;
-      cand.grid =
-          polyline_cost(pm, straight_access(q, pm, p, cand, end), map.options().potential_weight);
-    }
+    if (o.line_of_sight) line_of_sight(q, pm, p, end, cand);
     cand.cut = o.intersection_mode == IntersectionMode::kExact ? cand.grid : 0.0;
     cand.cost = end == End::kStart ? cand.cut + (1 - c.t) * l.cost : c.t * l.cost + cand.cut;
     out.push_back(cand);
   }
-}
-
-/// The cells from p's cell to the crossing of candidate c, p's first.
-std::vector<std::int32_t> access_cells(const QueryLimits& q, Point2 p, int x, const Candidate& c) {
-  const auto i = static_cast<std::size_t>(x);
-  const PotentialMap& pm = q.intersection_grid(x);
-  const CrossingField& f = grids_of(q.map()).fields(i).fields[c.field];
-  const StepCosts steps(q.map().options().potential_weight);
-  if (!q.grid_changed(x)) return descend_field(pm, steps, f.cost, cell_of(pm, p));
-  std::vector<std::int32_t> cells = descend_field(pm, steps, q.point_field(x, p), f.cell);
-  std::reverse(cells.begin(), cells.end());
-  return cells;
 }
 
 }  // namespace
@@ -147,14 +169,9 @@ std::vector<Point2> access_polyline(const QueryLimits& q, Point2 p, int x, const
     if (end == End::kGoal) std::reverse(poly.begin(), poly.end());
     return poly;
   }
-  const double w = q.map().options().potential_weight;
-  const std::vector<std::int32_t> cells = access_cells(q, p, x, c);
-  const auto free = query_free(q);
-  // Smoothed and blended from p towards the crossing; a goal's path is the
-  // reverse, arriving at p after leaving the lane: blend against the lane, then turn.
-  const double budget = polyline_cost(pm, staircase(pm, cells, p, c.match), w);
-  std::vector<Point2> poly = smooth_cells(pm, cells, p, c.match, w, free);
-  poly = blend_into(pm, poly, arrival(q.map().lane(c.lane), end), w, budget, free);
+  // From p towards the crossing; a goal's path is the reverse, arriving at p
+  // after leaving the lane: blended against the lane, then turned.
+  std::vector<Point2> poly = grid_access(q, p, x, c, end);
   if (end == End::kGoal) std::reverse(poly.begin(), poly.end());
   return poly;
 }
@@ -170,11 +187,10 @@ DirectPath direct_path(const QueryLimits& q, int x, Point2 a, Point2 b, bool lin
   if (!out.cells.empty())
     out.cost = static_cast<double>(gp.cost) * metres_per_unit(pm.resolution) +
                centre_offset(pm, ca, a) + centre_offset(pm, cb, b);
-  if (line_of_sight) {
-    const double straight = sight_cost(q, pm, a, b);
-    out.straight = straight < kInf && straight <= out.cost;
-    if (out.straight) out.cost = straight;
-  }
+  if (!line_of_sight || out.cells.empty()) return out;
+  const double straight = sight_cost(q, pm, a, b);
+  out.straight = straight <= out.cost;
+  if (out.straight) out.cost = straight;
   return out;
 }
 
