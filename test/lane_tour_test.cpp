@@ -14,6 +14,7 @@
 #include "laneplan/demo/transform.hpp"
 #include "laneplan/io.hpp"
 #include "laneplan/planner.hpp"
+#include "laneplan/route.hpp"
 #include "test_maps.hpp"
 #include "tour_oracle.hpp"
 
@@ -123,6 +124,25 @@ TEST(LaneTour, DemoDrivesEveryPassageLaneInItsDirection) {
 // The tour's lanes, in order, are the road it drives: each the previous one's
 // successor (round to the first), and their lengths with the gaps between them add
 // up to the tour's length; the same on a garage of 3 x 4 blocks turned by 30°.
+/// The route as written (laneplan/route.hpp): the tour's lanes in order, each
+/// whole, gaps between them only, and the steps add up to the length.
+void expect_route_is_driven(const Map& map, const LaneTour& t) {
+  const std::vector<RouteStep> steps = driven_route(map, t);
+  double sum = 0;
+  std::vector<LaneIndex> lanes;
+  for (std::size_t i = 0; i < steps.size(); ++i) {
+    sum += steps[i].length;
+    if (steps[i].kind == RouteStepKind::kLane) lanes.push_back(steps[i].lane);
+    if (steps[i].kind == RouteStepKind::kGap) {
+      EXPECT_TRUE(i > 0 && steps[i - 1].kind == RouteStepKind::kLane) << i;
+    }
+  }
+  EXPECT_NEAR(sum, t.length, 1e-6 * t.length);
+  if (!t.leg_out) {
+    EXPECT_EQ(lanes, t.lanes);
+  }
+}
+
 void expect_lanes_add_up(const Map& map, const LaneTour& t) {
   ASSERT_TRUE(t.ok()) << t.message;
   double sum = 0;
@@ -135,6 +155,7 @@ void expect_lanes_add_up(const Map& map, const LaneTour& t) {
     sum += a.length + std::hypot(b.start.x - a.end.x, b.start.y - a.end.y);
   }
   EXPECT_NEAR(sum, t.length, 1e-6 * t.length);
+  expect_route_is_driven(map, t);
 }
 
 TEST(LaneTour, LanesAddUpToTheLength) {
@@ -174,6 +195,7 @@ TEST(LaneTour, FromAStartLeavesAndReturnsThere) {
   EXPECT_DOUBLE_EQ(t.path.front().y, 20.0);
   ASSERT_TRUE(t.leg_out && t.leg_back);
   EXPECT_TRUE(t.leg_out->ok() && t.leg_back->ok());
+  expect_route_is_driven(*demo(), t);
   // The legs replace one connection of the closed tour.
   EXPECT_GE(t.cost, t.tour_cost - 0.5);
   EXPECT_LE(t.cost, t.tour_cost + t.leg_out->cost + t.leg_back->cost);

@@ -15,6 +15,7 @@
 
 #include "laneplan/coverage.hpp"
 #include "laneplan/map.hpp"
+#include "laneplan/route.hpp"
 
 namespace laneplan::test {
 
@@ -159,6 +160,12 @@ inline std::string check_tour_route(const Map& map, const LaneTour& tour,
   if (tour.path.empty()) return "no path";
   const PathPoint &f = tour.path.front(), &l = tour.path.back();
   if (std::hypot(f.x - l.x, f.y - l.y) > 1e-9) return "the path does not end where it starts";
+  // The route as written (every lane and gap, with lengths) adds up to the length.
+  double sum = 0;
+  for (const RouteStep& s : driven_route(map, tour)) sum += s.length;
+  if (std::abs(sum - tour.length) > 1e-6 * std::max(1.0, tour.length))
+    return "the route's steps add up to " + std::to_string(sum) + " m, the length is " +
+           std::to_string(tour.length);
   return "";
 }
 

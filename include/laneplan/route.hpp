@@ -4,6 +4,7 @@
 
 #include <vector>
 
+#include "laneplan/coverage.hpp"
 #include "laneplan/map.hpp"
 #include "laneplan/planner.hpp"
 
@@ -34,5 +35,11 @@ std::vector<RouteStep> driven_route(const Map& map, const PlanLeg& leg);
 
 /// Every leg's steps, one leg after the other; empty unless result.ok().
 std::vector<RouteStep> driven_route(const Map& map, const PlanResult& result);
+
+/// A lane tour's steps: every lane driven (whole) and the gap to the next, round
+/// to the first; with a start, the leg to the tour's first lane, the tour up to
+/// its last lane, and the leg back. The lengths add up to the tour's length.
+/// Empty unless tour.ok().
+std::vector<RouteStep> driven_route(const Map& map, const LaneTour& tour);
 
 }  // namespace laneplan

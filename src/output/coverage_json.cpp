@@ -93,7 +93,7 @@ std::string tour_to_json(const Map& map, const LaneTour& t, double time_ms) {
   out << "  \"unreachable\": " << dump(route_json(map, t.unreachable)) << ",\n";
   out << "  \"leg_out\": " << dump(leg_json(map, t.leg_out)) << ",\n";
   out << "  \"leg_back\": " << dump(leg_json(map, t.leg_back)) << ",\n";
-  out << "  \"route\": " << dump(route_json(map, t.lanes)) << ",\n";
+  out << "  \"route\": " << dump(route_json(map, driven_route(map, t))) << ",\n";
   write_path(out, t.path, [](std::size_t) { return ""; });
   out << "}\n";
   return out.str();

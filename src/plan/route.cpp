@@ -72,6 +72,29 @@ std::vector<RouteStep> driven_route(const Map& map, const PlanLeg& leg) {
   return out;
 }
 
+std::vector<RouteStep> driven_route(const Map& map, const LaneTour& tour) {
+  std::vector<RouteStep> out;
+  if (!tour.ok()) return out;
+  const std::size_t skip_out = tour.leg_out ? tour.leg_out->lanes.size() : 0;
+  const std::size_t skip_back = tour.leg_back ? tour.leg_back->lanes.size() : 0;
+  if (tour.leg_out) out = driven_route(map, *tour.leg_out);
+  // The tour's own lanes sit between the legs' in tour.lanes.
+  const std::size_t first = skip_out, last = tour.lanes.size() - skip_back;
+  for (std::size_t k = first; k < last; ++k) {
+    const Lane& a = map.lane(tour.lanes[k]);
+    add(out, RouteStepKind::kLane, a.length, a.index);
+    // A closed tour joins its last lane to its first; with a start the leg back does.
+    if (k + 1 == last && tour.leg_back) break;
+    const Lane& b = map.lane(tour.lanes[k + 1 < last ? k + 1 : first]);
+    add(out, RouteStepKind::kGap, distance(a.end, b.start));
+  }
+  if (tour.leg_back) {
+    const std::vector<RouteStep> back = driven_route(map, *tour.leg_back);
+    out.insert(out.end(), back.begin(), back.end());
+  }
+  return out;
+}
+
 std::vector<RouteStep> driven_route(const Map& map, const PlanResult& result) {
   std::vector<RouteStep> out;
   if (!result.ok()) return out;
