@@ -1,19 +1,29 @@
-// Exact clearance (docs/design.md §3.15): on the demo garage turned by 30° (its
-// raster no longer along the polygons' edges), no swath of an area sweep comes
-// closer than robot_radius to an obstacle polygon. Distances by the test's own
-// code, to every obstacle edge. (Without the grown obstacles, swaths of 12 parking
-// areas came to 0.325 m of a pillar for a radius of 0.35 m.)
+// Exact clearance (docs/design.md §3.15, "Clearance"): on copies of the demo garage
+// turned, mirrored and moved far from the origin (the raster no longer along the
+// polygons' edges), no point of any output comes closer than robot_radius to an
+// obstacle polygon: plans (Case 1, Case 2, mixed, via legs, smoothed, the
+// fallback round a closure), area sweeps with their joins, the mission's
+// transits and the lane tour. Distances by the test's own code, exact between
+// each output segment and each obstacle edge. (Before the static layer kept its
+// cells clear of the polygons, sweep joins came to 0.306 m of a pillar for a
+// radius of 0.35 m on the copy turned by 30°.)
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
+#include <memory>
+#include <string>
 #include <vector>
 
 #include "cover/area_sweep.hpp"
+#include "laneplan/coverage.hpp"
 #include "laneplan/demo/garage.hpp"
+#include "laneplan/demo/sampling.hpp"
 #include "laneplan/demo/transform.hpp"
 #include "laneplan/map.hpp"
+#include "laneplan/planner.hpp"
 
 namespace laneplan {
 namespace {
@@ -27,60 +37,187 @@ double point_to_segment(Point2 p, Point2 a, Point2 b) {
   return std::hypot(p.x - a.x - t * dx, p.y - a.y - t * dy);
 }
 
-/// Distance from segment pq to the obstacle polygons' edges (those within 1 m;
-/// +inf beyond), sampled along pq every 2 mm, exact to each edge from each sample.
+double side(Point2 o, Point2 a, Point2 b) {
+  return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
+}
+
+/// Exact distance between segments pq and ab: 0 when they cross, else the least
+/// of the four end-to-segment distances.
+double segment_to_segment(Point2 p, Point2 q, Point2 a, Point2 b) {
+  if (side(a, b, p) * side(a, b, q) < 0 && side(p, q, a) * side(p, q, b) < 0) return 0;
+  return std::min({point_to_segment(p, a, b), point_to_segment(q, a, b), point_to_segment(a, p, q),
+                   point_to_segment(b, p, q)});
+}
+
+bool inside_ring(const Ring& ring, Point2 p) {
+  bool in = false;
+  for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++)
+    if ((ring[i].y > p.y) != (ring[j].y > p.y) &&
+        p.x < ring[i].x + (p.y - ring[i].y) * (ring[j].x - ring[i].x) / (ring[j].y - ring[i].y))
+      in = !in;
+  return in;
+}
+
+bool inside_polygon(const PolygonData& poly, Point2 p) {
+  if (!inside_ring(poly.outer, p)) return false;
+  return std::none_of(poly.holes.begin(), poly.holes.end(),
+                      [&](const Ring& h) { return inside_ring(h, p); });
+}
+
+/// Distance from segment pq to the obstacle polygons, the walls' holes included
+/// (0 when an end lies inside one); edges whose box is over 1 m from pq's are
+/// skipped (they cannot be the nearest within the radius).
 double clearance(const MapData& data, Point2 p, Point2 q) {
   double best = std::numeric_limits<double>::infinity();
-  const int n = std::max(1, static_cast<int>(std::hypot(q.x - p.x, q.y - p.y) / 0.002));
+  const auto ring_distance = [&](const Ring& ring) {
+    for (std::size_t i = 0; i < ring.size(); ++i) {
+      const Point2 e0 = ring[i], e1 = ring[(i + 1) % ring.size()];
+      if (std::min(e0.x, e1.x) > std::max(p.x, q.x) + 1 ||
+          std::max(e0.x, e1.x) < std::min(p.x, q.x) - 1 ||
+          std::min(e0.y, e1.y) > std::max(p.y, q.y) + 1 ||
+          std::max(e0.y, e1.y) < std::min(p.y, q.y) - 1)
+        continue;
+      best = std::min(best, segment_to_segment(p, q, e0, e1));
+    }
+  };
   for (const AreaData& a : data.areas) {
     if (a.kind != AreaKind::kObstacle) continue;
-    for (const PolygonData& poly : a.polygons)
-      for (std::size_t i = 0; i < poly.outer.size(); ++i) {
-        const Point2 e0 = poly.outer[i], e1 = poly.outer[(i + 1) % poly.outer.size()];
-        // Edges whose box is over 1 m from the segment's cannot be the nearest
-        // within the radius: skipped, for speed.
-        if (std::min(e0.x, e1.x) > std::max(p.x, q.x) + 1 ||
-            std::max(e0.x, e1.x) < std::min(p.x, q.x) - 1 ||
-            std::min(e0.y, e1.y) > std::max(p.y, q.y) + 1 ||
-            std::max(e0.y, e1.y) < std::min(p.y, q.y) - 1)
-          continue;
-        for (int k = 0; k <= n; ++k) {
-          const double t = static_cast<double>(k) / n;
-          best = std::min(best,
-                          point_to_segment({p.x + t * (q.x - p.x), p.y + t * (q.y - p.y)}, e0, e1));
-        }
-      }
+    for (const PolygonData& poly : a.polygons) {
+      if (inside_polygon(poly, p) || inside_polygon(poly, q)) return 0;
+      ring_distance(poly.outer);
+      for (const Ring& h : poly.holes) ring_distance(h);
+    }
   }
   return best;
 }
 
-std::shared_ptr<const Map> turned_demo(double degrees) {
+/// The least clearance along a polyline.
+template <typename Points, typename At>
+double polyline_clearance(const MapData& data, const Points& pts, At at) {
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 1; k < pts.size(); ++k)
+    best = std::min(best, clearance(data, at(pts[k - 1]), at(pts[k])));
+  if (pts.size() == 1) best = clearance(data, at(pts[0]), at(pts[0]));
+  return best;
+}
+
+double path_clearance(const MapData& data, const Path& path) {
+  return polyline_clearance(data, path, [](const PathPoint& p) { return Point2{p.x, p.y}; });
+}
+
+double points_clearance(const MapData& data, const std::vector<Point2>& pts) {
+  return polyline_clearance(data, pts, [](const Point2& p) { return p; });
+}
+
+struct Copy {
+  const char* name;
+  double degrees;
+  Point2 shift;
+  bool mirror;
+};
+
+const Copy kCopies[] = {{"turned30", 30, {0, 0}, false},
+                        {"mirrored29", 29, {0, 0}, true},
+                        {"utm13", 13, {500000, 5400000}, false}};
+
+/// The demo garage without its occupancy image (an image cannot be turned),
+/// moved as the copy says; built once per copy.
+std::shared_ptr<const Map> copy_of(const Copy& c) {
+  static std::map<std::string, std::shared_ptr<const Map>> built;
+  auto it = built.find(c.name);
+  if (it != built.end()) return it->second;
   GarageSpec spec;
   spec.occupancy_resolution = 0.0;
   RigidMotion m;
-  m.angle = degrees * kPi / 180;
-  return Map::build(transformed(generate_garage(spec), m));
+  m.angle = c.degrees * kPi / 180;
+  m.shift = c.shift;
+  m.mirror = c.mirror;
+  return built[c.name] = Map::build(transformed(generate_garage(spec), m));
 }
 
-TEST(Clearance, SweepsOfATurnedGarageKeepTheRadius) {
-  const auto map = turned_demo(30);
-  const double r = map->options().robot_radius;
+class Clearance : public ::testing::TestWithParam<Copy> {
+ protected:
+  std::shared_ptr<const Map> map = copy_of(GetParam());
+  double r = map->options().robot_radius;
+};
+
+TEST_P(Clearance, SweepsAndTheirJoinsKeepTheRadius) {
   cover::SweepParams params;
   params.width = 0.7;
   int swept = 0;
   for (std::size_t a = 0; a < map->data().areas.size(); ++a) {
-    if (map->data().areas[a].kind != AreaKind::kParking) continue;
+    const AreaKind kind = map->data().areas[a].kind;
+    if (kind != AreaKind::kParking && kind != AreaKind::kIntersection) continue;
     const cover::AreaSweep s = cover::sweep_area(*map, a, params);
     ++swept;
-    // The swaths; the joins between them (grid moves over the raster's cells)
-    // are not yet exact (docs/design.md §3.15, "Still open").
+    EXPECT_GE(points_clearance(map->data(), s.path), r - kSlack) << map->data().areas[a].id;
     for (const std::vector<Point2>& swath : s.swaths)
-      for (std::size_t k = 1; k < swath.size(); ++k)
-        EXPECT_GE(clearance(map->data(), swath[k - 1], swath[k]), r - kSlack)
-            << map->data().areas[a].id << " swath point " << k;
+      EXPECT_GE(points_clearance(map->data(), swath), r - kSlack) << map->data().areas[a].id;
   }
-  EXPECT_GT(swept, 10);
+  EXPECT_GT(swept, 20);
 }
+
+// Random starts and goals in passages, parking areas and intersections: every
+// case of the planner, raw and smoothed, and requests through a via-point.
+TEST_P(Clearance, PlansKeepTheRadius) {
+  SampleOptions so;
+  so.intersections = true;
+  const std::vector<Point2> pts = sample_free_points(*map, 120, 11, so);
+  PlannerOptions smooth;
+  smooth.smooth = true;
+  const Planner raw(map), smoothed(map, smooth);
+  int ok = 0;
+  for (std::size_t k = 0; k + 2 < pts.size(); k += 3) {
+    PlanRequest req;
+    req.start = {pts[k].x, pts[k].y, 0};
+    req.goal = {pts[k + 1].x, pts[k + 1].y, 0};
+    if (k % 2 == 1) req.via = {{pts[k + 2].x, pts[k + 2].y, 0}};
+    for (const Planner* p : {&raw, &smoothed}) {
+      const PlanResult res = p->plan(req);
+      if (!res.ok()) continue;
+      ++ok;
+      EXPECT_GE(path_clearance(map->data(), res.path), r - kSlack)
+          << "query " << k << (p == &smoothed ? " smoothed" : "");
+    }
+  }
+  EXPECT_GT(ok, 60);
+}
+
+// Every lane closed: each plan runs on the whole-map grid (the fallback).
+TEST_P(Clearance, FallbackKeepsTheRadius) {
+  PlanRequest req;
+  for (const LaneData& l : map->data().lanes) req.closed_lanes.push_back(l.id);
+  const std::vector<Point2> pts = sample_free_points(*map, 16, 5);
+  const Planner planner(map);
+  int fallback = 0;
+  for (std::size_t k = 0; k + 1 < pts.size(); k += 2) {
+    req.start = {pts[k].x, pts[k].y, 0};
+    req.goal = {pts[k + 1].x, pts[k + 1].y, 0};
+    const PlanResult res = planner.plan(req);
+    if (!res.ok()) continue;
+    fallback += res.plan_case == PlanCase::kFallback;
+    EXPECT_GE(path_clearance(map->data(), res.path), r - kSlack) << "query " << k;
+  }
+  EXPECT_GT(fallback, 4);
+}
+
+TEST_P(Clearance, MissionTransitsAndTheLaneTourKeepTheRadius) {
+  const Planner planner(map);
+  MissionOptions mo;
+  for (const AreaData& a : map->data().areas)
+    if (a.kind == AreaKind::kParking && mo.areas.size() < 5) mo.areas.push_back(a.id);
+  const Point2 s = sample_free_points(*map, 1, 3).front();
+  mo.start = Pose2{s.x, s.y, 0};
+  const Mission m = plan_mission(planner, mo);
+  ASSERT_TRUE(m.ok()) << m.message;
+  EXPECT_GE(path_clearance(map->data(), m.path), r - kSlack);
+  const LaneTour t = plan_lane_tour(planner);
+  ASSERT_EQ(t.status, PlanStatus::kOk);
+  EXPECT_GE(path_clearance(map->data(), t.path), r - kSlack);
+}
+
+INSTANTIATE_TEST_SUITE_P(Demo, Clearance, ::testing::ValuesIn(kCopies),
+                         [](const ::testing::TestParamInfo<Copy>& i) { return i.param.name; });
 
 }  // namespace
 }  // namespace laneplan

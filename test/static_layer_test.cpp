@@ -1,4 +1,5 @@
 // Static layer: rasterised areas and obstacles, inflation, segment checks.
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -43,8 +44,73 @@ TEST(StaticLayer, WithoutOccupancyAreasAreFreeSpace) {
   EXPECT_FALSE(layer.in_bounds({-100, 2}));
 }
 
+// --- the test's own square-to-polygon distance (no code shared with raster.cpp) ---
+
+double seg_point(double px, double py, double ax, double ay, double bx, double by) {
+  const double dx = bx - ax, dy = by - ay, l2 = dx * dx + dy * dy;
+  double t = l2 > 0 ? ((px - ax) * dx + (py - ay) * dy) / l2 : 0.0;
+  t = t < 0 ? 0 : (t > 1 ? 1 : t);
+  return std::hypot(px - ax - t * dx, py - ay - t * dy);
+}
+
+double orient(double ax, double ay, double bx, double by, double cx, double cy) {
+  return (bx - ax) * (cy - ay) - (by - ay) * (cx - ax);
+}
+
+/// Segments cross at a point inside both (proper crossing only).
+bool cross_properly(const double s[4], const double t[4]) {
+  const double d1 = orient(t[0], t[1], t[2], t[3], s[0], s[1]);
+  const double d2 = orient(t[0], t[1], t[2], t[3], s[2], s[3]);
+  const double d3 = orient(s[0], s[1], s[2], s[3], t[0], t[1]);
+  const double d4 = orient(s[0], s[1], s[2], s[3], t[2], t[3]);
+  return d1 * d2 < 0 && d3 * d4 < 0;
+}
+
+/// Distance between segment e and the square [x0, x0 + h] x [y0, y0 + h]: 0 when an
+/// end lies in it or e crosses a side, else the least distance between e and the
+/// four sides (each the least of four end-to-segment distances).
+double square_distance(const double e[4], double x0, double y0, double h) {
+  const auto in = [&](double x, double y) {
+    return x >= x0 && x <= x0 + h && y >= y0 && y <= y0 + h;
+  };
+  if (in(e[0], e[1]) || in(e[2], e[3])) return 0;
+  const double xs[4] = {x0, x0 + h, x0 + h, x0}, ys[4] = {y0, y0, y0 + h, y0 + h};
+  double best = 1e300;
+  for (int k = 0; k < 4; ++k) {
+    const double side[4] = {xs[k], ys[k], xs[(k + 1) % 4], ys[(k + 1) % 4]};
+    if (cross_properly(e, side)) return 0;
+    best = std::min({best, seg_point(e[0], e[1], side[0], side[1], side[2], side[3]),
+                     seg_point(e[2], e[3], side[0], side[1], side[2], side[3]),
+                     seg_point(side[0], side[1], e[0], e[1], e[2], e[3]),
+                     seg_point(side[2], side[3], e[0], e[1], e[2], e[3])});
+  }
+  return best;
+}
+
+/// The clearance rule for semantic obstacles (docs/design.md §3.15): cell (c, r)
+/// is kept clear when its square comes closer than the radius to an obstacle
+/// polygon's edge (the tolerance of 1e-5 m counting as on it), or an edge passes
+/// through the square shrunk by the tolerance.
+bool near_obstacle_polygon(const MapData& d, const detail::GridSpec& g, int c, int r,
+                           double radius) {
+  const double h = g.resolution, x0 = g.origin.x + c * h, y0 = g.origin.y + r * h;
+  constexpr double kTol = 1e-5;
+  for (const auto& a : d.areas) {
+    if (a.kind != AreaKind::kObstacle) continue;
+    for (const auto& p : a.polygons)
+      for (std::size_t i = 0; i < p.outer.size(); ++i) {
+        const Point2 u = p.outer[i], v = p.outer[(i + 1) % p.outer.size()];
+        const double e[4] = {u.x, u.y, v.x, v.y};
+        if (square_distance(e, x0, y0, h) < radius - kTol) return true;
+        if (square_distance(e, x0 + kTol, y0 + kTol, h - 2 * kTol) == 0) return true;
+      }
+  }
+  return false;
+}
+
 // Inflation is exact on cell centres: a cell is inflated iff some obstacle cell
-// centre is within the radius (checked against brute force).
+// centre is within the radius, or its square comes within the radius of an
+// obstacle polygon (checked against brute force).
 TEST(StaticLayer, InflationMatchesBruteForce) {
   MapOptions o;
   o.robot_radius = 0.37;
@@ -72,6 +138,7 @@ TEST(StaticLayer, InflationMatchesBruteForce) {
         }
       const StaticCell v = layer.cell(col, row);
       const bool obstacle = raw[static_cast<std::size_t>(row) * g.width + col];
+      near = near || near_obstacle_polygon(d, g, col, row, o.robot_radius);
       ASSERT_EQ(
           v, obstacle ? StaticCell::kObstacle : (near ? StaticCell::kInflated : StaticCell::kFree))
           << "cell " << col << "," << row;
@@ -137,7 +204,8 @@ TEST(StaticLayer, AbsurdGridIsRefused) {
 }
 
 // The dense layer the tiles must reproduce: every cell rasterised into one byte
-// array and inflated by brute force over the disc of the radius.
+// array and inflated by brute force over the disc of the radius, and the cells
+// near the obstacle polygons.
 std::vector<std::uint8_t> dense_reference(const MapData& d, const detail::GridSpec& g,
                                           double radius) {
   const std::size_t n = static_cast<std::size_t>(g.width) * g.height;
@@ -157,6 +225,8 @@ std::vector<std::uint8_t> dense_reference(const MapData& d, const detail::GridSp
   for (int r = 0; r < g.height; ++r) {
     for (int c = 0; c < g.width; ++c) {
       std::uint8_t& v = out[static_cast<std::size_t>(r) * g.width + c];
+      if (v != 0) continue;
+      if (near_obstacle_polygon(d, g, c, r, radius)) v = 1;
       if (v != 0 || radius <= 0) continue;
       for (int rr = r - k; rr <= r + k && v == 0; ++rr)
         for (int cc = c - k; cc <= c + k && v == 0; ++cc) {

@@ -2,6 +2,7 @@
 // Point2 arithmetic. Plain code, no CGAL.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 
 #include "laneplan/types.hpp"
@@ -26,6 +27,79 @@ inline Point2 operator*(double k, Point2 a) { return {k * a.x, k * a.y}; }
 /// a + t (b - a).
 inline Point2 lerp(Point2 a, Point2 b, double t) {
   return {a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)};
+}
+
+/// Twice the signed area of triangle oab: > 0 when b lies left of oa.
+inline double cross(Point2 o, Point2 a, Point2 b) {
+  return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
+}
+
+/// Distance from p to the closed segment ab (a point when a == b).
+inline double point_segment_distance(Point2 p, Point2 a, Point2 b) {
+  const double dx = b.x - a.x, dy = b.y - a.y;
+  const double len2 = dx * dx + dy * dy;
+  double t = len2 > 0 ? ((p.x - a.x) * dx + (p.y - a.y) * dy) / len2 : 0.0;
+  t = std::clamp(t, 0.0, 1.0);
+  return std::hypot(p.x - (a.x + t * dx), p.y - (a.y + t * dy));
+}
+
+/// p, known collinear with ab, lies within ab's bounding box (so on the segment).
+inline bool within_box_of(Point2 p, Point2 a, Point2 b) {
+  return std::min(a.x, b.x) <= p.x && p.x <= std::max(a.x, b.x) && std::min(a.y, b.y) <= p.y &&
+         p.y <= std::max(a.y, b.y);
+}
+
+/// Closed segments ab and cd share a point (touching counts), by the signs of
+/// orientations taken on the given doubles.
+inline bool segments_meet(Point2 a, Point2 b, Point2 c, Point2 d) {
+  const double d1 = cross(c, d, a), d2 = cross(c, d, b);
+  const double d3 = cross(a, b, c), d4 = cross(a, b, d);
+  if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0)))
+    return true;
+  return (d1 == 0 && within_box_of(a, c, d)) || (d2 == 0 && within_box_of(b, c, d)) ||
+         (d3 == 0 && within_box_of(c, a, b)) || (d4 == 0 && within_box_of(d, a, b));
+}
+
+/// An axis-aligned closed box [x0, x1] x [y0, y1].
+struct Box2 {
+  double x0, y0, x1, y1;
+};
+
+/// Distance from p to the closed box (0 inside).
+inline double point_box_distance(Point2 p, const Box2& b) {
+  const double gx = std::max({0.0, b.x0 - p.x, p.x - b.x1});
+  const double gy = std::max({0.0, b.y0 - p.y, p.y - b.y1});
+  return std::hypot(gx, gy);
+}
+
+/// The closed segment ab meets the closed box (Liang-Barsky clipping).
+inline bool segment_meets_box(Point2 a, Point2 b, const Box2& box) {
+  double t0 = 0.0, t1 = 1.0;
+  const double d[2] = {b.x - a.x, b.y - a.y};
+  const double lo[2] = {box.x0 - a.x, box.y0 - a.y}, hi[2] = {box.x1 - a.x, box.y1 - a.y};
+  for (int k = 0; k < 2; ++k) {
+    if (d[k] == 0) {
+      if (lo[k] > 0 || hi[k] < 0) return false;
+      continue;
+    }
+    double ta = lo[k] / d[k], tb = hi[k] / d[k];
+    if (ta > tb) std::swap(ta, tb);
+    t0 = std::max(t0, ta);
+    t1 = std::min(t1, tb);
+    if (t0 > t1) return false;
+  }
+  return true;
+}
+
+/// Distance between the closed segment ab and the closed box: 0 when they meet,
+/// else reached at an end of the segment or a corner of the box (both convex).
+inline double segment_box_distance(Point2 a, Point2 b, const Box2& box) {
+  if (segment_meets_box(a, b, box)) return 0.0;
+  double d = std::min(point_box_distance(a, box), point_box_distance(b, box));
+  const Point2 corners[4] = {
+      {box.x0, box.y0}, {box.x1, box.y0}, {box.x1, box.y1}, {box.x0, box.y1}};
+  for (const Point2& c : corners) d = std::min(d, point_segment_distance(c, a, b));
+  return d;
 }
 
 }  // namespace laneplan::detail

@@ -105,14 +105,6 @@ PolygonSet exact_union(const std::vector<Ring>& rings, std::vector<std::size_t>*
 
 }  // namespace
 
-namespace {
-
-double cross(Point2 o, Point2 a, Point2 b) {
-  return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
-}
-
-}  // namespace
-
 // Drops near-repeated vertices (< 1e-7 m) and spikes (the ring turning straight
 // back), until none is left.
 Ring clean_ring(Ring ring) {

@@ -55,6 +55,7 @@
 namespace laneplan::cover {
 namespace {
 
+using detail::cross;
 using detail::distance;
 using detail::kPi;
 
@@ -84,10 +85,6 @@ constexpr std::size_t kMaxShortcut = 160;
 /// and the least length of edges in a direction, as a share of the longest's.
 constexpr std::size_t kMaxCandidates = 12;
 constexpr double kMinCandidateShare = 0.1;
-
-double cross(Point2 o, Point2 a, Point2 b) {
-  return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
-}
 
 double signed_area(const Ring& ring) {
   double a = 0.0;

@@ -173,6 +173,15 @@ void check_cells(const MapData& data, const AreaData& a, const Bounds2& box, dou
                      " m; more than " + io::limits::power_text(io::limits::kMaxRasterCells));
 }
 
+/// Cell (c, r) of m is clear when the static cells under it are free: then every
+/// point of its square keeps the clearance the static layer guarantees. On an
+/// aligned grid that is the one static cell at its centre.
+bool cell_clear(const StaticLayer& layer, const PotentialMap& m, bool aligned, int c, int r) {
+  if (aligned) return layer.at(m.cell_centre(c, r)) == StaticCell::kFree;
+  const double x0 = m.origin.x + c * m.resolution, y0 = m.origin.y + r * m.resolution;
+  return layer.box_free({x0, y0, x0 + m.resolution, y0 + m.resolution});
+}
+
 }  // namespace
 
 std::uint16_t quantised_potential(double d2, double sigma) {
@@ -250,8 +259,7 @@ std::vector<PotentialMap> build_potential_maps(const MapData& data, const MapOpt
     for (int r = 0; r < m.height; ++r) {
       for (int c = 0; c < m.width; ++c) {
         const std::size_t i = m.index(c, r);
-        const std::uint16_t st =
-            static_layer.at(m.cell_centre(c, r)) != StaticCell::kFree ? kLethal : 0;
+        const std::uint16_t st = cell_clear(static_layer, m, aligned, c, r) ? 0 : kLethal;
         m.static_layer[i] = st;
         m.combined[i] = std::max(st, m.semantic_layer[i]);
       }

@@ -30,4 +30,15 @@ void fill_polygon(const PolygonData& polygon, const GridSpec& grid, TiledRaster<
 void polygon_spans(const PolygonData& polygon, const GridSpec& grid,
                    const std::function<void(int, int, int)>& span);
 
+/// Calls near(col, row) for every cell whose closed square comes closer than
+/// `radius` to an edge of the polygon (outer ring and holes), or that an edge
+/// passes through (at any radius), by the exact distance between the square and
+/// each edge; within the tolerance of `radius`, or of the square's sides, counts
+/// as on them (core/tolerance.hpp). Cells inside the polygon
+/// but farther than `radius` from its edges are not visited: fill_polygon has them.
+/// Only cells for which candidate(col, row) holds are tested.
+void cells_near_edges(const PolygonData& polygon, const GridSpec& grid, double radius,
+                      const std::function<bool(int, int)>& candidate,
+                      const std::function<void(int, int)>& near);
+
 }  // namespace laneplan::detail

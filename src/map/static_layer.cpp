@@ -81,6 +81,7 @@ StaticLayer StaticLayer::build(const MapData& data, const MapOptions& options) {
       fill_polygon(poly, layer.grid_, layer.cells_, kObstacleByte);
   }
   layer.inflate(options.robot_radius);
+  layer.keep_clear_of_obstacles(data, options.robot_radius);
   layer.cells_.collapse();
   return layer;
 }
@@ -164,6 +165,16 @@ void StaticLayer::inflate(double radius) {
   }
 }
 
+void StaticLayer::keep_clear_of_obstacles(const MapData& data, double radius) {
+  for (const AreaData& area : data.areas) {
+    if (area.kind != AreaKind::kObstacle) continue;
+    for (const PolygonData& poly : area.polygons)
+      cells_near_edges(
+          poly, grid_, radius, [&](int c, int r) { return cells_.get(c, r) == kFreeByte; },
+          [&](int c, int r) { cells_.set(c, r, byte(StaticCell::kInflated)); });
+  }
+}
+
 bool StaticLayer::in_bounds(Point2 p) const {
   const double cx = (p.x - grid_.origin.x) / grid_.resolution;
   const double cy = (p.y - grid_.origin.y) / grid_.resolution;
@@ -175,6 +186,20 @@ StaticCell StaticLayer::at(Point2 p) const {
   const int c = static_cast<int>((p.x - grid_.origin.x) / grid_.resolution);
   const int r = static_cast<int>((p.y - grid_.origin.y) / grid_.resolution);
   return cell(c, r);
+}
+
+bool StaticLayer::box_free(const Box2& box) const {
+  const double res = grid_.resolution;
+  const double c0 = std::floor((box.x0 - grid_.origin.x) / res);
+  const double r0 = std::floor((box.y0 - grid_.origin.y) / res);
+  const double c1 = std::floor((box.x1 - grid_.origin.x) / res);
+  const double r1 = std::floor((box.y1 - grid_.origin.y) / res);
+  // Comparisons are false for NaN: such boxes are not free.
+  if (!(c0 >= 0 && r0 >= 0 && c1 < grid_.width && r1 < grid_.height)) return false;
+  for (int r = static_cast<int>(r0); r <= static_cast<int>(r1); ++r)
+    for (int c = static_cast<int>(c0); c <= static_cast<int>(c1); ++c)
+      if (cells_.get(c, r) != kFreeByte) return false;
+  return true;
 }
 
 bool StaticLayer::segment_free(Point2 a, Point2 b) const {

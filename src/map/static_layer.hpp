@@ -5,6 +5,7 @@
 
 #include <cstdint>
 
+#include "core/geometry.hpp"
 #include "core/tiled_raster.hpp"
 #include "laneplan/map.hpp"
 #include "laneplan/map_data.hpp"
@@ -18,7 +19,10 @@ class StaticLayer {
   /// obstacles), plus the semantic obstacles. Without: the union of the passable
   /// areas is free, minus the semantic obstacles. Then every cell whose centre is
   /// within robot_radius of an obstacle cell's centre (or of the grid's outside)
-  /// becomes StaticCell::kInflated. Throws MapError when the tiles would not fit in
+  /// becomes StaticCell::kInflated, and so does every cell whose square comes
+  /// within robot_radius of a semantic obstacle polygon: every point of a free
+  /// cell keeps robot_radius from the polygons, by exact distance (docs/design.md
+  /// §3.15, "Clearance"). Throws MapError when the tiles would not fit in
   /// memory (io/grid_limits.hpp).
   static StaticLayer build(const MapData& data, const MapOptions& options);
 
@@ -33,12 +37,15 @@ class StaticLayer {
   bool in_bounds(Point2 p) const;
   /// StaticCell::kObstacle outside the grid.
   StaticCell at(Point2 p) const;
+  /// True when every cell the closed box meets is StaticCell::kFree.
+  bool box_free(const Box2& box) const;
   /// True when every cell the closed segment ab passes through is StaticCell::kFree.
   bool segment_free(Point2 a, Point2 b) const;
 
  private:
   void from_occupancy(const OccupancyData& occ);
   void inflate(double radius);
+  void keep_clear_of_obstacles(const MapData& data, double radius);
   GridSpec grid_;
   TiledRaster<std::uint8_t> cells_;
 };

@@ -9,10 +9,13 @@
 #include <utility>
 #include <vector>
 
+#include "core/geometry.hpp"
 #include "laneplan/error.hpp"
 
 namespace laneplan {
 namespace {
+
+using detail::segments_meet;
 
 using io::Diagnostic;
 using io::Diagnostics;
@@ -160,26 +163,6 @@ void check_connectivity(const Map& map, Diagnostics& out) {
 }
 
 // --- geometry ------------------------------------------------------------------------
-
-double cross(Point2 o, Point2 a, Point2 b) {
-  return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
-}
-
-bool on_segment(Point2 p, Point2 a, Point2 b) {
-  return std::min(a.x, b.x) <= p.x && p.x <= std::max(a.x, b.x) && std::min(a.y, b.y) <= p.y &&
-         p.y <= std::max(a.y, b.y);
-}
-
-/// Closed segments ab and cd share a point (touching counts).
-bool segments_meet(Point2 a, Point2 b, Point2 c, Point2 d) {
-  const double d1 = cross(c, d, a), d2 = cross(c, d, b);
-  const double d3 = cross(a, b, c), d4 = cross(a, b, d);
-  if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0))) {
-    return true;
-  }
-  return (d1 == 0 && on_segment(a, c, d)) || (d2 == 0 && on_segment(b, c, d)) ||
-         (d3 == 0 && on_segment(c, a, b)) || (d4 == 0 && on_segment(d, a, b));
-}
 
 bool segment_meets_ring(Point2 a, Point2 b, const Ring& ring) {
   for (std::size_t i = 0; i < ring.size(); ++i) {

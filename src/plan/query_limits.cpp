@@ -17,28 +17,6 @@ namespace laneplan::detail {
 
 namespace {
 
-double point_segment(Point2 p, Point2 a, Point2 b) {
-  const double dx = b.x - a.x, dy = b.y - a.y;
-  const double len2 = dx * dx + dy * dy;
-  double t = len2 > 0 ? ((p.x - a.x) * dx + (p.y - a.y) * dy) / len2 : 0.0;
-  t = std::clamp(t, 0.0, 1.0);
-  return std::hypot(p.x - (a.x + t * dx), p.y - (a.y + t * dy));
-}
-
-double cross(Point2 o, Point2 a, Point2 b) {
-  return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
-}
-
-/// Segments ab and cd share a point (touching included).
-bool segments_meet(Point2 a, Point2 b, Point2 c, Point2 d) {
-  const double d1 = cross(c, d, a), d2 = cross(c, d, b), d3 = cross(a, b, c), d4 = cross(a, b, d);
-  if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0)))
-    return true;
-  // Collinear or touching cases: an end point on the other segment.
-  return point_segment(a, c, d) == 0 || point_segment(b, c, d) == 0 ||
-         point_segment(c, a, b) == 0 || point_segment(d, a, b) == 0;
-}
-
 /// Even-odd rule; a point on the boundary may go either way (callers add the
 /// boundary distance).
 bool inside(const Ring& ring, Point2 p) {
@@ -61,8 +39,8 @@ bool segment_near(const BlockedArea& area, Point2 a, Point2 b, double d) {
   for (std::size_t i = 0, j = r.size() - 1; i < r.size(); j = i++) {
     if (segments_meet(a, b, r[j], r[i])) return true;
     // Apart: the distance is reached at an end point of one of them.
-    if (point_segment(a, r[j], r[i]) <= d || point_segment(b, r[j], r[i]) <= d ||
-        point_segment(r[i], a, b) <= d)
+    if (point_segment_distance(a, r[j], r[i]) <= d || point_segment_distance(b, r[j], r[i]) <= d ||
+        point_segment_distance(r[i], a, b) <= d)
       return true;
   }
   return false;
@@ -100,7 +78,7 @@ void mark_cells(Grid& g, const BlockedArea& area, double d) {
     const int r1 = std::min(g.height - 1, row_of(std::max(a.y, b.y) + d));
     for (int r = r0; r <= r1; ++r)
       for (int c = c0; c <= c1; ++c)
-        if (point_segment(g.cell_centre(c, r), a, b) <= d) set_lethal(g, c, r);
+        if (point_segment_distance(g.cell_centre(c, r), a, b) <= d) set_lethal(g, c, r);
   };
   const Ring& ring = area.ring;
   for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++)
