@@ -16,6 +16,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <sstream>
 
@@ -152,6 +153,47 @@ bool flood_connected(const Map& map, Point2 a, Point2 b,
   return false;
 }
 
+/// Distance between segment ab and an obstacle polygon with its holes: 0 when an
+/// end lies in it (inside the outer ring, in no hole) or ab crosses a ring, else
+/// the least end-to-edge distance over every ring. The oracle's own code.
+double obstacle_dist(const PolygonData& poly, Point2 a, Point2 b) {
+  const auto in = [&](Point2 p) {
+    if (oracle::winding(poly.outer, p) == 0) return false;
+    return std::none_of(poly.holes.begin(), poly.holes.end(),
+                        [&](const Ring& h) { return oracle::winding(h, p) != 0; });
+  };
+  if (in(a) || in(b)) return 0;
+  double best = std::numeric_limits<double>::infinity();
+  const auto ring_dist = [&](const Ring& ring) {
+    for (std::size_t i = 0; i < ring.size(); ++i) {
+      const Point2 c = ring[i], d = ring[(i + 1) % ring.size()];
+      const double o1 = oracle::orient(a, b, c), o2 = oracle::orient(a, b, d);
+      const double o3 = oracle::orient(c, d, a), o4 = oracle::orient(c, d, b);
+      if (o1 * o2 < 0 && o3 * o4 < 0) best = 0;
+      best = std::min({best, oracle::point_seg(a, c, d), oracle::point_seg(b, c, d),
+                       oracle::point_seg(c, a, b), oracle::point_seg(d, a, b)});
+    }
+  };
+  ring_dist(poly.outer);
+  for (const Ring& h : poly.holes) ring_dist(h);
+  return best;
+}
+
+/// Every segment of the path keeps robot_radius (less the documented 1e-5 m)
+/// from every obstacle polygon.
+bool exactly_clear(const Map& map, const Path& path) {
+  const double r = map.options().robot_radius - 1e-5;
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    const Point2 a{path[i - 1].x, path[i - 1].y}, b{path[i].x, path[i].y};
+    for (const AreaData& area : map.data().areas) {
+      if (area.kind != AreaKind::kObstacle) continue;
+      for (const PolygonData& poly : area.polygons)
+        if (obstacle_dist(poly, a, b) < r) return false;
+    }
+  }
+  return true;
+}
+
 double seg_dist(Point2 a, Point2 b, double x, double y) {
   const double dx = b.x - a.x, dy = b.y - a.y;
   const double len2 = dx * dx + dy * dy;
@@ -210,7 +252,14 @@ std::string check_query(const std::shared_ptr<const Map>& map_ptr, Point2 s, Poi
   const PlanResult r = plan_with(map_ptr, s, g, IntersectionMode::kExact);
   *out_case = r.plan_case;
   const bool connected = flood_connected(map, s, g);
-  if (r.ok() != connected) {
+  // The raster's cells keep robot_radius from the obstacle polygons over their
+  // whole squares, points and segments keep it by exact distance: a start or
+  // goal within a cell of a polygon, or a lane between two, may plan on lanes
+  // where no chain of free cells runs. Such a path is its own witness, exactly
+  // clear by the oracle's distances; a fallback path must agree with the fill.
+  const bool lane_witness = r.ok() && !connected && r.plan_case != PlanCase::kFallback &&
+                            !r.lanes.empty() && exactly_clear(map, r.path);
+  if (r.ok() != connected && !lane_witness) {
     why << (r.ok() ? "a path" : "no path") << " (" << to_string(r.status) << ": " << r.message
         << ") but the flood fill says " << (connected ? "connected" : "not connected");
     return why.str();

@@ -105,11 +105,25 @@ TEST(PotentialMap, StaticLayerIsLethalAtInflatedObstacles) {
   EXPECT_EQ(at(90, 50), 0);
   // Outside every area (above y = 6): lethal.
   EXPECT_EQ(at(40, 150), kLethal);
-  // Every cell agrees with the map's static layer at its centre.
+  // Every cell agrees with the static layer's cell under its centre (the grids
+  // are aligned); where that cell is kept clear only for the polygon O, a centre
+  // that keeps robot_radius from O still reads free as a point.
+  const GridView g = map->static_layer();
+  int exact_only = 0;
   for (int r = 0; r < m.height; ++r)
-    for (int c = 0; c < m.width; ++c)
-      ASSERT_EQ(at(c, r), map->static_cell(m.cell_centre(c, r)) != StaticCell::kFree ? kLethal : 0)
-          << c << "," << r;
+    for (int c = 0; c < m.width; ++c) {
+      const Point2 p = m.cell_centre(c, r);
+      const int sc = static_cast<int>(std::floor((p.x - g.origin.x) / g.resolution));
+      const int sr = static_cast<int>(std::floor((p.y - g.origin.y) / g.resolution));
+      if (!g.in_bounds(sc, sr)) {
+        ASSERT_EQ(at(c, r), kLethal) << c << "," << r;  // off the static grid
+        continue;
+      }
+      ASSERT_EQ(at(c, r), g.at(sc, sr) != StaticCell::kFree ? kLethal : 0) << c << "," << r;
+      if (g.at(sc, sr) != StaticCell::kFree && map->static_cell(p) == StaticCell::kFree)
+        ++exact_only;
+    }
+  EXPECT_GT(exact_only, 0);
 }
 
 TEST(PotentialMap, CombinedIsTheMaxOfBothLayers) {

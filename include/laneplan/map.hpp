@@ -166,9 +166,14 @@ class Map {
   GridView static_layer() const;
   /// True when p lies on the static layer grid.
   bool in_map(Point2 p) const;
-  /// Cell value at p; StaticCell::kObstacle outside the grid.
+  /// Cell value at p; StaticCell::kObstacle outside the grid. A cell inflated
+  /// only because its square comes within robot_radius of an obstacle polygon
+  /// reads kFree at a point that keeps robot_radius from every polygon by exact
+  /// distance (docs/design.md §3.15, "Clearance").
   StaticCell static_cell(Point2 p) const;
-  /// True when no point of segment ab lies in a lethal (inflated or obstacle) cell.
+  /// True when no point of segment ab lies in a lethal (inflated or obstacle)
+  /// cell, the cells inflated only for a polygon judged by ab's exact distance
+  /// to the polygons as in static_cell().
   bool segment_free(Point2 a, Point2 b) const;
 
   // --- potential maps (one per intersection) ---------------------------------

@@ -17,10 +17,12 @@ namespace laneplan::detail {
 
 class LaneBuckets {
  public:
-  /// `cell`: bucket size in metres (> 0).
-  LaneBuckets(const std::vector<Lane>& lanes, double cell) : cell_(cell), lanes_(lanes.size()) {
+  /// `cell`: bucket size in metres (> 0). Any segments with `start` and `end`
+  /// (lanes, obstacle edges).
+  template <typename Segment>
+  LaneBuckets(const std::vector<Segment>& lanes, double cell) : cell_(cell), lanes_(lanes.size()) {
     for (std::size_t i = 0; i < lanes.size(); ++i) {
-      const Lane& l = lanes[i];
+      const Segment& l = lanes[i];
       const long x0 = key(std::min(l.start.x, l.end.x)), x1 = key(std::max(l.start.x, l.end.x));
       const long y0 = key(std::min(l.start.y, l.end.y)), y1 = key(std::max(l.start.y, l.end.y));
       // A lane over many buckets (a long diagonal, an absurd map) goes to a list

@@ -174,7 +174,7 @@ GridView Map::static_layer() const {
   return view;
 }
 bool Map::in_map(Point2 p) const { return impl_->static_layer.in_bounds(p); }
-StaticCell Map::static_cell(Point2 p) const { return impl_->static_layer.at(p); }
+StaticCell Map::static_cell(Point2 p) const { return impl_->static_layer.at_point(p); }
 bool Map::segment_free(Point2 a, Point2 b) const { return impl_->static_layer.segment_free(a, b); }
 
 const std::vector<PotentialMap>& Map::potential_maps() const { return impl_->potential_maps; }

@@ -6,8 +6,10 @@
 #include <vector>
 
 #include "core/grid_walk.hpp"
+#include "core/tolerance.hpp"
 #include "io/grid_limits.hpp"
 #include "laneplan/error.hpp"
+#include "map/lane_buckets.hpp"
 
 namespace laneplan::detail {
 
@@ -34,7 +36,53 @@ GridSpec grid_from_areas(const MapData& data, double resolution, double margin) 
   return grid;
 }
 
+/// Even-odd over the outer ring and the holes.
+bool inside_polygon(const PolygonData& poly, Point2 p) {
+  bool in = false;
+  const auto ring_crossings = [&](const Ring& ring) {
+    for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) {
+      const Point2 u = ring[i], v = ring[j];
+      if ((u.y > p.y) != (v.y > p.y) && p.x < u.x + (p.y - u.y) * (v.x - u.x) / (v.y - u.y))
+        in = !in;
+    }
+  };
+  ring_crossings(poly.outer);
+  for (const Ring& h : poly.holes) ring_crossings(h);
+  return in;
+}
+
 }  // namespace
+
+/// The obstacle polygons and a bucket grid over their edges, for the exact tests.
+struct StaticLayer::Obstacles {
+  struct Edge {
+    Point2 start, end;
+    std::size_t polygon;
+  };
+  double radius = 0.0;
+  std::vector<PolygonData> polygons;
+  std::vector<Edge> edges;
+  LaneBuckets buckets;
+
+  Obstacles(const MapData& data, double r) : radius(r), buckets(collect(data), 2.0) {}
+
+  /// Fills polygons and edges; returns the edges for the buckets.
+  const std::vector<Edge>& collect(const MapData& data) {
+    for (const AreaData& area : data.areas) {
+      if (area.kind != AreaKind::kObstacle) continue;
+      for (const PolygonData& poly : area.polygons) {
+        const auto add = [&](const Ring& ring) {
+          for (std::size_t i = 0; i < ring.size(); ++i)
+            edges.push_back({ring[i], ring[(i + 1) % ring.size()], polygons.size()});
+        };
+        add(poly.outer);
+        for (const Ring& h : poly.holes) add(h);
+        polygons.push_back(poly);
+      }
+    }
+    return edges;
+  }
+};
 
 void StaticLayer::from_occupancy(const OccupancyData& occ) {
   if (static_cast<std::size_t>(occ.width) * static_cast<std::size_t>(occ.height) !=
@@ -75,14 +123,20 @@ StaticLayer StaticLayer::build(const MapData& data, const MapOptions& options) {
         fill_polygon(poly, layer.grid_, layer.cells_, kFreeByte);
     }
   }
+  // The image's cells and the outside of the passable areas are inflated by
+  // centre distance; the obstacle polygons after, by their squares' exact
+  // distance alone (a superset of what centre distance from their cells gives),
+  // so that every cell they make lethal is marked and points and segments there
+  // are judged exactly.
+  layer.inflate(options.robot_radius);
   for (const AreaData& area : data.areas) {
     if (area.kind != AreaKind::kObstacle) continue;
     for (const PolygonData& poly : area.polygons)
       fill_polygon(poly, layer.grid_, layer.cells_, kObstacleByte);
   }
-  layer.inflate(options.robot_radius);
   layer.keep_clear_of_obstacles(data, options.robot_radius);
   layer.cells_.collapse();
+  layer.near_polygon_.collapse();
   return layer;
 }
 
@@ -166,12 +220,17 @@ void StaticLayer::inflate(double radius) {
 }
 
 void StaticLayer::keep_clear_of_obstacles(const MapData& data, double radius) {
+  near_polygon_ = TiledRaster<std::uint8_t>(grid_.width, grid_.height, 0);
+  obstacles_ = std::make_shared<const Obstacles>(data, radius);
   for (const AreaData& area : data.areas) {
     if (area.kind != AreaKind::kObstacle) continue;
     for (const PolygonData& poly : area.polygons)
       cells_near_edges(
           poly, grid_, radius, [&](int c, int r) { return cells_.get(c, r) == kFreeByte; },
-          [&](int c, int r) { cells_.set(c, r, byte(StaticCell::kInflated)); });
+          [&](int c, int r) {
+            cells_.set(c, r, byte(StaticCell::kInflated));
+            near_polygon_.set(c, r, 1);
+          });
   }
 }
 
@@ -203,9 +262,54 @@ bool StaticLayer::box_free(const Box2& box) const {
 }
 
 bool StaticLayer::segment_free(Point2 a, Point2 b) const {
-  // Every cell the closed segment touches must be free (core/grid_walk.hpp).
-  return walk_segment(grid_.width, grid_.height, grid_.origin, grid_.resolution, a, b,
-                      [&](int c, int r, double) { return cells_.get(c, r) == kFreeByte; });
+  // Every cell the closed segment touches must be free (core/grid_walk.hpp), or
+  // marked for a polygon alone: then the exact distance decides.
+  bool exact = false;
+  const bool cells_ok = walk_segment(grid_.width, grid_.height, grid_.origin, grid_.resolution, a,
+                                     b, [&](int c, int r, double) {
+                                       if (cells_.get(c, r) == kFreeByte) return true;
+                                       if (near_polygon_.get(c, r) == 0) return false;
+                                       exact = true;
+                                       return true;
+                                     });
+  return cells_ok && (!exact || clear_of_obstacles(a, b));
+}
+
+StaticCell StaticLayer::at_point(Point2 p) const {
+  const StaticCell raw = at(p);
+  if (raw != StaticCell::kInflated) return raw;
+  const int c = static_cast<int>((p.x - grid_.origin.x) / grid_.resolution);
+  const int r = static_cast<int>((p.y - grid_.origin.y) / grid_.resolution);
+  return near_polygon_.get(c, r) != 0 && clear_of_obstacles(p, p) ? StaticCell::kFree : raw;
+}
+
+bool StaticLayer::clear_of_obstacles(Point2 a, Point2 b) const {
+  if (!obstacles_) return true;
+  const Obstacles& o = *obstacles_;
+  // Wide enough that a polygon holding a or b has an edge in it: a and b lie in
+  // cells whose squares keep the radius (free) or come within it of an edge.
+  const double m = o.radius + 2 * grid_.resolution;
+  const std::vector<std::size_t> near =
+      o.buckets.query(std::min(a.x, b.x) - m, std::min(a.y, b.y) - m, std::max(a.x, b.x) + m,
+                      std::max(a.y, b.y) + m);
+  std::vector<std::size_t> polygons;
+  for (std::size_t k : near) {
+    const Obstacles::Edge& e = o.edges[k];
+    const bool meet = segments_meet(a, b, e.start, e.end);
+    if (meet && o.radius <= kLengthTolerance) return false;
+    const double d = meet ? 0.0
+                          : std::min({point_segment_distance(a, e.start, e.end),
+                                      point_segment_distance(b, e.start, e.end),
+                                      point_segment_distance(e.start, a, b),
+                                      point_segment_distance(e.end, a, b)});
+    if (below(d, o.radius)) return false;
+    polygons.push_back(e.polygon);
+  }
+  // No edge meets ab: it lies wholly inside a polygon or wholly outside.
+  std::sort(polygons.begin(), polygons.end());
+  polygons.erase(std::unique(polygons.begin(), polygons.end()), polygons.end());
+  return std::none_of(polygons.begin(), polygons.end(),
+                      [&](std::size_t k) { return inside_polygon(o.polygons[k], a); });
 }
 
 }  // namespace laneplan::detail
