@@ -115,44 +115,6 @@ std::vector<char> blocked_cells(const Map& map, const oracle::OracleLimits* lim)
   return out;
 }
 
-bool flood_connected(const Map& map, Point2 a, Point2 b,
-                     const oracle::OracleLimits* lim = nullptr) {
-  const GridView g = map.static_layer();
-  const std::vector<char> blocked = blocked_cells(map, lim);
-  auto cell = [&](Point2 p, int& c, int& r) {
-    c = static_cast<int>(std::floor((p.x - g.origin.x) / g.resolution));
-    r = static_cast<int>(std::floor((p.y - g.origin.y) / g.resolution));
-    return g.in_bounds(c, r) && g.at(c, r) == StaticCell::kFree &&
-           (blocked.empty() || !blocked[static_cast<std::size_t>(r) * g.width + c]);
-  };
-  int ac, ar, bc, br;
-  if (!cell(a, ac, ar) || !cell(b, bc, br)) return false;
-  std::vector<char> seen(static_cast<std::size_t>(g.width) * g.height, 0);
-  std::vector<std::pair<int, int>> stack{{ac, ar}};
-  seen[static_cast<std::size_t>(ar) * g.width + ac] = 1;
-  auto free = [&](int c, int r) {
-    return g.in_bounds(c, r) && g.at(c, r) == StaticCell::kFree &&
-           (blocked.empty() || !blocked[static_cast<std::size_t>(r) * g.width + c]);
-  };
-  while (!stack.empty()) {
-    const auto [c, r] = stack.back();
-    stack.pop_back();
-    if (c == bc && r == br) return true;
-    for (int dr = -1; dr <= 1; ++dr)
-      for (int dc = -1; dc <= 1; ++dc) {
-        const int nc = c + dc, nr = r + dr;
-        if ((dc == 0 && dr == 0) || !free(nc, nr)) continue;
-        if (dc != 0 && dr != 0 && (!free(nc, r) || !free(c, nr))) continue;
-        char& s = seen[static_cast<std::size_t>(nr) * g.width + nc];
-        if (!s) {
-          s = 1;
-          stack.push_back({nc, nr});
-        }
-      }
-  }
-  return false;
-}
-
 /// Distance between segment ab and an obstacle polygon with its holes: 0 when an
 /// end lies in it (inside the outer ring, in no hole) or ab crosses a ring, else
 /// the least end-to-edge distance over every ring. The oracle's own code.
@@ -179,19 +141,79 @@ double obstacle_dist(const PolygonData& poly, Point2 a, Point2 b) {
   return best;
 }
 
-/// Every segment of the path keeps robot_radius (less the documented 1e-5 m)
-/// from every obstacle polygon.
-bool exactly_clear(const Map& map, const Path& path) {
+/// The segment keeps robot_radius (less the documented 1e-5 m) from every
+/// obstacle polygon, by the oracle's distances.
+bool segment_clear(const Map& map, Point2 a, Point2 b) {
   const double r = map.options().robot_radius - 1e-5;
-  for (std::size_t i = 1; i < path.size(); ++i) {
-    const Point2 a{path[i - 1].x, path[i - 1].y}, b{path[i].x, path[i].y};
-    for (const AreaData& area : map.data().areas) {
-      if (area.kind != AreaKind::kObstacle) continue;
-      for (const PolygonData& poly : area.polygons)
-        if (obstacle_dist(poly, a, b) < r) return false;
-    }
+  for (const AreaData& area : map.data().areas) {
+    if (area.kind != AreaKind::kObstacle) continue;
+    for (const PolygonData& poly : area.polygons)
+      if (obstacle_dist(poly, a, b) < r) return false;
   }
   return true;
+}
+
+/// Every segment of the path is clear of the obstacle polygons.
+bool exactly_clear(const Map& map, const Path& path) {
+  for (std::size_t i = 1; i < path.size(); ++i)
+    if (!segment_clear(map, {path[i - 1].x, path[i - 1].y}, {path[i].x, path[i].y})) return false;
+  return true;
+}
+
+bool flood_connected(const Map& map, Point2 a, Point2 b,
+                     const oracle::OracleLimits* lim = nullptr) {
+  const GridView g = map.static_layer();
+  const std::vector<char> blocked = blocked_cells(map, lim);
+  auto free = [&](int c, int r) {
+    return g.in_bounds(c, r) && g.at(c, r) == StaticCell::kFree &&
+           (blocked.empty() || !blocked[static_cast<std::size_t>(r) * g.width + c]);
+  };
+  // Where a point joins the cells: its own when free; else (a point that keeps
+  // robot_radius exactly, in a cell kept clear for a polygon's squares) the free
+  // cells within two whose centre it reaches by a segment clear of the polygons
+  // and of the request's blocks (docs/design.md §3.10).
+  auto seeds = [&](Point2 p) {
+    std::vector<std::pair<int, int>> out;
+    const int c0 = static_cast<int>(std::floor((p.x - g.origin.x) / g.resolution));
+    const int r0 = static_cast<int>(std::floor((p.y - g.origin.y) / g.resolution));
+    if (free(c0, r0)) return std::vector<std::pair<int, int>>{{c0, r0}};
+    if (map.static_cell(p) != StaticCell::kFree) return out;
+    for (int dr = -2; dr <= 2; ++dr)
+      for (int dc = -2; dc <= 2; ++dc) {
+        const int c = c0 + dc, r = r0 + dr;
+        if (!free(c, r)) continue;
+        const Point2 centre{g.origin.x + (c + 0.5) * g.resolution,
+                            g.origin.y + (r + 0.5) * g.resolution};
+        if (segment_clear(map, p, centre) && map.segment_free(p, centre) &&
+            (!lim || oracle::clear_of_blocks(*lim, p, centre)))
+          out.push_back({c, r});
+      }
+    return out;
+  };
+  const auto from = seeds(a), to = seeds(b);
+  if (from.empty() || to.empty()) return false;
+  std::vector<char> goal(static_cast<std::size_t>(g.width) * g.height, 0);
+  for (const auto& [c, r] : to) goal[static_cast<std::size_t>(r) * g.width + c] = 1;
+  std::vector<char> seen(static_cast<std::size_t>(g.width) * g.height, 0);
+  std::vector<std::pair<int, int>> stack = from;
+  for (const auto& [c, r] : from) seen[static_cast<std::size_t>(r) * g.width + c] = 1;
+  while (!stack.empty()) {
+    const auto [c, r] = stack.back();
+    stack.pop_back();
+    if (goal[static_cast<std::size_t>(r) * g.width + c]) return true;
+    for (int dr = -1; dr <= 1; ++dr)
+      for (int dc = -1; dc <= 1; ++dc) {
+        const int nc = c + dc, nr = r + dr;
+        if ((dc == 0 && dr == 0) || !free(nc, nr)) continue;
+        if (dc != 0 && dr != 0 && (!free(nc, r) || !free(c, nr))) continue;
+        char& s = seen[static_cast<std::size_t>(nr) * g.width + nc];
+        if (!s) {
+          s = 1;
+          stack.push_back({nc, nr});
+        }
+      }
+  }
+  return false;
 }
 
 double seg_dist(Point2 a, Point2 b, double x, double y) {

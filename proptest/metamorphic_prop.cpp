@@ -79,6 +79,16 @@ rc::Gen<Case> gen_case() {
 
 bool close(double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(1.0, std::abs(a)); }
 
+/// Costs equal to 1e-9 relative, plus what moving the coordinates alone rounds:
+/// half an ulp of the moved coordinates at each end of each piece (the start's
+/// and goal's cuts and every lane), about 4e-16 |shift| a piece (8e-9 m at
+/// 2e7 m, which no frame inside the planner can take back).
+bool close_moved(const PlanResult& a, const PlanResult& b, const RigidMotion& m) {
+  const double scale = std::max(std::abs(m.shift.x), std::abs(m.shift.y));
+  const double rounding = 4e-16 * scale * static_cast<double>(a.lanes.size() + 2);
+  return std::abs(a.cost - b.cost) <= 1e-9 * std::max(1.0, std::abs(a.cost)) + rounding;
+}
+
 std::string same_network(const Map& a, const Map& b) {
   if (a.lane_count() != b.lane_count()) return "lane count differs";
   if (a.stats().connections != b.stats().connections) return "connection count differs";
@@ -122,7 +132,14 @@ std::string same_plans(const Case& c, const Planner& pa, const Planner& pb) {
     const PlanResult ra = pa.plan(s, g), rb = pb.plan(c.motion.apply(s), c.motion.apply(g));
     std::ostringstream why;
     if (!same_status(ra, rb, {s.x, s.y}, {g.x, g.y}, why)) return why.str();
-    if (ra.ok() && !close(ra.cost, rb.cost)) {
+    // A fallback runs on the whole-map grid, which does not turn with the map:
+    // held to the grid's bound (5 %), like Case 2 below.
+    const bool grid = ra.plan_case == PlanCase::kFallback || rb.plan_case == PlanCase::kFallback;
+    if (ra.ok() && grid && std::abs(rb.cost / ra.cost - 1) > 0.05) {
+      why << "fallback cost " << ra.cost << " as drawn, " << rb.cost << " moved";
+      return why.str();
+    }
+    if (ra.ok() && !grid && !close_moved(ra, rb, c.motion)) {
       why << "cost " << ra.cost << " as drawn, " << rb.cost << " moved";
       return why.str();
     }
@@ -197,7 +214,7 @@ std::string same_tour(const Planner& pa, const Planner& pb) {
 /// is decided by the axis-aligned raster, which a turn moves; tried with 20 pairs
 /// of intersection points a garage, 200 cases: a mixed query's cut blocked in one
 /// frame doubled its cost; docs/design.md §3.15, "Still open").
-std::string check(const Case& c, bool* skipped = nullptr, bool plans = true) {
+std::string check(const Case& c, bool* skipped = nullptr, bool near = true) {
   MapData data;
   try {
     data = generate_garage(c.spec);
@@ -209,8 +226,8 @@ std::string check(const Case& c, bool* skipped = nullptr, bool plans = true) {
   const auto b = Map::build(transformed(data, c.motion));
   std::string why = same_network(*a, *b);
   const Planner pa(a), pb(b);
-  if (why.empty() && plans) why = same_plans(c, pa, pb);
-  if (why.empty() && plans) why = near_plans(c, pa, pb, kNearPairs);
+  if (why.empty()) why = same_plans(c, pa, pb);
+  if (why.empty() && near) why = near_plans(c, pa, pb, kNearPairs);
   if (why.empty()) why = same_tour(pa, pb);
   return why.empty() ? "" : describe(c) + ": " + why;
 }

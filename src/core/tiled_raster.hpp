@@ -82,6 +82,18 @@ class TiledRaster {
     }
     p[offset(c, r)] = v;
   }
+  /// Every cell holding `from` holds `to` afterwards.
+  void replace(T from, T to) {
+    for (std::size_t t = 0; t < data_.size(); ++t) {
+      if (!data_[t]) {
+        if (fill_[t] == from) fill_[t] = to;
+        continue;
+      }
+      T* p = data_[t];
+      for (std::size_t k = 0; k < kTileCells; ++k)
+        if (p[k] == from) p[k] = to;
+    }
+  }
   /// Sets cells c0..c1 (inclusive, in the grid) of row r.
   void fill_row(int r, int c0, int c1, T v) {
     while (c0 <= c1) {

@@ -19,6 +19,8 @@ namespace {
 constexpr std::uint8_t byte(StaticCell c) { return static_cast<std::uint8_t>(c); }
 constexpr std::uint8_t kFreeByte = byte(StaticCell::kFree);
 constexpr std::uint8_t kObstacleByte = byte(StaticCell::kObstacle);
+/// While the layer is built: a cell inside an obstacle polygon (not a StaticCell).
+constexpr std::uint8_t kPolygonByte = 0xfe;
 
 bool is_passable(AreaKind kind) { return kind != AreaKind::kObstacle; }
 
@@ -123,17 +125,20 @@ StaticLayer StaticLayer::build(const MapData& data, const MapOptions& options) {
         fill_polygon(poly, layer.grid_, layer.cells_, kFreeByte);
     }
   }
-  // The image's cells and the outside of the passable areas are inflated by
-  // centre distance; the obstacle polygons after, by their squares' exact
-  // distance alone (a superset of what centre distance from their cells gives),
-  // so that every cell they make lethal is marked and points and segments there
-  // are judged exactly.
-  layer.inflate(options.robot_radius);
+  // The obstacle polygons' cells are filled first with a byte inflate() does not
+  // stamp from: the image's cells and the outside of the passable areas (where no
+  // polygon covers it) are inflated by centre distance, the polygons by their
+  // squares' exact distance alone (a superset of what centre distance from their
+  // cells gives), so that every cell only they make lethal is marked and points
+  // and segments there are judged exactly (a wall drawn as a polygon round the
+  // passable areas included).
   for (const AreaData& area : data.areas) {
     if (area.kind != AreaKind::kObstacle) continue;
     for (const PolygonData& poly : area.polygons)
-      fill_polygon(poly, layer.grid_, layer.cells_, kObstacleByte);
+      fill_polygon(poly, layer.grid_, layer.cells_, kPolygonByte);
   }
+  layer.inflate(options.robot_radius);
+  layer.cells_.replace(kPolygonByte, kObstacleByte);
   layer.keep_clear_of_obstacles(data, options.robot_radius);
   layer.cells_.collapse();
   layer.near_polygon_.collapse();
