@@ -209,11 +209,12 @@ std::string same_tour(const Planner& pa, const Planner& pb) {
   return "";
 }
 
-/// plans: also compare Case 1, Case 2 and mixed plans (the random property leaves
-/// them out: on varied garages a cut that passes a pillar or a wall within a cell
-/// is decided by the axis-aligned raster, which a turn moves; tried with 20 pairs
-/// of intersection points a garage, 200 cases: a mixed query's cut blocked in one
-/// frame doubled its cost; docs/design.md §3.15, "Still open").
+/// Case 1 plans on every garage (same_plans); near: also the intersection
+/// queries (near_plans), on the demo only: on varied garages an access within a
+/// cell of a pillar inside an intersection is decided by the axis-aligned grid,
+/// which a turn moves (tried with 20 pairs of intersection points a garage, 200
+/// cases: a mixed query's access blocked in one frame doubled its cost;
+/// docs/design.md §3.15, "Still open").
 std::string check(const Case& c, bool* skipped = nullptr, bool near = true) {
   MapData data;
   try {
