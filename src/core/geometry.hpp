@@ -34,6 +34,17 @@ inline double cross(Point2 o, Point2 a, Point2 b) {
   return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
 }
 
+/// Squared distance from p to the closed segment ab, without hypot's care for
+/// overflow (for hot loops over cells).
+inline double point_segment_distance2(Point2 p, Point2 a, Point2 b) {
+  const double dx = b.x - a.x, dy = b.y - a.y;
+  const double len2 = dx * dx + dy * dy;
+  double t = len2 > 0 ? ((p.x - a.x) * dx + (p.y - a.y) * dy) / len2 : 0.0;
+  t = std::clamp(t, 0.0, 1.0);
+  const double ex = p.x - (a.x + t * dx), ey = p.y - (a.y + t * dy);
+  return ex * ex + ey * ey;
+}
+
 /// Distance from p to the closed segment ab (a point when a == b).
 inline double point_segment_distance(Point2 p, Point2 a, Point2 b) {
   const double dx = b.x - a.x, dy = b.y - a.y;
@@ -65,11 +76,11 @@ struct Box2 {
   double x0, y0, x1, y1;
 };
 
-/// Distance from p to the closed box (0 inside).
-inline double point_box_distance(Point2 p, const Box2& b) {
+/// Squared distance from p to the closed box (0 inside).
+inline double point_box_distance2(Point2 p, const Box2& b) {
   const double gx = std::max({0.0, b.x0 - p.x, p.x - b.x1});
   const double gy = std::max({0.0, b.y0 - p.y, p.y - b.y1});
-  return std::hypot(gx, gy);
+  return gx * gx + gy * gy;
 }
 
 /// The closed segment ab meets the closed box (Liang-Barsky clipping).
@@ -95,11 +106,11 @@ inline bool segment_meets_box(Point2 a, Point2 b, const Box2& box) {
 /// else reached at an end of the segment or a corner of the box (both convex).
 inline double segment_box_distance(Point2 a, Point2 b, const Box2& box) {
   if (segment_meets_box(a, b, box)) return 0.0;
-  double d = std::min(point_box_distance(a, box), point_box_distance(b, box));
+  double d2 = std::min(point_box_distance2(a, box), point_box_distance2(b, box));
   const Point2 corners[4] = {
       {box.x0, box.y0}, {box.x1, box.y0}, {box.x1, box.y1}, {box.x0, box.y1}};
-  for (const Point2& c : corners) d = std::min(d, point_segment_distance(c, a, b));
-  return d;
+  for (const Point2& c : corners) d2 = std::min(d2, point_segment_distance2(c, a, b));
+  return std::sqrt(d2);
 }
 
 }  // namespace laneplan::detail

@@ -57,8 +57,6 @@ void polygon_spans(const PolygonData& polygon, const GridSpec& grid,
   }
 }
 
-namespace {
-
 /// The x range [lo, hi] of the capsule {p : |p - ab| <= reach} on the line y = yc;
 /// false when the line misses it. The capsule is convex, so the range is the hull
 /// of its pieces: the two end discs and the rectangle along ab.
@@ -87,61 +85,6 @@ bool capsule_row(Point2 a, Point2 b, double reach, double yc, double& lo, double
     }
   }
   return lo <= hi;
-}
-
-/// cells_near_edges for one edge ab: rows and columns whose centres lie in the
-/// capsule of ab grown by half a cell diagonal (a superset), then the exact test
-/// where the centre's distance does not decide it already.
-void cells_near_edge(Point2 a, Point2 b, const GridSpec& grid, double radius,
-                     const std::function<bool(int, int)>& candidate,
-                     const std::function<void(int, int)>& near) {
-  const double res = grid.resolution, half_diagonal = res * std::sqrt(0.5);
-  // 1 % of a cell more than the half diagonal: rounding cannot drop a candidate.
-  const double reach = radius + half_diagonal + 0.01 * res;
-  const auto floor_cell = [&](double v) { return static_cast<int>(std::floor(v / res - 0.5)); };
-  const auto ceil_cell = [&](double v) { return static_cast<int>(std::ceil(v / res - 0.5)); };
-  const int r0 = std::max(0, ceil_cell(std::min(a.y, b.y) - reach - grid.origin.y));
-  const int r1 = std::min(grid.height - 1, floor_cell(std::max(a.y, b.y) + reach - grid.origin.y));
-  const double t = kLengthTolerance;
-  for (int r = r0; r <= r1; ++r) {
-    const double yc = grid.origin.y + (r + 0.5) * res;
-    double lo, hi;
-    if (!capsule_row(a, b, reach, yc, lo, hi)) continue;
-    const int c0 = std::max(0, ceil_cell(lo - grid.origin.x));
-    const int c1 = std::min(grid.width - 1, floor_cell(hi - grid.origin.x));
-    const double y0 = grid.origin.y + r * res;
-    for (int c = c0; c <= c1; ++c) {
-      if (!candidate(c, r)) continue;
-      const double x0 = grid.origin.x + c * res;
-      // Every point of the square is within half a diagonal of its centre.
-      const double centre = point_segment_distance({x0 + 0.5 * res, y0 + 0.5 * res}, a, b);
-      if (centre >= reach) continue;
-      if (centre + half_diagonal < radius - t) {
-        near(c, r);
-        continue;
-      }
-      // An edge through the square's inside also counts at radius 0 (the square
-      // reaches into the polygon); one along its side does not.
-      const Box2 square{x0, y0, x0 + res, y0 + res};
-      if (below(segment_box_distance(a, b, square), radius) ||
-          segment_meets_box(a, b, {x0 + t, y0 + t, x0 + res - t, y0 + res - t}))
-        near(c, r);
-    }
-  }
-}
-
-}  // namespace
-
-void cells_near_edges(const PolygonData& polygon, const GridSpec& grid, double radius,
-                      const std::function<bool(int, int)>& candidate,
-                      const std::function<void(int, int)>& near) {
-  if (grid.width <= 0 || grid.height <= 0) return;
-  const auto ring_edges = [&](const Ring& ring) {
-    for (std::size_t i = 0; i < ring.size(); ++i)
-      cells_near_edge(ring[i], ring[(i + 1) % ring.size()], grid, radius, candidate, near);
-  };
-  ring_edges(polygon.outer);
-  for (const Ring& hole : polygon.holes) ring_edges(hole);
 }
 
 void fill_polygon(const PolygonData& polygon, const GridSpec& grid, std::vector<std::uint8_t>& mask,

@@ -302,12 +302,12 @@ bool StaticLayer::clear_of_obstacles(Point2 a, Point2 b) const {
     const Obstacles::Edge& e = o.edges[k];
     const bool meet = segments_meet(a, b, e.start, e.end);
     if (meet && o.radius <= kLengthTolerance) return false;
-    const double d = meet ? 0.0
-                          : std::min({point_segment_distance(a, e.start, e.end),
-                                      point_segment_distance(b, e.start, e.end),
-                                      point_segment_distance(e.start, a, b),
-                                      point_segment_distance(e.end, a, b)});
-    if (below(d, o.radius)) return false;
+    const double d2 = meet ? 0.0
+                           : std::min({point_segment_distance2(a, e.start, e.end),
+                                       point_segment_distance2(b, e.start, e.end),
+                                       point_segment_distance2(e.start, a, b),
+                                       point_segment_distance2(e.end, a, b)});
+    if (below(std::sqrt(d2), o.radius)) return false;
     polygons.push_back(e.polygon);
   }
   // No edge meets ab: it lies wholly inside a polygon or wholly outside.
