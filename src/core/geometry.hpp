@@ -1,10 +1,12 @@
-// Small geometry helpers every stage uses: pi, distances, angle differences and
-// Point2 arithmetic. Plain code, no CGAL.
+// Small geometry helpers every stage uses: pi, distances, angle differences,
+// Point2 arithmetic, segment and ring predicates. Plain code, no CGAL.
 #pragma once
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 
+#include "laneplan/map_data.hpp"
 #include "laneplan/types.hpp"
 
 namespace laneplan::detail {
@@ -69,6 +71,28 @@ inline bool segments_meet(Point2 a, Point2 b, Point2 c, Point2 d) {
     return true;
   return (d1 == 0 && within_box_of(a, c, d)) || (d2 == 0 && within_box_of(b, c, d)) ||
          (d3 == 0 && within_box_of(c, a, b)) || (d4 == 0 && within_box_of(d, a, b));
+}
+
+/// Squared distance between the closed segments ab and cd: 0 when they meet,
+/// else reached at an end of one of them.
+inline double segment_segment_distance2(Point2 a, Point2 b, Point2 c, Point2 d) {
+  if (segments_meet(a, b, c, d)) return 0.0;
+  return std::min({point_segment_distance2(a, c, d), point_segment_distance2(b, c, d),
+                   point_segment_distance2(c, a, b), point_segment_distance2(d, a, b)});
+}
+
+/// The edge uv crosses the ray from p towards +x: one step of the even-odd rule,
+/// taken on the given doubles (a point on an edge may go either way).
+inline bool crosses_ray(Point2 p, Point2 u, Point2 v) {
+  return (u.y > p.y) != (v.y > p.y) && p.x < u.x + (p.y - u.y) * (v.x - u.x) / (v.y - u.y);
+}
+
+/// Point in ring by the even-odd rule (p on the boundary: either answer).
+inline bool inside(const Ring& ring, Point2 p) {
+  bool in = false;
+  for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++)
+    if (crosses_ray(p, ring[i], ring[j])) in = !in;
+  return in;
 }
 
 /// An axis-aligned closed box [x0, x1] x [y0, y1].

@@ -180,16 +180,6 @@ Point2 centroid(const Ring& ring) {
   return {x / (3.0 * a), y / (3.0 * a)};
 }
 
-bool inside(const Ring& ring, Point2 p) {
-  bool in = false;
-  for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) {
-    const Point2 a = ring[i];
-    const Point2 b = ring[j];
-    if ((a.y > p.y) != (b.y > p.y) && p.x < (b.x - a.x) * (p.y - a.y) / (b.y - a.y) + a.x) in = !in;
-  }
-  return in;
-}
-
 AreaSet cleaned(const AreaSet& set) {
   AreaSet result;
   for (const PolygonData& polygon : set) {

@@ -54,9 +54,6 @@ std::vector<Ring> split_pinches(const Ring& ring);
 /// The area centroid of a ring (its first vertex when it has no area).
 Point2 centroid(const Ring& ring);
 
-/// Point in ring by crossings (p on the boundary: either answer).
-bool inside(const Ring& ring, Point2 p);
-
 /// Rounded polygons made map polygons again: rings cleaned, pinches split, and
 /// what is still not simple left out (holes go to the piece that holds them).
 /// Every set this file returns has been through it.

@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "core/geometry.hpp"
 #include "core/polygon_ops.hpp"
 #include "laneplan/import.hpp"
 #include "laneplan/io.hpp"
@@ -11,7 +12,8 @@
 
 namespace laneplan::import::detail {
 
-// The floor's polygon operations (core/polygon_ops.hpp), named here as well.
+// The floor's polygon operations (core/polygon_ops.hpp, core/geometry.hpp),
+// named here as well.
 using laneplan::detail::area_of;
 using laneplan::detail::AreaSet;
 using laneplan::detail::centroid;

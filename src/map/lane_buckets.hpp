@@ -39,25 +39,41 @@ class LaneBuckets {
   /// Indices of the lanes whose bounding box may meet [x0, x1] x [y0, y1] (a
   /// superset: the caller tests exactly), sorted, each once.
   std::vector<std::size_t> query(double x0, double y0, double x1, double y1) const {
-    std::vector<std::size_t> out = large_;
-    if (!(x0 <= x1 && y0 <= y1)) return out;
-    // A box over more buckets than there are filled ones: every lane, in order.
+    std::vector<std::size_t> out;
+    for_each(x0, y0, x1, y1, [&](std::size_t i) {
+      out.push_back(i);
+      return true;
+    });
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+    return out;
+  }
+
+  /// As query(), without allocating: visit(i) for every such lane, possibly more
+  /// than once and in no order, until visit returns false. Returns false when it
+  /// was stopped.
+  template <typename Visit>
+  bool for_each(double x0, double y0, double x1, double y1, Visit&& visit) const {
+    for (std::size_t i : large_)
+      if (!visit(i)) return false;
+    if (!(x0 <= x1 && y0 <= y1)) return true;
+    // A box over more buckets than there are filled ones: every lane.
     const double span =
         (static_cast<double>(key(x1)) - key(x0) + 1) * (static_cast<double>(key(y1)) - key(y0) + 1);
     if (span > 4.0 * static_cast<double>(buckets_.size()) + 1024) {
-      out.resize(lanes_);
-      for (std::size_t i = 0; i < lanes_; ++i) out[i] = i;
-      return out;
+      for (std::size_t i = 0; i < lanes_; ++i)
+        if (!visit(i)) return false;
+      return true;
     }
     for (long x = key(x0); x <= key(x1); ++x) {
       for (long y = key(y0); y <= key(y1); ++y) {
         const auto it = buckets_.find(pack(x, y));
-        if (it != buckets_.end()) out.insert(out.end(), it->second.begin(), it->second.end());
+        if (it == buckets_.end()) continue;
+        for (std::size_t i : it->second)
+          if (!visit(i)) return false;
       }
     }
-    std::sort(out.begin(), out.end());
-    out.erase(std::unique(out.begin(), out.end()), out.end());
-    return out;
+    return true;
   }
 
  private:

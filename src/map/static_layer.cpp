@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
 #include <vector>
 
+#include "core/geometry.hpp"
 #include "core/grid_walk.hpp"
 #include "core/tolerance.hpp"
 #include "io/grid_limits.hpp"
@@ -21,6 +23,7 @@ constexpr std::uint8_t kFreeByte = byte(StaticCell::kFree);
 constexpr std::uint8_t kObstacleByte = byte(StaticCell::kObstacle);
 /// While the layer is built: a cell inside an obstacle polygon (not a StaticCell).
 constexpr std::uint8_t kPolygonByte = 0xfe;
+constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
 
 bool is_passable(AreaKind kind) { return kind != AreaKind::kObstacle; }
 
@@ -38,51 +41,50 @@ GridSpec grid_from_areas(const MapData& data, double resolution, double margin) 
   return grid;
 }
 
-/// Even-odd over the outer ring and the holes.
-bool inside_polygon(const PolygonData& poly, Point2 p) {
-  bool in = false;
-  const auto ring_crossings = [&](const Ring& ring) {
-    for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) {
-      const Point2 u = ring[i], v = ring[j];
-      if ((u.y > p.y) != (v.y > p.y) && p.x < u.x + (p.y - u.y) * (v.x - u.x) / (v.y - u.y))
-        in = !in;
-    }
-  };
-  ring_crossings(poly.outer);
-  for (const Ring& h : poly.holes) ring_crossings(h);
-  return in;
-}
-
 }  // namespace
 
-/// The obstacle polygons and a bucket grid over their edges, for the exact tests.
+/// The obstacle polygons' edges and a bucket grid over them, for the exact
+/// tests. Edges of one polygon (outer ring and holes) are consecutive, so the
+/// even-odd rule over them is the polygon's inside test.
 struct StaticLayer::Obstacles {
   struct Edge {
     Point2 start, end;
-    std::size_t polygon;
   };
   double radius = 0.0;
-  std::vector<PolygonData> polygons;
   std::vector<Edge> edges;
+  std::vector<std::size_t> polygon_of;  ///< per edge, its polygon's number
+  std::vector<std::size_t> first_edge;  ///< per polygon, then the edge count
   LaneBuckets buckets;
 
   Obstacles(const MapData& data, double r) : radius(r), buckets(collect(data), 2.0) {}
 
-  /// Fills polygons and edges; returns the edges for the buckets.
+  /// Fills edges and their polygons; returns the edges for the buckets.
   const std::vector<Edge>& collect(const MapData& data) {
     for (const AreaData& area : data.areas) {
       if (area.kind != AreaKind::kObstacle) continue;
       for (const PolygonData& poly : area.polygons) {
+        const std::size_t number = first_edge.size();
         const auto add = [&](const Ring& ring) {
-          for (std::size_t i = 0; i < ring.size(); ++i)
-            edges.push_back({ring[i], ring[(i + 1) % ring.size()], polygons.size()});
+          for (std::size_t i = 0; i < ring.size(); ++i) {
+            edges.push_back({ring[i], ring[(i + 1) % ring.size()]});
+            polygon_of.push_back(number);
+          }
         };
+        first_edge.push_back(edges.size());
         add(poly.outer);
         for (const Ring& h : poly.holes) add(h);
-        polygons.push_back(poly);
       }
     }
+    first_edge.push_back(edges.size());
     return edges;
+  }
+
+  /// p lies inside polygon k (its holes excluded).
+  bool inside_polygon(std::size_t k, Point2 p) const {
+    bool in = false;
+    for (std::size_t e = first_edge[k]; e < first_edge[k + 1]; ++e)
+      if (crosses_ray(p, edges[e].start, edges[e].end)) in = !in;
+    return in;
   }
 };
 
@@ -245,11 +247,16 @@ bool StaticLayer::in_bounds(Point2 p) const {
   return cx >= 0 && cy >= 0 && cx < grid_.width && cy < grid_.height;
 }
 
+bool StaticLayer::cell_of(Point2 p, int& c, int& r) const {
+  if (!in_bounds(p)) return false;
+  c = static_cast<int>((p.x - grid_.origin.x) / grid_.resolution);
+  r = static_cast<int>((p.y - grid_.origin.y) / grid_.resolution);
+  return true;
+}
+
 StaticCell StaticLayer::at(Point2 p) const {
-  if (!in_bounds(p)) return StaticCell::kObstacle;
-  const int c = static_cast<int>((p.x - grid_.origin.x) / grid_.resolution);
-  const int r = static_cast<int>((p.y - grid_.origin.y) / grid_.resolution);
-  return cell(c, r);
+  int c = 0, r = 0;
+  return cell_of(p, c, r) ? cell(c, r) : StaticCell::kObstacle;
 }
 
 bool StaticLayer::box_free(const Box2& box) const {
@@ -281,11 +288,11 @@ bool StaticLayer::segment_free(Point2 a, Point2 b) const {
 }
 
 StaticCell StaticLayer::at_point(Point2 p) const {
-  const StaticCell raw = at(p);
-  if (raw != StaticCell::kInflated) return raw;
-  const int c = static_cast<int>((p.x - grid_.origin.x) / grid_.resolution);
-  const int r = static_cast<int>((p.y - grid_.origin.y) / grid_.resolution);
-  return near_polygon_.get(c, r) != 0 && clear_of_obstacles(p, p) ? StaticCell::kFree : raw;
+  int c = 0, r = 0;
+  if (!cell_of(p, c, r)) return StaticCell::kObstacle;
+  const StaticCell raw = cell(c, r);
+  if (raw != StaticCell::kInflated || near_polygon_.get(c, r) == 0) return raw;
+  return clear_of_obstacles(p, p) ? StaticCell::kFree : raw;
 }
 
 bool StaticLayer::clear_of_obstacles(Point2 a, Point2 b) const {
@@ -294,27 +301,24 @@ bool StaticLayer::clear_of_obstacles(Point2 a, Point2 b) const {
   // Wide enough that a polygon holding a or b has an edge in it: a and b lie in
   // cells whose squares keep the radius (free) or come within it of an edge.
   const double m = o.radius + 2 * grid_.resolution;
-  const std::vector<std::size_t> near =
-      o.buckets.query(std::min(a.x, b.x) - m, std::min(a.y, b.y) - m, std::max(a.x, b.x) + m,
-                      std::max(a.y, b.y) + m);
-  std::vector<std::size_t> polygons;
-  for (std::size_t k : near) {
+  const double x0 = std::min(a.x, b.x) - m, y0 = std::min(a.y, b.y) - m;
+  const double x1 = std::max(a.x, b.x) + m, y1 = std::max(a.y, b.y) + m;
+  const bool apart = o.buckets.for_each(x0, y0, x1, y1, [&](std::size_t k) {
     const Obstacles::Edge& e = o.edges[k];
-    const bool meet = segments_meet(a, b, e.start, e.end);
-    if (meet && o.radius <= kLengthTolerance) return false;
-    const double d2 = meet ? 0.0
-                           : std::min({point_segment_distance2(a, e.start, e.end),
-                                       point_segment_distance2(b, e.start, e.end),
-                                       point_segment_distance2(e.start, a, b),
-                                       point_segment_distance2(e.end, a, b)});
-    if (below(std::sqrt(d2), o.radius)) return false;
-    polygons.push_back(e.polygon);
-  }
-  // No edge meets ab: it lies wholly inside a polygon or wholly outside.
-  std::sort(polygons.begin(), polygons.end());
-  polygons.erase(std::unique(polygons.begin(), polygons.end()), polygons.end());
-  return std::none_of(polygons.begin(), polygons.end(),
-                      [&](std::size_t k) { return inside_polygon(o.polygons[k], a); });
+    const double d2 = segment_segment_distance2(a, b, e.start, e.end);
+    if (d2 == 0.0 && o.radius <= kLengthTolerance) return false;
+    return !below(std::sqrt(d2), o.radius);
+  });
+  if (!apart) return false;
+  // No edge comes near ab: it lies wholly inside a polygon or wholly outside.
+  // The polygons seen last are remembered, so a polygon is rarely tested twice.
+  std::size_t seen[4] = {kNone, kNone, kNone, kNone}, next = 0;
+  return o.buckets.for_each(x0, y0, x1, y1, [&](std::size_t k) {
+    const std::size_t poly = o.polygon_of[k];
+    if (std::find(std::begin(seen), std::end(seen), poly) != std::end(seen)) return true;
+    seen[next++ % 4] = poly;
+    return !o.inside_polygon(poly, a);
+  });
 }
 
 }  // namespace laneplan::detail

@@ -52,6 +52,8 @@ class StaticLayer {
   bool segment_free(Point2 a, Point2 b) const;
 
  private:
+  /// The cell holding p; false when p is off the grid.
+  bool cell_of(Point2 p, int& c, int& r) const;
   void from_occupancy(const OccupancyData& occ);
   void inflate(double radius);
   void keep_clear_of_obstacles(const MapData& data, double radius);
@@ -62,7 +64,7 @@ class StaticLayer {
   /// 1 where a cell free by centre distance was marked for a polygon's edge.
   TiledRaster<std::uint8_t> near_polygon_;
   struct Obstacles;
-  std::shared_ptr<const Obstacles> obstacles_;  ///< the polygons and their edges' buckets
+  std::shared_ptr<const Obstacles> obstacles_;  ///< the polygons' edges and their buckets
 };
 
 }  // namespace laneplan::detail

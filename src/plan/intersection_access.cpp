@@ -35,6 +35,30 @@ std::function<bool(Point2, Point2)> query_free(const QueryLimits& q) {
   return [&q](Point2 a, Point2 b) { return q.segment_free(a, b); };
 }
 
+std::int32_t access_cell(const QueryLimits& q, int x, Point2 p) {
+  const PotentialMap& pm = q.intersection_grid(x);
+  const std::int32_t own = cell_of(pm, p);
+  if (own < 0 || pm.combined[own] != kLethal) return own;
+  // p keeps robot_radius exactly in a cell made lethal for an obstacle
+  // polygon's square (or a blocked area's): the nearest passable centre within
+  // two cells that p reaches by a free segment, lowest index on a tie.
+  const int c0 = own % pm.width, r0 = own / pm.width;
+  std::int32_t best = -1;
+  double best_d = std::numeric_limits<double>::infinity();
+  for (int r = std::max(0, r0 - 2); r <= std::min(pm.height - 1, r0 + 2); ++r)
+    for (int c = std::max(0, c0 - 2); c <= std::min(pm.width - 1, c0 + 2); ++c) {
+      const std::int32_t i = r * pm.width + c;
+      if (pm.combined[i] == kLethal) continue;
+      const Point2 centre = pm.cell_centre(c, r);
+      const double d = distance(p, centre);
+      if (d < best_d && q.segment_free(p, centre)) {
+        best = i;
+        best_d = d;
+      }
+    }
+  return best;
+}
+
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -67,8 +91,9 @@ std::vector<std::int32_t> access_cells(const QueryLimits& q, Point2 p, int x, co
   const PotentialMap& pm = q.intersection_grid(x);
   const CrossingField& f = grids_of(q.map()).fields(i).fields[c.field];
   const StepCosts steps(q.map().options().potential_weight);
-  if (!q.grid_changed(x)) return descend_field(pm, steps, f.cost, cell_of(pm, p));
-  std::vector<std::int32_t> cells = descend_field(pm, steps, q.point_field(x, p), f.cell);
+  const std::int32_t cell = access_cell(q, x, p);
+  if (!q.grid_changed(x)) return descend_field(pm, steps, f.cost, cell);
+  std::vector<std::int32_t> cells = descend_field(pm, steps, q.point_field(x, cell), f.cell);
   std::reverse(cells.begin(), cells.end());
   return cells;
 }
@@ -105,12 +130,11 @@ void line_of_sight(const QueryLimits& q, const PotentialMap& pm, Point2 p, End e
 /// cell: from each crossing's stored field, or under blocked areas from the one
 /// field of p's cell on the query's grid (the same number: steps are symmetric).
 template <typename CostAt>
-void add_crossings(const QueryLimits& q, const PlannerOptions& o, Point2 p, int x, End end,
-                   const CostAt& cost_at, std::vector<Candidate>& out) {
+void add_crossings(const QueryLimits& q, const PlannerOptions& o, Point2 p, std::int32_t cell,
+                   int x, End end, const CostAt& cost_at, std::vector<Candidate>& out) {
   const Map& map = q.map();
   const Intersection& record = impl_of(map).intersections[static_cast<std::size_t>(x)];
   const PotentialMap& pm = q.intersection_grid(x);
-  const std::int32_t cell = cell_of(pm, p);
   const IntersectionFields& fields = grids_of(map).fields(static_cast<std::size_t>(x));
   const double unit = metres_per_unit(pm.resolution);
   const CrossingKind want = end == End::kStart ? CrossingKind::kExit : CrossingKind::kEntry;
@@ -140,17 +164,17 @@ void add_crossings(const QueryLimits& q, const PlannerOptions& o, Point2 p, int 
 std::vector<Candidate> intersection_candidates(const QueryLimits& q, const PlannerOptions& o,
                                                Point2 p, int x, End end) {
   std::vector<Candidate> out;
-  const PotentialMap& pm = q.intersection_grid(x);
-  const std::int32_t cell = cell_of(pm, p);
-  if (cell < 0 || pm.combined[cell] == kLethal) return out;
+  const std::int32_t cell = access_cell(q, x, p);
+  if (cell < 0) return out;
   if (!q.grid_changed(x)) {
     add_crossings(
-        q, o, p, x, end, [](const CrossingField& f, std::int32_t at) { return f.cost[at]; }, out);
+        q, o, p, cell, x, end, [](const CrossingField& f, std::int32_t at) { return f.cost[at]; },
+        out);
     return out;
   }
-  const std::vector<std::uint32_t>& field = q.point_field(x, p);
+  const std::vector<std::uint32_t>& field = q.point_field(x, cell);
   add_crossings(
-      q, o, p, x, end,
+      q, o, p, cell, x, end,
       [&field](const CrossingField& f, std::int32_t) {
         return f.cell < 0 ? std::numeric_limits<std::uint32_t>::max() : field[f.cell];
       },
@@ -178,11 +202,12 @@ std::vector<Point2> access_polyline(const QueryLimits& q, Point2 p, int x, const
 
 DirectPath direct_path(const QueryLimits& q, int x, Point2 a, Point2 b, bool line_of_sight) {
   const PotentialMap& pm = q.intersection_grid(x);
-  const std::int32_t ca = cell_of(pm, a), cb = cell_of(pm, b);
+  const std::int32_t ca = access_cell(q, x, a), cb = access_cell(q, x, b);
+  DirectPath out;
+  if (ca < 0 || cb < 0) return out;
   GridSearchOptions gopt;
   gopt.weight = q.map().options().potential_weight;
   GridPath gp = grid_path(pm, ca, cb, gopt);
-  DirectPath out;
   out.cells = std::move(gp.cells);
   if (!out.cells.empty())
     out.cost = static_cast<double>(gp.cost) * metres_per_unit(pm.resolution) +

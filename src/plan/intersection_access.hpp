@@ -22,14 +22,20 @@ namespace laneplan::detail {
 /// a potential map.
 int intersection_index(const Map& map, Point2 p);
 
+/// Where p joins intersection x's grid (QueryLimits::intersection_grid): its own
+/// cell when passable, else the nearest passable cell centre within two cells
+/// that p reaches by a free segment (p keeps robot_radius exactly in a cell kept
+/// clear for a polygon's square); -1 when there is none.
+std::int32_t access_cell(const QueryLimits& q, int x, Point2 p);
+
 /// The exits (start) or entries (goal) of intersection `x` as candidates, each
-/// with its grid cost from p's cell plus the straight bits from p to its cell
-/// centre and from the crossing's cell centre to the crossing; with
+/// with its grid cost from p's access cell plus the straight bits from p to that
+/// cell's centre and from the crossing's cell centre to the crossing; with
 /// PlannerOptions::line_of_sight, the straight segment's cost instead where the
-/// crossing is in sight and that is cheaper. Empty when p's cell is lethal or
-/// reaches no crossing.
+/// crossing is in sight and that is cheaper. Empty when p has no access cell or
+/// it reaches no crossing.
 /// Under blocked areas that reach the intersection, the costs come from one
-/// field of p's cell on the query's grid (QueryLimits::point_field) instead.
+/// field of the access cell on the query's grid (QueryLimits::point_field) instead.
 std::vector<Candidate> intersection_candidates(const QueryLimits& q, const PlannerOptions& o,
                                                Point2 p, int x, End end);
 

@@ -17,17 +17,6 @@ namespace laneplan::detail {
 
 namespace {
 
-/// Even-odd rule; a point on the boundary may go either way (callers add the
-/// boundary distance).
-bool inside(const Ring& ring, Point2 p) {
-  bool in = false;
-  for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) {
-    const Point2 a = ring[i], b = ring[j];
-    if ((a.y > p.y) != (b.y > p.y) && p.x < a.x + (p.y - a.y) * (b.x - a.x) / (b.y - a.y)) in = !in;
-  }
-  return in;
-}
-
 /// True when segment ab comes within d of the area (inside included).
 bool segment_near(const BlockedArea& area, Point2 a, Point2 b, double d) {
   const Bounds2& box = area.box;
@@ -36,13 +25,8 @@ bool segment_near(const BlockedArea& area, Point2 a, Point2 b, double d) {
     return false;
   if (inside(area.ring, a) || inside(area.ring, b)) return true;
   const Ring& r = area.ring;
-  for (std::size_t i = 0, j = r.size() - 1; i < r.size(); j = i++) {
-    if (segments_meet(a, b, r[j], r[i])) return true;
-    // Apart: the distance is reached at an end point of one of them.
-    if (point_segment_distance(a, r[j], r[i]) <= d || point_segment_distance(b, r[j], r[i]) <= d ||
-        point_segment_distance(r[i], a, b) <= d)
-      return true;
-  }
+  for (std::size_t i = 0, j = r.size() - 1; i < r.size(); j = i++)
+    if (std::sqrt(segment_segment_distance2(a, b, r[j], r[i])) <= d) return true;
   return false;
 }
 
@@ -243,9 +227,8 @@ const TiledGrid& QueryLimits::fallback_grid() const {
   return *cache().fallback;
 }
 
-const std::vector<std::uint32_t>& QueryLimits::point_field(int x, Point2 p) const {
+const std::vector<std::uint32_t>& QueryLimits::point_field(int x, std::int32_t cell) const {
   const PotentialMap& g = intersection_grid(x);
-  const std::int32_t cell = cell_of(g, p);
   for (const Cache::Field& f : cache().fields)
     if (f.x == x && f.cell == cell) return f.cost;
   if (cache().fields.size() >= 2) cache().fields.pop_front();

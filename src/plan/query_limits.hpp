@@ -62,10 +62,10 @@ class QueryLimits {
   /// The whole-map fallback grid for this query, by the same rule.
   const TiledGrid& fallback_grid() const;
   bool fallback_changed() const { return has_blocks(); }
-  /// grid_field32 from p's cell on intersection_grid(x): the exact cost between
-  /// p's cell and every cell, both ways (the step costs are symmetric). Kept for
-  /// the last points asked (a query asks for its start and its goal).
-  const std::vector<std::uint32_t>& point_field(int x, Point2 p) const;
+  /// grid_field32 from `cell` on intersection_grid(x): the exact cost between
+  /// the cell and every cell, both ways (the step costs are symmetric). Kept for
+  /// the last cells asked (a query asks for its start's and its goal's).
+  const std::vector<std::uint32_t>& point_field(int x, std::int32_t cell) const;
 
  private:
   void close_lanes(const std::vector<std::string>& ids);
