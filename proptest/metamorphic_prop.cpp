@@ -1,9 +1,9 @@
 // Metamorphic properties: a random garage turned by a random angle, moved by up to
 // 2e7 m and mirrored plans like the garage as drawn (docs/design.md §3.15):
 //   * the same lanes, connections and reverse lanes, lane by lane;
-//   * Case 1: the same statuses and costs equal to 1e-9 relative (the demo garage);
+//   * Case 1: the same statuses and costs equal to 1e-9 relative;
 //   * Case 2 and mixed: the same statuses, every cost within 5 % and 95 % of them
-//     within 2 % (the demo garage; the grid inside intersections does not turn);
+//     within 2 % (the grid inside intersections does not turn);
 //   * the lane tour: the same length and cost to 1e-9 relative.
 // The garages have no occupancy image (it cannot be turned): the static layer is
 // rasterised from the polygons in each frame. Query points are taken where both
@@ -32,6 +32,8 @@ constexpr int kQueries = 10;
 /// intersection, and the two mixed ones); enough that the grid paths alone
 /// (PlannerOptions::line_of_sight off) fail the 5 % bound on the demo garage.
 constexpr int kNearPairs = 250;
+/// On each random garage: 60 intersection queries.
+constexpr int kRandomNearPairs = 20;
 
 struct Case {
   GarageSpec spec;
@@ -209,13 +211,10 @@ std::string same_tour(const Planner& pa, const Planner& pb) {
   return "";
 }
 
-/// Case 1 plans on every garage (same_plans); near: also the intersection
-/// queries (near_plans), on the demo only: on varied garages an access within a
-/// cell of a pillar inside an intersection is decided by the axis-aligned grid,
-/// which a turn moves (tried with 20 pairs of intersection points a garage, 200
-/// cases: a mixed query's access blocked in one frame doubled its cost;
-/// docs/design.md §3.15, "Still open").
-std::string check(const Case& c, bool* skipped = nullptr, bool near = true) {
+/// Case 1 plans (same_plans) and `near_pairs` pairs of intersection points
+/// (near_plans): every garage keeps its network, statuses and tour, and its
+/// costs within the bounds above.
+std::string check(const Case& c, int near_pairs, bool* skipped = nullptr) {
   MapData data;
   try {
     data = generate_garage(c.spec);
@@ -228,7 +227,7 @@ std::string check(const Case& c, bool* skipped = nullptr, bool near = true) {
   std::string why = same_network(*a, *b);
   const Planner pa(a), pb(b);
   if (why.empty()) why = same_plans(c, pa, pb);
-  if (why.empty() && near) why = near_plans(c, pa, pb, kNearPairs);
+  if (why.empty()) why = near_plans(c, pa, pb, near_pairs);
   if (why.empty()) why = same_tour(pa, pb);
   return why.empty() ? "" : describe(c) + ": " + why;
 }
@@ -238,15 +237,15 @@ TEST(MetamorphicProperty, DemoGarageTurnedByThirteenDegrees) {
   c.spec.occupancy_resolution = 0.0;
   c.motion.angle = 13 * kPi / 180;
   c.query_seed = 7;
-  EXPECT_EQ(check(c), "");
+  EXPECT_EQ(check(c, kNearPairs), "");
   c.motion = {29 * kPi / 180, {512345.678, 5412345.678}, true};
-  EXPECT_EQ(check(c), "");
+  EXPECT_EQ(check(c, kNearPairs), "");
 }
 
 RC_GTEST_PROP(MetamorphicProperty, TurnedMovedMirroredGaragesKeepNetworkAndTour, ()) {
   const Case c = *gen_case();
   bool skipped = false;
-  const std::string why = check(c, &skipped, false);
+  const std::string why = check(c, kRandomNearPairs, &skipped);
   RC_PRE(!skipped);
   RC_TAG(c.motion.mirror ? "mirrored" : "not mirrored",
          c.motion.shift.x == 0.123 ? "near the origin" : "far");

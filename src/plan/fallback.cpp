@@ -1,6 +1,7 @@
 #include "plan/fallback.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <vector>
 
 #include "core/geometry.hpp"
@@ -42,6 +43,20 @@ std::vector<Entry> entries(const QueryLimits& q, const TiledGrid& open,
   return out;
 }
 
+/// The cost of the polyline as driven, its steps weighed on the grid as the
+/// search weighs them; a first or last step out of a point whose own cell is
+/// lethal (an exact entry, see entries()) costs its length, as the entry's
+/// offset does. +inf when another step is not passable.
+double driven_cost(const TiledGrid& fg, const std::vector<Point2>& poly, double w) {
+  double sum = 0.0;
+  for (std::size_t k = 1; k < poly.size(); ++k) {
+    const double c = segment_cost(fg, poly[k - 1], poly[k], w);
+    const bool end = k == 1 || k + 1 == poly.size();
+    sum += c < std::numeric_limits<double>::infinity() || !end ? c : distance(poly[k - 1], poly[k]);
+  }
+  return sum;
+}
+
 }  // namespace
 
 bool fallback_path(const QueryLimits& q, Point2 a, Point2 b, FallbackPath& out) {
@@ -72,7 +87,8 @@ bool fallback_path(const QueryLimits& q, Point2 a, Point2 b, FallbackPath& out) 
     const GridPath gp = grid_path(fg, pairs[k].a, pairs[k].b, gopt);
     if (gp.cells.empty()) continue;
     out.polyline = smooth_cells(fg, gp.cells, a, b, w, query_free(q));
-    out.cost = static_cast<double>(gp.cost) * metres_per_unit(fg.resolution) + pairs[k].offset;
+    const double grid = static_cast<double>(gp.cost) * metres_per_unit(fg.resolution);
+    out.cost = std::min(grid + pairs[k].offset, driven_cost(fg, out.polyline, w));
     return true;
   }
   return false;
