@@ -242,6 +242,40 @@ TEST(MetamorphicProperty, DemoGarageTurnedByThirteenDegrees) {
   EXPECT_EQ(check(c, kNearPairs), "");
 }
 
+/// Cases the random property found; RapidCheck prints them (describe()).
+Case regression(GarageSpec spec, RigidMotion motion, std::uint64_t query_seed) {
+  Case c;
+  c.spec = spec;
+  c.spec.occupancy_resolution = 0.0;
+  c.motion = motion;
+  c.query_seed = query_seed;
+  return c;
+}
+
+TEST(MetamorphicProperty, Regressions) {
+  GarageSpec s;
+  s.width = 66;
+  s.length = 66;
+  s.long_passages = 3;
+  s.cross_passages = 3;
+  s.seed = 31512061191889;
+  GarageSpec small;
+  small.width = 34;
+  small.length = 40;
+  small.long_passages = 2;
+  small.cross_passages = 2;
+  small.seed = 877586577335;
+  const Case cases[] = {
+      // A point in an intersection exactly clear of a pillar, in a cell kept
+      // clear for its square, had no grid access in one frame: 12.7 % dearer.
+      regression(small, {0.00075398223686155038, {0.123, 0.456}, false}, 47353662479262),
+      // A fallback between an intersection and a passage, costed by its
+      // 8-connected staircase: 5.07 % dearer turned (now the driven path's cost).
+      regression(s, {0.18793007253774144, {-19999999.877, -19999999.544}, true}, 60141936976107),
+  };
+  for (const Case& c : cases) EXPECT_EQ(check(c, kRandomNearPairs), "");
+}
+
 RC_GTEST_PROP(MetamorphicProperty, TurnedMovedMirroredGaragesKeepNetworkAndTour, ()) {
   const Case c = *gen_case();
   bool skipped = false;
