@@ -15,9 +15,10 @@ foreach(src ${LANEPLAN_PROPTEST_SOURCES})
     set(success 100)
   endif()
   # Under the sanitizers the properties look for memory and UB errors, not for
-  # breadth (the release run has that): a quarter of the cases, at 4-5x the time.
+  # breadth (the release run has that): an eighth of the cases, at 4-5x the time.
+  # Their full number under ASan: LANEPLAN_PROPTEST_SCALE=8 ctest --preset asan -L property.
   if(LANEPLAN_SANITIZE)
-    math(EXPR success "(${success} + 3) / 4")
+    math(EXPR success "(${success} + 7) / 8")
   endif()
   set(target laneplan_${key}_proptests)
   add_executable(${target} ${src} ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
@@ -28,5 +29,8 @@ foreach(src ${LANEPLAN_PROPTEST_SOURCES})
   target_compile_definitions(${target} PRIVATE LANEPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                 LANEPLAN_PROP_CASES=${success})
   # A run scaled up with LANEPLAN_PROPTEST_SCALE runs the binary directly: no timeout.
-  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1500 LABELS property)
+  # COST: ctest -j starts the long properties first, so no core idles at the end
+  # waiting for one of them (a fresh clone has no timing data to order by).
+  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60
+                       PROPERTIES TIMEOUT 1500 LABELS property COST 1000)
 endforeach()

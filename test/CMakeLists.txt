@@ -18,6 +18,11 @@ target_include_directories(laneplan_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${CM
 target_compile_definitions(laneplan_tests PRIVATE
   LANEPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   LANEPLAN_CLI="$<TARGET_FILE:laneplan_cli>")
+# Under the sanitizers a few heavy unit tests run fewer of their cases (the
+# release run has them all): they look for memory and UB errors there.
+if(LANEPLAN_SANITIZE OR LANEPLAN_TSAN)
+  target_compile_definitions(laneplan_tests PRIVATE LANEPLAN_SANITIZED=1)
+endif()
 add_dependencies(laneplan_tests laneplan_cli)
 laneplan_warnings(laneplan_tests)
 gtest_discover_tests(laneplan_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

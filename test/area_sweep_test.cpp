@@ -251,7 +251,12 @@ TEST(AreaSweep, DemoAtObliqueAngles) {
 }
 
 TEST(AreaSweep, GeneratedGaragesWithParkedCars) {
-  for (const std::uint64_t seed : {0u, 3u, 7u}) {
+#ifdef LANEPLAN_SANITIZED
+  const std::uint64_t seeds[] = {3};  // 46 s a garage under ASan (test/CMakeLists.txt)
+#else
+  const std::uint64_t seeds[] = {0, 3, 7};
+#endif
+  for (const std::uint64_t seed : seeds) {
     GarageSpec spec;
     spec.seed = seed;
     spec.parked_fraction = 0.4;
