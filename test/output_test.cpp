@@ -423,6 +423,34 @@ TEST(OutputSvg, IsWellFormedWithViewBoxPathAndLanes) {
   EXPECT_NE(svg.find("status ok, case1, length 14.00 m"), std::string::npos);
 }
 
+TEST(OutputSvg, DrawsTheQuerysViaPointsClosedLanesAndBlockedAreas) {
+  const auto map = Map::build(two_lane_passage());
+  const PlanResult r = straight_result();
+  PlanRequest q;
+  q.via = {{5, 1, 0}, {9, 1, 0}};
+  q.closed_lanes = {"B"};
+  q.blocked = {{{10, 4}, {11, 4}, {11, 5}}};
+  const std::string svg = render_svg(*map, r, q);
+  check_balanced(svg);
+  EXPECT_EQ(count(svg, "<title>via-point "), 2u);
+  EXPECT_NE(svg.find("<title>via-point 2</title>"), std::string::npos);
+  EXPECT_EQ(count(svg, "<title>blocked in this query: area "), 1u);
+  EXPECT_EQ(count(svg, "<title>closed in this query: lane B:"), map->lanes_of("B").size());
+  EXPECT_NE(svg.find(">via-point</text>"), std::string::npos);     // in the legend
+  EXPECT_NE(svg.find(">blocked area</text>"), std::string::npos);  // in the legend
+  // The via-points at y = 1 are drawn at the start's height, 4 m apart.
+  const std::string start_y = attribute(svg, "<circle id=\"start\"", "cy");
+  ASSERT_FALSE(start_y.empty());
+  EXPECT_EQ(attribute(svg, "<title>via-point 1", "cy"), start_y);
+  EXPECT_NEAR(std::stod(attribute(svg, "<title>via-point 2", "cx")) -
+                  std::stod(attribute(svg, "<title>via-point 1", "cx")),
+              4.0, 1e-3);
+  // Without a request: none of them, and no legend entries for them.
+  const std::string plain = render_svg(*map, &r);
+  EXPECT_EQ(plain.find("via-point"), std::string::npos);
+  EXPECT_EQ(plain.find("blocked area"), std::string::npos);
+}
+
 TEST(OutputSvg, FlipsTheYAxis) {
   const auto map = Map::build(two_lane_passage());
   const PlanResult r = straight_result();

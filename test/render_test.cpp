@@ -585,5 +585,35 @@ TEST(RenderPng, MapPictureShowsThePathFromStartToGoal) {
   EXPECT_THROW(render_png(*map, &r, o), UsageError);
 }
 
+// ci/demo's request: a via-point, a lane closed and a box blocked for the query.
+TEST(RenderPng, MapPictureShowsTheQuerysViaPointClosedLaneAndBlock) {
+  auto map =
+      Map::build(io::load_map(std::string(LANEPLAN_SOURCE_DIR) + "/data/garage/garage.yaml"));
+  PlanRequest q;
+  q.start = {8.3, 20.0, 0};
+  q.goal = {66.7, 105.0, 0};
+  q.via = {{30, 60, 0}};
+  q.closed_lanes = {"L1-S2-N"};
+  q.blocked = {{{10, 40}, {12, 40}, {12, 42}}};
+  const PlanResult r = Planner(map).plan(q);
+  ASSERT_TRUE(r.ok()) << r.message;
+  PngOptions o;
+  o.scale = 4.0;
+  const DecodedPng d = decode_png(render_png(*map, r, q, o));
+  const Bounds2 b = map->bounds();
+  auto pixel = [&](Point2 p) {
+    return d.at(static_cast<int>((p.x - b.min_x) * 4), static_cast<int>((b.max_y - p.y) * 4));
+  };
+  EXPECT_EQ(pixel({30, 60}), (std::vector<std::uint8_t>{255, 143, 0}));        // via: orange
+  EXPECT_EQ(pixel({11.6, 40.6}), (std::vector<std::uint8_t>{214, 120, 120}));  // inside the block
+  const Lane& closed = map->lane(map->lanes_of("L1-S2-N").front());
+  const Point2 mid{0.5 * (closed.start.x + closed.end.x), 0.5 * (closed.start.y + closed.end.y)};
+  EXPECT_EQ(pixel(mid), (std::vector<std::uint8_t>{128, 128, 128}));  // closed: grey
+  // The plain picture has none of the three.
+  const DecodedPng plain = decode_png(render_png(*map, &r, o));
+  EXPECT_NE(plain.at(static_cast<int>((30 - b.min_x) * 4), static_cast<int>((b.max_y - 60) * 4)),
+            (std::vector<std::uint8_t>{255, 143, 0}));
+}
+
 }  // namespace
 }  // namespace laneplan

@@ -37,6 +37,10 @@ struct SvgOptions {
 /// An SVG of the map (areas by kind, obstacles, lanes with arrows) and, when
 /// result is given and ok, the path with its cuts.
 std::string render_svg(const Map& map, const PlanResult* result, const SvgOptions& options = {});
+/// As above, with what the query asked drawn too: its via-points (numbered in
+/// order), the lanes it closed (as closed lanes) and its blocked areas.
+std::string render_svg(const Map& map, const PlanResult& result, const PlanRequest& request,
+                       const SvgOptions& options = {});
 
 /// An SVG of the map and a lane tour, the path coloured by the order it is driven
 /// (blue first, red last).
@@ -66,6 +70,10 @@ struct PngOptions {
 /// (green) and goal (violet). Throws UsageError for a scale out of range or a
 /// picture of more than 64 M pixels.
 std::string render_png(const Map& map, const PlanResult* result, const PngOptions& options = {});
+/// As above, with the query's via-points (orange), the lanes it closed (grey) and
+/// its blocked areas (red) drawn too.
+std::string render_png(const Map& map, const PlanResult& result, const PlanRequest& request,
+                       const PngOptions& options = {});
 
 // --- pictures of an intersection's potential map (laneplan render, Fig. 5) ---------------
 

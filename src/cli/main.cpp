@@ -167,12 +167,12 @@ int run_plan(const PlanArgs& args) {
   const laneplan::detail::RunTimes times = summarise(std::move(us));
 
   write_output(args.output, format_result(args.format, *loaded.map, result, times));
-  if (!args.svg.empty()) write_output(args.svg, laneplan::render_svg(*loaded.map, &result));
+  if (!args.svg.empty()) write_output(args.svg, laneplan::render_svg(*loaded.map, result, request));
   if (!args.png.empty()) {
     laneplan::PngOptions png;
     png.scale = args.png_scale;
     if (!args.png_region.empty()) png.region = laneplan::cli::parse_region(args.png_region);
-    write_output(args.png, laneplan::render_png(*loaded.map, &result, png));
+    write_output(args.png, laneplan::render_png(*loaded.map, result, request, png));
   }
   if (result.ok()) return kExitOk;
   std::cerr << "laneplan: no path: " << laneplan::to_string(result.status)

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "core/geometry.hpp"
 #include "laneplan/error.hpp"
 #include "laneplan/output.hpp"
 #include "output/png.hpp"
@@ -23,6 +24,9 @@ enum Colour : std::uint8_t {
   kPath,
   kStart,
   kGoal,
+  kVia,
+  kBlocked,
+  kClosed,
 };
 
 const std::vector<detail::Rgb> kPalette = {
@@ -36,6 +40,9 @@ const std::vector<detail::Rgb> kPalette = {
     {214, 39, 40},    // path
     {44, 160, 44},    // start
     {148, 0, 211},    // goal
+    {255, 143, 0},    // via-point
+    {214, 120, 120},  // blocked area of the query
+    {128, 128, 128},  // lane closed by the query
 };
 
 // 64 M pixels: far past a useful picture, and inside PNG's 32-bit sizes.
@@ -86,9 +93,9 @@ std::uint8_t ground(const Map& map, Point2 p) {
   }
 }
 
-}  // namespace
-
-std::string render_png(const Map& map, const PlanResult* result, const PngOptions& options) {
+/// The canvas with the map drawn (areas, static layer, lanes): what every picture
+/// starts from.
+Canvas draw_map(const Map& map, const PngOptions& options) {
   if (!(options.scale > 0 && options.scale <= 100))
     throw UsageError("render_png: scale = " + std::to_string(options.scale) +
                      " is out of range (0, 100] pixels per metre");
@@ -111,15 +118,40 @@ std::string render_png(const Map& map, const PlanResult* result, const PngOption
     for (int c = 0; c < cv.width; ++c)
       cv.px[static_cast<std::size_t>(r) * cv.width + c] = ground(map, cv.centre(c, r));
   for (const Lane& l : map.lanes()) cv.line(l.start, l.end, 0.0, kLane);
-  if (result && result->ok() && !result->path.empty()) {
-    for (std::size_t i = 1; i < result->path.size(); ++i) {
-      const PathPoint& a = result->path[i - 1];
-      const PathPoint& q = result->path[i];
-      cv.line({a.x, a.y}, {q.x, q.y}, 1.0, kPath);
-    }
-    cv.dot({result->path.front().x, result->path.front().y}, 3.0, kStart);
-    cv.dot({result->path.back().x, result->path.back().y}, 3.0, kGoal);
+  return cv;
+}
+
+void draw_path(const PlanResult& result, Canvas& cv) {
+  if (!result.ok() || result.path.empty()) return;
+  for (std::size_t i = 1; i < result.path.size(); ++i) {
+    const PathPoint& a = result.path[i - 1];
+    const PathPoint& q = result.path[i];
+    cv.line({a.x, a.y}, {q.x, q.y}, 1.0, kPath);
   }
+  cv.dot({result.path.front().x, result.path.front().y}, 3.0, kStart);
+  cv.dot({result.path.back().x, result.path.back().y}, 3.0, kGoal);
+}
+
+/// The query's blocked areas (pixels whose centre is inside) and closed lanes.
+void draw_request(const Map& map, const PlanRequest& request, Canvas& cv) {
+  for (const Ring& ring : request.blocked) {
+    Bounds2 box;
+    for (const Point2& p : ring) box.extend(p);
+    const int c0 = std::max(0, static_cast<int>(std::floor((box.min_x - cv.b.min_x) * cv.scale)));
+    const int c1 = std::min(cv.width - 1, static_cast<int>((box.max_x - cv.b.min_x) * cv.scale));
+    const int r0 = std::max(0, static_cast<int>(std::floor((cv.b.max_y - box.max_y) * cv.scale)));
+    const int r1 = std::min(cv.height - 1, static_cast<int>((cv.b.max_y - box.min_y) * cv.scale));
+    for (int r = r0; r <= r1; ++r)
+      for (int c = c0; c <= c1; ++c)
+        if (detail::inside(ring, cv.centre(c, r)))
+          cv.px[static_cast<std::size_t>(r) * cv.width + c] = kBlocked;
+  }
+  for (const std::string& id : request.closed_lanes)
+    for (const LaneIndex i : map.lanes_of(id))
+      cv.line(map.lane(i).start, map.lane(i).end, 1.0, kClosed);
+}
+
+std::string encode(const Canvas& cv) {
   std::string rows;
   rows.reserve((1 + static_cast<std::size_t>(cv.width)) * cv.height);
   for (int r = 0; r < cv.height; ++r) {
@@ -129,6 +161,23 @@ std::string render_png(const Map& map, const PlanResult* result, const PngOption
         static_cast<std::size_t>(cv.width));
   }
   return detail::encode_png_indexed(cv.width, cv.height, kPalette, rows);
+}
+
+}  // namespace
+
+std::string render_png(const Map& map, const PlanResult* result, const PngOptions& options) {
+  Canvas cv = draw_map(map, options);
+  if (result) draw_path(*result, cv);
+  return encode(cv);
+}
+
+std::string render_png(const Map& map, const PlanResult& result, const PlanRequest& request,
+                       const PngOptions& options) {
+  Canvas cv = draw_map(map, options);
+  draw_request(map, request, cv);
+  draw_path(result, cv);
+  for (const Pose2& v : request.via) cv.dot({v.x, v.y}, 3.0, kVia);  // over the path
+  return encode(cv);
 }
 
 }  // namespace laneplan

@@ -35,6 +35,8 @@ constexpr const char* kPathColour = "#1565C0";
 constexpr const char* kCutColour = "#FF8F00";
 constexpr const char* kStartColour = "#2E7D32";
 constexpr const char* kGoalColour = "#C62828";
+constexpr const char* kViaColour = "#FF8F00";
+constexpr const char* kBlockFill = "#D00000";
 
 // Sizes in pixels; divided by the scale they become metres in the drawing, so
 // text and the header look the same whatever the size of the map.
@@ -178,8 +180,17 @@ std::string arrow_marker(const char* id, const char* colour) {
          colour + "\"/></marker>\n";
 }
 
-// Lanes as three-point polylines so that marker-mid puts one arrow in the
-// middle of each lane, pointing along its direction of travel.
+// A lane as a three-point polyline so that marker-mid puts one arrow in its
+// middle, pointing along its direction of travel.
+std::string lane_polyline(const Frame& f, const Lane& lane, const char* colour, const char* marker,
+                          const std::string& dash, const char* title) {
+  const double mx = 0.5 * (lane.start.x + lane.end.x);
+  const double my = 0.5 * (lane.start.y + lane.end.y);
+  return "<polyline points=\"" + f.pt(lane.start.x, lane.start.y) + ' ' + f.pt(mx, my) + ' ' +
+         f.pt(lane.end.x, lane.end.y) + "\" stroke=\"" + colour + "\" marker-mid=\"url(#" + marker +
+         ")\"" + dash + "><title>" + title + xml_escape(lane.name) + "</title></polyline>\n";
+}
+
 void draw_lanes(const Frame& f, const Map& map, std::string& out) {
   out += "<g id=\"lanes\" fill=\"none\" stroke-width=\"0.1\">\n";
   for (const Lane& lane : map.lanes()) {
@@ -195,12 +206,38 @@ void draw_lanes(const Frame& f, const Map& map, std::string& out) {
       marker = "arrow-closed";
       dash = " stroke-dasharray=\"0.4,0.25\"";
     }
-    const double mx = 0.5 * (lane.start.x + lane.end.x);
-    const double my = 0.5 * (lane.start.y + lane.end.y);
-    out += "<polyline points=\"" + f.pt(lane.start.x, lane.start.y) + ' ' + f.pt(mx, my) + ' ' +
-           f.pt(lane.end.x, lane.end.y) + "\" stroke=\"" + colour + "\" marker-mid=\"url(#" +
-           marker + ")\"" + dash + "><title>lane " + xml_escape(lane.name) +
-           "</title></polyline>\n";
+    out += lane_polyline(f, lane, colour, marker, dash, "lane ");
+  }
+  out += "</g>\n";
+}
+
+/// What the query closed and blocked: its lanes drawn as closed lanes over the
+/// map's, and its blocked areas.
+void draw_request(const Frame& f, const Map& map, const PlanRequest& request, std::string& out) {
+  out += "<g id=\"query_closed\" fill=\"none\" stroke-width=\"0.16\">\n";
+  for (const std::string& id : request.closed_lanes)
+    for (const LaneIndex i : map.lanes_of(id))
+      out += lane_polyline(f, map.lane(i), kClosedLaneColour, "arrow-closed",
+                           " stroke-dasharray=\"0.4,0.25\"", "closed in this query: lane ");
+  out += "</g>\n<g id=\"blocked\" fill=\"" + std::string(kBlockFill) +
+         "\" fill-opacity=\"0.35\" stroke=\"" + kBlockFill + "\" stroke-width=\"0.06\">\n";
+  for (std::size_t k = 0; k < request.blocked.size(); ++k) {
+    std::string d;
+    append_ring(f, request.blocked[k], d);
+    out += "<path d=\"" + d + "\"><title>blocked in this query: area " + std::to_string(k) +
+           "</title></path>\n";
+  }
+  out += "</g>\n";
+}
+
+/// The query's via-points, numbered in order (drawn over the path).
+void draw_via(const Frame& f, const PlanRequest& request, std::string& out) {
+  out += "<g id=\"via\">\n";
+  for (std::size_t k = 0; k < request.via.size(); ++k) {
+    const Pose2& v = request.via[k];
+    out += "<circle cx=\"" + fmt(f.x(v.x)) + "\" cy=\"" + fmt(f.y(v.y)) + "\" r=\"0.45\" fill=\"" +
+           kViaColour + "\" stroke=\"white\" stroke-width=\"0.1\"><title>via-point " +
+           std::to_string(k + 1) + "</title></circle>\n";
   }
   out += "</g>\n";
 }
@@ -270,7 +307,14 @@ double legend_item(double x, double y, double px, const char* colour, const char
   return x + (18.0 + 0.6 * kLegendFontPx * std::string(label).size() + 14.0) * px;
 }
 
-void draw_header(const Frame& f, const std::string& title, double scale, std::string& out) {
+/// Legend items beyond the map's: what a query drew (via-points, blocked areas).
+struct LegendExtras {
+  bool via = false;
+  bool blocked = false;
+};
+
+void draw_header(const Frame& f, const std::string& title, double scale, std::string& out,
+                 const LegendExtras& extras = {}) {
   const double px = 1.0 / scale;
   out += "<g id=\"header\" font-family=\"sans-serif\" fill=\"#111\">\n";
   out += "<text x=\"" + fmt(8 * px) + "\" y=\"" + fmt(19 * px) + "\" font-size=\"" +
@@ -286,7 +330,9 @@ void draw_header(const Frame& f, const std::string& title, double scale, std::st
   x = legend_item(x, y, px, kClosedLaneColour, "closed", true, out);
   x = legend_item(x, y, px, kBlockedLaneColour, "blocked", true, out);
   x = legend_item(x, y, px, kPathColour, "path", true, out);
-  legend_item(x, y, px, kCutColour, "cut", true, out);
+  x = legend_item(x, y, px, kCutColour, "cut", true, out);
+  if (extras.via) x = legend_item(x, y, px, kViaColour, "via-point", false, out);
+  if (extras.blocked) legend_item(x, y, px, kBlockFill, "blocked area", false, out);
   out += "</g>\n</g>\n";
   out += "<line x1=\"0\" y1=\"" + fmt(f.header) + "\" x2=\"" + fmt(f.width) + "\" y2=\"" +
          fmt(f.header) + "\" stroke=\"#999\" stroke-width=\"" + fmt(px) + "\"/>\n";
@@ -305,7 +351,8 @@ namespace {
 
 /// The map drawn with `overlay` on top of it and `title` in the header.
 std::string render_map(const Map& map, const std::string& title, const SvgOptions& options,
-                       const std::function<void(const Frame&, std::string&)>& overlay) {
+                       const std::function<void(const Frame&, std::string&)>& overlay,
+                       const LegendExtras& extras = {}) {
   check(options);
   const Frame f = make_frame(map, options.scale);
   std::string out;
@@ -332,7 +379,7 @@ std::string render_map(const Map& map, const std::string& title, const SvgOption
   draw_areas_of_kind(f, map, AreaKind::kObstacle, "stroke=\"#000\" stroke-width=\"0.03\"", out);
   draw_lanes(f, map, out);
   overlay(f, out);
-  draw_header(f, title, options.scale, out);
+  draw_header(f, title, options.scale, out, extras);
   out += "</svg>\n";
   return out;
 }
@@ -411,6 +458,21 @@ std::string render_svg(const Map& map, const PlanResult* result, const SvgOption
   return render_map(map, title_text(map, result), options, [&](const Frame& f, std::string& out) {
     if (result != nullptr) draw_result(f, *result, out);
   });
+}
+
+std::string render_svg(const Map& map, const PlanResult& result, const PlanRequest& request,
+                       const SvgOptions& options) {
+  LegendExtras extras;
+  extras.via = !request.via.empty();
+  extras.blocked = !request.blocked.empty();
+  return render_map(
+      map, title_text(map, &result), options,
+      [&](const Frame& f, std::string& out) {
+        draw_request(f, map, request, out);
+        draw_result(f, result, out);
+        draw_via(f, request, out);
+      },
+      extras);
 }
 
 std::string render_svg(const Map& map, const LaneTour& tour, const SvgOptions& options) {
