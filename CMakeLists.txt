@@ -150,10 +150,11 @@ set_target_properties(laneplan_demo PROPERTIES POSITION_INDEPENDENT_CODE ON EXPO
 find_package(CLI11 2.0 REQUIRED CONFIG)
 # The command line apart from main(): parsing and the commands, for the CLI and
 # for fuzz/fuzz_cli_args.cpp; internal, not installed.
-add_library(laneplan_cli_commands STATIC src/cli/arguments.cpp src/cli/command_line.cpp
-                                         src/cli/import_commands.cpp src/cli/batch_command.cpp
-                                         src/cli/cover_command.cpp
-                                         src/cli/planner_flags.cpp)
+add_library(laneplan_cli_commands STATIC
+  src/cli/arguments.cpp src/cli/cli_io.cpp src/cli/command_line.cpp src/cli/planner_flags.cpp
+  src/cli/plan_command.cpp src/cli/validate_command.cpp src/cli/info_command.cpp
+  src/cli/render_command.cpp src/cli/import_command.cpp src/cli/export_command.cpp
+  src/cli/batch_command.cpp src/cli/cover_command.cpp)
 target_include_directories(laneplan_cli_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(laneplan_cli_commands PUBLIC laneplan::laneplan CLI11::CLI11
                                                    nlohmann_json::nlohmann_json)

@@ -242,38 +242,43 @@ TEST(MetamorphicProperty, DemoGarageTurnedByThirteenDegrees) {
   EXPECT_EQ(check(c, kNearPairs), "");
 }
 
-/// Cases the random property found; RapidCheck prints them (describe()).
-Case regression(GarageSpec spec, RigidMotion motion, std::uint64_t query_seed) {
-  Case c;
-  c.spec = spec;
-  c.spec.occupancy_resolution = 0.0;
-  c.motion = motion;
-  c.query_seed = query_seed;
-  return c;
-}
+/// A case the random property found, in the words describe() prints it in.
+struct Found {
+  struct {
+    double width, length;
+    int long_passages, cross_passages;
+    std::uint64_t seed;
+  } garage;
+  RigidMotion motion;
+  std::uint64_t query_seed;
+
+  Case as_case() const {
+    Case c;
+    c.spec.width = garage.width;
+    c.spec.length = garage.length;
+    c.spec.long_passages = garage.long_passages;
+    c.spec.cross_passages = garage.cross_passages;
+    c.spec.seed = garage.seed;
+    c.spec.occupancy_resolution = 0.0;
+    c.motion = motion;
+    c.query_seed = query_seed;
+    return c;
+  }
+};
+
+const Found kRegressions[] = {
+    // A point in an intersection exactly clear of a pillar, in a cell kept clear
+    // for its square, had no grid access in one frame: 12.7 % dearer.
+    {{34, 40, 2, 2, 877586577335}, {0.00075398223686155038, {0.123, 0.456}, false}, 47353662479262},
+    // A fallback between an intersection and a passage, costed by its
+    // 8-connected staircase: 5.07 % dearer turned (now the driven path's cost).
+    {{66, 66, 3, 3, 31512061191889},
+     {0.18793007253774144, {-19999999.877, -19999999.544}, true},
+     60141936976107},
+};
 
 TEST(MetamorphicProperty, Regressions) {
-  GarageSpec s;
-  s.width = 66;
-  s.length = 66;
-  s.long_passages = 3;
-  s.cross_passages = 3;
-  s.seed = 31512061191889;
-  GarageSpec small;
-  small.width = 34;
-  small.length = 40;
-  small.long_passages = 2;
-  small.cross_passages = 2;
-  small.seed = 877586577335;
-  const Case cases[] = {
-      // A point in an intersection exactly clear of a pillar, in a cell kept
-      // clear for its square, had no grid access in one frame: 12.7 % dearer.
-      regression(small, {0.00075398223686155038, {0.123, 0.456}, false}, 47353662479262),
-      // A fallback between an intersection and a passage, costed by its
-      // 8-connected staircase: 5.07 % dearer turned (now the driven path's cost).
-      regression(s, {0.18793007253774144, {-19999999.877, -19999999.544}, true}, 60141936976107),
-  };
-  for (const Case& c : cases) EXPECT_EQ(check(c, kRandomNearPairs), "");
+  for (const Found& f : kRegressions) EXPECT_EQ(check(f.as_case(), kRandomNearPairs), "");
 }
 
 RC_GTEST_PROP(MetamorphicProperty, TurnedMovedMirroredGaragesKeepNetworkAndTour, ()) {

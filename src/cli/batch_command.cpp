@@ -15,6 +15,7 @@
 #include <string>
 #include <thread>
 
+#include "cli/cli_io.hpp"
 #include "laneplan/batch.hpp"
 #include "laneplan/error.hpp"
 #include "laneplan/io.hpp"
@@ -22,9 +23,6 @@
 
 namespace laneplan::cli {
 namespace {
-
-constexpr int kExitOk = 0;
-constexpr int kExitBad = 2;
 
 constexpr const char* kBatchExitCodes =
     "Exit codes: 0 every line was a request (each answered with its status, no_path "
@@ -34,10 +32,7 @@ constexpr const char* kBatchExitCodes =
 /// An input file, or a UsageError naming it ("-": stdin).
 std::unique_ptr<std::istream> open_input(const std::string& path) {
   if (path == "-") return nullptr;
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) {
-    throw UsageError("cannot read " + path + ": it is a directory");
-  }
+  check_readable(path);
   auto in = std::make_unique<std::ifstream>(path, std::ios::binary);
   if (!*in) throw UsageError("cannot read " + path + ": " + std::strerror(errno));
   return in;
@@ -69,17 +64,9 @@ CLI::App* add_batch_command(CLI::App& app, BatchArgs& args) {
 }
 
 int run_batch_command(const BatchArgs& args) {
-  {
-    // The map first, as every command does, so a missing map is named before a query
-    // file that is missing too.
-    std::error_code ec;
-    if (std::filesystem::is_directory(args.map, ec)) {
-      throw UsageError("cannot read " + args.map + ": it is a directory");
-    }
-    if (!std::ifstream(args.map, std::ios::binary)) {
-      throw UsageError("cannot read " + args.map + ": " + std::strerror(errno));
-    }
-  }
+  // The map first, as every command does, so a missing map is named before a query
+  // file that is missing too.
+  check_readable(args.map);
   const std::unique_ptr<std::istream> file = open_input(args.queries);
   std::istream& in = file ? *file : std::cin;
   const Planner planner(Map::build(io::load_map(args.map)), planner_options(args.planner));

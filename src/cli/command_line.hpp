@@ -1,6 +1,7 @@
-// The command line of `laneplan`: its subcommands, parsed into plain argument
-// structs, and the checks of every value that needs no file. Kept apart from
-// running the commands so that fuzz/fuzz_cli_args.cpp can drive all of it.
+// The command line of `laneplan`: its subcommands (one file each, cli/*_command),
+// parsed into plain argument structs, the checks of every value that needs no
+// file, and the dispatch to the chosen command. fuzz/fuzz_cli_args.cpp drives
+// the parsing and the checks.
 #pragma once
 
 #include <optional>
@@ -10,35 +11,13 @@
 
 #include "cli/batch_command.hpp"
 #include "cli/cover_command.hpp"
-#include "cli/import_commands.hpp"
-#include "cli/planner_flags.hpp"
-#include "laneplan/planner.hpp"
+#include "cli/export_command.hpp"
+#include "cli/import_command.hpp"
+#include "cli/info_command.hpp"
+#include "cli/plan_command.hpp"
+#include "cli/render_command.hpp"
 
 namespace laneplan::cli {
-
-struct PlanArgs {
-  std::string map;
-  std::string start, goal;
-  std::string format = "json";
-  std::string output;
-  std::string svg;
-  std::string png;
-  double png_scale = 4.0;
-  std::string png_region;
-  int repeat = 1;
-  PlannerFlags planner;
-  std::vector<std::string> via;
-  std::vector<std::string> close;
-  std::vector<std::string> block;
-};
-
-struct RenderArgs {
-  std::string map;
-  std::string layer = "combined";
-  std::string intersection;
-  std::string output;
-  double scale = 50.0;  ///< SVG pixels per metre: an intersection is only ~10 m wide
-};
 
 enum class Command {
   kNone,
@@ -60,8 +39,7 @@ struct CommandLine {
   std::optional<int> exit_code;
   PlanArgs plan;
   std::string validate_map;
-  std::string info_map;
-  bool info_json = false;
+  InfoArgs info;
   RenderArgs render;
   ImportArgs import;
   ExportArgs export_nav2;
@@ -74,14 +52,12 @@ struct CommandLine {
 CommandLine parse_command_line(int argc, const char* const* argv, std::ostream& out,
                                std::ostream& err);
 
-/// The request of `plan`: its poses, via-points, closures and polygons.
-PlanRequest request_of(const PlanArgs& args);
-
-/// ".png", ".pgm" or ".svg" (lower case) of a picture path, else a UsageError.
-std::string image_format(const std::string& path);
-
 /// Converts every value of line that needs no file, as running the command
 /// would; throws UsageError naming the first bad one.
 void check_arguments(const CommandLine& line);
+
+/// Runs the command parsing chose (line.exit_code unset): its exit code. Bad
+/// maps, arguments and files throw (laneplan::Error), which main() reports.
+int run_command(const CommandLine& line);
 
 }  // namespace laneplan::cli

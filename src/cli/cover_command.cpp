@@ -1,23 +1,17 @@
 #include "cli/cover_command.hpp"
 
-#include <cerrno>
 #include <chrono>
 #include <cmath>
-#include <cstring>
-#include <filesystem>
-#include <fstream>
 #include <iostream>
 
 #include "cli/arguments.hpp"
+#include "cli/cli_io.hpp"
 #include "laneplan/error.hpp"
 #include "laneplan/io.hpp"
 #include "laneplan/output.hpp"
 
 namespace laneplan::cli {
 namespace {
-
-constexpr int kExitOk = 0;
-constexpr int kExitNoPath = 1;
 
 constexpr const char* kCoverExitCodes =
     "Exit codes: 0 planned, 1 no tour or mission (no path, a start in an obstacle, ...), 2 a "
@@ -30,30 +24,6 @@ std::optional<double> angle_of(const std::string& text) {
   if (!parse_number(text, deg) || !std::isfinite(deg))
     throw UsageError("--angle \"" + text + "\": not a number of degrees or \"auto\"");
   return deg * M_PI / 180.0;
-}
-
-void write_file(const std::string& path, const std::string& text) {
-  if (path.empty()) {
-    std::cout << text << std::flush;
-    return;
-  }
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out << text;
-  out.flush();
-  if (!out) throw UsageError("cannot write " + path + ": " + std::strerror(errno));
-}
-
-std::shared_ptr<const Map> load(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec))
-    throw UsageError("cannot read " + path + ": it is a directory");
-  if (!std::ifstream(path, std::ios::binary))
-    throw UsageError("cannot read " + path + ": " + std::strerror(errno));
-  return Map::build(io::load_map(path));
-}
-
-double ms_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
 int report(PlanStatus status, const std::string& message) {
@@ -104,7 +74,7 @@ void check_cover_arguments(const CoverArgs& args) {
 
 int run_cover_command(const CoverArgs& args) {
   check_cover_arguments(args);
-  const Planner planner(load(args.map), planner_options(args.planner));
+  const Planner planner(load_map_file(args.map).map, planner_options(args.planner));
   const Map& map = planner.map();
   const auto t0 = std::chrono::steady_clock::now();
   if (!args.lanes.empty()) {
@@ -113,8 +83,8 @@ int run_cover_command(const CoverArgs& args) {
     if (!args.start.empty()) o.start = parse_pose("--start", args.start);
     const LaneTour tour = plan_lane_tour(planner, o);
     const double ms = ms_since(t0);
-    write_file(args.output, tour_to_json(map, tour, ms));
-    if (!args.svg.empty()) write_file(args.svg, render_svg(map, tour));
+    write_output(args.output, tour_to_json(map, tour, ms));
+    if (!args.svg.empty()) write_output(args.svg, render_svg(map, tour));
     return report(tour.status, tour.message);
   }
   MissionOptions o;
@@ -124,8 +94,8 @@ int run_cover_command(const CoverArgs& args) {
   if (!args.start.empty()) o.start = parse_pose("--start", args.start);
   const Mission mission = plan_mission(planner, o);
   const double ms = ms_since(t0);
-  write_file(args.output, mission_to_json(map, mission, ms));
-  if (!args.svg.empty()) write_file(args.svg, render_svg(map, mission));
+  write_output(args.output, mission_to_json(map, mission, ms));
+  if (!args.svg.empty()) write_output(args.svg, render_svg(map, mission));
   return report(mission.status, mission.message);
 }
 

@@ -1,4 +1,7 @@
-// `laneplan import nav2|lanelet2 ...` and `laneplan export nav2 ...`.
+// `laneplan import nav2 GRAPH.geojson [--occupancy MAP.yaml] [--corridor W]
+// [--junction-radius R] [--param KEY=VALUE]... -o OUT.yaml` and `laneplan import
+// lanelet2 MAP.osm --origin LAT,LON [--projector local_cartesian|utm]
+// [--participant P] [--param KEY=VALUE]... -o OUT.yaml` (docs/nav2.md, docs/lanelet2.md).
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -25,22 +28,15 @@ struct ImportArgs {
   std::string participant = "vehicle";
 };
 
-struct ExportArgs {
-  std::string map;
-  std::string output;  ///< GRAPH.geojson; empty: stdout
-};
-
 /// The subcommands' handles, to see which one was chosen.
 struct ImportCommands {
   CLI::App* import_nav2 = nullptr;
   CLI::App* import_lanelet2 = nullptr;
-  CLI::App* export_nav2 = nullptr;
 };
 
-ImportCommands add_import_commands(CLI::App& app, ImportArgs& import_args, ExportArgs& export_args,
-                                   const char* footer);
+/// Registers `import` with its two subcommands.
+ImportCommands add_import_command(CLI::App& app, ImportArgs& args);
 
-/// Runs the chosen one: 0 done, 2 with every problem printed and nothing written.
 /// The importers' options from the arguments; a bad --param or --origin is a
 /// UsageError.
 laneplan::import::Nav2Options nav2_options(const ImportArgs& args);
@@ -50,8 +46,8 @@ laneplan::import::Lanelet2Options lanelet2_options(const ImportArgs& args);
 /// UsageError.
 std::pair<std::string, std::string> split_output(const std::string& output);
 
+/// Runs the chosen one: 0 done, 2 with every problem printed and nothing written.
 int run_import_nav2(const ImportArgs& args);
 int run_import_lanelet2(const ImportArgs& args);
-int run_export_nav2(const ExportArgs& args);
 
 }  // namespace laneplan::cli

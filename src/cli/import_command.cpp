@@ -1,4 +1,4 @@
-#include "cli/import_commands.hpp"
+#include "cli/import_command.hpp"
 
 #include <charconv>
 #include <chrono>
@@ -7,6 +7,7 @@
 #include <fstream>
 #include <iostream>
 
+#include "cli/cli_io.hpp"
 #include "laneplan/error.hpp"
 #include "laneplan/import.hpp"
 #include "laneplan/io.hpp"
@@ -14,9 +15,6 @@
 
 namespace laneplan::cli {
 namespace {
-
-constexpr int kExitOk = 0;
-constexpr int kExitBad = 2;
 
 using Clock = std::chrono::steady_clock;
 
@@ -74,10 +72,7 @@ void summary(const MapData& data, const std::string& output, Clock::time_point t
 
 }  // namespace
 
-ImportCommands add_import_commands(CLI::App& app, ImportArgs& import_args, ExportArgs& export_args,
-                                   const char* footer) {
-  ImportArgs& a = import_args;
-  ExportArgs& e = export_args;
+ImportCommands add_import_command(CLI::App& app, ImportArgs& a) {
   ImportCommands c;
   CLI::App* import = app.add_subcommand("import", "Make a laneplan map from another format.");
   import->require_subcommand(1);
@@ -101,14 +96,8 @@ ImportCommands add_import_commands(CLI::App& app, ImportArgs& import_args, Expor
     cmd->add_option("--param", a.params, "Map parameter KEY=VALUE for the manifest (repeatable)");
     cmd->add_option("-o,--output", a.output, "Manifest to write (OUT.yaml, + OUT.geojson)")
         ->required();
-    cmd->footer(footer);
+    cmd->footer(kExitCodesFooter);
   }
-  CLI::App* exp = app.add_subcommand("export", "Write a laneplan map in another format.");
-  exp->require_subcommand(1);
-  c.export_nav2 = exp->add_subcommand("nav2", "The lane network as a Nav2 route graph (GeoJSON)");
-  c.export_nav2->add_option("map", e.map, "Map manifest (YAML)")->required();
-  c.export_nav2->add_option("-o,--output", e.output, "GeoJSON file (default: stdout)");
-  c.export_nav2->footer(footer);
   return c;
 }
 
@@ -163,21 +152,6 @@ int run_import_lanelet2(const ImportArgs& args) {
   if (!report(import::import_lanelet2(args.input, options, data))) return kExitBad;
   io::write_map(data, dir, stem);
   summary(data, args.output, t0);
-  return kExitOk;
-}
-
-int run_export_nav2(const ExportArgs& args) {
-  const auto map = Map::build(io::load_map(args.map));
-  const std::string text = import::export_nav2(*map);
-  if (args.output.empty()) {
-    std::cout << text << std::flush;
-    return kExitOk;
-  }
-  std::ofstream out(args.output, std::ios::binary | std::ios::trunc);
-  out << text;
-  out.close();
-  if (!out) throw Error("cannot write " + args.output);
-  std::cerr << "laneplan: wrote " << args.output << "\n";
   return kExitOk;
 }
 
