@@ -15,6 +15,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "garage_gen.hpp"
 #include "laneplan/coverage.hpp"
 #include "laneplan/demo/garage.hpp"
 #include "laneplan/error.hpp"
@@ -32,33 +33,30 @@ struct TourCase {
   bool all = false;
 };
 
+/// Small garages without an occupancy image, lanes in pieces of 10 or 100 m.
+proptest::GarageRanges garages() {
+  proptest::GarageRanges g;
+  g.long_max = 3;
+  g.cell_width_max = 23;
+  g.cell_length_max = 34;
+  g.occupancy = false;
+  g.pieces = true;
+  return g;
+}
+
 rc::Gen<TourCase> gen_tour_case() {
   return rc::gen::apply(
-      [](int nlong, int ncross, int wcell, int lcell, bool pieces, std::uint64_t seed, bool all) {
+      [](GarageSpec spec, bool all) {
         TourCase c;
-        c.spec.long_passages = nlong;
-        c.spec.cross_passages = ncross;
-        c.spec.width = nlong * static_cast<double>(wcell);
-        c.spec.length = ncross * static_cast<double>(lcell);
-        c.spec.lane_piece_length = pieces ? 10.0 : 100.0;
-        c.spec.occupancy_resolution = 0.0;
-        c.spec.seed = seed;
+        c.spec = spec;
         c.all = all;
         return c;
       },
-      rc::gen::inRange(2, 4), rc::gen::inRange(2, 4), rc::gen::inRange(17, 24),
-      rc::gen::inRange(20, 35), rc::gen::arbitrary<bool>(),
-      rc::gen::oneOf(rc::gen::just<std::uint64_t>(0), rc::gen::arbitrary<std::uint64_t>()),
-      rc::gen::arbitrary<bool>());
+      proptest::gen_garage(garages()), rc::gen::arbitrary<bool>());
 }
 
 std::string describe(const TourCase& c) {
-  std::ostringstream out;
-  out << "GarageSpec{width=" << c.spec.width << ", length=" << c.spec.length
-      << ", long=" << c.spec.long_passages << ", cross=" << c.spec.cross_passages
-      << ", lane_piece_length=" << c.spec.lane_piece_length << ", seed=" << c.spec.seed
-      << "} lanes=" << (c.all ? "all" : "passages");
-  return out.str();
+  return proptest::describe(c.spec) + " lanes=" + (c.all ? "all" : "passages");
 }
 
 RC_GTEST_PROP(CoverageProperty, LaneTourDrivesEveryLaneWithinThreePercentOfTheOptimum, ()) {

@@ -20,6 +20,7 @@
 #include <random>
 #include <sstream>
 
+#include "garage_gen.hpp"
 #include "laneplan/demo/garage.hpp"
 #include "laneplan/demo/sampling.hpp"
 #include "laneplan/error.hpp"
@@ -39,32 +40,30 @@ struct Case {
 
 std::string describe(const Case& c) {
   std::ostringstream out;
-  out << "GarageSpec{width=" << c.spec.width << ", length=" << c.spec.length
-      << ", long=" << c.spec.long_passages << ", cross=" << c.spec.cross_passages
-      << ", occupancy_resolution=" << c.spec.occupancy_resolution << ", seed=" << c.spec.seed
-      << "} closed_fraction=" << c.closed_fraction << " seed=" << c.seed;
+  out << proptest::describe(c.spec) << " closed_fraction=" << c.closed_fraction
+      << " seed=" << c.seed;
   return out.str();
+}
+
+/// Smaller garages than the planner's: every case floods the whole map.
+proptest::GarageRanges garages() {
+  proptest::GarageRanges g;
+  g.long_max = 3;
+  g.cell_width_max = 23;
+  g.cell_length_max = 34;
+  return g;
 }
 
 rc::Gen<Case> gen_case() {
   return rc::gen::apply(
-      [](int nlong, int ncross, int wcell, int lcell, int occ, std::uint64_t gseed, int closed,
-         std::uint64_t seed) {
+      [](GarageSpec spec, int closed, std::uint64_t seed) {
         Case c;
-        c.spec.long_passages = nlong;
-        c.spec.cross_passages = ncross;
-        c.spec.width = nlong * static_cast<double>(wcell);
-        c.spec.length = ncross * static_cast<double>(lcell);
-        c.spec.occupancy_resolution = occ == 0 ? 0.0 : (occ == 1 ? 0.05 : 0.1);
-        c.spec.seed = gseed;
+        c.spec = spec;
         c.closed_fraction = closed * 0.1;
         c.seed = seed;
         return c;
       },
-      rc::gen::inRange(2, 4), rc::gen::inRange(2, 4), rc::gen::inRange(17, 24),
-      rc::gen::inRange(20, 35), rc::gen::inRange(0, 3),
-      rc::gen::oneOf(rc::gen::just<std::uint64_t>(0), rc::gen::arbitrary<std::uint64_t>()),
-      rc::gen::inRange(0, 4), rc::gen::arbitrary<std::uint64_t>());
+      proptest::gen_garage(garages()), rc::gen::inRange(0, 4), rc::gen::arbitrary<std::uint64_t>());
 }
 
 std::shared_ptr<const Map> build_case(const Case& c) {

@@ -15,6 +15,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "garage_gen.hpp"
 #include "laneplan/coverage.hpp"
 #include "laneplan/demo/garage.hpp"
 #include "laneplan/demo/sampling.hpp"
@@ -44,25 +45,26 @@ struct Case {
 std::string describe(const Case& c) {
   std::ostringstream out;
   out.precision(17);
-  out << "GarageSpec{width=" << c.spec.width << ", length=" << c.spec.length
-      << ", long=" << c.spec.long_passages << ", cross=" << c.spec.cross_passages
-      << ", seed=" << c.spec.seed << "} motion{angle=" << c.motion.angle << ", shift=("
+  out << proptest::describe(c.spec) << " motion{angle=" << c.motion.angle << ", shift=("
       << c.motion.shift.x << ", " << c.motion.shift.y << "), mirror=" << c.motion.mirror
       << "} query_seed=" << c.query_seed;
   return out.str();
 }
 
+/// Garages without an occupancy image (it cannot be turned).
+proptest::GarageRanges garages() {
+  proptest::GarageRanges g;
+  g.long_max = 3;
+  g.cell_length_max = 39;
+  g.occupancy = false;
+  return g;
+}
+
 rc::Gen<Case> gen_case() {
   return rc::gen::apply(
-      [](int nlong, int ncross, int wcell, int lcell, std::uint64_t seed, int milli_turn, int sx,
-         int sy, bool mirror, std::uint64_t qseed) {
+      [](GarageSpec spec, int milli_turn, int sx, int sy, bool mirror, std::uint64_t qseed) {
         Case c;
-        c.spec.long_passages = nlong;
-        c.spec.cross_passages = ncross;
-        c.spec.width = nlong * static_cast<double>(wcell);
-        c.spec.length = ncross * static_cast<double>(lcell);
-        c.spec.occupancy_resolution = 0.0;
-        c.spec.seed = seed;
+        c.spec = spec;
         c.motion.angle = 2 * kPi * milli_turn / 100000.0;
         // Up to 2e7 m, with millimetres, so that no shift is a round number.
         c.motion.shift = {sx * 1000.0 + 0.123, sy * 1000.0 + 0.456};
@@ -70,10 +72,7 @@ rc::Gen<Case> gen_case() {
         c.query_seed = qseed;
         return c;
       },
-      rc::gen::inRange(2, 4), rc::gen::inRange(2, 4), rc::gen::inRange(17, 26),
-      rc::gen::inRange(20, 40),
-      rc::gen::oneOf(rc::gen::just<std::uint64_t>(0), rc::gen::arbitrary<std::uint64_t>()),
-      rc::gen::inRange(0, 100000),
+      proptest::gen_garage(garages()), rc::gen::inRange(0, 100000),
       rc::gen::oneOf(rc::gen::just(0), rc::gen::inRange(-20000, 20001)),
       rc::gen::oneOf(rc::gen::just(0), rc::gen::inRange(-20000, 20001)), rc::gen::arbitrary<bool>(),
       rc::gen::arbitrary<std::uint64_t>());

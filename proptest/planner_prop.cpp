@@ -14,6 +14,7 @@
 #include <random>
 #include <sstream>
 
+#include "garage_gen.hpp"
 #include "laneplan/demo/garage.hpp"
 #include "laneplan/demo/sampling.hpp"
 #include "laneplan/error.hpp"
@@ -43,32 +44,21 @@ struct Case {
 
 std::string describe(const Case& c) {
   std::ostringstream out;
-  out << "GarageSpec{width=" << c.spec.width << ", length=" << c.spec.length
-      << ", long=" << c.spec.long_passages << ", cross=" << c.spec.cross_passages
-      << ", occupancy_resolution=" << c.spec.occupancy_resolution << ", seed=" << c.spec.seed
-      << "} query_seed=" << c.query_seed << " cost_seed=" << c.cost_seed;
+  out << proptest::describe(c.spec) << " query_seed=" << c.query_seed
+      << " cost_seed=" << c.cost_seed;
   return out.str();
 }
 
 rc::Gen<Case> gen_case() {
   return rc::gen::apply(
-      [](int nlong, int ncross, int wcell, int lcell, int occ, std::uint64_t seed,
-         std::uint64_t qseed, std::uint64_t cseed) {
+      [](GarageSpec spec, std::uint64_t qseed, std::uint64_t cseed) {
         Case c;
-        c.spec.long_passages = nlong;
-        c.spec.cross_passages = ncross;
-        c.spec.width = nlong * static_cast<double>(wcell);
-        c.spec.length = ncross * static_cast<double>(lcell);
-        c.spec.occupancy_resolution = occ == 0 ? 0.0 : (occ == 1 ? 0.05 : 0.1);
-        c.spec.seed = seed;
+        c.spec = spec;
         c.query_seed = qseed;
         c.cost_seed = cseed;
         return c;
       },
-      rc::gen::inRange(2, 5), rc::gen::inRange(2, 4), rc::gen::inRange(17, 26),
-      rc::gen::inRange(20, 45), rc::gen::inRange(0, 3),
-      rc::gen::oneOf(rc::gen::just<std::uint64_t>(0), rc::gen::arbitrary<std::uint64_t>()),
-      rc::gen::arbitrary<std::uint64_t>(),
+      proptest::gen_garage({}), rc::gen::arbitrary<std::uint64_t>(),
       // Random lane costs in about half of the cases.
       rc::gen::oneOf(rc::gen::just<std::uint64_t>(0), rc::gen::arbitrary<std::uint64_t>()));
 }

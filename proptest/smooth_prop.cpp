@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "garage_gen.hpp"
 #include "laneplan/demo/garage.hpp"
 #include "laneplan/demo/sampling.hpp"
 #include "laneplan/error.hpp"
@@ -38,11 +39,8 @@ struct Case {
 std::string describe(const Case& c) {
   std::ostringstream out;
   out.precision(17);
-  out << "GarageSpec{width=" << c.spec.width << ", length=" << c.spec.length
-      << ", long=" << c.spec.long_passages << ", cross=" << c.spec.cross_passages
-      << ", occupancy_resolution=" << c.spec.occupancy_resolution << ", seed=" << c.spec.seed
-      << "} query_seed=" << c.query_seed << " intersections=" << c.intersections
-      << " max_offset=" << c.options.smooth_max_offset
+  out << proptest::describe(c.spec) << " query_seed=" << c.query_seed
+      << " intersections=" << c.intersections << " max_offset=" << c.options.smooth_max_offset
       << " max_heading=" << c.options.smooth_max_heading << " pull=" << c.options.smooth_pull;
   return out.str();
 }
@@ -51,15 +49,10 @@ std::string describe(const Case& c) {
 /// six decades (the default in half of the cases).
 rc::Gen<Case> gen_case() {
   return rc::gen::apply(
-      [](int nlong, int ncross, int wcell, int lcell, int occ, std::uint64_t seed,
-         std::uint64_t qseed, bool inter, int offset_cm, int heading_deg, int pull_tenths) {
+      [](GarageSpec spec, std::uint64_t qseed, bool inter, int offset_cm, int heading_deg,
+         int pull_tenths) {
         Case c;
-        c.spec.long_passages = nlong;
-        c.spec.cross_passages = ncross;
-        c.spec.width = nlong * static_cast<double>(wcell);
-        c.spec.length = ncross * static_cast<double>(lcell);
-        c.spec.occupancy_resolution = occ == 0 ? 0.0 : (occ == 1 ? 0.05 : 0.1);
-        c.spec.seed = seed;
+        c.spec = spec;
         c.query_seed = qseed;
         c.intersections = inter;
         c.options.smooth_max_offset = offset_cm / 100.0;
@@ -67,11 +60,9 @@ rc::Gen<Case> gen_case() {
         if (pull_tenths != 100) c.options.smooth_pull = std::pow(10.0, pull_tenths / 10.0);
         return c;
       },
-      rc::gen::inRange(2, 5), rc::gen::inRange(2, 4), rc::gen::inRange(17, 26),
-      rc::gen::inRange(20, 45), rc::gen::inRange(0, 3),
-      rc::gen::oneOf(rc::gen::just<std::uint64_t>(0), rc::gen::arbitrary<std::uint64_t>()),
-      rc::gen::arbitrary<std::uint64_t>(), rc::gen::arbitrary<bool>(), rc::gen::inRange(1, 101),
-      rc::gen::inRange(0, 91), rc::gen::oneOf(rc::gen::just(100), rc::gen::inRange(-40, 21)));
+      proptest::gen_garage({}), rc::gen::arbitrary<std::uint64_t>(), rc::gen::arbitrary<bool>(),
+      rc::gen::inRange(1, 101), rc::gen::inRange(0, 91),
+      rc::gen::oneOf(rc::gen::just(100), rc::gen::inRange(-40, 21)));
 }
 
 std::shared_ptr<const Map> garage_map(const Case& c) {

@@ -30,7 +30,7 @@ struct PlanArgs {
 };
 
 /// Registers `plan`; the returned handle says whether it was chosen.
-CLI::App* add_plan_command(CLI::App& app, PlanArgs& args);
+CLI::App* add_plan_command(CLI::App& app, PlanArgs& plan);
 
 /// The request of `plan`: its poses, via-points, closures and polygons.
 PlanRequest request_of(const PlanArgs& args);

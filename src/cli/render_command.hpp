@@ -18,7 +18,7 @@ struct RenderArgs {
 };
 
 /// Registers `render`; the handle says whether it was chosen.
-CLI::App* add_render_command(CLI::App& app, RenderArgs& args);
+CLI::App* add_render_command(CLI::App& app, RenderArgs& render);
 
 /// ".png", ".pgm" or ".svg" (lower case) of a picture path, else a UsageError.
 std::string image_format(const std::string& path);

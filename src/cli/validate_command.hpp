@@ -11,6 +11,6 @@ namespace laneplan::cli {
 CLI::App* add_validate_command(CLI::App& app, std::string& map);
 
 /// 0 without errors (warnings allowed), 2 with; the counts on stderr.
-int run_validate_command(const std::string& map);
+int run_validate_command(const std::string& path);
 
 }  // namespace laneplan::cli
