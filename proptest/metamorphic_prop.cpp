@@ -1,18 +1,20 @@
 // Metamorphic properties: a random garage turned by a random angle, moved by up to
 // 2e7 m and mirrored plans like the garage as drawn (docs/design.md §3.15):
 //   * the same lanes, connections and reverse lanes, lane by lane;
-//   * Case 1: the same statuses and costs equal to 1e-9 relative;
+//   * Case 1 and the lane tour: the same statuses; far from the origin the costs
+//     near it (the moved copy moved back), to 1e-9 relative; the drawn ones to
+//     1e-9 relative plus what rounding the moved coordinates can do;
 //   * Case 2 and mixed: the same statuses, every cost within 5 % and 95 % of them
-//     within 2 % (the grid inside intersections does not turn);
-//   * the lane tour: the same length and cost to 1e-9 relative.
+//     within 2 % (the grid inside intersections does not turn).
 // The garages have no occupancy image (it cannot be turned): the static layer is
-// rasterised from the polygons in each frame. Query points are taken where both
+// rasterised from the polygons in each frame. Query points are taken where all
 // rasters are free, so the raster's cells decide no status.
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "garage_gen.hpp"
@@ -80,14 +82,32 @@ rc::Gen<Case> gen_case() {
 
 bool close(double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(1.0, std::abs(a)); }
 
-/// Costs equal to 1e-9 relative, plus what moving the coordinates alone rounds:
-/// half an ulp of the moved coordinates at each end of each piece (the start's
-/// and goal's cuts and every lane), about 4e-16 |shift| a piece (8e-9 m at
-/// 2e7 m, which no frame inside the planner can take back).
-bool close_moved(const PlanResult& a, const PlanResult& b, const RigidMotion& m) {
-  const double scale = std::max(std::abs(m.shift.x), std::abs(m.shift.y));
-  const double rounding = 4e-16 * scale * static_cast<double>(a.lanes.size() + 2);
-  return std::abs(a.cost - b.cost) <= 1e-9 * std::max(1.0, std::abs(a.cost)) + rounding;
+/// The moved map's shift taken off again: exact where the shift is far (a moved
+/// coordinate lies within a factor of two of it) and rounding at 1e-16 of the
+/// garage's size near the origin. The result is the moved geometry, turned and
+/// rounded as the moved coordinates rounded, near the origin: a map far from the
+/// origin must plan exactly like it (docs/design.md §3.15, the local frame).
+RigidMotion unshift(const RigidMotion& m) { return {0.0, {-m.shift.x, -m.shift.y}, false}; }
+
+/// What rounding the moved coordinates alone can do to a cost: every point is
+/// moved by at most eps (an ulp of |shift|, more than half an ulp in each
+/// coordinate); a piece's cost moves by 2 eps for its ends and by 2 eps d / L
+/// where a cut is the foot of a point d away on a lane of length L (its
+/// direction turns by eps / L). With d the map's diagonal and L its shortest
+/// lane, for each piece (the lanes and the two cuts).
+double rounding_bound(const Map& m, const RigidMotion& motion, std::size_t pieces) {
+  const double scale = std::max(std::abs(motion.shift.x), std::abs(motion.shift.y));
+  const double eps = 2.3e-16 * scale;
+  double shortest = std::numeric_limits<double>::infinity();
+  for (const Lane& l : m.lanes()) shortest = std::min(shortest, l.length);
+  const Bounds2 b = m.bounds();
+  const double diagonal = std::hypot(b.max_x - b.min_x, b.max_y - b.min_y);
+  return 2 * eps * (1 + diagonal / shortest) * static_cast<double>(pieces + 2);
+}
+
+/// Drawn against moved: equal to 1e-9 relative plus the moved coordinates' rounding.
+bool close_rounded(double drawn, double moved, double bound) {
+  return std::abs(drawn - moved) <= 1e-9 * std::max(1.0, std::abs(drawn)) + bound;
 }
 
 std::string same_network(const Map& a, const Map& b) {
@@ -113,35 +133,76 @@ std::string same_network(const Map& a, const Map& b) {
   return "";
 }
 
-/// Starts `why` with the query; false (and the two statuses in `why`) when they differ.
-bool same_status(const PlanResult& ra, const PlanResult& rb, Point2 s, Point2 g,
-                 std::ostringstream& why) {
+/// One garage three times: as drawn, moved, and the moved copy near the origin.
+struct Copies {
+  const Case& c;
+  const Planner& drawn;
+  const Planner& moved;
+  const Planner& near;  ///< moved, then unshift(): the same rounded geometry
+  RigidMotion back;     ///< unshift(c.motion)
+
+  /// Free on the three static layers, so that the raster's cells decide no status.
+  bool free(Point2 p) const {
+    const Point2 m = c.motion.apply(p);
+    return moved.map().static_cell(m) == StaticCell::kFree &&
+           near.map().static_cell(back.apply(m)) == StaticCell::kFree;
+  }
+};
+
+/// The query planned in each copy: its points moved, and brought back.
+struct Plans {
+  PlanResult drawn, moved, near;
+};
+
+Plans plan_all(const Copies& k, Point2 s, Point2 g) {
+  const Point2 ms = k.c.motion.apply(s), mg = k.c.motion.apply(g);
+  const Point2 ns = k.back.apply(ms), ng = k.back.apply(mg);
+  return {k.drawn.plan({s.x, s.y, 0}, {g.x, g.y, 0}),
+          k.moved.plan({ms.x, ms.y, 0}, {mg.x, mg.y, 0}),
+          k.near.plan({ns.x, ns.y, 0}, {ng.x, ng.y, 0})};
+}
+
+/// Starts `why` with the query; false (and the statuses in `why`) when they differ.
+bool same_status(const Plans& r, Point2 s, Point2 g, std::ostringstream& why) {
   why.precision(17);
   why << "query (" << s.x << ", " << s.y << ") -> (" << g.x << ", " << g.y << "): ";
-  if (ra.status == rb.status) return true;
-  why << to_string(ra.status) << " as drawn, " << to_string(rb.status) << " moved";
+  if (r.drawn.status == r.moved.status && r.moved.status == r.near.status) return true;
+  why << to_string(r.drawn.status) << " as drawn, " << to_string(r.moved.status) << " moved, "
+      << to_string(r.near.status) << " moved back near the origin";
   return false;
 }
 
-std::string same_plans(const Case& c, const Planner& pa, const Planner& pb) {
-  const auto pts = sample_free_points(pa.map(), 4 * kQueries, c.query_seed);
+/// Far from the origin plans like near it: the same cost to 1e-9 relative.
+bool far_like_near(const Plans& r, std::ostringstream& why) {
+  if (close(r.near.cost, r.moved.cost)) return true;
+  why << "cost " << r.moved.cost << " moved, " << r.near.cost << " moved back near the origin";
+  return false;
+}
+
+std::string same_plans(const Copies& k) {
+  const auto pts = sample_free_points(k.drawn.map(), 4 * kQueries, k.c.query_seed);
   std::vector<Point2> both;
   for (const Point2& p : pts)
-    if (pb.map().static_cell(c.motion.apply(p)) == StaticCell::kFree) both.push_back(p);
+    if (k.free(p)) both.push_back(p);
   for (std::size_t i = 0; i + 1 < both.size() && i < 2 * kQueries; i += 2) {
-    const Pose2 s{both[i].x, both[i].y, 0}, g{both[i + 1].x, both[i + 1].y, 0};
-    const PlanResult ra = pa.plan(s, g), rb = pb.plan(c.motion.apply(s), c.motion.apply(g));
+    const Plans r = plan_all(k, both[i], both[i + 1]);
     std::ostringstream why;
-    if (!same_status(ra, rb, {s.x, s.y}, {g.x, g.y}, why)) return why.str();
+    if (!same_status(r, both[i], both[i + 1], why)) return why.str();
+    if (!r.drawn.ok()) continue;
     // A fallback runs on the whole-map grid, which does not turn with the map:
     // held to the grid's bound (5 %), like Case 2 below.
-    const bool grid = ra.plan_case == PlanCase::kFallback || rb.plan_case == PlanCase::kFallback;
-    if (ra.ok() && grid && std::abs(rb.cost / ra.cost - 1) > 0.05) {
-      why << "fallback cost " << ra.cost << " as drawn, " << rb.cost << " moved";
+    const bool grid =
+        r.drawn.plan_case == PlanCase::kFallback || r.moved.plan_case == PlanCase::kFallback;
+    if (grid && std::abs(r.moved.cost / r.drawn.cost - 1) > 0.05) {
+      why << "fallback cost " << r.drawn.cost << " as drawn, " << r.moved.cost << " moved";
       return why.str();
     }
-    if (ra.ok() && !grid && !close_moved(ra, rb, c.motion)) {
-      why << "cost " << ra.cost << " as drawn, " << rb.cost << " moved";
+    if (grid) continue;
+    if (!far_like_near(r, why)) return why.str();
+    const double bound = rounding_bound(k.drawn.map(), k.c.motion, r.drawn.lanes.size());
+    if (!close_rounded(r.drawn.cost, r.moved.cost, bound)) {
+      why << "cost " << r.drawn.cost << " as drawn, " << r.moved.cost << " moved (rounding bound "
+          << bound << ")";
       return why.str();
     }
   }
@@ -150,34 +211,29 @@ std::string same_plans(const Case& c, const Planner& pa, const Planner& pb) {
 
 /// Start, goal or both inside intersections: the grid does not turn with the map,
 /// so costs may move, by at most 5 % and on 95 % of the queries by at most 2 %.
-std::string near_plans(const Case& c, const Planner& pa, const Planner& pb, int pairs) {
+std::string near_plans(const Copies& k, int pairs) {
   SampleOptions inside;
   inside.passages = inside.parkings = false;
   inside.intersections = true;
-  // Points free on both rasters, so the raster's cells decide no status.
-  const auto free_both = [&](std::vector<Point2> pts) {
-    pts.erase(std::remove_if(pts.begin(), pts.end(),
-                             [&](Point2 p) {
-                               return pb.map().static_cell(c.motion.apply(p)) != StaticCell::kFree;
-                             }),
+  const auto free_all = [&](std::vector<Point2> pts) {
+    pts.erase(std::remove_if(pts.begin(), pts.end(), [&](Point2 p) { return !k.free(p); }),
               pts.end());
     return pts;
   };
-  const auto in = free_both(sample_free_points(pa.map(), 2 * pairs, c.query_seed + 1, inside));
-  const auto out = free_both(sample_free_points(pa.map(), 2 * pairs, c.query_seed + 2));
+  const auto in =
+      free_all(sample_free_points(k.drawn.map(), 2 * pairs, k.c.query_seed + 1, inside));
+  const auto out = free_all(sample_free_points(k.drawn.map(), 2 * pairs, k.c.query_seed + 2));
   std::size_t n = 0, within2 = 0;
   for (std::size_t i = 0; i + 1 < in.size() && i < out.size(); i += 2) {
     for (const auto& [s, g] : {std::pair{in[i], in[i + 1]}, std::pair{in[i], out[i]},
                                std::pair{out[i + 1], in[i + 1]}}) {
-      const PlanResult ra = pa.plan({s.x, s.y, 0}, {g.x, g.y, 0});
-      const Point2 ms = c.motion.apply(s), mg = c.motion.apply(g);
-      const PlanResult rb = pb.plan({ms.x, ms.y, 0}, {mg.x, mg.y, 0});
+      const Plans r = plan_all(k, s, g);
       std::ostringstream why;
-      if (!same_status(ra, rb, s, g, why)) return why.str();
-      if (!ra.ok()) continue;
-      const double dev = std::max(ra.cost / rb.cost, rb.cost / ra.cost);
+      if (!same_status(r, s, g, why)) return why.str();
+      if (!r.drawn.ok()) continue;
+      const double dev = std::max(r.drawn.cost / r.moved.cost, r.moved.cost / r.drawn.cost);
       if (dev > 1.05) {
-        why << "cost " << ra.cost << " as drawn, " << rb.cost << " moved";
+        why << "cost " << r.drawn.cost << " as drawn, " << r.moved.cost << " moved";
         return why.str();
       }
       ++n;
@@ -191,23 +247,28 @@ std::string near_plans(const Case& c, const Planner& pa, const Planner& pb, int 
   return "";
 }
 
-std::string same_tour(const Planner& pa, const Planner& pb) {
-  const LaneTour ta = plan_lane_tour(pa), tb = plan_lane_tour(pb);
-  if (ta.status != tb.status) return "lane tour status differs";
-  if (!close(ta.length, tb.length) || !close(ta.cost, tb.cost)) {
-    std::ostringstream why;
-    why.precision(17);
-    why << "lane tour " << ta.length << " m as drawn (" << ta.required << " required, "
-        << ta.required_length << " m), " << tb.length << " m moved (" << tb.required
-        << " required, " << tb.required_length << " m); bound " << ta.bound << " / " << tb.bound
-        << ", parts " << ta.parts << " / " << tb.parts << ", deadhead " << ta.deadhead << " / "
-        << tb.deadhead << "; lanes";
-    for (LaneIndex i : ta.lanes) why << " " << i;
-    why << " /";
-    for (LaneIndex i : tb.lanes) why << " " << i;
-    return why.str();
-  }
-  return "";
+std::string describe(const LaneTour& t) {
+  std::ostringstream out;
+  out.precision(17);
+  out << t.length << " m (" << t.required << " required, " << t.required_length << " m, bound "
+      << t.bound << ", " << t.parts << " parts, deadhead " << t.deadhead << "; lanes";
+  for (LaneIndex i : t.lanes) out << " " << i;
+  out << ")";
+  return out.str();
+}
+
+/// The lane tour: the same lanes in each copy; its length and cost far from the
+/// origin those near it, and those as drawn within the rounding of its lanes.
+std::string same_tour(const Copies& k) {
+  const LaneTour ta = plan_lane_tour(k.drawn), tb = plan_lane_tour(k.moved),
+                 tn = plan_lane_tour(k.near);
+  if (ta.status != tb.status || tb.status != tn.status) return "lane tour status differs";
+  const double bound = rounding_bound(k.drawn.map(), k.c.motion, ta.lanes.size());
+  if (close(tn.length, tb.length) && close(tn.cost, tb.cost) &&
+      close_rounded(ta.length, tb.length, bound) && close_rounded(ta.cost, tb.cost, bound))
+    return "";
+  return "lane tour " + describe(ta) + " as drawn, " + describe(tb) + " moved, " + describe(tn) +
+         " moved back near the origin";
 }
 
 /// Case 1 plans (same_plans) and `near_pairs` pairs of intersection points
@@ -221,13 +282,17 @@ std::string check(const Case& c, int near_pairs, bool* skipped = nullptr) {
     if (skipped) *skipped = true;
     return "";
   }
+  const MapData moved = transformed(data, c.motion);
   const auto a = Map::build(data);
-  const auto b = Map::build(transformed(data, c.motion));
+  const auto b = Map::build(moved);
+  const auto n = Map::build(transformed(moved, unshift(c.motion)));
   std::string why = same_network(*a, *b);
-  const Planner pa(a), pb(b);
-  if (why.empty()) why = same_plans(c, pa, pb);
-  if (why.empty()) why = near_plans(c, pa, pb, near_pairs);
-  if (why.empty()) why = same_tour(pa, pb);
+  if (why.empty()) why = same_network(*b, *n);
+  const Planner pa(a), pb(b), pn(n);
+  const Copies k{c, pa, pb, pn, unshift(c.motion)};
+  if (why.empty()) why = same_plans(k);
+  if (why.empty()) why = near_plans(k, near_pairs);
+  if (why.empty()) why = same_tour(k);
   return why.empty() ? "" : describe(c) + ": " + why;
 }
 
@@ -274,6 +339,11 @@ const Found kRegressions[] = {
     {{66, 66, 3, 3, 31512061191889},
      {0.18793007253774144, {-19999999.877, -19999999.544}, true},
      60141936976107},
+    // A start 10 m from a 0.39 m lane, 1.5e7 m from the origin: the lane's ends
+    // round by 2e-9 m there, its direction by 5e-9, and the start's foot on it
+    // moves 4e-8 m along it. Beyond the old bound of 4e-16 |shift| a piece: the
+    // rounding bound now counts the foot's lever (diagonal / shortest lane).
+    {{34, 42, 2, 2, 0}, {1.9547617809166411, {-14868999.877, -14868999.544}, false}, 112946798},
 };
 
 TEST(MetamorphicProperty, Regressions) {
