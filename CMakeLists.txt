@@ -82,6 +82,7 @@ add_library(laneplan
   src/map/static_layer.cpp
   src/map/potential_map.cpp
   src/map/boundary_crossings.cpp
+  src/map/local_frame.cpp
   src/map/map.cpp
   src/map/validate.cpp
   src/grid/grid_search.cpp
@@ -96,6 +97,7 @@ add_library(laneplan
   src/plan/query_limits.cpp
   src/plan/smoothing.cpp
   src/plan/planner.cpp
+  src/plan/query_frame.cpp
   src/plan/metrics.cpp
   src/plan/route.cpp
   src/output/json.cpp
@@ -116,6 +118,7 @@ add_library(laneplan
   src/cover/lane_tour.cpp
   src/cover/area_sweep.cpp
   src/cover/mission.cpp
+  src/cover/result_frame.cpp
 )
 add_library(laneplan::laneplan ALIAS laneplan)
 # CGAL's arrangement iterators (behind the Boolean set operations) downcast face

@@ -189,16 +189,19 @@ std::string same_plans(const Copies& k) {
     std::ostringstream why;
     if (!same_status(r, both[i], both[i + 1], why)) return why.str();
     if (!r.drawn.ok()) continue;
+    if (!far_like_near(r, why)) return why.str();
     // A fallback runs on the whole-map grid, which does not turn with the map:
     // held to the grid's bound (5 %), like Case 2 below.
-    const bool grid =
-        r.drawn.plan_case == PlanCase::kFallback || r.moved.plan_case == PlanCase::kFallback;
-    if (grid && std::abs(r.moved.cost / r.drawn.cost - 1) > 0.05) {
+    const auto is = [&r](PlanCase pc) {
+      return r.drawn.plan_case == pc || r.moved.plan_case == pc;
+    };
+    if (is(PlanCase::kFallback) && std::abs(r.moved.cost / r.drawn.cost - 1) > 0.05) {
       why << "fallback cost " << r.drawn.cost << " as drawn, " << r.moved.cost << " moved";
       return why.str();
     }
-    if (grid) continue;
-    if (!far_like_near(r, why)) return why.str();
+    // A point on a passage's side may plan from the intersection beside it: a
+    // grid plan, which near_plans holds to its bounds on points drawn for them.
+    if (r.drawn.plan_case != PlanCase::kCase1 || r.moved.plan_case != PlanCase::kCase1) continue;
     const double bound = rounding_bound(k.drawn.map(), k.c.motion, r.drawn.lanes.size());
     if (!close_rounded(r.drawn.cost, r.moved.cost, bound)) {
       why << "cost " << r.drawn.cost << " as drawn, " << r.moved.cost << " moved (rounding bound "
@@ -210,7 +213,8 @@ std::string same_plans(const Copies& k) {
 }
 
 /// Start, goal or both inside intersections: the grid does not turn with the map,
-/// so costs may move, by at most 5 % and on 95 % of the queries by at most 2 %.
+/// so costs may move, by at most 5 % and on 95 % of the queries by at most 2 %;
+/// far from the origin they are those near it (the local frame).
 std::string near_plans(const Copies& k, int pairs) {
   SampleOptions inside;
   inside.passages = inside.parkings = false;
@@ -231,6 +235,7 @@ std::string near_plans(const Copies& k, int pairs) {
       std::ostringstream why;
       if (!same_status(r, s, g, why)) return why.str();
       if (!r.drawn.ok()) continue;
+      if (!far_like_near(r, why)) return why.str();
       const double dev = std::max(r.drawn.cost / r.moved.cost, r.moved.cost / r.drawn.cost);
       if (dev > 1.05) {
         why << "cost " << r.drawn.cost << " as drawn, " << r.moved.cost << " moved";
@@ -344,6 +349,15 @@ const Found kRegressions[] = {
     // moves 4e-8 m along it. Beyond the old bound of 4e-16 |shift| a piece: the
     // rounding bound now counts the foot's lever (diagonal / shortest lane).
     {{34, 42, 2, 2, 0}, {1.9547617809166411, {-14868999.877, -14868999.544}, false}, 112946798},
+    // A fallback 2e7 m from the origin, before the local frame: its grid's cell
+    // centres rounded by 4e-9 m there and broke ties of clearance otherwise than
+    // near the origin: 47.00144 m far, 47.00632 m near.
+    {{34, 40, 2, 2, 1}, {0.0, {-19999999.877, -19999999.544}, false}, 0},
+    // A lane's crossing into an intersection exactly on a cell edge: floor() put
+    // it in the cell above near the origin and in the one below in the local frame
+    // (which rounds at 1e-13 m, not 1e-15): 0.17 % dearer far. Now a point within
+    // kCellEdgeTolerance of an edge is on it, in every frame.
+    {{34, 40, 2, 2, 0}, {0.0, {0.123, -19999999.544}, false}, 0},
 };
 
 TEST(MetamorphicProperty, Regressions) {

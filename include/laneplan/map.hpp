@@ -192,6 +192,9 @@ class Map {
   struct Impl;  // src/map/map_impl.hpp
   friend struct detail::MapAccess;
   explicit Map(std::unique_ptr<Impl> impl);
+  /// Builds data as it is; `offset` is where its frame lies in the caller's.
+  static std::shared_ptr<const Map> build_in_frame(MapData data, const MapOptions& options,
+                                                   Point2 offset);
   std::unique_ptr<Impl> impl_;
 };
 

@@ -264,6 +264,8 @@ class Planner {
 
  private:
   std::shared_ptr<const Map> map_;
+  /// What the stages plan on: map_ itself, or its local frame far from the origin.
+  std::shared_ptr<const Map> local_;
   PlannerOptions options_;
 };
 

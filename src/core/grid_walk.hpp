@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 
+#include "core/tolerance.hpp"
 #include "laneplan/types.hpp"
 
 namespace laneplan::detail {
@@ -24,8 +25,11 @@ inline constexpr double kCornerSlack = 1e-9;
 template <typename Visit>
 bool walk_segment(int width, int height, Point2 origin, double res, Point2 a, Point2 b,
                   Visit&& visit) {
-  const double ax = (a.x - origin.x) / res, ay = (a.y - origin.y) / res;
-  const double bx = (b.x - origin.x) / res, by = (b.y - origin.y) / res;
+  // In cell units; an end on a cell edge (kCellEdgeTolerance) is put on it, so
+  // that the walk starts and ends in the cells cell_index() gives in every frame.
+  const auto cells = [res](double v, double o) { return snap_to_edge((v - o) / res, res); };
+  const double ax = cells(a.x, origin.x), ay = cells(a.y, origin.y);
+  const double bx = cells(b.x, origin.x), by = cells(b.y, origin.y);
   // Comparisons are false for NaN, so NaN ends fail here.
   if (!(ax >= 0 && ay >= 0 && bx >= 0 && by >= 0 && ax < width && bx < width && ay < height &&
         by < height))

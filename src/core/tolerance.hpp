@@ -47,6 +47,26 @@ inline bool tied(double a, double b, double tol = kLengthTolerance) {
   return std::abs(a - b) <= tol;
 }
 
+/// Metres: a point this close to a grid cell's edge is on the edge, and so in the
+/// cell above it (as floor() puts a point exactly on it). Above the rounding of
+/// computed points in a local frame (an ulp is 1.5e-11 m at 1e5 m, the farthest
+/// a coordinate lies from it), so that the same point falls in the same cell in
+/// every frame; far below a cell (1e-9 m is 2e-8 of 5 cm).
+inline constexpr double kCellEdgeTolerance = 1e-9;
+
+/// f, a coordinate in cells of `res` metres, put on the nearest cell edge when
+/// within kCellEdgeTolerance of it.
+inline double snap_to_edge(double f, double res) {
+  const double edge = std::round(f);
+  return std::abs(f - edge) * res <= kCellEdgeTolerance ? edge : f;
+}
+
+/// The index of the cell of width `res` from `origin` holding coordinate v:
+/// floor((v - origin) / res), a v on an edge (snap_to_edge) in the cell above it.
+inline double cell_index(double v, double origin, double res) {
+  return std::floor(snap_to_edge((v - origin) / res, res));
+}
+
 /// Where a point projects on segment ab, measured along it.
 struct Projection {
   double t = 0.0;       ///< foot = a + t (b - a), snapped to 0 or 1 within the tolerance

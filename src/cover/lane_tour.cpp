@@ -9,6 +9,7 @@
 #include "core/geometry.hpp"
 #include "core/tolerance.hpp"
 #include "cover/postman.hpp"
+#include "cover/result_frame.hpp"
 #include "laneplan/coverage.hpp"
 #include "map/map_impl.hpp"
 #include "plan/assembly.hpp"
@@ -171,6 +172,7 @@ void fill_figures(const Map& map, const TourGraph& t, const std::vector<std::siz
 }  // namespace
 
 LaneTour plan_lane_tour(const Planner& planner, const LaneTourOptions& options) {
+  if (auto far = detail::in_local_frame(planner, options, &plan_lane_tour)) return *far;
   const Map& map = planner.map();
   const TourGraph t = tour_graph(map);
   const std::vector<std::size_t> required = required_arcs(map, t, options.lanes);

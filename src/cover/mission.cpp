@@ -10,8 +10,10 @@
 #include <utility>
 
 #include "cover/area_sweep.hpp"
+#include "cover/result_frame.hpp"
 #include "laneplan/coverage.hpp"
 #include "laneplan/error.hpp"
+#include "map/map_impl.hpp"
 #include "plan/assembly.hpp"
 
 namespace laneplan {
@@ -263,8 +265,11 @@ bool add_transit(const Planner& planner, Point2 a, Point2 b, std::size_t to_area
   PlanResult r = planner.plan(Pose2{a.x, a.y, 0}, Pose2{b.x, b.y, 0});
   if (!r.ok()) {
     m.status = r.status == PlanStatus::kOk ? PlanStatus::kNoPath : r.status;
-    m.message = "no transit from (" + std::to_string(a.x) + ", " + std::to_string(a.y) + ") to (" +
-                std::to_string(b.x) + ", " + std::to_string(b.y) + "): " + r.message;
+    // In the map frame, as the caller knows the map.
+    const Point2 ma = detail::to_map_frame(planner.map(), a),
+                 mb = detail::to_map_frame(planner.map(), b);
+    m.message = "no transit from (" + std::to_string(ma.x) + ", " + std::to_string(ma.y) +
+                ") to (" + std::to_string(mb.x) + ", " + std::to_string(mb.y) + "): " + r.message;
     return false;
   }
   MissionPart part;
@@ -323,6 +328,7 @@ void add_figures(const Map& map, double width, Mission& m) {
 
 Mission plan_mission(const Planner& planner, const MissionOptions& options) {
   check_options(options);
+  if (auto far = detail::in_local_frame(planner, options, &plan_mission)) return *far;
   const Map& map = planner.map();
   const std::vector<std::size_t> areas = resolve_areas(map, options.areas);
   cover::SweepParams params;

@@ -155,6 +155,7 @@ namespace laneplan {
 // A Map method defined here, with the cache it fills: the map stage below knows
 // nothing of grids.
 void Map::prepare_grids() const {
+  if (impl_->local) return impl_->local->prepare_grids();
   const detail::GridCache& grids = detail::grids_of(*this);
   for (std::size_t i = 0; i < impl_->intersections.size(); ++i) grids.fields(i);
   grids.fallback_grid();

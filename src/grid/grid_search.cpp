@@ -1,5 +1,7 @@
 #include "grid/grid_search.hpp"
 
+#include "core/tolerance.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -458,8 +460,8 @@ double cost_on(const Map& map, Point2 a, Point2 b, double weight) {
 template <typename Map>
 std::int32_t cell_on(const Map& map, Point2 p) {
   if (map.width <= 0 || map.height <= 0 || !(map.resolution > 0.0)) return -1;
-  const double fc = std::floor((p.x - map.origin.x) / map.resolution);
-  const double fr = std::floor((p.y - map.origin.y) / map.resolution);
+  const double fc = cell_index(p.x, map.origin.x, map.resolution);
+  const double fr = cell_index(p.y, map.origin.y, map.resolution);
   // Comparisons are false for NaN, so NaN falls through to -1.
   if (!(fc >= 0.0 && fr >= 0.0 && fc < map.width && fr < map.height)) return -1;
   return static_cast<std::int32_t>(map.index(static_cast<int>(fc), static_cast<int>(fr)));

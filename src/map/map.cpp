@@ -1,8 +1,10 @@
 #include "laneplan/map.hpp"
 
 #include <chrono>
+#include <cmath>
 
 #include "laneplan/error.hpp"
+#include "map/local_frame.hpp"
 #include "map/map_impl.hpp"
 #include "map/potential_map.hpp"
 
@@ -51,8 +53,35 @@ std::shared_ptr<const Map> Map::build(MapData data) {
 
 std::shared_ptr<const Map> Map::build(MapData data, const MapOptions& options) {
   validate(options);
+  const Point2 offset = detail::frame_offset(data);
+  if (offset.x == 0 && offset.y == 0) return build_in_frame(std::move(data), options, offset);
   const auto t0 = std::chrono::steady_clock::now();
   auto impl = std::make_unique<Impl>();
+  impl->local = build_in_frame(detail::moved(data, {-offset.x, -offset.y}), options, offset);
+  impl->offset = offset;
+  impl->options = options;
+  impl->data = std::move(data);
+  impl->stats = impl->local->stats();
+  impl->stats.bounds = detail::moved(impl->stats.bounds, offset);
+  for (Lane l : impl->local->lanes()) {
+    l.start = detail::moved(l.start, offset);
+    l.end = detail::moved(l.end, offset);
+    impl->map_frame_lanes.push_back(std::move(l));
+  }
+  for (PotentialMap m : impl->local->potential_maps()) {
+    m.origin = detail::moved(m.origin, offset);
+    impl->potential_maps.push_back(std::move(m));
+  }
+  impl->stats.build_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  return std::shared_ptr<const Map>(new Map(std::move(impl)));
+}
+
+std::shared_ptr<const Map> Map::build_in_frame(MapData data, const MapOptions& options,
+                                               Point2 offset) {
+  const auto t0 = std::chrono::steady_clock::now();
+  auto impl = std::make_unique<Impl>();
+  impl->offset = offset;
   impl->options = options;
   impl->data = std::move(data);
   impl->semantic = std::make_unique<detail::SemanticMap>(impl->data);
@@ -128,42 +157,80 @@ const MapOptions& Map::options() const { return impl_->options; }
 const MapStats& Map::stats() const { return impl_->stats; }
 Bounds2 Map::bounds() const { return impl_->stats.bounds; }
 
-std::optional<AreaRef> Map::locate(Point2 p) const { return impl_->semantic->locate(p); }
-std::vector<AreaRef> Map::locate_all(Point2 p) const { return impl_->semantic->locate_all(p); }
-bool Map::in_semantic_obstacle(Point2 p) const { return impl_->semantic->in_obstacle(p); }
+// Far from the origin every question goes to the local frame: points in moved
+// by -offset, points out by +offset (map/map_impl.hpp).
+namespace {
+Point2 in(const detail::MapImpl& m, Point2 p) {
+  return detail::moved(p, {-m.offset.x, -m.offset.y});
+}
+std::vector<LaneDistance> out(const detail::MapImpl& m, std::vector<LaneDistance> d) {
+  for (LaneDistance& x : d) x.foot = detail::moved(x.foot, m.offset);
+  return d;
+}
+}  // namespace
 
-std::size_t Map::lane_count() const { return impl_->network->lanes().size(); }
+std::optional<AreaRef> Map::locate(Point2 p) const {
+  if (impl_->local) return impl_->local->locate(in(*impl_, p));
+  return impl_->semantic->locate(p);
+}
+std::vector<AreaRef> Map::locate_all(Point2 p) const {
+  if (impl_->local) return impl_->local->locate_all(in(*impl_, p));
+  return impl_->semantic->locate_all(p);
+}
+bool Map::in_semantic_obstacle(Point2 p) const {
+  if (impl_->local) return impl_->local->in_semantic_obstacle(in(*impl_, p));
+  return impl_->semantic->in_obstacle(p);
+}
+
+std::size_t Map::lane_count() const { return lanes().size(); }
 const Lane& Map::lane(LaneIndex i) const {
   if (i < 0 || static_cast<std::size_t>(i) >= lane_count())
     throw UsageError("lane index " + std::to_string(i) + " out of range");
-  return impl_->network->lanes()[i];
+  return lanes()[i];
 }
-const std::vector<Lane>& Map::lanes() const { return impl_->network->lanes(); }
+const std::vector<Lane>& Map::lanes() const {
+  return impl_->local ? impl_->map_frame_lanes : impl_->network->lanes();
+}
 std::vector<LaneIndex> Map::lanes_of(const std::string& feature_id) const {
+  if (impl_->local) return impl_->local->lanes_of(feature_id);
   const auto it = impl_->lanes_by_id.find(feature_id);
   return it == impl_->lanes_by_id.end() ? std::vector<LaneIndex>{} : it->second;
 }
 const std::vector<LaneIndex>& Map::successors(LaneIndex i) const {
+  if (impl_->local) return impl_->local->successors(i);
   return impl_->network->successors(lane(i).index);
 }
 const std::vector<LaneIndex>& Map::predecessors(LaneIndex i) const {
+  if (impl_->local) return impl_->local->predecessors(i);
   return impl_->network->predecessors(lane(i).index);
 }
 const std::vector<LaneIndex>& Map::reverse_lanes(LaneIndex i) const {
+  if (impl_->local) return impl_->local->reverse_lanes(i);
   return impl_->network->reverse(lane(i).index);
 }
 std::vector<LaneDistance> Map::closest_lanes(Point2 p, double tie_tolerance) const {
+  if (impl_->local) return out(*impl_, impl_->local->closest_lanes(in(*impl_, p), tie_tolerance));
   return impl_->network->closest(p, tie_tolerance);
 }
 std::vector<LaneDistance> Map::nearest_lanes(Point2 p, std::size_t k) const {
+  if (impl_->local) return out(*impl_, impl_->local->nearest_lanes(in(*impl_, p), k));
   return impl_->network->nearest(p, k);
 }
 std::vector<LaneDistance> Map::lanes_within(Point2 p, double radius) const {
+  if (impl_->local) return out(*impl_, impl_->local->lanes_within(in(*impl_, p), radius));
   return impl_->network->within(p, radius);
 }
-double Map::distance_to_network(Point2 p) const { return impl_->network->distance(p); }
+double Map::distance_to_network(Point2 p) const {
+  if (impl_->local) return impl_->local->distance_to_network(in(*impl_, p));
+  return impl_->network->distance(p);
+}
 
 GridView Map::static_layer() const {
+  if (impl_->local) {
+    GridView view = impl_->local->static_layer();
+    view.origin = detail::moved(view.origin, impl_->offset);
+    return view;
+  }
   const detail::GridSpec& g = impl_->static_layer.grid();
   const detail::TiledRaster<std::uint8_t>& cells = impl_->static_layer.cells();
   GridView view{g.width, g.height, g.resolution, g.origin};
@@ -173,9 +240,18 @@ GridView Map::static_layer() const {
   view.fills = cells.fills();
   return view;
 }
-bool Map::in_map(Point2 p) const { return impl_->static_layer.in_bounds(p); }
-StaticCell Map::static_cell(Point2 p) const { return impl_->static_layer.at_point(p); }
-bool Map::segment_free(Point2 a, Point2 b) const { return impl_->static_layer.segment_free(a, b); }
+bool Map::in_map(Point2 p) const {
+  if (impl_->local) return impl_->local->in_map(in(*impl_, p));
+  return impl_->static_layer.in_bounds(p);
+}
+StaticCell Map::static_cell(Point2 p) const {
+  if (impl_->local) return impl_->local->static_cell(in(*impl_, p));
+  return impl_->static_layer.at_point(p);
+}
+bool Map::segment_free(Point2 a, Point2 b) const {
+  if (impl_->local) return impl_->local->segment_free(in(*impl_, a), in(*impl_, b));
+  return impl_->static_layer.segment_free(a, b);
+}
 
 const std::vector<PotentialMap>& Map::potential_maps() const { return impl_->potential_maps; }
 const PotentialMap* Map::potential_map(const std::string& intersection_id) const {

@@ -34,6 +34,15 @@ struct Intersection {
 }  // namespace detail
 
 struct Map::Impl {
+  /// The local frame (docs/design.md §3.15): map coordinates = local + offset.
+  /// (0, 0) for a map near the origin, which is its own local frame.
+  Point2 offset;
+  /// A map far from the origin is built as `local`, its data moved by -offset,
+  /// and every stage reads that; this Impl then holds the caller's data, the
+  /// stats and what the public accessors hand out by reference (lanes and
+  /// potential maps) moved back into the map frame, and nothing else.
+  std::shared_ptr<const Map> local;
+  std::vector<Lane> map_frame_lanes;
   MapData data;
   MapOptions options;
   MapStats stats;
@@ -61,14 +70,24 @@ struct Map::Impl {
 
 namespace detail {
 
-/// The only door to a Map's insides (a friend of Map).
+/// The only door to a Map's insides (a friend of Map). A map far from the
+/// origin opens onto its local frame: the stages never see map coordinates.
 struct MapAccess {
   using Impl = Map::Impl;
-  static const Impl& impl(const Map& map) { return *map.impl_; }
+  static const Impl& impl(const Map& map) {
+    return map.impl_->local ? *map.impl_->local->impl_ : *map.impl_;
+  }
+  /// The map in its local frame, or null for a map near the origin (its own).
+  static const std::shared_ptr<const Map>& local_frame(const Map& map) { return map.impl_->local; }
 };
 
 using MapImpl = MapAccess::Impl;
 inline const MapImpl& impl_of(const Map& map) { return MapAccess::impl(map); }
+/// Map coordinates of a point of the local frame, and back.
+inline Point2 to_map_frame(const Map& map, Point2 p) {
+  const Point2 o = impl_of(map).offset;
+  return {p.x + o.x, p.y + o.y};
+}
 
 }  // namespace detail
 

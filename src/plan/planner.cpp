@@ -12,11 +12,13 @@
 
 #include "core/geometry.hpp"
 #include "laneplan/error.hpp"
+#include "map/map_impl.hpp"
 #include "plan/assembly.hpp"
 #include "plan/candidates.hpp"
 #include "plan/fallback.hpp"
 #include "plan/intersection_access.hpp"
 #include "plan/lane_search.hpp"
+#include "plan/query_frame.hpp"
 #include "plan/query_limits.hpp"
 #include "plan/smoothing.hpp"
 
@@ -128,6 +130,8 @@ Planner::Planner(std::shared_ptr<const Map> map, PlannerOptions options)
     : map_(std::move(map)), options_(options) {
   if (!map_) throw UsageError("Planner needs a map (got a null pointer)");
   validate(options_);
+  local_ = detail::MapAccess::local_frame(*map_);
+  if (!local_) local_ = map_;
 }
 
 namespace {
@@ -152,9 +156,11 @@ PlanResult fail(PlanResult r, PlanStatus s, std::string message, Clock::time_poi
   return r;
 }
 
-std::string fmt_point(const char* what, const Pose2& p) {
+/// A point of the query as the caller wrote it: in the map frame.
+std::string fmt_point(const Map& map, const char* what, const Pose2& p) {
+  const Point2 m = detail::to_map_frame(map, {p.x, p.y});
   char buf[128];
-  std::snprintf(buf, sizeof buf, "%s (%.3f, %.3f)", what, p.x, p.y);
+  std::snprintf(buf, sizeof buf, "%s (%.3f, %.3f)", what, m.x, m.y);
   return buf;
 }
 
@@ -188,19 +194,19 @@ PlanStatus check_point(const detail::QueryLimits& q, const Pose2& p, const Which
     return which.outside();
   }
   if (!map.in_map({p.x, p.y})) {
-    message = fmt_point(what.c_str(), p) + " is outside the map";
+    message = fmt_point(map, what.c_str(), p) + " is outside the map";
     return which.outside();
   }
   const StaticCell cell = map.static_cell({p.x, p.y});
   if (cell != StaticCell::kFree) {
-    message = fmt_point(what.c_str(), p) + (cell == StaticCell::kObstacle
-                                                ? " is in an obstacle"
-                                                : " is within robot_radius of an obstacle");
+    message = fmt_point(map, what.c_str(), p) + (cell == StaticCell::kObstacle
+                                                     ? " is in an obstacle"
+                                                     : " is within robot_radius of an obstacle");
     return which.in_obstacle();
   }
   const int block = q.blocked_at({p.x, p.y});
   if (block >= 0) {
-    message = fmt_point(what.c_str(), p) + " is within robot_radius of blocked polygon " +
+    message = fmt_point(map, what.c_str(), p) + " is within robot_radius of blocked polygon " +
               std::to_string(block);
     return which.in_obstacle();
   }
@@ -258,17 +264,17 @@ Found search_stage(const detail::QueryLimits& q, const PlannerOptions& o, const 
 }
 
 /// Why the network gave no route, as a status and a message.
-PlanStatus why_no_route(const Ends& e, const Which& from, const Which& to, const Pose2& start,
-                        const Pose2& goal, const std::vector<Candidate>& S,
+PlanStatus why_no_route(const Map& map, const Ends& e, const Which& from, const Which& to,
+                        const Pose2& start, const Pose2& goal, const std::vector<Candidate>& S,
                         const std::vector<Candidate>& G, std::string& what) {
   if (S.empty()) {
-    what = fmt_point(from.name().c_str(), start) +
+    what = fmt_point(map, from.name().c_str(), start) +
            (e.xs >= 0 ? ": no exit of its intersection is reachable on the grid"
                       : ": no obstacle-free cut to a usable lane");
     return from.kind == Which::kVia ? PlanStatus::kViaNotMappable : PlanStatus::kStartNotMappable;
   }
   if (G.empty()) {
-    what = fmt_point(to.name().c_str(), goal) +
+    what = fmt_point(map, to.name().c_str(), goal) +
            (e.xg >= 0 ? ": no entry of its intersection reaches it on the grid"
                       : ": no obstacle-free cut from a usable lane");
     return to.kind == Which::kVia ? PlanStatus::kViaNotMappable : PlanStatus::kGoalNotMappable;
@@ -330,7 +336,7 @@ PlanResult plan_leg(const detail::QueryLimits& q, const PlannerOptions& o, const
     r.cost = found.direct.cost;
   } else {
     std::string what;
-    const PlanStatus why = why_no_route(e, from, to, start, goal, S, G, what);
+    const PlanStatus why = why_no_route(q.map(), e, from, to, start, goal, S, G, what);
     if (!o.fallback) return fail(std::move(r), why, what, t0);
     // Guaranteed result: the whole-map grid, if the free space connects them.
     detail::FallbackPath fb;
@@ -409,10 +415,13 @@ PlanResult Planner::plan(const Pose2& start, const Pose2& goal) const {
   return plan(request);
 }
 
-PlanResult Planner::plan(const PlanRequest& request) const {
+namespace {
+
+/// Plans in the map's own frame: the map and the request near the origin.
+PlanResult plan_in_frame(const Map& map, const PlannerOptions& options,
+                         const PlanRequest& request) {
   const auto t0 = Clock::now();
-  validate_blocked(request.blocked);
-  const detail::QueryLimits q(*map_, request.closed_lanes, request.blocked);
+  const detail::QueryLimits q(map, request.closed_lanes, request.blocked);
   std::vector<Pose2> points{request.start};
   std::vector<Which> which{{Which::kStart}};
   for (std::size_t k = 0; k < request.via.size(); ++k) {
@@ -429,7 +438,7 @@ PlanResult Planner::plan(const PlanRequest& request) const {
   }
   const bool single = points.size() == 2;
   for (std::size_t k = 0; k + 1 < points.size(); ++k) {
-    PlanResult leg = plan_leg(q, options_, points[k], points[k + 1], which[k], which[k + 1]);
+    PlanResult leg = plan_leg(q, options, points[k], points[k + 1], which[k], which[k + 1]);
     if (k == 0) r.plan_case = leg.plan_case;
     if (!leg.ok()) {
       if (!single) leg.message = "leg " + std::to_string(k) + ": " + leg.message;
@@ -452,6 +461,17 @@ PlanResult Planner::plan(const PlanRequest& request) const {
   r.curvature = detail::curvature_of(r.path);
   r.status = PlanStatus::kOk;
   r.timing.total_us = us_since(t0);
+  return r;
+}
+
+}  // namespace
+
+PlanResult Planner::plan(const PlanRequest& request) const {
+  validate_blocked(request.blocked);
+  const Point2 offset = detail::impl_of(*map_).offset;
+  if (local_ == map_) return plan_in_frame(*map_, options_, request);
+  PlanResult r = plan_in_frame(*local_, options_, detail::moved(request, {-offset.x, -offset.y}));
+  detail::move(r, offset);
   return r;
 }
 
