@@ -117,6 +117,9 @@ class Map {
  public:
   /// Builds with data.parameters. Throws MapError for geometry that cannot be used
   /// (a polygon that is not simple, a lane with fewer than 2 distinct vertices, ...).
+  /// A map with a coordinate beyond 1e5 m (UTM, EPSG:3857) is built relative to
+  /// its centre, so that it plans as it would near the origin; every accessor
+  /// takes and gives the map's own coordinates (docs/design.md §3.15).
   static std::shared_ptr<const Map> build(MapData data);
   /// Builds with the given options instead of data.parameters.
   static std::shared_ptr<const Map> build(MapData data, const MapOptions& options);

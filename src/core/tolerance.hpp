@@ -57,14 +57,24 @@ inline constexpr double kCellEdgeTolerance = 1e-9;
 /// f, a coordinate in cells of `res` metres, put on the nearest cell edge when
 /// within kCellEdgeTolerance of it.
 inline double snap_to_edge(double f, double res) {
-  const double edge = std::round(f);
-  return std::abs(f - edge) * res <= kCellEdgeTolerance ? edge : f;
+  const double below = std::floor(f);
+  if ((f - below) * res <= kCellEdgeTolerance) return below;
+  return (below + 1 - f) * res <= kCellEdgeTolerance ? below + 1 : f;
 }
 
 /// The index of the cell of width `res` from `origin` holding coordinate v:
 /// floor((v - origin) / res), a v on an edge (snap_to_edge) in the cell above it.
 inline double cell_index(double v, double origin, double res) {
-  return std::floor(snap_to_edge((v - origin) / res, res));
+  const double f = (v - origin) / res, below = std::floor(f);
+  return (below + 1 - f) * res <= kCellEdgeTolerance ? below + 1 : below;
+}
+
+/// cell_index() for a coordinate f (in cells) already known to lie in [0, size):
+/// truncation instead of floor (the hot path of the static layer), the cell
+/// above an edge within kCellEdgeTolerance, and never past the last cell.
+inline int cell_in_grid(double f, double res, int size) {
+  const int c = static_cast<int>(f);
+  return (c + 1 - f) * res <= kCellEdgeTolerance ? std::min(c + 1, size - 1) : c;
 }
 
 /// Where a point projects on segment ab, measured along it.

@@ -251,10 +251,9 @@ bool StaticLayer::cell_of(Point2 p, int& c, int& r) const {
   if (!in_bounds(p)) return false;
   // A point on a cell edge (within kCellEdgeTolerance) is in the cell above it,
   // as in the grids of grid/grid_search.cpp, whatever the frame rounds.
-  const double fc = cell_index(p.x, grid_.origin.x, grid_.resolution);
-  const double fr = cell_index(p.y, grid_.origin.y, grid_.resolution);
-  c = std::min(grid_.width - 1, static_cast<int>(fc));
-  r = std::min(grid_.height - 1, static_cast<int>(fr));
+  const double res = grid_.resolution;
+  c = cell_in_grid((p.x - grid_.origin.x) / res, res, grid_.width);
+  r = cell_in_grid((p.y - grid_.origin.y) / res, res, grid_.height);
   return true;
 }
 
