@@ -3,9 +3,11 @@
 // the reverse pairs, how many Case 1 costs are equal (1e-9 relative), how many
 // Case 2 and mixed costs are within 2 %, and the worst ratio.
 //
-//   build/release/bench/turned [--queries N] [--map MANIFEST] [--grid-only]
+//   build/release/bench/turned [--queries N] [--map MANIFEST] [--grid-only] [--closed]
 //
 // --grid-only plans with PlannerOptions::line_of_sight off (the grid paths alone).
+// --closed closes every lane (properties.closed): every plan is then a fallback
+// plan on the whole-map grid, and the columns name where its points lie.
 //
 // The occupancy image is dropped (it cannot be turned); the static layer is then
 // rasterised from the polygons, as for any map without one.
@@ -118,18 +120,23 @@ int main(int argc, char** argv) {
   std::size_t n = 200;
   std::string manifest = LANEPLAN_SOURCE_DIR "/data/garage/garage.yaml";
   PlannerOptions options;
+  bool closed = false;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--grid-only")) options.line_of_sight = false;
+    if (!std::strcmp(argv[i], "--closed")) closed = true;
     if (i + 1 >= argc) continue;
     if (!std::strcmp(argv[i], "--queries")) n = std::strtoul(argv[i + 1], nullptr, 10);
     if (!std::strcmp(argv[i], "--map")) manifest = argv[i + 1];
   }
   MapData data = io::load_map(manifest);
   data.occupancy.reset();
+  if (closed)
+    for (LaneData& l : data.lanes) l.closed = true;
   const auto base = Map::build(data);
   const Planner pb(base, options);
   const auto queries = make_queries(*base, n);
   std::vector<PlanResult> ref;
+  ref.reserve(queries.size());
   for (const Query& q : queries) ref.push_back(pb.plan(q.start, q.goal));
   constexpr double kDeg = 3.14159265358979323846 / 180;
   const std::vector<Copy> copies = {
@@ -148,6 +155,7 @@ int main(int argc, char** argv) {
       "%zu Case 1, Case 2 and mixed queries; %zu lanes, %zu connections, %zu reverse "
       "pairs as drawn\n\n",
       queries.size(), base->stats().lanes, base->stats().connections, base->stats().reverse_pairs);
+  if (closed) std::printf("every lane closed: every plan is a fallback plan\n\n");
   std::printf(
       "| copy | lanes / connections / reverse pairs | Case 1 equal | Case 1 same lanes | Case 1 "
       "worst | Case 2 "

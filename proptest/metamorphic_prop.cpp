@@ -358,6 +358,17 @@ const Found kRegressions[] = {
     // (which rounds at 1e-13 m, not 1e-15): 0.17 % dearer far. Now a point within
     // kCellEdgeTolerance of an edge is on it, in every frame.
     {{34, 40, 2, 2, 0}, {0.0, {0.123, -19999999.544}, false}, 0},
+    // A 0.135 m query in one intersection, turned by 0.02°: its grid path cost
+    // the straight bits to the cells' centres by length alone, which put it below
+    // the segment as drawn and not turned: 5.3 % dearer. The bits are now weighed
+    // by their cells, as the staircase's polyline is.
+    {{34, 40, 2, 2, 0}, {0.00037699111843077519, {0.123, 0.456}, false}, 1006519622599724},
+    // 56 of 60 intersection queries within 2 %: grid paths round pillars in one
+    // intersection 2.3-3.1 % dearer turned on the 8-connected grid (its length
+    // depends on direction by up to 8.2 %; 16-connected, 2.8 %).
+    {{34, 40, 2, 2, 4780337},
+     {0.25516015532456299, {-19999999.877, -19999999.544}, true},
+     30278910},
 };
 
 TEST(MetamorphicProperty, Regressions) {

@@ -1,6 +1,7 @@
-// The grid search inside an intersection (docs/design.md §3.7): exact costs on
-// hand-made maps, walls and gaps, corner cutting, unreachable cells, several
-// sources, early stop, symmetry, and a Bellman-Ford oracle on random grids.
+// The grid search inside an intersection (docs/design.md §3.9): exact costs on
+// hand-made maps, walls and gaps, corner cutting and knight's moves across
+// lethal cells, unreachable cells, several sources, early stop, symmetry, and a
+// Bellman-Ford oracle on random grids.
 #include "grid/grid_search.hpp"
 
 #include <gtest/gtest.h>
@@ -21,8 +22,10 @@ namespace laneplan::detail {
 namespace {
 
 constexpr double kRes = 0.05;
-// A diagonal step costs ceil(4096 sqrt 2) / 4096 cell edges (grid_search.hpp).
+// A diagonal step costs ceil(4096 sqrt 2) / 4096 cell edges, a knight's move
+// ceil(4096 sqrt 5) / 4096 (grid_search.hpp).
 const double kSqrt2 = static_cast<double>(kDiagonalUnits) / kCostScale;
+const double kSqrt5 = static_cast<double>(kKnightUnits) / kCostScale;
 
 // A map drawn as it looks: rows[0] is the TOP row (the map stores the bottom row
 // first). '#' = lethal, '*' = p0 (kPotentialScale), anything else = 0. Letters mark
@@ -73,24 +76,54 @@ PotentialMap random_map(std::mt19937& rng, int width, int height, double lethal_
   return m;
 }
 
-bool is_neighbour(const PotentialMap& m, std::int32_t a, std::int32_t b) {
-  const int dc = std::abs(a % m.width - b % m.width);
-  const int dr = std::abs(a / m.width - b / m.width);
-  return std::max(dc, dr) == 1;
+/// The cells a step from a to b passes besides its ends (a diagonal's two corner
+/// cells, a knight's two middle cells), or false when b is not one of a's 16
+/// neighbours. Written from the rule, not from the search's step table.
+bool passed_cells(const PotentialMap& m, std::int32_t a, std::int32_t b,
+                  std::vector<std::int32_t>& passed) {
+  const int ac = a % m.width, ar = a / m.width;
+  const int dc = b % m.width - ac, dr = b / m.width - ar;
+  const auto cell = [&](int c, int r) { return static_cast<std::int32_t>(m.index(c, r)); };
+  passed.clear();
+  if (std::abs(dc) + std::abs(dr) == 1) return true;
+  if (std::abs(dc) == 1 && std::abs(dr) == 1) {
+    passed = {cell(ac + dc, ar), cell(ac, ar + dr)};
+    return true;
+  }
+  if (std::abs(dc) == 2 && std::abs(dr) == 1) {
+    passed = {cell(ac + dc / 2, ar), cell(ac + dc / 2, ar + dr)};
+    return true;
+  }
+  if (std::abs(dc) == 1 && std::abs(dr) == 2) {
+    passed = {cell(ac, ar + dr / 2), cell(ac + dc, ar + dr / 2)};
+    return true;
+  }
+  return false;
 }
 
-// Checks that path is a chain of 8-neighbours from `from` to `to` over passable cells.
+// Checks that path is a chain of 16-neighbours from `from` to `to` over passable
+// cells, no step passing a lethal cell.
 void expect_valid_path(const PotentialMap& m, const std::vector<std::int32_t>& path,
                        std::int32_t from, std::int32_t to) {
   ASSERT_FALSE(path.empty());
   EXPECT_EQ(path.front(), from);
   EXPECT_EQ(path.back(), to);
+  std::vector<std::int32_t> passed;
   for (std::size_t i = 0; i < path.size(); ++i) {
     EXPECT_NE(m.combined[path[i]], kLethal) << "path cell " << path[i] << " is lethal";
-    if (i > 0) {
-      EXPECT_TRUE(is_neighbour(m, path[i - 1], path[i]));
-    }
+    if (i == 0) continue;
+    EXPECT_TRUE(passed_cells(m, path[i - 1], path[i], passed)) << path[i - 1] << "->" << path[i];
+    for (std::int32_t p : passed) EXPECT_NE(m.combined[p], kLethal) << "step passes " << p;
   }
+}
+
+/// The 16-connected distance over (dc, dr) cells on open ground, in cell edges:
+/// orthogonal and knight's moves below the knight's direction, diagonal and
+/// knight's moves above it.
+double lattice(int dc, int dr) {
+  const int hi = std::max(std::abs(dc), std::abs(dr)), lo = std::min(std::abs(dc), std::abs(dr));
+  if (hi >= 2 * lo) return (hi - 2 * lo) + lo * kSqrt5;
+  return (2 * lo - hi) * kSqrt2 + (hi - lo) * kSqrt5;
 }
 
 TEST(GridSearch, StraightCostsOnUniformZeroGrid) {
@@ -103,8 +136,8 @@ TEST(GridSearch, StraightCostsOnUniformZeroGrid) {
   EXPECT_EQ(extract_cells(f, 9).size(), 10u);
 }
 
-TEST(GridSearch, DiagonalAndOctileCostsOnUniformZeroGrid) {
-  // 7 x 5, source bottom-left; every cell costs the octile distance:
+TEST(GridSearch, LatticeCostsOnUniformZeroGrid) {
+  // 7 x 5, source bottom-left; every cell costs the 16-connected distance:
   //   . . . . . . .
   //   . . . . . . .
   //   . . . . . . .
@@ -114,9 +147,7 @@ TEST(GridSearch, DiagonalAndOctileCostsOnUniformZeroGrid) {
   const GridField f = grid_dijkstra(s.map, {s.at('A')}, {});
   for (int r = 0; r < 5; ++r) {
     for (int c = 0; c < 7; ++c) {
-      const int lo = std::min(c, r), hi = std::max(c, r);
-      EXPECT_NEAR(f.metres(s.map.index(c, r)), (hi - lo) * kRes + lo * kRes * kSqrt2, 1e-9)
-          << c << "," << r;
+      EXPECT_NEAR(f.metres(s.map.index(c, r)), lattice(c, r) * kRes, 1e-9) << c << "," << r;
     }
   }
   // Pure diagonal: n * res * sqrt(2), n + 1 cells.
@@ -124,6 +155,28 @@ TEST(GridSearch, DiagonalAndOctileCostsOnUniformZeroGrid) {
   const auto path = extract_cells(f, static_cast<std::int32_t>(s.map.index(4, 4)));
   ASSERT_EQ(path.size(), 5u);
   for (int i = 0; i < 5; ++i) EXPECT_EQ(path[i], static_cast<std::int32_t>(s.map.index(i, i)));
+  // A knight's move: one step, sqrt 5 cells long; two of them to (4, 2).
+  EXPECT_NEAR(f.metres(s.map.index(2, 1)), kRes * kSqrt5, 1e-9);
+  EXPECT_EQ(extract_cells(f, static_cast<std::int32_t>(s.map.index(2, 1))).size(), 2u);
+  EXPECT_NEAR(f.metres(s.map.index(4, 2)), 2 * kRes * kSqrt5, 1e-9);
+  EXPECT_EQ(extract_cells(f, static_cast<std::int32_t>(s.map.index(4, 2))).size(), 3u);
+}
+
+TEST(GridSearch, TurnedStraightLinesCostWithinTheLatticeBound) {
+  // On open ground every direction's grid distance is within 2.8 % of the
+  // Euclidean one (8-connected: 8.2 %), the worst near 13.3°.
+  Sketch s(std::vector<std::string>(41, std::string(81, '.')));
+  s.map.combined[s.map.index(0, 0)] = 0;
+  const GridField f = grid_dijkstra(s.map, {0}, {});
+  double worst = 0.0;
+  for (int r = 0; r <= 40; ++r)
+    for (int c = 1; c <= 80; ++c) {
+      const double ratio = f.metres(s.map.index(c, r)) / (kRes * std::hypot(c, r));
+      EXPECT_GE(ratio, 1.0 - 1e-12) << c << "," << r;
+      worst = std::max(worst, ratio);
+    }
+  EXPECT_LE(worst, 1.0 / std::cos(std::atan(0.5) / 2) + 1e-4);
+  EXPECT_GT(worst, 1.02);  // the bound is reached, not beaten: the grid is 16-connected
 }
 
 TEST(GridSearch, WeightScalesUniformPotentialCost) {
@@ -143,8 +196,12 @@ TEST(GridSearch, WeightScalesUniformPotentialCost) {
     // The potential part of a step is rounded to whole units (half a unit at most:
     // w = 0.5 gives a diagonal of 5793 + 2896 or 2897 units).
 
-    const double diag_units = static_cast<double>(StepCosts(w).step(true, 2 * kPotentialScale));
+    const double diag_units =
+        static_cast<double>(StepCosts(w).step(StepKind::kDiagonal, 2 * kPotentialScale));
     EXPECT_NEAR(diag_units, kDiagonalUnits * (1 + w), 0.5 + 1e-6) << w;
+    const double knight_units =
+        static_cast<double>(StepCosts(w).step(StepKind::kKnight, 4 * kPotentialScale));
+    EXPECT_NEAR(knight_units, kKnightUnits * (1 + w), 0.5 + 1e-6) << w;
     EXPECT_NEAR(f.metres(diag), 2 * diag_units * kRes / kCostScale, 1e-12) << w;
     EXPECT_NEAR(f.metres(diag), 2 * kRes * std::sqrt(2.0) * (1 + w), 1e-4) << w;
   }
@@ -163,6 +220,19 @@ TEST(GridSearch, HalfPotentialUsesMeanOfTheTwoCells) {
   EXPECT_NEAR(f.metres(1), kRes * 1.5, 1e-12);
 }
 
+TEST(GridSearch, AKnightsMoveIsChargedTheMeanOfItsFourCells) {
+  // A knight's move from A to B runs a quarter of its length in each of A, the
+  // two middle cells and B: with one middle cell at p0 it costs
+  // sqrt 5 res (1 + 1/4) (w = 1); the way round through the middle cells costs 4 res.
+  //   # . B
+  //   A * #
+  Sketch s({"#.B", "A*#"});
+  const GridField f = grid_dijkstra(s.map, {s.at('A')}, {});
+  // Half a cost unit of rounding in the potential part.
+  EXPECT_NEAR(f.metres(s.at('B')), kRes * kSqrt5 * 1.25, 0.5 * kRes / kCostScale);
+  EXPECT_EQ(extract_cells(f, s.at('B')).size(), 2u);
+}
+
 TEST(GridSearch, WallWithGapPathGoesThroughGap) {
   //   . . . # . . .
   //   A . . # . . B
@@ -176,8 +246,9 @@ TEST(GridSearch, WallWithGapPathGoesThroughGap) {
   const std::int32_t gap = static_cast<std::int32_t>(s.map.index(3, 0));
   EXPECT_NE(std::find(path.begin(), path.end(), gap), path.end());
   // The wall's end blocks the diagonals (2,1)->(3,0) and (3,0)->(4,1), so the optimum
-  // is 2 diagonals down to (2,0), 2 straight to (4,0), 2 diagonals up to B (6,2).
-  EXPECT_NEAR(f.metres(b), 4 * kRes * kSqrt2 + 2 * kRes, 1e-9);
+  // is a diagonal to (1,1), a knight's move through (2,1) and (2,0) into the gap,
+  // and the same mirrored up to B (6,2).
+  EXPECT_NEAR(f.metres(b), 2 * kRes * kSqrt2 + 2 * kRes * kSqrt5, 1e-9);
   for (std::size_t i = 0; i < f.cost.size(); ++i) {
     if (s.map.combined[i] == kLethal) {
       EXPECT_TRUE(std::isinf(f.metres(i)));
@@ -199,6 +270,25 @@ TEST(GridSearch, DiagonalMayNotCutALethalCorner) {
   Sketch both({"#B", "A#"});
   const GridField g = grid_dijkstra(both.map, {both.at('A')}, {});
   EXPECT_TRUE(std::isinf(g.metres(both.at('B'))));
+}
+
+TEST(GridSearch, AKnightsMoveMayNotCrossALethalCell) {
+  //   . . B
+  //   A # .     the knight's move A -> B crosses the lethal cell: up, then along
+  Sketch one({"..B", "A#."});
+  const GridField f = grid_dijkstra(one.map, {one.at('A')}, {});
+  EXPECT_NEAR(f.metres(one.at('B')), 3 * kRes, 1e-9);
+  //   . # B
+  //   A . .     the other middle cell lethal: along, then up (a diagonal up
+  //             would cut its corner)
+  Sketch other({".#B", "A.."});
+  const GridField g = grid_dijkstra(other.map, {other.at('A')}, {});
+  EXPECT_NEAR(g.metres(other.at('B')), 3 * kRes, 1e-9);
+  //   . . B
+  //   A . .     open: one knight's move
+  Sketch open({"..B", "A.."});
+  const GridField h = grid_dijkstra(open.map, {open.at('A')}, {});
+  EXPECT_NEAR(h.metres(open.at('B')), kRes * kSqrt5, 1e-9);
 }
 
 TEST(GridSearch, UnreachableTargetIsInfWithEmptyPath) {
@@ -318,9 +408,10 @@ TEST(GridSearch, CostsAreSymmetric) {
   }
 }
 
-// Independent oracle: Bellman-Ford relaxation of every 8-neighbour edge until
+// Independent oracle: Bellman-Ford relaxation of every 16-neighbour edge until
 // nothing changes, with the step cost written straight from its definition in
-// grid_search.hpp (integer units of resolution / kCostScale).
+// grid_search.hpp (integer units of resolution / kCostScale; a step's cells from
+// passed_cells above).
 std::vector<GridCost> bellman_ford(const PotentialMap& m, const std::vector<std::int32_t>& sources,
                                    double w) {
   std::vector<GridCost> d(m.combined.size(), kUnreached);
@@ -333,16 +424,27 @@ std::vector<GridCost> bellman_ford(const PotentialMap& m, const std::vector<std:
     for (int r = 0; r < m.height; ++r) {
       for (int c = 0; c < m.width; ++c) {
         if (lethal(c, r) || d[m.index(c, r)] == kUnreached) continue;
-        for (int dr = -1; dr <= 1; ++dr) {
-          for (int dc = -1; dc <= 1; ++dc) {
-            if (dr == 0 && dc == 0) continue;
+        for (int dr = -2; dr <= 2; ++dr) {
+          for (int dc = -2; dc <= 2; ++dc) {
             const int nc = c + dc, nr = r + dr;
             if (!m.in_bounds(nc, nr) || lethal(nc, nr)) continue;
-            if (dc != 0 && dr != 0 && (lethal(c + dc, r) || lethal(c, r + dr))) continue;
-            const double base = (dc != 0 && dr != 0) ? 5793.0 : 4096.0;  // ceil(4096 sqrt 2)
-            const double sum =
-                static_cast<double>(m.combined[m.index(c, r)]) + m.combined[m.index(nc, nr)];
-            const double per_potential = base * w / (2.0 * kPotentialScale);
+            std::vector<std::int32_t> passed;
+            const auto u = static_cast<std::int32_t>(m.index(c, r));
+            const auto v = static_cast<std::int32_t>(m.index(nc, nr));
+            if (u == v || !passed_cells(m, u, v, passed)) continue;
+            if (std::any_of(passed.begin(), passed.end(),
+                            [&](std::int32_t i) { return m.combined[i] == kLethal; }))
+              continue;
+            const int steps2 = dc * dc + dr * dr;  // 1, 2 or 5
+            const double base = steps2 == 1 ? 4096.0 : steps2 == 2 ? 5793.0 : 9159.0;
+            // A diagonal is charged its ends, a knight its four cells.
+            double sum = static_cast<double>(m.combined[u]) + m.combined[v];
+            double cells = 2.0;
+            if (steps2 == 5) {
+              for (std::int32_t i : passed) sum += m.combined[i];
+              cells = 4.0;
+            }
+            const double per_potential = base * w / (cells * kPotentialScale);
             const GridCost step = static_cast<GridCost>(base) +
                                   static_cast<GridCost>(std::floor(per_potential * sum + 0.5));
             const GridCost cand = d[m.index(c, r)] + step;
@@ -419,14 +521,52 @@ TEST(GridSearchOracle, AStarAndStoredFieldsAgreeWithDijkstra) {
     }
     expect_valid_path(m, down, b, a);
     GridCost sum = 0;
+    std::vector<std::int32_t> passed;
     for (std::size_t k = 1; k < down.size(); ++k) {
-      const bool diag =
-          down[k] % m.width != down[k - 1] % m.width && down[k] / m.width != down[k - 1] / m.width;
-      sum += steps.step(diag,
-                        static_cast<std::uint32_t>(m.combined[down[k]]) + m.combined[down[k - 1]]);
+      ASSERT_TRUE(passed_cells(m, down[k - 1], down[k], passed));
+      const int dc = down[k] % m.width - down[k - 1] % m.width;
+      const int dr = down[k] / m.width - down[k - 1] / m.width;
+      const StepKind kind = dc * dc + dr * dr == 1   ? StepKind::kOrthogonal
+                            : dc * dc + dr * dr == 2 ? StepKind::kDiagonal
+                                                     : StepKind::kKnight;
+      auto p = static_cast<std::uint32_t>(m.combined[down[k]]) + m.combined[down[k - 1]];
+      if (kind == StepKind::kKnight)
+        for (std::int32_t i : passed) p += m.combined[i];
+      sum += steps.step(kind, p);
     }
     EXPECT_EQ(sum, full.cost[b]) << trial;
   }
+}
+
+TEST(GridSearchOracle, ABoundedPathIsTheSameOrNone) {
+  // grid_path with max_cost: the unbounded path and cost when they are within it,
+  // none when the cost is over it (against Dijkstra's cost, the oracle above).
+  std::mt19937 rng(5);
+  int none = 0, same = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    const PotentialMap m = random_map(rng, 25, 18, 0.15);
+    std::uniform_int_distribution<std::int32_t> cell(0, m.width * m.height - 1);
+    const std::int32_t a = cell(rng), b = cell(rng);
+    const GridField full = grid_dijkstra(m, {a}, {});
+    if (m.combined[a] == kLethal || full.cost[b] == kUnreached) continue;
+    const GridPath unbounded = grid_path(m, a, b);
+    for (const GridCost bound : {full.cost[b] - 1, full.cost[b], full.cost[b] + 1000}) {
+      GridSearchOptions opt;
+      opt.max_cost = bound;
+      const GridPath p = grid_path(m, a, b, opt);
+      if (bound < full.cost[b]) {
+        EXPECT_TRUE(p.cells.empty()) << trial;
+        EXPECT_EQ(p.cost, kUnreached) << trial;
+        ++none;
+      } else {
+        EXPECT_EQ(p.cost, full.cost[b]) << trial;
+        EXPECT_EQ(p.cells, unbounded.cells) << trial;
+        ++same;
+      }
+    }
+  }
+  EXPECT_GT(none, 10);
+  EXPECT_GT(same, 20);
 }
 
 TEST(GridSearch, AStarStopsEarlyOnOpenGround) {

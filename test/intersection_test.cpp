@@ -126,7 +126,9 @@ double straight_cost(const Map& map, const PotentialMap& pm, Point2 a, Point2 b)
 }
 
 /// Grid cost from p to every crossing of its intersection, by a query-time search
-/// from p's cell (not the stored fields), plus the straight bits the planner adds.
+/// from p's cell (not the stored fields), plus the straight bits the planner adds
+/// (from p to its cell's centre and from the crossing's cell's centre to the
+/// crossing), each inside one cell and priced (1 + w p/p0) by it.
 std::vector<double> grid_costs(const Map& map, Point2 p, std::size_t slot) {
   const detail::Intersection& x = detail::impl_of(map).intersections[slot];
   const PotentialMap& pm = *x.potential;
@@ -138,10 +140,13 @@ std::vector<double> grid_costs(const Map& map, Point2 p, std::size_t slot) {
   for (const detail::BoundaryCrossing& c : x.crossings.crossings) {
     const std::int32_t cc = detail::cell_of(pm, c.point);
     auto centre = [&](std::int32_t i) { return pm.cell_centre(i % pm.width, i / pm.width); };
-    auto d = [](Point2 a, Point2 b) { return std::hypot(a.x - b.x, a.y - b.y); };
+    auto d = [&](Point2 a, std::int32_t i) {
+      return std::hypot(a.x - centre(i).x, a.y - centre(i).y) *
+             (1.0 + o.weight * pm.combined[i] / kPotentialScale);
+    };
     out.push_back(cc < 0 || f.cost[cc] == detail::kUnreached
                       ? kInf
-                      : f.metres(cc) + d(p, centre(cell)) + d(centre(cc), c.point));
+                      : f.metres(cc) + d(p, cell) + d(c.point, cc));
   }
   return out;
 }
@@ -486,9 +491,11 @@ TEST(Intersections, SameIntersectionDirectPathIsTheGridOrTheSegment) {
     detail::GridSearchOptions go;
     go.weight = map->options().potential_weight;
     const detail::GridField f = detail::grid_dijkstra(pm, {ca}, {cb}, go);
+    // The straight bits to the cells' centres, priced by their cells.
     const auto to_centre = [&](std::int32_t c, Point2 p) {
       const Point2 m = pm.cell_centre(c % pm.width, c / pm.width);
-      return std::hypot(p.x - m.x, p.y - m.y);
+      return std::hypot(p.x - m.x, p.y - m.y) *
+             (1.0 + go.weight * pm.combined[c] / kPotentialScale);
     };
     const double grid = f.metres(cb) + to_centre(ca, a) + to_centre(cb, b);
     const double line = straight_cost(*map, pm, a, b);

@@ -78,7 +78,8 @@ TiledGrid build_fallback_grid(const StaticLayer& static_layer, const RoadNetwork
                               const MapOptions& options);
 
 /// Connected components of the passable cells under the grid search's moves (8
-/// neighbours, a diagonal only where both side cells are passable): one label
+/// neighbours, a diagonal only where both side cells are passable; a knight's
+/// move joins nothing more, its two middle cells being passable): one label
 /// per cell, 0 for lethal cells, 1, 2, ... in order of each component's first cell.
 /// Two cells are joined by a grid path if and only if they share a non-zero label.
 /// Tiled like the grid: uniform 0 where it is uniform kLethal, and a tile of one

@@ -12,7 +12,7 @@
 
 namespace laneplan::detail {
 
-/// The polyline from `from` through the centres of `cells` (8-neighbours, all
+/// The polyline from `from` through the centres of `cells` (16-neighbours, all
 /// passable, `from` in the first cell and `to` in the last) to `to`, shortened
 /// greedily: from each kept point, the farthest later point (scanning forward,
 /// stopping at the first that fails) such that the straight segment is passable on

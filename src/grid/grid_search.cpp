@@ -13,15 +13,70 @@
 namespace laneplan::detail {
 namespace {
 
-// The 8 neighbours: orthogonal first (diagonal == false), then diagonal. The order
-// is part of the result: it decides ties between equal-cost parents.
+// The 16 neighbours: orthogonal first, then diagonal, then the knight's moves.
+// The order is part of the result: it decides ties between equal-cost parents.
+// A diagonal passes two corner cells and a knight's move crosses two middle cells
+// (a quarter of its length in each of its four), all of them among u's 8
+// neighbours: m1 and m2 index them in this table (-1 for an orthogonal step).
 struct Step {
   int dc;
   int dr;
-  bool diagonal;
+  StepKind kind;
+  int m1, m2;
 };
-constexpr Step kSteps[8] = {{1, 0, false}, {-1, 0, false}, {0, 1, false}, {0, -1, false},
-                            {1, 1, true},  {-1, 1, true},  {1, -1, true}, {-1, -1, true}};
+constexpr int kStepCount = 16;
+constexpr Step kSteps[kStepCount] = {
+    {1, 0, StepKind::kOrthogonal, -1, -1}, {-1, 0, StepKind::kOrthogonal, -1, -1},
+    {0, 1, StepKind::kOrthogonal, -1, -1}, {0, -1, StepKind::kOrthogonal, -1, -1},
+    {1, 1, StepKind::kDiagonal, 0, 2},     {-1, 1, StepKind::kDiagonal, 1, 2},
+    {1, -1, StepKind::kDiagonal, 0, 3},    {-1, -1, StepKind::kDiagonal, 1, 3},
+    {2, 1, StepKind::kKnight, 0, 4},       {-2, 1, StepKind::kKnight, 1, 5},
+    {2, -1, StepKind::kKnight, 0, 6},      {-2, -1, StepKind::kKnight, 1, 7},
+    {1, 2, StepKind::kKnight, 2, 4},       {-1, 2, StepKind::kKnight, 2, 5},
+    {1, -2, StepKind::kKnight, 3, 6},      {-1, -2, StepKind::kKnight, 3, 7}};
+
+/// The table's middle cells are the ones its geometry says (checked at compile time).
+constexpr bool middles_match() {
+  for (const Step& st : kSteps) {
+    if (st.kind == StepKind::kOrthogonal) continue;
+    const Step a = kSteps[st.m1], b = kSteps[st.m2];
+    const bool knight = st.kind == StepKind::kKnight;
+    // A diagonal's corners are its two orthogonal parts; a knight's middle cells
+    // are the orthogonal and the diagonal step towards it.
+    if (!knight && !(a.dc == st.dc && a.dr == 0 && b.dc == 0 && b.dr == st.dr)) return false;
+    if (knight && (a.kind != StepKind::kOrthogonal || b.kind != StepKind::kDiagonal)) return false;
+    if (knight && !(b.dc + a.dc == st.dc && b.dr + a.dr == st.dr)) return false;
+  }
+  return true;
+}
+static_assert(middles_match(), "kSteps' middle cells");
+
+/// The values of u's 16 neighbours in kSteps order, kLethal off the grid: each
+/// read once per settled cell, as the diagonals and knight's moves share them.
+template <typename Access>
+void neighbour_values(const Access& g, std::int32_t u, int c, int r, const std::int32_t* offset,
+                      std::uint32_t* out) {
+  const int w = g.map.width, h = g.map.height;
+  const bool inner = c > 1 && r > 1 && c + 2 < w && r + 2 < h;
+  for (int s = 0; s < kStepCount; ++s) {
+    const int nc = c + kSteps[s].dc, nr = r + kSteps[s].dr;
+    const bool in = inner || (nc >= 0 && nr >= 0 && nc < w && nr < h);
+    out[s] = in ? g.value(u + offset[s], nc, nr) : kLethal;
+  }
+}
+
+/// The potential sum step s from a cell of value pu is charged for, given its
+/// neighbours' values nb, or -1 when the step is closed: its target lethal, a
+/// diagonal past a lethal corner cell, a knight's move across a lethal cell.
+inline std::int64_t step_sum(int s, std::uint32_t pu, const std::uint32_t* nb) {
+  const Step& st = kSteps[s];
+  const std::uint32_t pv = nb[s];
+  if (pv == kLethal) return -1;
+  if (st.kind == StepKind::kOrthogonal) return pu + pv;
+  const std::uint32_t a = nb[st.m1], b = nb[st.m2];
+  if (a == kLethal || b == kLethal) return -1;
+  return st.kind == StepKind::kDiagonal ? pu + pv : pu + pv + a + b;
+}
 
 /// A monotone priority queue on integer keys (Ahuja et al.'s radix heap): keys
 /// pushed are never below the last key popped, which Dijkstra (and A* with a
@@ -79,11 +134,16 @@ void check_weight(double w) {
   }
 }
 
-/// Octile distance in cost units, a lower bound of every path's cost.
-GridCost octile(int dc, int dr) {
+/// The cost of the cheapest obstacle-free 16-connected path over (dc, dr) cells
+/// with no potential: orthogonal and knight's moves up to the knight's
+/// direction, diagonal and knight's moves beyond (the step lengths are convex:
+/// a knight costs less than an orthogonal plus a diagonal). A lower bound of
+/// every path's cost and consistent with the steps: A*'s heuristic.
+GridCost lattice_distance(int dc, int dr) {
   const auto a = static_cast<GridCost>(std::abs(dc)), b = static_cast<GridCost>(std::abs(dr));
-  const GridCost lo = std::min(a, b), hi = std::max(a, b);
-  return (hi - lo) * kCostScale + lo * kDiagonalUnits;
+  const GridCost hi = std::max(a, b), lo = std::min(a, b);
+  if (hi >= 2 * lo) return (hi - 2 * lo) * kCostScale + lo * kKnightUnits;
+  return (2 * lo - hi) * kDiagonalUnits + (hi - lo) * kKnightUnits;
 }
 
 // Per-cell arrays of a search, addressed by cell index and by column and row: a
@@ -169,14 +229,13 @@ TiledAccess access(const TiledGrid& map) { return {map}; }
 template <typename Cost, typename Access, typename CostStore, typename ParentStore>
 bool search(const Access& g, const std::vector<std::int32_t>& sources,
             const std::vector<std::int32_t>& targets, const StepCosts& steps, bool astar,
-            CostStore& cost, ParentStore* parent) {
+            CostStore& cost, ParentStore* parent, GridCost bound = kUnreached) {
   constexpr GridCost kCostMax = std::numeric_limits<Cost>::max();
   const int width = g.map.width;
-  const int height = g.map.height;
   const std::int32_t n = g.cells();
   const auto value = [&](std::int32_t i) { return g.value(i, i % width, i / width); };
-  std::int32_t offset[8];
-  for (int s = 0; s < 8; ++s) offset[s] = kSteps[s].dr * width + kSteps[s].dc;
+  std::int32_t offset[kStepCount];
+  for (int s = 0; s < kStepCount; ++s) offset[s] = kSteps[s].dr * width + kSteps[s].dc;
 
   // Targets still to settle; a per-cell flag so duplicates count once.
   auto pending = g.template store<std::uint8_t>(0, !targets.empty());
@@ -198,7 +257,7 @@ bool search(const Access& g, const std::vector<std::int32_t>& sources,
   astar = astar && remaining == 1;
   const int tc = astar ? only_target % width : 0, tr = astar ? only_target / width : 0;
   auto h = [&](std::int32_t u) -> GridCost {
-    return astar ? octile(u % width - tc, u / width - tr) : 0;
+    return astar ? lattice_distance(u % width - tc, u / width - tr) : 0;
   };
 
   RadixHeap heap;
@@ -215,24 +274,28 @@ bool search(const Access& g, const std::vector<std::int32_t>& sources,
     // Lazy deletion: an entry is pushed only on a strict improvement, so the entry
     // with key == cost[u] + h(u) is popped once, when u is settled; others are stale.
     if (key != cu + h(u)) continue;
+    // Keys pop in order and bound every path through u from below: none is left
+    // within the bound, and a target not settled yet is not reached.
+    if (key > bound) {
+      for (std::int32_t t : targets)
+        if (t >= 0 && t < n && pending.get(t, t % width, t / width))
+          cost.set(t, t % width, t / width, static_cast<Cost>(kCostMax));
+      break;
+    }
     if (remaining > 0 && pending.get(u, c, r)) {
       pending.set(u, c, r, 0);
       if (--remaining == 0) break;
     }
     const std::uint32_t pu = g.value(u, c, r);
-    const bool inner = c > 0 && r > 0 && c + 1 < width && r + 1 < height;
-    for (int s = 0; s < 8; ++s) {
+    std::uint32_t nb[kStepCount];
+    neighbour_values(g, u, c, r, offset, nb);
+    for (int s = 0; s < kStepCount; ++s) {
+      const std::int64_t sum = step_sum(s, pu, nb);
+      if (sum < 0) continue;
       const Step& st = kSteps[s];
       const int nc = c + st.dc, nr = r + st.dr;
-      if (!inner && (nc < 0 || nr < 0 || nc >= width || nr >= height)) continue;
       const std::int32_t v = u + offset[s];
-      const std::uint32_t pv = g.value(v, nc, nr);
-      if (pv == kLethal) continue;
-      if (st.diagonal &&
-          (g.value(u + st.dc, nc, r) == kLethal || g.value(u + st.dr * width, c, nr) == kLethal)) {
-        continue;  // would cut the corner of a lethal cell
-      }
-      const GridCost d = cu + steps.step(st.diagonal, pu + pv);
+      const GridCost d = cu + steps.step(st.kind, static_cast<std::uint32_t>(sum));
       if (d < cost.get(v, nc, nr)) {
         if (d >= kCostMax) return false;  // only a 32-bit Cost can get here
         cost.set(v, nc, nr, static_cast<Cost>(d));
@@ -252,6 +315,8 @@ std::vector<std::int32_t> descend(const Access& g, const StepCosts& steps, const
   const int w = g.map.width;
   const auto at = [&](const auto& f, std::int32_t i) { return f.get(i, i % w, i / w); };
   const std::int32_t n = g.cells();
+  std::int32_t offset[kStepCount];
+  for (int s = 0; s < kStepCount; ++s) offset[s] = kSteps[s].dr * w + kSteps[s].dc;
   std::vector<std::int32_t> path;
   if (from < 0 || from >= n || at(field, from) == kMax32) return path;
   std::int32_t u = from;
@@ -262,20 +327,19 @@ std::vector<std::int32_t> descend(const Access& g, const StepCosts& steps, const
   while (fu != 0 && static_cast<std::int32_t>(path.size()) <= n) {
     const int c = u % w, r = u / w;
     const std::uint16_t pu = g.value(u, c, r);
+    std::uint32_t nb[kStepCount];
+    neighbour_values(g, u, c, r, offset, nb);
     std::int32_t next = -1;
     std::uint32_t fnext = 0;
-    for (const Step& st : kSteps) {
+    for (int s = 0; s < kStepCount; ++s) {
+      const std::int64_t sum = step_sum(s, pu, nb);
+      if (sum < 0) continue;
+      const Step& st = kSteps[s];
       const int nc = c + st.dc, nr = r + st.dr;
-      if (!g.map.in_bounds(nc, nr)) continue;
-      const auto v = static_cast<std::int32_t>(g.map.index(nc, nr));
-      const std::uint16_t pv = g.value(v, nc, nr);
+      const std::int32_t v = u + offset[s];
       const std::uint32_t fv = field.get(v, nc, nr);
-      if (pv == kLethal || fv == kMax32) continue;
-      if (st.diagonal &&
-          (g.value(static_cast<std::int32_t>(g.map.index(nc, r)), nc, r) == kLethal ||
-           g.value(static_cast<std::int32_t>(g.map.index(c, nr)), c, nr) == kLethal))
-        continue;
-      if (static_cast<GridCost>(fv) + steps.step(st.diagonal, pu + pv) == fu) {
+      if (fv == kMax32) continue;
+      if (static_cast<GridCost>(fv) + steps.step(st.kind, static_cast<std::uint32_t>(sum)) == fu) {
         next = v;
         fnext = fv;
         break;
@@ -315,7 +379,7 @@ GridPath path_with(const Map& map, const Access& g, std::int32_t from, std::int3
   {
     auto cost = g.template store<std::uint32_t>(kMax32);
     decltype(g.template store<std::int32_t>(-1))* no_parent = nullptr;
-    if (search<std::uint32_t>(g, {to}, {from}, steps, true, cost, no_parent)) {
+    if (search<std::uint32_t>(g, {to}, {from}, steps, true, cost, no_parent, options.max_cost)) {
       const std::uint32_t cf = cost.get(from, from % w, from / w);
       if (cf == kMax32) return out;
       out.cells = descend(g, steps, cost, from);
@@ -326,7 +390,7 @@ GridPath path_with(const Map& map, const Access& g, std::int32_t from, std::int3
   // Costs beyond 32 bits: a wide search with parents.
   auto cost = g.template store<GridCost>(kUnreached);
   auto parent = g.template store<std::int32_t>(-1);
-  search<GridCost>(g, {from}, {to}, steps, true, cost, &parent);
+  search<GridCost>(g, {from}, {to}, steps, true, cost, &parent, options.max_cost);
   out.cost = cost.get(to, to % w, to / w);
   if (out.cost == kUnreached) return out;
   for (std::int32_t u = to; u != -1 && static_cast<std::int32_t>(out.cells.size()) <= n;
@@ -339,10 +403,13 @@ GridPath path_with(const Map& map, const Access& g, std::int32_t from, std::int3
 }  // namespace
 
 StepCosts::StepCosts(double weight) {
-  // weight <= 1000 keeps sum * per_potential below 2^17 * 2^42 = 2^59.
-  for (int d = 0; d < 2; ++d)
-    per_potential[d] = static_cast<std::uint64_t>(std::llround(
-        base[d] * weight / (2.0 * static_cast<double>(kPotentialScale)) * 4294967296.0));
+  // weight <= 1000 keeps sum * per_potential below 2^18 * 2^42 = 2^60. A knight's
+  // sum holds four cells, the others two.
+  for (int k = 0; k < 3; ++k) {
+    const double cells = k == 2 ? 4.0 : 2.0;
+    per_potential[k] = static_cast<std::uint64_t>(std::llround(
+        base[k] * weight / (cells * static_cast<double>(kPotentialScale)) * 4294967296.0));
+  }
 }
 
 GridField grid_dijkstra(const PotentialMap& map, const std::vector<std::int32_t>& sources,

@@ -15,7 +15,7 @@ namespace {
 
 struct Entry {
   std::int32_t cell;
-  double offset;  ///< metres from the point to the cell's centre
+  double offset;  ///< cost from the point to the cell's centre (centre_offset)
 };
 
 /// Where point p joins the fallback grid: its own cell when that is open, else
@@ -29,7 +29,7 @@ std::vector<Entry> entries(const QueryLimits& q, const TiledGrid& open,
   if (own < 0) return {};
   const int c0 = own % open.width, r0 = own / open.width;
   if (component.get(c0, r0) != 0 && fg.combined.get(c0, r0) != kLethal)
-    return {{own, centre_offset(open, own, p)}};
+    return {{own, centre_offset(fg, own, p, q.map().options().potential_weight)}};
   std::vector<Entry> out;
   for (int dr = -2; dr <= 2; ++dr)
     for (int dc = -2; dc <= 2; ++dc) {

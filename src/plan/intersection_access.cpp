@@ -23,12 +23,16 @@ int intersection_index(const Map& map, Point2 p) {
   return static_cast<int>(x - m.intersections.data());
 }
 
-double centre_offset(const PotentialMap& pm, std::int32_t cell, Point2 p) {
-  return distance(p, pm.cell_centre(cell % pm.width, cell / pm.width));
+double centre_offset(const PotentialMap& pm, std::int32_t cell, Point2 p, double weight) {
+  const Point2 centre = pm.cell_centre(cell % pm.width, cell / pm.width);
+  const double cost = segment_cost(pm, p, centre, weight);
+  return cost < std::numeric_limits<double>::infinity() ? cost : distance(p, centre);
 }
 
-double centre_offset(const TiledGrid& grid, std::int32_t cell, Point2 p) {
-  return distance(p, grid.cell_centre(cell % grid.width, cell / grid.width));
+double centre_offset(const TiledGrid& grid, std::int32_t cell, Point2 p, double weight) {
+  const Point2 centre = grid.cell_centre(cell % grid.width, cell / grid.width);
+  const double cost = segment_cost(grid, p, centre, weight);
+  return cost < std::numeric_limits<double>::infinity() ? cost : distance(p, centre);
 }
 
 std::function<bool(Point2, Point2)> query_free(const QueryLimits& q) {
@@ -137,6 +141,7 @@ void add_crossings(const QueryLimits& q, const PlannerOptions& o, Point2 p, std:
   const PotentialMap& pm = q.intersection_grid(x);
   const IntersectionFields& fields = grids_of(map).fields(static_cast<std::size_t>(x));
   const double unit = metres_per_unit(pm.resolution);
+  const double w = map.options().potential_weight;
   const CrossingKind want = end == End::kStart ? CrossingKind::kExit : CrossingKind::kEntry;
   constexpr std::uint32_t kMax32 = std::numeric_limits<std::uint32_t>::max();
   for (std::size_t k = 0; k < record.crossings.crossings.size(); ++k) {
@@ -151,7 +156,8 @@ void add_crossings(const QueryLimits& q, const PlannerOptions& o, Point2 p, std:
     cand.t = c.t;
     cand.match = c.point;
     cand.field = static_cast<int>(k);
-    cand.grid = units * unit + centre_offset(pm, cell, p) + centre_offset(pm, f.cell, c.point);
+    cand.grid =
+        units * unit + centre_offset(pm, cell, p, w) + centre_offset(pm, f.cell, c.point, w);
     if (o.line_of_sight) line_of_sight(q, pm, p, end, cand);
     cand.cut = o.intersection_mode == IntersectionMode::kExact ? cand.grid : 0.0;
     cand.cost = end == End::kStart ? cand.cut + (1 - c.t) * l.cost : c.t * l.cost + cand.cut;
@@ -207,14 +213,20 @@ DirectPath direct_path(const QueryLimits& q, int x, Point2 a, Point2 b, bool lin
   if (ca < 0 || cb < 0) return out;
   GridSearchOptions gopt;
   gopt.weight = q.map().options().potential_weight;
+  const double unit = metres_per_unit(pm.resolution);
+  const double offsets =
+      centre_offset(pm, ca, a, gopt.weight) + centre_offset(pm, cb, b, gopt.weight);
+  // In sight, the segment is the path unless the grid is cheaper: the search
+  // gives up beyond its cost (one unit over, so that rounding never prunes a
+  // grid path that would win).
+  const double straight = line_of_sight ? sight_cost(q, pm, a, b) : kInf;
+  if (straight < kInf)
+    gopt.max_cost =
+        static_cast<GridCost>(std::max(0.0, std::ceil((straight - offsets) / unit))) + 1;
   GridPath gp = grid_path(pm, ca, cb, gopt);
   out.cells = std::move(gp.cells);
-  if (!out.cells.empty())
-    out.cost = static_cast<double>(gp.cost) * metres_per_unit(pm.resolution) +
-               centre_offset(pm, ca, a) + centre_offset(pm, cb, b);
-  if (!line_of_sight || out.cells.empty()) return out;
-  const double straight = sight_cost(q, pm, a, b);
-  out.straight = straight <= out.cost;
+  if (!out.cells.empty()) out.cost = static_cast<double>(gp.cost) * unit + offsets;
+  out.straight = straight < kInf && straight <= out.cost;
   if (out.straight) out.cost = straight;
   return out;
 }

@@ -62,8 +62,12 @@ std::vector<Point2> direct_polyline(const QueryLimits& q, int x, const DirectPat
 /// query's blocked areas (QueryLimits::segment_free).
 std::function<bool(Point2, Point2)> query_free(const QueryLimits& q);
 
-/// Distance from p to the centre of `cell` of grid pm.
-double centre_offset(const PotentialMap& pm, std::int32_t cell, Point2 p);
-double centre_offset(const TiledGrid& grid, std::int32_t cell, Point2 p);
+/// The cost of the straight bit from p to the centre of `cell` of grid pm, weighed
+/// as every segment is (segment_cost): with it a grid candidate costs what its
+/// staircase costs, and the grid's cost of a short path no longer depends on
+/// where in its cell p lies. A centre that access_cell() reached out of a lethal
+/// cell costs its length.
+double centre_offset(const PotentialMap& pm, std::int32_t cell, Point2 p, double weight);
+double centre_offset(const TiledGrid& grid, std::int32_t cell, Point2 p, double weight);
 
 }  // namespace laneplan::detail
