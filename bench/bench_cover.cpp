@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_common.hpp"
 #include "laneplan/coverage.hpp"
 #include "laneplan/demo/garage.hpp"
 #include "laneplan/map.hpp"
@@ -25,14 +26,7 @@ namespace {
 using laneplan::Map;
 using laneplan::Planner;
 
-const std::shared_ptr<const Map>& demo() {
-  static const std::shared_ptr<const Map> map = [] {
-    auto m = Map::build(laneplan::generate_garage(laneplan::GarageSpec{}));
-    m->prepare_grids();
-    return m;
-  }();
-  return map;
-}
+const std::shared_ptr<const Map>& demo() { return laneplan::bench::demo_map(); }
 
 void tour(benchmark::State& state, laneplan::LaneTourOptions o) {
   const Planner planner(demo());

@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_common.hpp"
 #include "laneplan/demo/garage.hpp"
 #include "laneplan/demo/sampling.hpp"
 #include "laneplan/map.hpp"
@@ -35,14 +36,7 @@ using Clock = std::chrono::steady_clock;
 
 constexpr int kPasses = 5;
 
-const std::shared_ptr<const Map>& demo() {
-  static const std::shared_ptr<const Map> map = [] {
-    auto m = Map::build(laneplan::generate_garage(laneplan::GarageSpec{}));
-    m->prepare_grids();
-    return m;
-  }();
-  return map;
-}
+const std::shared_ptr<const Map>& demo() { return laneplan::bench::demo_map(); }
 
 std::string feature_of(const Map& map, laneplan::LaneIndex i) {
   const laneplan::LaneData& f = map.data().lanes[map.lane(i).source];

@@ -30,11 +30,9 @@ Bounds2 data_bounds(const MapData& data) {
 
 Point2 moved(Point2 p, Point2 by) { return {p.x + by.x, p.y + by.y}; }
 
-namespace {
-void move_ring(Ring& r, Point2 by) {
-  for (Point2& p : r) p = moved(p, by);
+void move(Ring& ring, Point2 by) {
+  for (Point2& p : ring) p = moved(p, by);
 }
-}  // namespace
 
 Point2 frame_offset(const MapData& data) {
   const Bounds2 b = data_bounds(data);
@@ -49,12 +47,11 @@ Point2 frame_offset(const MapData& data) {
 MapData moved(MapData data, Point2 by) {
   for (AreaData& a : data.areas)
     for (PolygonData& poly : a.polygons) {
-      move_ring(poly.outer, by);
-      for (Ring& h : poly.holes) move_ring(h, by);
+      move(poly.outer, by);
+      for (Ring& h : poly.holes) move(h, by);
     }
-  for (LaneData& l : data.lanes) move_ring(l.points, by);
-  if (data.occupancy)
-    data.occupancy->origin = {data.occupancy->origin.x + by.x, data.occupancy->origin.y + by.y};
+  for (LaneData& l : data.lanes) move(l.points, by);
+  if (data.occupancy) data.occupancy->origin = moved(data.occupancy->origin, by);
   return data;
 }
 

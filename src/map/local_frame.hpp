@@ -19,6 +19,9 @@ Point2 frame_offset(const MapData& data);
 
 Point2 moved(Point2 p, Point2 by);
 
+/// Every point of the ring (or polyline) moved by `by`, in place.
+void move(Ring& ring, Point2 by);
+
 /// The data with every point (lanes, rings, the occupancy origin) moved by `by`.
 MapData moved(MapData data, Point2 by);
 

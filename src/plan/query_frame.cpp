@@ -2,10 +2,6 @@
 
 namespace laneplan::detail {
 
-void move(Ring& ring, Point2 by) {
-  for (Point2& p : ring) p = moved(p, by);
-}
-
 void move(Path& path, Point2 by) {
   for (PathPoint& p : path) {
     p.x += by.x;

@@ -8,7 +8,8 @@
 
 namespace laneplan::detail {
 
-void move(Ring& ring, Point2 by);
+/// Every path point moved by `by` (headings do not change); a Ring moves by
+/// map/local_frame.hpp's move().
 void move(Path& path, Point2 by);
 
 /// Start, goal, via-points and blocked polygons.
