@@ -23,16 +23,21 @@ int intersection_index(const Map& map, Point2 p) {
   return static_cast<int>(x - m.intersections.data());
 }
 
-double centre_offset(const PotentialMap& pm, std::int32_t cell, Point2 p, double weight) {
-  const Point2 centre = pm.cell_centre(cell % pm.width, cell / pm.width);
-  const double cost = segment_cost(pm, p, centre, weight);
-  return cost < std::numeric_limits<double>::infinity() ? cost : distance(p, centre);
-}
-
-double centre_offset(const TiledGrid& grid, std::int32_t cell, Point2 p, double weight) {
+namespace {
+template <typename Grid>
+double offset_on(const Grid& grid, std::int32_t cell, Point2 p, double weight) {
   const Point2 centre = grid.cell_centre(cell % grid.width, cell / grid.width);
   const double cost = segment_cost(grid, p, centre, weight);
   return cost < std::numeric_limits<double>::infinity() ? cost : distance(p, centre);
+}
+}  // namespace
+
+double centre_offset(const PotentialMap& pm, std::int32_t cell, Point2 p, double weight) {
+  return offset_on(pm, cell, p, weight);
+}
+
+double centre_offset(const TiledGrid& grid, std::int32_t cell, Point2 p, double weight) {
+  return offset_on(grid, cell, p, weight);
 }
 
 std::function<bool(Point2, Point2)> query_free(const QueryLimits& q) {
@@ -142,6 +147,7 @@ void add_crossings(const QueryLimits& q, const PlannerOptions& o, Point2 p, std:
   const IntersectionFields& fields = grids_of(map).fields(static_cast<std::size_t>(x));
   const double unit = metres_per_unit(pm.resolution);
   const double w = map.options().potential_weight;
+  const double own = centre_offset(pm, cell, p, w);  // the same for every crossing
   const CrossingKind want = end == End::kStart ? CrossingKind::kExit : CrossingKind::kEntry;
   constexpr std::uint32_t kMax32 = std::numeric_limits<std::uint32_t>::max();
   for (std::size_t k = 0; k < record.crossings.crossings.size(); ++k) {
@@ -156,8 +162,7 @@ void add_crossings(const QueryLimits& q, const PlannerOptions& o, Point2 p, std:
     cand.t = c.t;
     cand.match = c.point;
     cand.field = static_cast<int>(k);
-    cand.grid =
-        units * unit + centre_offset(pm, cell, p, w) + centre_offset(pm, f.cell, c.point, w);
+    cand.grid = units * unit + own + centre_offset(pm, f.cell, c.point, w);
     if (o.line_of_sight) line_of_sight(q, pm, p, end, cand);
     cand.cut = o.intersection_mode == IntersectionMode::kExact ? cand.grid : 0.0;
     cand.cost = end == End::kStart ? cand.cut + (1 - c.t) * l.cost : c.t * l.cost + cand.cut;
