@@ -60,7 +60,7 @@ find_package(GeographicLib REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 # The library, by stage; each folder includes only the ones before it:
-# core <- io <- map <- grid <- plan <- output <- batch; import (other formats in and out)
+# core <- io <- map <- grid <- plan <- cover <- output <- batch; import (other formats in and out)
 # sits on map.
 add_library(laneplan
   src/core/types.cpp
@@ -74,7 +74,7 @@ add_library(laneplan
   src/io/geometry_check.cpp
   src/io/load.cpp
   src/io/write.cpp
-  src/map/map_options.cpp
+  src/io/map_options.cpp
   src/map/raster.cpp
   src/map/semantic_map.cpp
   src/map/road_network.cpp
@@ -97,6 +97,7 @@ add_library(laneplan
   src/plan/query_limits.cpp
   src/plan/smoothing.cpp
   src/plan/planner.cpp
+  src/plan/prepare_grids.cpp
   src/plan/query_frame.cpp
   src/plan/metrics.cpp
   src/plan/route.cpp

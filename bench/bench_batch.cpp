@@ -65,7 +65,7 @@ const Scene& scene() {
     }
     out.planner = std::make_unique<laneplan::Planner>(Map::build(std::move(data)));
     const Map& map = out.planner->map();
-    map.prepare_grids();
+    laneplan::prepare_grids(map);
     const auto starts = laneplan::sample_free_points(map, kRequests, kStartSeed);
     const auto goals = laneplan::sample_free_points(map, kRequests, kGoalSeed);
     for (std::size_t i = 0; i < std::min(starts.size(), goals.size()); ++i) {

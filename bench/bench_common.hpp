@@ -6,6 +6,7 @@
 
 #include "laneplan/demo/garage.hpp"
 #include "laneplan/map.hpp"
+#include "laneplan/planner.hpp"
 
 namespace laneplan::bench {
 
@@ -16,7 +17,7 @@ inline const char* const kDemoManifest = LANEPLAN_SOURCE_DIR "/data/garage/garag
 inline const std::shared_ptr<const Map>& demo_map() {
   static const std::shared_ptr<const Map> map = [] {
     auto m = Map::build(generate_garage(GarageSpec{}));
-    m->prepare_grids();
+    laneplan::prepare_grids(*m);
     return m;
   }();
   return map;

@@ -8,7 +8,7 @@
 //                          insertion moves: beyond the exact limit of 12)
 //   BM_Mission/twelve      the first 12 parking areas, order exact (DP)
 //
-// Grids are prepared beforehand (Map::prepare_grids). Counters: the tour's
+// Grids are prepared beforehand (prepare_grids(map)). Counters: the tour's
 // length, bound and gap; the mission's coverage and transit. No assertion on time.
 #include <benchmark/benchmark.h>
 

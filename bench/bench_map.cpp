@@ -6,7 +6,7 @@
 //   BM_MapBuildScaling/<k> Map::build of a generated garage k times wider and longer
 //   BM_PotentialMaps       build_potential_maps alone (the demo's <= 300 ms target)
 //   BM_CrossingFields      the cost field of every boundary crossing (what the first
-//                          query in each intersection builds, or Map::prepare_grids)
+//                          query in each intersection builds, or prepare_grids(map))
 //   BM_FallbackGrid        the whole-map fallback grid (built by the first fallback query)
 //
 // When data/garage/garage.yaml does not exist yet, the demo garage is generated with

@@ -11,7 +11,7 @@
 //                                     intersections: case2,
 //                                     passage_to_intersection, intersection_to_passage,
 //                                     same_intersection; grids prepared beforehand
-//                                     (Map::prepare_grids, timed in bench_map)
+//                                     (prepare_grids(map), timed in bench_map)
 //   BM_FallbackDistribution           100 passage queries on the demo garage with every
 //                                     lane closed: each one planned on the whole-map grid
 //
@@ -286,7 +286,7 @@ void BM_Case1QueryScaling(benchmark::State& state) {
 void BM_CombinationDistribution(benchmark::State& state, std::string combination,
                                 laneplan::IntersectionMode mode, bool line_of_sight) {
   const Scene& scene = demo_scene();
-  scene.map->prepare_grids();
+  laneplan::prepare_grids(*scene.map);
   static std::map<std::string, std::vector<Query>> cache;
   auto it = cache.find(combination);
   if (it == cache.end())
@@ -323,7 +323,7 @@ void BM_FallbackDistribution(benchmark::State& state) {
                                  : laneplan::generate_garage(laneplan::GarageSpec{});
     for (laneplan::LaneData& l : data.lanes) l.closed = true;
     s.map = Map::build(std::move(data));
-    s.map->prepare_grids();
+    laneplan::prepare_grids(*s.map);
     s.queries = draw_queries(*s.map);
     s.queries.resize(std::min<std::size_t>(s.queries.size(), 100));
     s.label = "demo garage, every lane closed";

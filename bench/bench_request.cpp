@@ -11,7 +11,7 @@
 //
 // Every query is timed on its own, five passes, its time the minimum; the
 // counters give the median, p90 and max. Grids are prepared beforehand
-// (Map::prepare_grids). No assertion on time.
+// (prepare_grids(map)). No assertion on time.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>

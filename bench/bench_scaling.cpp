@@ -337,7 +337,7 @@ Row run_size(int size, std::size_t queries) {
   inter.intersections = true;
   const std::vector<Query> q2 = queries_of(*map, queries, 20240603, inter);
   // The first pass builds the crossing fields of every intersection it touches
-  // (built on first use; Map::prepare_grids() would build all of them, and the
+  // (built on first use; prepare_grids(map) would build all of them, and the
   // whole-map fallback grid, which these queries do not need).
   t0 = Clock::now();
   row.case2_ok = compare(planner, plain, q2, row);

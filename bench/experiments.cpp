@@ -293,56 +293,34 @@ struct Panel {
   const Measured* result = nullptr;
 };
 
-std::string svg_experiment(const laneplan::Map& map, const std::string& title, const Query& q,
-                           const std::vector<Panel>& panels) {
-  // The map is drawn once by laneplan's own writer and used in every panel.
-  laneplan::SvgOptions options;
-  options.scale = 8.0;
+/// laneplan's own SVG of the map, drawn once and used in every panel: its
+/// content (what lies inside <svg>) and its viewBox size, metres.
+struct MapPicture {
+  std::string content;
+  double vw = 0.0;
+  double vh = 0.0;
+};
+
+MapPicture map_picture(const laneplan::Map& map, const laneplan::SvgOptions& options) {
   const std::string map_svg = laneplan::render_svg(map, nullptr, options);
   const std::size_t open = map_svg.find("<svg");
   const std::size_t open_end = map_svg.find('>', open);
   const std::size_t close = map_svg.rfind("</svg>");
-  double vw = 0.0, vh = 0.0;
+  MapPicture pic;
   const std::size_t vb = map_svg.find("viewBox=\"", open);
   if (open == std::string::npos || close == std::string::npos || vb == std::string::npos ||
-      std::sscanf(map_svg.c_str() + vb, "viewBox=\"0 0 %lf %lf\"", &vw, &vh) != 2) {
+      std::sscanf(map_svg.c_str() + vb, "viewBox=\"0 0 %lf %lf\"", &pic.vw, &pic.vh) != 2) {
     throw std::runtime_error("unexpected output of laneplan::render_svg");
   }
-  const std::string content = map_svg.substr(open_end + 1, close - open_end - 1);
-  // The writer's frame (src/output/svg.cpp): x = mx - min_x + margin,
-  // y = vh - margin - (my - min_y); the margin is 1 % of the larger side, >= 1 m.
-  const laneplan::Bounds2 b = map.bounds();
-  const double margin = std::max(1.0, 0.01 * std::max(b.max_x - b.min_x, b.max_y - b.min_y));
-  auto fx = [&](double x) { return number(x - b.min_x + margin, 3); };
-  auto fy = [&](double y) { return number(vh - margin - (y - b.min_y), 3); };
+  pic.content = map_svg.substr(open_end + 1, close - open_end - 1);
+  return pic;
+}
 
-  const double pw = vw * options.scale;  // panel size, pixels
-  const double ph = vh * options.scale;
-  const double band = 110.0;  // title, colour bar and panel labels
-  const double gap = 20.0;
-  const double width = panels.size() * pw + (panels.size() + 1) * gap;
-  const double height = band + ph + gap;
-  std::string s;
-  s.reserve(content.size() + (1 << 20));
-  s += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
-  s += "<svg xmlns=\"http://www.w3.org/2000/svg\" xmlns:xlink=\"http://www.w3.org/1999/xlink\" "
-       "version=\"1.1\" width=\"" +
-       number(width, 0) + "\" height=\"" + number(height, 0) + "\" viewBox=\"0 0 " +
-       number(width, 0) + " " + number(height, 0) + "\">\n";
-  s += "<defs>\n<linearGradient id=\"theta-scale\" x1=\"0\" x2=\"1\" y1=\"0\" y2=\"0\">\n";
-  for (int i = 0; i <= 8; ++i) {
-    s += "<stop offset=\"" + number(i / 8.0, 3) + "\" stop-color=\"" +
-         error_colour(M_PI * i / 8.0) + "\"/>\n";
-  }
-  s += "</linearGradient>\n<g id=\"map\">\n" + content + "</g>\n</defs>\n";
-  s += "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-  s += "<g font-family=\"sans-serif\" fill=\"#111\">\n";
-  s += "<text x=\"" + number(gap, 0) + "\" y=\"28\" font-size=\"20\" font-weight=\"bold\">" +
-       title + "</text>\n";
-  // Colour bar of theta_e.
+/// The colour bar of theta_e at the top right of a picture `width` pixels wide.
+std::string theta_colour_bar(double width, double gap) {
   const double bw = 360.0, bx = width - 2.0 * gap - bw, by = 12.0, bh = 16.0;
-  s += "<text x=\"" + number(bx - 10, 0) + "\" y=\"" + number(by + 13, 0) +
-       "\" font-size=\"14\" text-anchor=\"end\">θ_e of each path point (rad)</text>\n";
+  std::string s = "<text x=\"" + number(bx - 10, 0) + "\" y=\"" + number(by + 13, 0) +
+                  "\" font-size=\"14\" text-anchor=\"end\">θ_e of each path point (rad)</text>\n";
   s += "<rect x=\"" + number(bx, 0) + "\" y=\"" + number(by, 0) + "\" width=\"" + number(bw, 0) +
        "\" height=\"" + number(bh, 0) + "\" fill=\"url(#theta-scale)\" stroke=\"#333\"/>\n";
   static const char* const ticks[5] = {"0", "π/4", "π/2", "3π/4", "π"};
@@ -353,62 +331,113 @@ std::string svg_experiment(const laneplan::Map& map, const std::string& title, c
     s += "<text x=\"" + number(x, 1) + "\" y=\"" + number(by + bh + 19, 0) +
          "\" font-size=\"13\" text-anchor=\"middle\">" + ticks[i] + "</text>\n";
   }
+  return s;
+}
+
+/// Map coordinates to the writer's frame (src/output/svg.cpp): x = mx - min_x +
+/// margin, y = vh - margin - (my - min_y); the margin is 1 % of the larger side, >= 1 m.
+struct SvgFrame {
+  laneplan::Bounds2 b;
+  double margin = 0.0;
+  double vh = 0.0;
+  std::string x(double mx) const { return number(mx - b.min_x + margin, 3); }
+  std::string y(double my) const { return number(vh - margin - (my - b.min_y), 3); }
+};
+
+/// The path as polylines, its segments grouped by the colour of theta_e at their
+/// first point.
+std::string path_polylines(const laneplan::Map& map, const laneplan::Path& path,
+                           const SvgFrame& f) {
+  std::string s =
+      "<g fill=\"none\" stroke-width=\"0.45\" stroke-linecap=\"round\" "
+      "stroke-linejoin=\"round\">\n";
+  std::string current;
+  std::string points;
+  auto flush = [&] {
+    if (!points.empty()) s += "<polyline stroke=\"" + current + "\" points=\"" + points + "\"/>\n";
+    points.clear();
+  };
+  for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+    const auto& p = path[i];
+    const auto e =
+        laneplan::compute_metrics(map, std::vector<Pose2>{Pose2{p.x, p.y, p.theta}}).theta_e;
+    // 24 buckets: finer than the eye tells apart on a thin line.
+    const double bucket = std::floor(std::clamp(e / M_PI, 0.0, 1.0) * 23.999) / 23.0;
+    const std::string colour = error_colour(bucket * M_PI);
+    if (colour != current) {
+      flush();
+      current = colour;
+      points = f.x(p.x) + "," + f.y(p.y);
+    }
+    points += " " + f.x(path[i + 1].x) + "," + f.y(path[i + 1].y);
+  }
+  flush();
+  return s + "</g>\n";
+}
+
+/// One panel: its label, the map and one planner's path, start and goal.
+std::string panel_svg(const laneplan::Map& map, const Query& q, const Panel& panel,
+                      const SvgFrame& f, double px, double band, double pw, double ph, double vw) {
+  const Measured& m = *panel.result;
+  std::string label = display_name(panel.planner);
+  if (m.status == bl::Status::kOk) {
+    label += ": l " + number(m.metrics.length, 1) + " m, d_e " + number(m.metrics.d_e, 3) +
+             " m, θ_e " + number(m.metrics.theta_e, 3) + " rad";
+  } else {
+    label += ": " + std::string(bl::to_string(m.status));
+  }
+  std::string s = "<text x=\"" + number(px, 0) + "\" y=\"" + number(band - 12, 0) +
+                  "\" font-size=\"18\" font-weight=\"bold\">" + label + "</text>\n";
+  s += "<svg x=\"" + number(px, 0) + "\" y=\"" + number(band, 0) + "\" width=\"" + number(pw, 0) +
+       "\" height=\"" + number(ph, 0) + "\" viewBox=\"0 0 " + number(vw, 3) + " " +
+       number(f.vh, 3) + "\">\n";
+  s += "<use href=\"#map\" xlink:href=\"#map\"/>\n";
+  if (m.status == bl::Status::kOk && m.path.size() >= 2) s += path_polylines(map, m.path, f);
+  s += "<circle cx=\"" + f.x(q.start.x) + "\" cy=\"" + f.y(q.start.y) +
+       "\" r=\"0.9\" fill=\"#2E7D32\" stroke=\"white\" stroke-width=\"0.2\"/>\n";
+  s += "<circle cx=\"" + f.x(q.goal.x) + "\" cy=\"" + f.y(q.goal.y) +
+       "\" r=\"0.9\" fill=\"#C62828\" stroke=\"white\" stroke-width=\"0.2\"/>\n";
+  return s + "</svg>\n";
+}
+
+std::string svg_experiment(const laneplan::Map& map, const std::string& title, const Query& q,
+                           const std::vector<Panel>& panels) {
+  laneplan::SvgOptions options;
+  options.scale = 8.0;
+  const MapPicture pic = map_picture(map, options);
+  const laneplan::Bounds2 b = map.bounds();
+  const SvgFrame f{b, std::max(1.0, 0.01 * std::max(b.max_x - b.min_x, b.max_y - b.min_y)), pic.vh};
+  const double pw = pic.vw * options.scale;  // panel size, pixels
+  const double ph = pic.vh * options.scale;
+  const double band = 110.0;  // title, colour bar and panel labels
+  const double gap = 20.0;
+  const double width = panels.size() * pw + (panels.size() + 1) * gap;
+  const double height = band + ph + gap;
+  std::string s;
+  s.reserve(pic.content.size() + (1 << 20));
+  s += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+  s += "<svg xmlns=\"http://www.w3.org/2000/svg\" xmlns:xlink=\"http://www.w3.org/1999/xlink\" "
+       "version=\"1.1\" width=\"" +
+       number(width, 0) + "\" height=\"" + number(height, 0) + "\" viewBox=\"0 0 " +
+       number(width, 0) + " " + number(height, 0) + "\">\n";
+  s += "<defs>\n<linearGradient id=\"theta-scale\" x1=\"0\" x2=\"1\" y1=\"0\" y2=\"0\">\n";
+  for (int i = 0; i <= 8; ++i) {
+    s += "<stop offset=\"" + number(i / 8.0, 3) + "\" stop-color=\"" +
+         error_colour(M_PI * i / 8.0) + "\"/>\n";
+  }
+  s += "</linearGradient>\n<g id=\"map\">\n" + pic.content + "</g>\n</defs>\n";
+  s += "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  s += "<g font-family=\"sans-serif\" fill=\"#111\">\n";
+  s += "<text x=\"" + number(gap, 0) + "\" y=\"28\" font-size=\"20\" font-weight=\"bold\">" +
+       title + "</text>\n";
+  s += theta_colour_bar(width, gap);
   char se[160];
   std::snprintf(se, sizeof se, "start (%.2f, %.2f) in %s, goal (%.2f, %.2f) in %s", q.start.x,
                 q.start.y, where(map, {q.start.x, q.start.y}).c_str(), q.goal.x, q.goal.y,
                 where(map, {q.goal.x, q.goal.y}).c_str());
   s += "<text x=\"" + number(gap, 0) + "\" y=\"52\" font-size=\"14\">" + se + "</text>\n";
-
   for (std::size_t k = 0; k < panels.size(); ++k) {
-    const double px = gap + k * (pw + gap);
-    const Measured& m = *panels[k].result;
-    std::string label = display_name(panels[k].planner);
-    if (m.status == bl::Status::kOk) {
-      label += ": l " + number(m.metrics.length, 1) + " m, d_e " + number(m.metrics.d_e, 3) +
-               " m, θ_e " + number(m.metrics.theta_e, 3) + " rad";
-    } else {
-      label += ": " + std::string(bl::to_string(m.status));
-    }
-    s += "<text x=\"" + number(px, 0) + "\" y=\"" + number(band - 12, 0) +
-         "\" font-size=\"18\" font-weight=\"bold\">" + label + "</text>\n";
-    s += "<svg x=\"" + number(px, 0) + "\" y=\"" + number(band, 0) + "\" width=\"" + number(pw, 0) +
-         "\" height=\"" + number(ph, 0) + "\" viewBox=\"0 0 " + number(vw, 3) + " " +
-         number(vh, 3) + "\">\n";
-    s += "<use href=\"#map\" xlink:href=\"#map\"/>\n";
-    // Segments grouped by colour bucket (of their first point) into polylines.
-    if (m.status == bl::Status::kOk && m.path.size() >= 2) {
-      s += "<g fill=\"none\" stroke-width=\"0.45\" stroke-linecap=\"round\" "
-           "stroke-linejoin=\"round\">\n";
-      std::string current;
-      std::string points;
-      auto flush = [&] {
-        if (!points.empty()) {
-          s += "<polyline stroke=\"" + current + "\" points=\"" + points + "\"/>\n";
-        }
-        points.clear();
-      };
-      for (std::size_t i = 0; i + 1 < m.path.size(); ++i) {
-        const auto& p = m.path[i];
-        const auto e =
-            laneplan::compute_metrics(map, std::vector<Pose2>{Pose2{p.x, p.y, p.theta}}).theta_e;
-        // 24 buckets: finer than the eye tells apart on a thin line.
-        const double bucket = std::floor(std::clamp(e / M_PI, 0.0, 1.0) * 23.999) / 23.0;
-        const std::string colour = error_colour(bucket * M_PI);
-        if (colour != current) {
-          flush();
-          current = colour;
-          points = fx(p.x) + "," + fy(p.y);
-        }
-        points += " " + fx(m.path[i + 1].x) + "," + fy(m.path[i + 1].y);
-      }
-      flush();
-      s += "</g>\n";
-    }
-    s += "<circle cx=\"" + fx(q.start.x) + "\" cy=\"" + fy(q.start.y) +
-         "\" r=\"0.9\" fill=\"#2E7D32\" stroke=\"white\" stroke-width=\"0.2\"/>\n";
-    s += "<circle cx=\"" + fx(q.goal.x) + "\" cy=\"" + fy(q.goal.y) +
-         "\" r=\"0.9\" fill=\"#C62828\" stroke=\"white\" stroke-width=\"0.2\"/>\n";
-    s += "</svg>\n";
+    s += panel_svg(map, q, panels[k], f, gap + k * (pw + gap), band, pw, ph, pic.vw);
   }
   s += "</g>\n</svg>\n";
   return s;
@@ -629,10 +658,8 @@ void random_experiment(int number_, const laneplan::Map& map, Planners& planners
   }
 }
 
-int run(int argc, char** argv) {
-  Args args;
-  CLI::App app{"experiments: the comparison of Sec. IV (Tables I and II) on a garage map.",
-               "experiments"};
+/// The command line's options, read into args and plain_heuristic.
+void add_options(CLI::App& app, Args& args, bool& plain_heuristic) {
   app.add_option("--map", args.map, "Map manifest (YAML); default: the demo garage");
   app.add_option("--experiment1", args.experiment1, "Queries of Experiment 1 (CSV)");
   app.add_option("--experiment2", args.experiment2, "Queries of Experiment 2 (CSV)");
@@ -669,13 +696,20 @@ int run(int argc, char** argv) {
   app.add_option("--ha-heuristic-cell", args.hybrid.heuristic_cell,
                  "Hybrid A* heuristic grid cell, metres (default 0.1)")
       ->check(CLI::Range(1e-3, 10.0));
-  bool plain_heuristic = false;
   app.add_flag("--ha-plain-heuristic", plain_heuristic,
                "Hybrid A* grid heuristic without the deviation term (plain grid distance)");
   app.add_option("--ss-weight", args.ss.weight, "Dijkstra-in-SS weight w_ss (default 1)")
       ->check(CLI::Range(0.0, 1e6));
   app.add_option("--ss-dmax", args.ss.d_max, "Dijkstra-in-SS saturation d_max, metres (default 2)")
       ->check(CLI::Range(1e-3, 1e3));
+}
+
+int run(int argc, char** argv) {
+  Args args;
+  CLI::App app{"experiments: the comparison of Sec. IV (Tables I and II) on a garage map.",
+               "experiments"};
+  bool plain_heuristic = false;
+  add_options(app, args, plain_heuristic);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

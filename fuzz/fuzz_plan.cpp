@@ -74,7 +74,7 @@ FuzzMap make_fuzz_map(const laneplan::GarageSpec& spec) {
   // needs them: under ASan they take seconds on the demo garage, which libFuzzer
   // would count against that input's -timeout. (Their first use racing between
   // threads is PlannerThreads' business.)
-  f.map->prepare_grids();
+  laneplan::prepare_grids(*f.map);
   f.free_points = laneplan::sample_free_points(*f.map, 64, 1);
   laneplan::SampleOptions inter;
   inter.passages = inter.parkings = false;

@@ -6,6 +6,13 @@ include(GoogleTest)
 # environment's LANEPLAN_PROPTEST_SCALE at run time; RC_PARAMS="max_success=N" overrides.
 set(LANEPLAN_PROP_SUCCESS_planner 500)
 set(LANEPLAN_PROP_SUCCESS_intersection 150)  # whole-map flood fills: ~0.4 s a case
+# Under the sanitizers the properties look for memory and UB errors, not for
+# breadth (the release run has that): a part of the cases, at 4-5x the time. An
+# eighth, and less for the heaviest, whose cases are whole-map flood fills
+# (intersection) or many plans a garage (planner, metamorphic).
+set(LANEPLAN_PROP_SANITIZED_DIVISOR_intersection 32)
+set(LANEPLAN_PROP_SANITIZED_DIVISOR_planner 16)
+set(LANEPLAN_PROP_SANITIZED_DIVISOR_metamorphic 16)
 file(GLOB LANEPLAN_PROPTEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_prop.cpp)
 foreach(src ${LANEPLAN_PROPTEST_SOURCES})
   get_filename_component(stem ${src} NAME_WE)
@@ -14,11 +21,14 @@ foreach(src ${LANEPLAN_PROPTEST_SOURCES})
   if(NOT success)
     set(success 100)
   endif()
-  # Under the sanitizers the properties look for memory and UB errors, not for
-  # breadth (the release run has that): an eighth of the cases, at 4-5x the time.
-  # Their full number under ASan: LANEPLAN_PROPTEST_SCALE=8 ctest --preset asan -L property.
+  # Their full number under ASan: LANEPLAN_PROPTEST_SCALE=<divisor> ctest --preset
+  # asan -L property (docs/testing.md).
   if(LANEPLAN_SANITIZE)
-    math(EXPR success "(${success} + 7) / 8")
+    set(divisor ${LANEPLAN_PROP_SANITIZED_DIVISOR_${key}})
+    if(NOT divisor)
+      set(divisor 8)
+    endif()
+    math(EXPR success "(${success} + ${divisor} - 1) / ${divisor}")
   endif()
   set(target laneplan_${key}_proptests)
   add_executable(${target} ${src} ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)

@@ -1,6 +1,6 @@
 // Checks of a smoothed leg against every hard limit of smooth_leg, with
 // geometry written here, not the smoother's own helpers: shared by
-// test/smoothing_test.cpp and proptest/smooth_prop.cpp.
+// test/plan/smoothing_test.cpp and proptest/smooth_prop.cpp.
 #pragma once
 
 #include <algorithm>

@@ -181,12 +181,6 @@ class Map {
 
   // --- potential maps (one per intersection) ---------------------------------
   /// In the order of the intersections in MapData::areas.
-  /// Builds now what queries otherwise build on first use: the cost field of every
-  /// boundary crossing (Case 2) and the whole-map fallback grid. For a robot that
-  /// wants every query, the first included, at its steady-state latency. Safe to
-  /// call from many threads, and more than once.
-  void prepare_grids() const;
-
   const std::vector<PotentialMap>& potential_maps() const;
   /// The potential map of the intersection with this id, or nullptr.
   const PotentialMap* potential_map(const std::string& intersection_id) const;

@@ -272,6 +272,12 @@ class Planner {
 /// Throws UsageError naming the first option out of range.
 void validate(const PlannerOptions& options);
 
+/// Builds now what queries otherwise build on first use: the cost field of every
+/// boundary crossing of the map's intersections (Case 2) and the whole-map
+/// fallback grid. For a robot that wants every query, the first included, at its
+/// steady-state latency. Safe to call from many threads, and more than once.
+void prepare_grids(const Map& map);
+
 /// Throws UsageError naming the first blocked polygon (by index) that has fewer
 /// than 3 vertices, a coordinate that is not finite, a repeated vertex, a zero
 /// area or crossing edges, or more than 1000 vertices; or when the polygons have

@@ -8,6 +8,7 @@
 #include "bindings.hpp"
 #include "laneplan/error.hpp"
 #include "laneplan/map.hpp"
+#include "laneplan/planner.hpp"
 
 namespace laneplan::python {
 namespace {
@@ -79,7 +80,9 @@ std::string lane_feature_id(const Map& map, const Lane& lane) {
   return f.id.empty() ? "#" + std::to_string(f.feature_index) : f.id;
 }
 
-void bind_map(py::module_& m) {
+namespace {
+
+void bind_map_stats(py::module_& m) {
   py::class_<MapStats>(m, "MapStats", "Counts and timings of a built map (laneplan info).")
       .def_readonly("passages", &MapStats::passages)
       .def_readonly("intersections", &MapStats::intersections)
@@ -112,7 +115,9 @@ void bind_map(py::module_& m) {
                ", obstacles=" + std::to_string(s.obstacles) + ", lanes=" + std::to_string(s.lanes) +
                ")";
       });
+}
 
+void bind_lane(py::module_& m) {
   py::class_<PyLane>(m, "Lane", "One two-node lane (a piece of a lane feature's polyline).")
       .def_readonly("index", &PyLane::index, "Index in Map.lanes.")
       .def_readonly("id", &PyLane::id, "Feature id: properties.id, or \"#<feature index>\".")
@@ -128,7 +133,9 @@ void bind_map(py::module_& m) {
       .def("__repr__", [](const PyLane& l) {
         return "Lane(index=" + std::to_string(l.index) + ", name='" + l.name + "')";
       });
+}
 
+void bind_area(py::module_& m) {
   py::class_<PyArea>(m, "Area", "A semantic area (passage, intersection, parking, obstacle).")
       .def_property_readonly(
           "index", [](const PyArea& a) { return a.index; }, "Index among the map's areas.")
@@ -154,7 +161,9 @@ void bind_map(py::module_& m) {
         return "Area(index=" + std::to_string(a.index) + ", id='" + area_id(a.data()) +
                "', kind='" + to_string(a.data().kind) + "')";
       });
+}
 
+void bind_lane_distance(py::module_& m) {
   py::class_<LaneDistance>(m, "LaneDistance", "Result of a closest-lane query.")
       .def_readonly("lane", &LaneDistance::lane, "Lane index (Map.lanes).")
       .def_readonly("distance", &LaneDistance::distance, "Metres, exact to the segment.")
@@ -166,7 +175,9 @@ void bind_map(py::module_& m) {
         return "LaneDistance(lane=" + std::to_string(d.lane) +
                ", distance=" + std::to_string(d.distance) + ")";
       });
+}
 
+void bind_map_class(py::module_& m) {
   py::class_<PyMap, std::shared_ptr<PyMap>>(
       m, "Map",
       "The immutable, queryable map (laneplan::Map). Made by load_map() or the importers; "
@@ -210,7 +221,7 @@ void bind_map(py::module_& m) {
           "prepare_grids",
           [](const PyMap& self) {
             py::gil_scoped_release release;
-            self.map->prepare_grids();
+            prepare_grids(*self.map);
           },
           "Builds now what queries otherwise build on first use (intersection cost fields, "
           "the fallback grid).")
@@ -219,6 +230,16 @@ void bind_map(py::module_& m) {
                "', lanes=" + std::to_string(self.map->lane_count()) +
                ", areas=" + std::to_string(self.map->data().areas.size()) + ")";
       });
+}
+
+}  // namespace
+
+void bind_map(py::module_& m) {
+  bind_map_stats(m);
+  bind_lane(m);
+  bind_area(m);
+  bind_lane_distance(m);
+  bind_map_class(m);
 }
 
 }  // namespace laneplan::python

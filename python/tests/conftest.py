@@ -37,7 +37,7 @@ def write_map(directory, name, features):
     return str(directory / f"{name}.yaml")
 
 
-# The tiny map of test/cli_test.cpp: a two-lane passage with a pillar between the lanes.
+# The tiny map of test/cli/cli_test.cpp: a two-lane passage with a pillar between the lanes.
 #   B: (18,4.5) -> (10,4.5) -> (2,4.5);  A: (2,1.5) -> (10,1.5) -> (18,1.5); pillar 9..11 x 2.5..3.5
 TINY = [
     area("passage", "P", rect(0, 0, 20, 6)),
@@ -54,7 +54,7 @@ DISCONNECTED = [
     lane("B", [[21, 2], [29, 2]]),
 ]
 
-# A dead-end lane (test/planner_test.cpp, DeadEndLane): a point past its end or
+# A dead-end lane (test/plan/planner_test.cpp, DeadEndLane): a point past its end or
 # before its start cannot be joined to the network.
 DEAD_END = [
     area("passage", "P", rect(-5, -3, 15, 3)),

@@ -52,7 +52,7 @@
 //  Auto angle: 0, pi/2 and the directions of the region's longest edges, the one
 //  with the fewest turns, then the shortest path.
 
-namespace laneplan::cover {
+namespace laneplan::detail {
 namespace {
 
 using detail::cross;
@@ -1082,4 +1082,4 @@ CoverageFigures measure_coverage(const Map& map, std::size_t area_index,
   return fig;
 }
 
-}  // namespace laneplan::cover
+}  // namespace laneplan::detail

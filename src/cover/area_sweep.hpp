@@ -13,7 +13,7 @@
 
 #include "laneplan/map.hpp"
 
-namespace laneplan::cover {
+namespace laneplan::detail {
 
 struct SweepParams {
   /// Swath spacing W (the cleaning width). Unit: metres. Range: (0, 100]. DEFAULT: 0.7
@@ -75,4 +75,4 @@ struct CoverageFigures {
 CoverageFigures measure_coverage(const Map& map, std::size_t area_index,
                                  const std::vector<Point2>& path, double width);
 
-}  // namespace laneplan::cover
+}  // namespace laneplan::detail

@@ -25,7 +25,7 @@ using detail::distance;
 /// The lane graph's edges with what each stands for.
 struct TourGraph {
   std::size_t vertices = 0;
-  std::vector<cover::Arc> arcs;
+  std::vector<detail::Arc> arcs;
   std::vector<LaneIndex> lane;  ///< lane arc: its lane; gap arc: the lane it enters
   std::vector<char> is_gap;
   std::vector<std::size_t> arc_of_lane;  ///< per lane: its lane arc, SIZE_MAX if unusable
@@ -176,7 +176,7 @@ LaneTour plan_lane_tour(const Planner& planner, const LaneTourOptions& options) 
   const Map& map = planner.map();
   const TourGraph t = tour_graph(map);
   const std::vector<std::size_t> required = required_arcs(map, t, options.lanes);
-  const cover::PostmanTour solved = cover::solve_postman(t.vertices, t.arcs, required);
+  const detail::PostmanTour solved = detail::solve_postman(t.vertices, t.arcs, required);
   LaneTour out;
   for (std::size_t k : solved.unreachable) out.unreachable.push_back(t.lane[k]);
   std::sort(out.unreachable.begin(), out.unreachable.end());

@@ -72,10 +72,10 @@ struct Stops {
   std::vector<Point2> entry, exit;  ///< per state
 };
 
-Stops stops_of(const std::vector<cover::AreaSweep>& sweeps) {
+Stops stops_of(const std::vector<detail::AreaSweep>& sweeps) {
   Stops s;
   s.n = sweeps.size();
-  for (const cover::AreaSweep& w : sweeps) {
+  for (const detail::AreaSweep& w : sweeps) {
     s.entry.push_back(w.path.front());
     s.exit.push_back(w.path.back());
     s.entry.push_back(w.path.back());
@@ -286,8 +286,8 @@ bool add_transit(const Planner& planner, Point2 a, Point2 b, std::size_t to_area
   return true;
 }
 
-AreaCoverage coverage_of(const Map& map, const cover::AreaSweep& w, bool reversed, double width) {
-  const cover::CoverageFigures f = cover::measure_coverage(map, w.area, w.path, width);
+AreaCoverage coverage_of(const Map& map, const detail::AreaSweep& w, bool reversed, double width) {
+  const detail::CoverageFigures f = detail::measure_coverage(map, w.area, w.path, width);
   AreaCoverage a;
   a.id = area_name(map.data().areas[w.area]);
   a.area = w.area;
@@ -331,12 +331,12 @@ Mission plan_mission(const Planner& planner, const MissionOptions& options) {
   if (auto far = detail::in_local_frame(planner, options, &plan_mission)) return *far;
   const Map& map = planner.map();
   const std::vector<std::size_t> areas = resolve_areas(map, options.areas);
-  cover::SweepParams params;
+  detail::SweepParams params;
   params.width = options.width;
   params.angle = options.angle;
-  std::vector<cover::AreaSweep> sweeps;
+  std::vector<detail::AreaSweep> sweeps;
   sweeps.reserve(areas.size());
-  for (std::size_t a : areas) sweeps.push_back(cover::sweep_area(map, a, params));
+  for (std::size_t a : areas) sweeps.push_back(detail::sweep_area(map, a, params));
   Mission m;
   if (options.start) {  // a start the planner refuses is the mission's status
     const Point2 p{options.start->x, options.start->y};

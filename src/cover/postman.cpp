@@ -16,7 +16,7 @@
 #include <boost/graph/strong_components.hpp>
 #include <boost/graph/successive_shortest_path_nonnegative_weights.hpp>
 
-namespace laneplan::cover {
+namespace laneplan::detail {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -384,4 +384,4 @@ PostmanTour solve_postman(std::size_t vertices, const std::vector<Arc>& arcs,
   return tour;
 }
 
-}  // namespace laneplan::cover
+}  // namespace laneplan::detail

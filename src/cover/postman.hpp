@@ -10,7 +10,7 @@
 #include <cstddef>
 #include <vector>
 
-namespace laneplan::cover {
+namespace laneplan::detail {
 
 struct Arc {
   std::size_t from = 0, to = 0;
@@ -35,4 +35,4 @@ struct PostmanTour {
 PostmanTour solve_postman(std::size_t vertices, const std::vector<Arc>& arcs,
                           const std::vector<std::size_t>& required);
 
-}  // namespace laneplan::cover
+}  // namespace laneplan::detail

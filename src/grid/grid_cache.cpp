@@ -40,11 +40,12 @@ const IntersectionFields& GridCache::fields(std::size_t i) const {
 
 const GridCache& grids_of(const Map& map) {
   const MapImpl& m = impl_of(map);
-  std::call_once(m.grids_once, [&m] {
-    m.grids =
+  std::call_once(m.cache_once, [&m] {
+    m.cache =
         std::make_shared<const GridCache>(m.intersections, m.static_layer, *m.network, m.options);
   });
-  return *m.grids;
+  // The slot holds nothing but a GridCache: this function alone fills it.
+  return *static_cast<const GridCache*>(m.cache.get());
 }
 
 const TiledGrid& GridCache::fallback_grid() const {
@@ -149,16 +150,3 @@ TiledRaster<std::uint32_t> label_components(const TiledGrid& grid) {
 }
 
 }  // namespace laneplan::detail
-
-namespace laneplan {
-
-// A Map method defined here, with the cache it fills: the map stage below knows
-// nothing of grids.
-void Map::prepare_grids() const {
-  if (impl_->local) return impl_->local->prepare_grids();
-  const detail::GridCache& grids = detail::grids_of(*this);
-  for (std::size_t i = 0; i < impl_->intersections.size(); ++i) grids.fields(i);
-  grids.fallback_grid();
-}
-
-}  // namespace laneplan

@@ -20,8 +20,6 @@ namespace laneplan {
 
 namespace detail {
 
-class GridCache;  // grid/grid_cache.hpp: built on first use, not by Map::build
-
 /// One intersection of the map: its area, its potential map and the lanes that
 /// cross its boundary. Records are in MapData::areas order.
 struct Intersection {
@@ -56,10 +54,12 @@ struct Map::Impl {
   std::vector<detail::Intersection> intersections;
   /// Per area (MapData::areas): index into intersections, or -1.
   std::vector<int> intersection_of_area;
-  /// Crossing fields and the fallback grid: made by the first query that needs
-  /// them (grid/grid_cache.hpp), under the flag, so a Map stays const and shared.
-  mutable std::once_flag grids_once;
-  mutable std::shared_ptr<const detail::GridCache> grids;
+  /// A slot for a later stage's query-independent work on this map (the grid
+  /// stage keeps its crossing fields and fallback grid here): made by the first
+  /// query that needs it, under the flag, so a Map stays const and shared. The
+  /// map stage neither builds it nor knows its type (type-erased).
+  mutable std::once_flag cache_once;
+  mutable std::shared_ptr<const void> cache;
 
   /// The intersection record of area `area`, or null.
   const detail::Intersection* intersection_at(std::size_t area) const {

@@ -24,8 +24,8 @@
 namespace laneplan {
 namespace {
 
-using cover::AreaSweep;
-using cover::SweepParams;
+using detail::AreaSweep;
+using detail::SweepParams;
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kW = 0.7;
@@ -108,7 +108,7 @@ std::size_t out_of_reach(const Map& map, std::size_t index, const std::vector<Po
   const GridView g = map.static_layer();
   const int k = static_cast<int>(std::ceil(width / 2 / g.resolution)) + 1;
   std::size_t n = 0;
-  for (const Point2& p : cover::measure_coverage(map, index, path, width).uncovered) {
+  for (const Point2& p : detail::measure_coverage(map, index, path, width).uncovered) {
     const int c = static_cast<int>((p.x - g.origin.x) / g.resolution);
     const int r = static_cast<int>((p.y - g.origin.y) / g.resolution);
     bool reach = false;
@@ -164,7 +164,7 @@ double check_sweep(const Map& map, std::size_t index, const AreaSweep& s, double
   // The turn count is the joins between swaths and the spurs' reversals.
   EXPECT_EQ(s.turns, std::max(0, static_cast<int>(s.swaths.size()) - 1) + 2 * s.spurs) << what;
   const Oracle own = own_coverage(map, index, s.path, width);
-  const cover::CoverageFigures fig = cover::measure_coverage(map, index, s.path, width);
+  const detail::CoverageFigures fig = detail::measure_coverage(map, index, s.path, width);
   EXPECT_EQ(fig.cells, own.cells) << what;
   EXPECT_LE(std::max(fig.covered, own.covered) - std::min(fig.covered, own.covered), 2u) << what;
   EXPECT_EQ(fig.uncovered.size(), fig.cells - fig.covered) << what;
@@ -200,14 +200,14 @@ void check_parking(const Map& map, double min_ratio, const std::string& label,
   std::vector<std::pair<double, std::string>> ratios;
   for (const std::size_t i : areas) {
     const std::string id = map.data().areas[i].id;
-    const AreaSweep a = cover::sweep_area(map, i, params(std::nullopt));
-    const AreaSweep zero = cover::sweep_area(map, i, params(0.0));
-    const AreaSweep half = cover::sweep_area(map, i, params(kPi / 2));
+    const AreaSweep a = detail::sweep_area(map, i, params(std::nullopt));
+    const AreaSweep zero = detail::sweep_area(map, i, params(0.0));
+    const AreaSweep half = detail::sweep_area(map, i, params(kPi / 2));
     EXPECT_EQ(a.area, i);
     const double ra = check_sweep(map, i, a, kW);
     const double r0 = check_sweep(map, i, zero, kW);
     check_sweep(map, i, half, kW);
-    const cover::CoverageFigures fig = cover::measure_coverage(map, i, a.path, kW);
+    const detail::CoverageFigures fig = detail::measure_coverage(map, i, a.path, kW);
     const std::size_t lost = out_of_reach(map, i, a.path, kW);
     const double reachable =
         fig.cells == lost ? 1.0 : static_cast<double>(fig.covered) / (fig.cells - lost);
@@ -242,7 +242,7 @@ TEST(AreaSweep, DemoAtObliqueAngles) {
   const std::vector<std::size_t> areas = parking_areas(map);
   for (std::size_t k = 0; k < areas.size(); k += 5) {
     for (const double angle : {0.3, 2.5}) {
-      const AreaSweep s = cover::sweep_area(map, areas[k], params(angle));
+      const AreaSweep s = detail::sweep_area(map, areas[k], params(angle));
       EXPECT_NEAR(s.angle, angle, 1e-12);
       EXPECT_GE(check_sweep(map, areas[k], s, kW), 0.95)
           << map.data().areas[areas[k]].id << " " << angle;
@@ -286,11 +286,11 @@ MapData rotated_map(bool pillar_everywhere = false) {
 
 TEST(AreaSweep, RotatedAreaWithPillar) {
   const auto map = test::build(rotated_map());
-  const AreaSweep a = cover::sweep_area(*map, 0, params(std::nullopt));
+  const AreaSweep a = detail::sweep_area(*map, 0, params(std::nullopt));
   const double ra = check_sweep(*map, 0, a, kW);
-  const AreaSweep along = cover::sweep_area(*map, 0, params(kPi / 6));
+  const AreaSweep along = detail::sweep_area(*map, 0, params(kPi / 6));
   const double rl = check_sweep(*map, 0, along, kW);
-  const AreaSweep zero = cover::sweep_area(*map, 0, params(0.0));
+  const AreaSweep zero = detail::sweep_area(*map, 0, params(0.0));
   const double rz = check_sweep(*map, 0, zero, kW);
   std::printf(
       "rotated: auto %.3f rad %d turns %zu cells %.4f; 30 deg %d turns %zu cells %.4f; "
@@ -307,7 +307,7 @@ TEST(AreaSweep, RotatedAreaWithPillar) {
 void expect_usage_error(const Map& map, std::size_t index, const SweepParams& p,
                         const std::string& part) {
   try {
-    cover::sweep_area(map, index, p);
+    detail::sweep_area(map, index, p);
     ADD_FAILURE() << "no error for " << part;
   } catch (const UsageError& e) {
     EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
@@ -341,7 +341,7 @@ TEST(AreaSweep, BadInput) {
 TEST(AreaSweep, MeasureCoverageOfNothing) {
   const Map& map = demo();
   const std::size_t parking = parking_areas(map).front();
-  const cover::CoverageFigures none = cover::measure_coverage(map, parking, {}, kW);
+  const detail::CoverageFigures none = detail::measure_coverage(map, parking, {}, kW);
   EXPECT_GT(none.cells, 0u);
   EXPECT_EQ(none.covered, 0u);
   EXPECT_EQ(none.ratio, 0.0);
@@ -356,8 +356,8 @@ TEST(AreaSweep, TimePerArea) {
     const auto t0 = std::chrono::steady_clock::now();
     int turns = 0;
     for (const std::size_t i : areas)
-      turns += cover::sweep_area(map, i,
-                                 params(automatic ? std::nullopt : std::optional<double>(kPi / 2)))
+      turns += detail::sweep_area(map, i,
+                                  params(automatic ? std::nullopt : std::optional<double>(kPi / 2)))
                    .turns;
     const double ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();

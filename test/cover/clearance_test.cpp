@@ -142,13 +142,13 @@ class Clearance : public ::testing::TestWithParam<Copy> {
 };
 
 TEST_P(Clearance, SweepsAndTheirJoinsKeepTheRadius) {
-  cover::SweepParams params;
+  detail::SweepParams params;
   params.width = 0.7;
   int swept = 0;
   for (std::size_t a = 0; a < map->data().areas.size(); ++a) {
     const AreaKind kind = map->data().areas[a].kind;
     if (kind != AreaKind::kParking && kind != AreaKind::kIntersection) continue;
-    const cover::AreaSweep s = cover::sweep_area(*map, a, params);
+    const detail::AreaSweep s = detail::sweep_area(*map, a, params);
     ++swept;
     EXPECT_GE(points_clearance(map->data(), s.path), r - kSlack) << map->data().areas[a].id;
     for (const std::vector<Point2>& swath : s.swaths)

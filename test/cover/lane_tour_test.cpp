@@ -21,7 +21,7 @@
 namespace laneplan {
 namespace {
 
-using cover::Arc;
+using detail::Arc;
 
 std::shared_ptr<const Map> demo() {
   static const auto map = Map::build(io::load_map(LANEPLAN_SOURCE_DIR "/data/garage/garage.yaml"));
@@ -56,7 +56,7 @@ TEST(Postman, BoundAndOptimumOnRandomStronglyConnectedGraphs) {
     for (std::size_t k = 0; k < arcs.size(); ++k)
       if (rng() % 3 == 0 && req.size() < 9) req.push_back(k);
     if (req.empty()) req.push_back(0);
-    const cover::PostmanTour t = cover::solve_postman(n, arcs, req);
+    const detail::PostmanTour t = detail::solve_postman(n, arcs, req);
     ASSERT_TRUE(t.unreachable.empty());
     // The walk is closed, follows the arcs and drives every required arc.
     ASSERT_FALSE(t.walk.empty());
@@ -96,12 +96,12 @@ TEST(Postman, BoundAndOptimumOnRandomStronglyConnectedGraphs) {
 TEST(Postman, RequiredArcsOffTheMainComponentAreListed) {
   // 0 -> 1 -> 0 (a cycle), 1 -> 2 (a dead end), 3 -> 4 -> 3 (a smaller cycle).
   const std::vector<Arc> arcs = {{0, 1, 1}, {1, 0, 1}, {1, 2, 1}, {3, 4, 0.5}, {4, 3, 0.5}};
-  const cover::PostmanTour t = cover::solve_postman(5, arcs, {0, 2, 3});
+  const detail::PostmanTour t = detail::solve_postman(5, arcs, {0, 2, 3});
   EXPECT_EQ(t.unreachable, (std::vector<std::size_t>{2, 3}));
   EXPECT_EQ(t.walk, (std::vector<std::size_t>{0, 1}));
   EXPECT_DOUBLE_EQ(t.bound, 2.0);
-  EXPECT_THROW(cover::solve_postman(2, arcs, {0}), std::invalid_argument);
-  EXPECT_TRUE(cover::solve_postman(5, arcs, {}).walk.empty());
+  EXPECT_THROW(detail::solve_postman(2, arcs, {0}), std::invalid_argument);
+  EXPECT_TRUE(detail::solve_postman(5, arcs, {}).walk.empty());
 }
 
 // --- the demo garage ----------------------------------------------------------------------
