@@ -97,6 +97,8 @@ add_library(laneplan
   src/plan/query_limits.cpp
   src/plan/smoothing.cpp
   src/plan/planner.cpp
+  src/plan/planner_options.cpp
+  src/plan/timing.cpp
   src/plan/query_frame.cpp
   src/plan/metrics.cpp
   src/plan/route.cpp

@@ -23,6 +23,7 @@
 #include "laneplan/error.hpp"
 #include "laneplan/io.hpp"
 #include "laneplan/map.hpp"
+#include "laneplan/metrics.hpp"
 #include "laneplan/output.hpp"
 #include "laneplan/planner.hpp"
 #include "temp_dir.hpp"
@@ -621,6 +622,36 @@ TEST(RunBatch, OneAnswerLineEachInOrderBadLinesWithTheirNumber) {
     // "id" comes first in every line.
     for (const std::string& line : lines) EXPECT_THAT(line, StartsWith("{\"id\":")) << line;
   }
+}
+
+// With PlannerOptions::metrics (`laneplan batch --metrics`) an answer line
+// carries the plan's metrics (PlanResult::metrics): those of compute_metrics on
+// the path it answers with. Without it, none.
+TEST(RunBatch, AnswersCarryTheMetricsWithTheOption) {
+  PlannerOptions options;
+  options.metrics = true;
+  const Planner planner(demo_map(), options);
+  const auto pts = sample_free_points(planner.map(), 2, 11);
+  ASSERT_EQ(pts.size(), 2u);
+  const std::string line = request_line("1", pts[0], pts[1]) + "\n";
+  std::istringstream plain_in(line);
+  std::ostringstream plain_out;
+  run_batch(Planner(demo_map()), plain_in, plain_out);
+  EXPECT_EQ(json::parse(plain_out.str()).count("metrics"), 0u) << plain_out.str();
+  std::istringstream in(line);
+  std::ostringstream out;
+  run_batch(planner, in, out);
+  const json j = json::parse(out.str());
+  ASSERT_EQ(j["status"], "ok") << out.str();
+  const PathMetrics m = compute_metrics(
+      planner.map(), planner.plan(Pose2{pts[0].x, pts[0].y, 0}, Pose2{pts[1].x, pts[1].y, 0}).path);
+  EXPECT_GT(m.length, 0.0);
+  EXPECT_EQ(j["metrics"]["length"].get<double>(), m.length);
+  EXPECT_EQ(j["metrics"]["d_e"].get<double>(), m.d_e);
+  EXPECT_EQ(j["metrics"]["theta_e"].get<double>(), m.theta_e);
+  std::vector<Point2> path;
+  for (const json& p : j["path"]) path.push_back({p[0].get<double>(), p[1].get<double>()});
+  EXPECT_EQ(path.size(), m.points);
 }
 
 TEST(RunBatch, ALineLongerThan64MiBIsABadRequestAndTheNextOneIsAnswered) {

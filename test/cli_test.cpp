@@ -132,7 +132,7 @@ TEST(CliPlan, ReverseMappingAndCutRadiusOptions) {
   const CliRun paper = laneplan(query);
   ASSERT_EQ(paper.code, 0) << describe(paper);
   EXPECT_NEAR(parse(paper.out)["length"].get<double>(), 30.40, 0.01);
-  const CliRun projection = laneplan(query + " --reverse-mapping projection");
+  const CliRun projection = laneplan(query + " --reverse-mapping projection_only");
   ASSERT_EQ(projection.code, 0) << describe(projection);
   EXPECT_NEAR(parse(projection.out)["length"].get<double>(), 144.06, 0.01);
   const CliRun radius = laneplan(query + " --cut-radius 8");
@@ -140,6 +140,45 @@ TEST(CliPlan, ReverseMappingAndCutRadiusOptions) {
   EXPECT_LE(parse(radius.out)["length"].get<double>(), 30.40 + 0.01);
   EXPECT_EQ(laneplan(query + " --cut-radius -1").code, 2);
   EXPECT_EQ(laneplan(query + " --reverse-mapping sideways").code, 2);
+  // One word per value, the to_string word: the old short words are gone.
+  EXPECT_EQ(laneplan(query + " --reverse-mapping paper").code, 2);
+  EXPECT_EQ(laneplan(query + " --reverse-mapping projection").code, 2);
+  const CliRun rules = laneplan(query + " --reverse-mapping paper_rules");
+  ASSERT_EQ(rules.code, 0) << describe(rules);
+  EXPECT_EQ(parse(rules.out)["length"], parse(paper.out)["length"]);
+}
+
+// Every PlannerOptions field has a flag (planner_option_specs()): --spacing and
+// --mode, say, which only Python and C++ could set before.
+TEST(CliPlan, EveryPlannerOptionHasAFlag) {
+  const std::string query = "plan " + q(tiny()) + " --start 3,1 --goal 16,1";
+  const CliRun fine = laneplan(query);
+  ASSERT_EQ(fine.code, 0) << describe(fine);
+  const CliRun coarse = laneplan(query + " --spacing 0.5 --mode brute_force --widen-lanes 2");
+  ASSERT_EQ(coarse.code, 0) << describe(coarse);
+  const json jf = parse(fine.out);
+  const json jc = parse(coarse.out);
+  EXPECT_LT(jc["path"].size(), jf["path"].size());
+  EXPECT_NEAR(jc["cost"].get<double>(), jf["cost"].get<double>(), 1e-9);
+  for (const char* bad :
+       {"--spacing 0", "--spacing 1e-4", "--spacing x", "--widen-lanes 0", "--widen-lanes 2.5",
+        "--mode dijkstra", "--smooth-pull 0", "--tie-tolerance 2", "--on-lane-tolerance -0.1"}) {
+    const CliRun r = laneplan(query + " " + bad);
+    EXPECT_EQ(r.code, 2) << bad << "\n" << describe(r);
+    EXPECT_EQ(r.err.rfind("laneplan: ", 0), 0u) << bad << "\n" << describe(r);
+  }
+  const CliRun small = laneplan(query + " --spacing 0.0005");
+  EXPECT_NE(small.err.find("planner option spacing = 0.0005 is out of range [0.001, 100] m"),
+            std::string::npos)
+      << describe(small);
+  const std::string help = laneplan("plan --help").out;
+  for (const char* flag : {"--mode", "--spacing", "--tie-tolerance", "--widen-lanes",
+                           "--reverse-mapping", "--cut-radius", "--on-lane-tolerance",
+                           "--intersection-mode", "--no-line-of-sight", "--no-fallback", "--smooth",
+                           "--smooth-max-offset", "--smooth-max-heading", "--smooth-pull"}) {
+    EXPECT_NE(help.find(flag), std::string::npos) << flag;
+    EXPECT_NE(laneplan("batch --help").out.find(flag), std::string::npos) << flag;
+  }
 }
 
 TEST(CliPlan, RequestOptionsViaCloseBlockSmooth) {

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "laneplan/metrics.hpp"
+#include "laneplan/planner.hpp"
 #include "test_maps.hpp"
 
 namespace laneplan {
@@ -34,6 +35,31 @@ TEST(Metrics, HandComputed) {
   EXPECT_NEAR(m.d_e, 1.0, 1e-12);
   EXPECT_NEAR(m.theta_e, M_PI / 2, 1e-12);  // two points at 0, two at pi
   EXPECT_EQ(m.points, 4u);
+}
+
+// With PlannerOptions::metrics, Planner::plan fills PlanResult::metrics with
+// compute_metrics of its path; a failure, with those of the empty path. Without
+// it, none.
+TEST(Metrics, PlanResultCarriesThemWithTheOption) {
+  auto map = two_way();
+  EXPECT_FALSE(Planner(map).plan({1, 0.5, 0}, {9, 0.5, 0}).metrics);
+  PlannerOptions o;
+  o.metrics = true;
+  const Planner planner(map, o);
+  const PlanResult r = planner.plan({1, 0.5, 0}, {9, 0.5, 0});
+  ASSERT_TRUE(r.ok()) << r.message;
+  ASSERT_TRUE(r.metrics);
+  const PathMetrics m = compute_metrics(*map, r.path);
+  EXPECT_EQ(r.metrics->length, m.length);
+  EXPECT_EQ(r.metrics->d_e, m.d_e);
+  EXPECT_EQ(r.metrics->theta_e, m.theta_e);
+  EXPECT_EQ(r.metrics->points, r.path.size());
+  EXPECT_GT(r.metrics->length, 7.9);
+  const PlanResult off = planner.plan({1, 0.5, 0}, {100, 0.5, 0});
+  ASSERT_FALSE(off.ok());
+  ASSERT_TRUE(off.metrics);
+  EXPECT_EQ(off.metrics->points, 0u);
+  EXPECT_EQ(off.metrics->length, 0.0);
 }
 
 // A point equidistant from A and B (y = 2) takes the smaller angle, whatever the

@@ -15,7 +15,6 @@
 #include "laneplan/map.hpp"
 #include "laneplan/metrics.hpp"
 #include "laneplan/output.hpp"
-#include "output/json.hpp"
 #include "test_maps.hpp"
 
 namespace laneplan {
@@ -79,6 +78,13 @@ PlanResult straight_result() {
   return r;
 }
 
+RunTimes run_times(double median, double min, double max, int runs) {
+  RunTimes t;
+  t.runs = runs;
+  t.total = {median, min, max};
+  return t;
+}
+
 std::set<std::string> keys(const json& j) {
   std::set<std::string> out;
   for (auto it = j.begin(); it != j.end(); ++it) out.insert(it.key());
@@ -89,10 +95,9 @@ std::set<std::string> keys(const json& j) {
 
 TEST(OutputJson, HasExactlyTheContractKeysAndTypes) {
   const auto map = Map::build(two_lane_passage());
-  const PlanResult r = straight_result();
-  const PathMetrics m{14.0, 0.1, 0.25, 5};
-  const detail::RunTimes t{12.5, 10.0, 20.0, 3};
-  const json j = json::parse(detail::plan_to_json(*map, r, m, t));
+  PlanResult r = straight_result();
+  r.metrics = PathMetrics{14.0, 0.1, 0.25, 5};
+  const json j = json::parse(plan_to_json(*map, r, run_times(12.5, 10.0, 20.0, 3)));
 
   EXPECT_EQ(keys(j),
             (std::set<std::string>{"status", "message", "case", "length", "cost", "metrics",
@@ -141,13 +146,32 @@ TEST(OutputJson, HasExactlyTheContractKeysAndTypes) {
   }
 }
 
+// laneplan plan --repeat: the times of the runs, per phase; an even count's
+// median is the mean of the middle two.
+TEST(RunTimes, SummarizeGivesMedianMinAndMaxPerPhase) {
+  const std::vector<PlanTiming> runs = {
+      {40, 4, 20, 10}, {10, 1, 5, 3}, {30, 3, 15, 9}, {20, 2, 10, 4}};
+  const RunTimes t = summarize(runs);
+  EXPECT_EQ(t.runs, 4);
+  EXPECT_EQ(t.total.median, 25.0);
+  EXPECT_EQ(t.total.min, 10.0);
+  EXPECT_EQ(t.total.max, 40.0);
+  EXPECT_EQ(t.mapping.median, 2.5);
+  EXPECT_EQ(t.search.max, 20.0);
+  EXPECT_EQ(t.path.median, 6.5);
+  const RunTimes odd = summarize({runs[0], runs[1], runs[2]});
+  EXPECT_EQ(odd.total.median, 30.0);
+  const RunTimes none = summarize({});
+  EXPECT_EQ(none.runs, 0);
+  EXPECT_EQ(none.total.median, 0.0);
+}
+
 TEST(OutputJson, FailedPlanKeepsReasonAndHasEmptyPath) {
   PlanResult r;
   r.status = PlanStatus::kStartInObstacle;
   r.message = "start (1, 2) is in \"pillar\"\nline two\\";
   const auto map = Map::build(two_lane_passage());
-  const json j =
-      json::parse(detail::plan_to_json(*map, r, PathMetrics{}, detail::RunTimes{5, 5, 5, 1}));
+  const json j = json::parse(plan_to_json(*map, r, run_times(5, 5, 5, 1)));
   EXPECT_EQ(j["status"], "start_in_obstacle");
   EXPECT_EQ(j["message"], r.message);  // escaped and read back unchanged
   EXPECT_TRUE(j["path"].is_array());
@@ -160,7 +184,7 @@ TEST(OutputJson, NonFiniteNumbersStayNumbers) {
   r.length = std::numeric_limits<double>::infinity();
   r.path[0].theta = std::nan("");
   const auto map = Map::build(two_lane_passage());
-  const json j = json::parse(detail::plan_to_json(*map, r, PathMetrics{}, detail::RunTimes{}));
+  const json j = json::parse(plan_to_json(*map, r, RunTimes{}));
   EXPECT_TRUE(j["length"].is_number());
   EXPECT_TRUE(j["path"][0][2].is_number());
 }
@@ -174,7 +198,8 @@ TEST(OutputJson, LaneErrorsOfAMapWithoutLanesAreNull) {
   EXPECT_TRUE(std::isnan(m.theta_e));
   EXPECT_DOUBLE_EQ(m.length, 1.0);
   PlanResult r;
-  const json j = json::parse(detail::plan_to_json(*map, r, m, detail::RunTimes{}));
+  r.metrics = m;
+  const json j = json::parse(plan_to_json(*map, r, RunTimes{}));
   EXPECT_TRUE(j["metrics"]["d_e"].is_null());
   EXPECT_TRUE(j["metrics"]["theta_e"].is_null());
   EXPECT_EQ(j["metrics"]["length"].get<double>(), 1.0);
@@ -191,6 +216,13 @@ TEST(OutputJson, BatchLineIsOneCompactLineWithTheIdFirst) {
   EXPECT_EQ(keys(j), (std::set<std::string>{"id", "status", "message", "case", "length", "cost",
                                             "time_us", "route", "legs", "curvature", "path"}));
   EXPECT_EQ(j["time_us"].get<double>(), 7.5);
+  // With the result's metrics (PlannerOptions::metrics), after cost as in plan_to_json.
+  r.metrics = PathMetrics{14.0, 0.1, 0.25, 5};
+  const std::string with = plan_to_json_line(*map, r, "1");
+  EXPECT_LT(with.find("\"cost\":"), with.find("\"metrics\":")) << with;
+  EXPECT_LT(with.find("\"metrics\":"), with.find("\"time_us\":")) << with;
+  EXPECT_EQ(json::parse(with)["metrics"],
+            json::parse(R"({"length": 14.0, "d_e": 0.1, "theta_e": 0.25})"));
   EXPECT_EQ(j["route"][2], json::parse(R"({"lane": "A", "piece": 1, "length": 6.0})"));
   ASSERT_EQ(j["path"].size(), r.path.size());
   EXPECT_EQ(j["path"][2][0].get<double>(), 10.0);
@@ -201,9 +233,9 @@ TEST(OutputJson, BatchLineIsOneCompactLineWithTheIdFirst) {
 
 TEST(OutputGeojson, FeatureCollectionWithPathAndBothCuts) {
   const auto map = Map::build(two_lane_passage());
-  const PlanResult r = straight_result();
-  const PathMetrics m{14.0, 0.1, 0.25, 5};
-  const json j = json::parse(plan_to_geojson(*map, r, m));
+  PlanResult r = straight_result();
+  r.metrics = PathMetrics{14.0, 0.1, 0.25, 5};
+  const json j = json::parse(plan_to_geojson(*map, r));
 
   EXPECT_EQ(j["type"], "FeatureCollection");
   ASSERT_TRUE(j["features"].is_array());
@@ -253,7 +285,7 @@ TEST(OutputGeojson, EveryLegIsDrawn) {
   r.legs[1].start_cut = {{10, 1.5}, {10, 1.5}};
   r.legs[1].lanes = {1};
   r.legs[1].goal_cut = r.goal_cut;
-  const json j = json::parse(plan_to_geojson(*map, r, PathMetrics{}));
+  const json j = json::parse(plan_to_geojson(*map, r));
   ASSERT_EQ(j["features"].size(), 5u);
   EXPECT_EQ(j["features"][3]["geometry"]["coordinates"],
             json::parse("[[3, 1], [3, 1.5], [10, 1.5]]"));
@@ -272,7 +304,7 @@ TEST(OutputGeojson, FailedPlanStillCarriesItsStatus) {
   PlanResult r;
   r.status = PlanStatus::kNoPath;
   r.message = "not connected";
-  const json j = json::parse(plan_to_geojson(*map, r, PathMetrics{}));
+  const json j = json::parse(plan_to_geojson(*map, r));
   ASSERT_EQ(j["features"].size(), 3u);
   EXPECT_TRUE(j["features"][0]["geometry"].is_null());
   EXPECT_EQ(j["features"][0]["properties"]["status"], "no_path");
@@ -283,7 +315,7 @@ TEST(OutputGeojson, OnePointCutIsStillALineString) {
   const auto map = Map::build(two_lane_passage());
   PlanResult r = straight_result();
   r.start_cut = {{3, 1.5}};  // start exactly on the lane
-  const json j = json::parse(plan_to_geojson(*map, r, PathMetrics{}));
+  const json j = json::parse(plan_to_geojson(*map, r));
   EXPECT_EQ(j["features"][1]["geometry"]["coordinates"].size(), 2u);
 }
 

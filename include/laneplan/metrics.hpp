@@ -8,16 +8,7 @@
 
 namespace laneplan {
 
-struct PathMetrics {
-  double length = 0.0;  ///< l: sum of segment lengths, metres
-  /// Mean distance of the points to their closest lane, metres; NaN (not
-  /// defined) when the map has no lane.
-  double d_e = 0.0;
-  /// Mean |heading - closest lane heading| in [0, pi], radians; NaN when the map
-  /// has no lane.
-  double theta_e = 0.0;
-  std::size_t points = 0;
-};
+// PathMetrics is declared in laneplan/planner.hpp: PlanResult::metrics holds one.
 
 /// Metrics of a path of poses. For each point the closest lane is every lane within
 /// 1e-5 m of the minimum; theta_e takes the smallest angle among them, so the

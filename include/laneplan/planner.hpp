@@ -117,6 +117,12 @@ struct PlannerOptions {
   /// Tuned for spacing 0.1 on random demo-garage queries (docs/planning.md,
   /// "Smoothing"). Range: (0, 1e6]. DEFAULT: 0.001
   double smooth_pull = 0.001;
+
+  /// Fill PlanResult::metrics (compute_metrics of the path, laneplan/metrics.hpp).
+  /// Off by default: it asks for the closest lanes of every output point, which
+  /// on a Case 1 path costs several times the plan itself; the writers of
+  /// laneplan/output.hpp compute them when a result has none. DEFAULT: false
+  bool metrics = false;
 };
 
 enum class PlanStatus {
@@ -188,10 +194,42 @@ struct PathPoint {
 using Path = std::vector<PathPoint>;
 
 struct PlanTiming {
-  double total_us = 0.0;
+  double total_us = 0.0;    ///< the whole plan() call, metrics included
   double mapping_us = 0.0;  ///< classify + map start/goal onto lanes
   double search_us = 0.0;   ///< graph search
   double path_us = 0.0;     ///< building the output points
+};
+
+/// One time over repeated runs, microseconds.
+struct TimeSummary {
+  double median = 0.0;  ///< of an even number of runs, the mean of the middle two
+  double min = 0.0;
+  double max = 0.0;
+};
+
+/// The times of repeated plans of one query (laneplan plan --repeat), per phase
+/// of PlanTiming.
+struct RunTimes {
+  int runs = 0;
+  TimeSummary total;
+  TimeSummary mapping;
+  TimeSummary search;
+  TimeSummary path;
+};
+
+/// The summary of the runs' timings; all zero for none.
+RunTimes summarize(const std::vector<PlanTiming>& timings);
+
+/// Path metrics of Sec. IV (docs/design.md §3.12, laneplan/metrics.hpp).
+struct PathMetrics {
+  double length = 0.0;  ///< l: sum of segment lengths, metres
+  /// Mean distance of the points to their closest lane, metres; NaN (not
+  /// defined) when the map has no lane.
+  double d_e = 0.0;
+  /// Mean |heading - closest lane heading| in [0, pi], radians; NaN when the map
+  /// has no lane.
+  double theta_e = 0.0;
+  std::size_t points = 0;
 };
 
 /// Discrete curvature of a path: at every interior point with both neighbouring
@@ -241,6 +279,9 @@ struct PlanResult {
   std::vector<PlanLeg> legs;
   /// Of the output path, smoothed or not.
   PathCurvature curvature;
+  /// With PlannerOptions::metrics: compute_metrics(map, path) on the Planner's
+  /// Map (laneplan/metrics.hpp), of the empty path on failure. Else none.
+  std::optional<PathMetrics> metrics;
 
   bool ok() const { return status == PlanStatus::kOk; }
 };
@@ -269,7 +310,8 @@ class Planner {
   PlannerOptions options_;
 };
 
-/// Throws UsageError naming the first option out of range.
+/// Throws UsageError naming the first option out of range, its value and its
+/// range, as planner_option_specs() gives them (laneplan/planner_options.hpp).
 void validate(const PlannerOptions& options);
 
 /// Throws UsageError naming the first blocked polygon (by index) that has fewer

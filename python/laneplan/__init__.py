@@ -29,6 +29,7 @@ from ._laneplan import (
     import_lanelet2,
     import_nav2,
     load_map,
+    planner_option_specs,
     validate,
 )
 
@@ -50,6 +51,7 @@ __all__ = [
     "import_lanelet2",
     "import_nav2",
     "load_map",
+    "planner_option_specs",
     "validate",
 ]
 

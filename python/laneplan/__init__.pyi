@@ -140,6 +140,7 @@ class PlanResult:
     length: float
     cost: float
     metrics: PathMetrics
+    """Computed by plan() with Planner(metrics=True), else on first access."""
     route: list[RouteStep]
     path: npt.NDArray[np.float64]
     """(N, 3): x, y, theta. A new array, owning its memory, on each access."""
@@ -158,10 +159,22 @@ class Planner:
     """Global paths on a Map. plan() is thread-safe and releases the GIL."""
 
     map: Map
+    # One read-only attribute and one keyword an option (planner_option_specs()).
     mode: str
     spacing: float
+    tie_tolerance: float
+    widen_lanes: int
+    reverse_mapping: str
+    cut_radius: float
+    on_lane_tolerance: float
+    intersection_mode: str
+    line_of_sight: bool
     fallback: bool
     smooth: bool
+    smooth_max_offset: float
+    smooth_max_heading: float
+    smooth_pull: float
+    metrics: bool
     def __init__(
         self,
         map: Map,
@@ -180,9 +193,12 @@ class Planner:
         smooth_max_offset: float = 0.3,
         smooth_max_heading: float = 0.5235987755982988,
         smooth_pull: float = 0.001,
+        metrics: bool = False,
     ) -> None:
-        """mode: "hierarchy", "multi_source", "branch_and_bound" or "brute_force".
-        Raises UsageError for an option out of range."""
+        """mode: "hierarchy", "multi_source", "branch_and_bound" or "brute_force";
+        reverse_mapping: "paper_rules" or "projection_only"; intersection_mode:
+        "exact" or "piecewise". Raises UsageError naming an option out of range,
+        TypeError for an unknown keyword."""
     def plan(
         self,
         start: Pose,
@@ -210,6 +226,23 @@ class Diagnostic:
     feature_index: int
     feature_id: str
     message: str
+
+class PlannerOptionSpec(TypedDict):
+    name: str  # the Planner keyword
+    flag: str  # the CLI flag
+    type: str  # "number", "integer", "bool" or "enum"
+    default: Union[float, int, bool, str]
+    unit: str
+    range: str  # "[0.001, 100] m", "exact | piecewise"
+    min: Optional[Union[float, int]]  # None for bool and enum
+    max: Optional[Union[float, int]]
+    min_inclusive: bool
+    max_inclusive: bool
+    words: list[str]  # an enum's words, in order
+    doc: str
+
+def planner_option_specs() -> list[PlannerOptionSpec]:
+    """The planner options (laneplan::planner_option_specs()), one dict each."""
 
 def load_map(path: str) -> Map:
     """Reads a map manifest (YAML) and builds the Map. Raises MapError."""

@@ -62,7 +62,9 @@ std::pair<std::string, std::string> split_output(const std::string& output) {
 
 }  // namespace laneplan::python
 
-void bind_io(py::module_& m) {
+namespace {
+
+void bind_load(py::module_& m) {
   py::class_<io::Diagnostic>(m, "Diagnostic", "One problem found in a map (laneplan validate).")
       .def_property_readonly(
           "severity", [](const io::Diagnostic& d) { return io::to_string(d.severity); },
@@ -101,7 +103,9 @@ void bind_io(py::module_& m) {
       py::arg("path"),
       "Every error and warning of a map, as `laneplan validate` prints them: a list of "
       "Diagnostic. Never raises MapError.");
+}
 
+void bind_nav2(py::module_& m) {
   m.def(
       "import_nav2",
       [](const std::string& graph_file, py::object occupancy, double corridor_width,
@@ -137,7 +141,9 @@ void bind_io(py::module_& m) {
       "width), parameters map parameters (dict). With output (OUT.yaml) the map is also "
       "written there. Returns the Map; raises MapError for the first error, warns the "
       "warnings.");
+}
 
+void bind_lanelet2_and_export(py::module_& m) {
   m.def(
       "import_lanelet2",
       [](const std::string& osm_file, const std::pair<double, double>& origin,
@@ -180,6 +186,14 @@ void bind_io(py::module_& m) {
   m.def(
       "export_nav2", [](const PyMap& map) { return import::export_nav2(*map.map); }, py::arg("map"),
       "The map's lane network as a Nav2 route graph (GeoJSON text).");
+}
+
+}  // namespace
+
+void bind_io(py::module_& m) {
+  bind_load(m);
+  bind_nav2(m);
+  bind_lanelet2_and_export(m);
 }
 
 }  // namespace laneplan::python

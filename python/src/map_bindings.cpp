@@ -79,7 +79,9 @@ std::string lane_feature_id(const Map& map, const Lane& lane) {
   return f.id.empty() ? "#" + std::to_string(f.feature_index) : f.id;
 }
 
-void bind_map(py::module_& m) {
+namespace {
+
+void bind_map_stats(py::module_& m) {
   py::class_<MapStats>(m, "MapStats", "Counts and timings of a built map (laneplan info).")
       .def_readonly("passages", &MapStats::passages)
       .def_readonly("intersections", &MapStats::intersections)
@@ -112,7 +114,9 @@ void bind_map(py::module_& m) {
                ", obstacles=" + std::to_string(s.obstacles) + ", lanes=" + std::to_string(s.lanes) +
                ")";
       });
+}
 
+void bind_lanes_and_areas(py::module_& m) {
   py::class_<PyLane>(m, "Lane", "One two-node lane (a piece of a lane feature's polyline).")
       .def_readonly("index", &PyLane::index, "Index in Map.lanes.")
       .def_readonly("id", &PyLane::id, "Feature id: properties.id, or \"#<feature index>\".")
@@ -166,7 +170,9 @@ void bind_map(py::module_& m) {
         return "LaneDistance(lane=" + std::to_string(d.lane) +
                ", distance=" + std::to_string(d.distance) + ")";
       });
+}
 
+void bind_map_class(py::module_& m) {
   py::class_<PyMap, std::shared_ptr<PyMap>>(
       m, "Map",
       "The immutable, queryable map (laneplan::Map). Made by load_map() or the importers; "
@@ -219,6 +225,14 @@ void bind_map(py::module_& m) {
                "', lanes=" + std::to_string(self.map->lane_count()) +
                ", areas=" + std::to_string(self.map->data().areas.size()) + ")";
       });
+}
+
+}  // namespace
+
+void bind_map(py::module_& m) {
+  bind_map_stats(m);
+  bind_lanes_and_areas(m);
+  bind_map_class(m);
 }
 
 }  // namespace laneplan::python

@@ -1,17 +1,23 @@
 // laneplan.Planner, laneplan.PlanResult, laneplan.PathMetrics; plan() and
-// plan_many() plan without the GIL.
+// plan_many() plan without the GIL. Planner's options are the keywords of
+// planner_option_specs(): names, defaults and checks come from the table.
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdint>
+#include <cstring>
+#include <optional>
+#include <string>
 #include <utility>
 
 #include "bindings.hpp"
 #include "laneplan/batch.hpp"
 #include "laneplan/error.hpp"
 #include "laneplan/metrics.hpp"
+#include "laneplan/planner_options.hpp"
 #include "laneplan/route.hpp"
 
 namespace laneplan::python {
@@ -103,31 +109,10 @@ Ring ring_of(py::handle h, long index) {
   return ring;
 }
 
-SearchMode search_mode(const std::string& s) {
-  for (SearchMode m : {SearchMode::kHierarchy, SearchMode::kMultiSource,
-                       SearchMode::kBranchAndBound, SearchMode::kBruteForce})
-    if (s == to_string(m)) return m;
-  throw UsageError("mode \"" + s +
-                   "\": expected hierarchy, multi_source, branch_and_bound or brute_force");
-}
-
-ReverseMapping reverse_mapping(const std::string& s) {
-  for (ReverseMapping m : {ReverseMapping::kPaperRules, ReverseMapping::kProjectionOnly})
-    if (s == to_string(m)) return m;
-  throw UsageError("reverse_mapping \"" + s + "\": expected paper_rules or projection_only");
-}
-
-IntersectionMode intersection_mode(const std::string& s) {
-  for (IntersectionMode m : {IntersectionMode::kExact, IntersectionMode::kPiecewise})
-    if (s == to_string(m)) return m;
-  throw UsageError("intersection_mode \"" + s + "\": expected exact or piecewise");
-}
-
 /// laneplan.PlanResult: the C++ result; the Python views of it are made on access.
 struct PyPlanResult {
   std::shared_ptr<const Map> map;
   PlanResult r;
-  py::object metrics;  ///< PathMetrics, computed on first access
 };
 
 struct PyPlanner {
@@ -243,7 +228,151 @@ PlanRequest to_request(py::handle start, py::handle goal, py::handle via, py::ha
   return req;
 }
 
-void bind_planner(py::module_& m) {
+namespace {
+
+// --- Planner's options, from the spec table ---------------------------------------------
+
+/// The options that may also be given by position, after the map, in this order.
+constexpr const char* kPositional[] = {"mode", "spacing", "fallback", "smooth"};
+
+/// A spec's value as Python writes it: float, int, bool or the enum's word.
+py::object py_value(const PlannerOptionSpec& spec, double value) {
+  switch (spec.type) {
+    case OptionType::kNumber:
+      return py::float_(value);
+    case OptionType::kInteger:
+      return py::int_(static_cast<long long>(value));
+    case OptionType::kBool:
+      return py::bool_(value != 0.0);
+    case OptionType::kEnum:
+      return py::str(value_text(spec, value));
+  }
+  return py::none();
+}
+
+/// The Python value of an option keyword as a spec value: a TypeError for the
+/// wrong type (as pybind11's own arguments), a UsageError naming the option for a
+/// word that is none of the enum's.
+double spec_value(const PlannerOptionSpec& spec, py::handle value) {
+  const auto wrong_type = [&](const char* expected) {
+    return py::type_error(std::string("Planner(): ") + spec.name + " expects " + expected +
+                          ", got " + std::string(py::repr(value)));
+  };
+  try {
+    switch (spec.type) {
+      case OptionType::kNumber:
+        if (PyUnicode_Check(value.ptr())) throw wrong_type("a float");
+        return value.cast<double>();
+      case OptionType::kInteger:
+        if (PyBool_Check(value.ptr()) || !PyLong_Check(value.ptr())) throw wrong_type("an int");
+        {
+          const double v = PyLong_AsDouble(value.ptr());
+          if (v == -1.0 && PyErr_Occurred()) {  // beyond a double: out of range below
+            PyErr_Clear();
+            return value.cast<py::int_>() > py::int_(0) ? HUGE_VAL : -HUGE_VAL;
+          }
+          return v;
+        }
+      case OptionType::kBool:
+        return value.cast<bool>() ? 1.0 : 0.0;
+      case OptionType::kEnum: {
+        if (!PyUnicode_Check(value.ptr())) throw wrong_type("a str");
+        const std::string word = value.cast<std::string>();
+        const std::optional<double> index = parse_word(spec, word);
+        if (!index)
+          throw UsageError("planner option " + std::string(spec.name) + " = \"" + word +
+                           "\" is none of " + range_text(spec));
+        return *index;
+      }
+    }
+  } catch (const py::cast_error&) {
+    throw wrong_type(to_string(spec.type));
+  }
+  return 0.0;
+}
+
+/// Planner(map, mode, spacing, fallback, smooth, *, ...)'s options: positional
+/// ones first, then keywords; every keyword is a spec's name.
+PlannerOptions options_of(const py::args& args, const py::kwargs& kwargs) {
+  constexpr std::size_t kMaxPositional = sizeof kPositional / sizeof kPositional[0];
+  if (args.size() > kMaxPositional)
+    throw py::type_error("Planner() takes at most " + std::to_string(kMaxPositional + 1) +
+                         " positional arguments (" + std::to_string(args.size() + 1) + " given)");
+  PlannerOptions o;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const PlannerOptionSpec& spec = *find_planner_option(kPositional[i]);
+    if (kwargs.contains(spec.name))
+      throw py::type_error(std::string("Planner() got multiple values for argument '") + spec.name +
+                           "'");
+    set_option(o, spec, spec_value(spec, args[i]));
+  }
+  for (const auto& item : kwargs) {
+    const std::string name = py::str(item.first);
+    const PlannerOptionSpec* spec = find_planner_option(name);
+    if (spec == nullptr)
+      throw py::type_error("Planner() got an unexpected keyword argument '" + name + "'");
+    set_option(o, *spec, spec_value(*spec, item.second));  // out of range: UsageError
+  }
+  return o;
+}
+
+bool is_positional(const char* name) {
+  for (const char* n : kPositional)
+    if (std::strcmp(n, name) == 0) return true;
+  return false;
+}
+
+std::string default_repr(const PlannerOptionSpec& spec) {
+  return py::repr(py_value(spec, spec.default_value));
+}
+
+/// The Python signature and a line an option, from the table.
+const std::string& planner_doc() {
+  static const std::string doc = [] {
+    std::string positional, keywords, lines;
+    for (const char* name : kPositional)
+      positional += std::string(", ") + name + "=" + default_repr(*find_planner_option(name));
+    for (const PlannerOptionSpec& spec : planner_option_specs()) {
+      if (!is_positional(spec.name))
+        keywords += std::string(", ") + spec.name + "=" + default_repr(spec);
+      lines += std::string("\n  ") + spec.name + ": " + spec.doc + "; " + range_text(spec) + ".";
+    }
+    return "Planner(map" + positional + ", *" + keywords +
+           ")\n\nOptions as laneplan::PlannerOptions (docs/planning.md); an option out of "
+           "range raises UsageError naming it, an unknown keyword TypeError." +
+           lines;
+  }();
+  return doc;
+}
+
+/// laneplan.planner_option_specs(): the table, one dict an option.
+py::list specs_list() {
+  py::list out;
+  for (const PlannerOptionSpec& spec : planner_option_specs()) {
+    py::dict d;
+    d["name"] = spec.name;
+    d["flag"] = spec.flag;
+    d["type"] = to_string(spec.type);
+    d["default"] = py_value(spec, spec.default_value);
+    d["unit"] = spec.unit;
+    d["range"] = range_text(spec);
+    const bool ranged = spec.type == OptionType::kNumber || spec.type == OptionType::kInteger;
+    d["min"] = ranged ? py::object(py_value(spec, spec.min)) : py::none();
+    d["max"] = ranged ? py::object(py_value(spec, spec.max)) : py::none();
+    d["min_inclusive"] = spec.min_inclusive;
+    d["max_inclusive"] = spec.max_inclusive;
+    py::list words;
+    for (const char* w : spec.words) words.append(w);
+    d["words"] = words;
+    d["doc"] = spec.doc;
+    out.append(std::move(d));
+  }
+  return out;
+}
+
+// --- the classes -------------------------------------------------------------------------
+
+void bind_path_metrics(py::module_& m) {
   py::class_<PathMetrics>(m, "PathMetrics", "Path metrics of Sec. IV of the paper.")
       .def_readonly("length", &PathMetrics::length, "l: sum of segment lengths, metres.")
       .def_readonly("d_e", &PathMetrics::d_e,
@@ -255,7 +384,9 @@ void bind_planner(py::module_& m) {
         return "PathMetrics(length=" + std::to_string(p.length) + ", d_e=" + std::to_string(p.d_e) +
                ", theta_e=" + std::to_string(p.theta_e) + ")";
       });
+}
 
+void bind_plan_result(py::module_& m) {
   py::class_<PyPlanResult>(m, "PlanResult",
                            "The answer to one query. A failure is a status and a message, "
                            "never an exception.")
@@ -279,10 +410,11 @@ void bind_planner(py::module_& m) {
       .def_property_readonly(
           "metrics",
           [](PyPlanResult& s) {
-            if (!s.metrics) s.metrics = py::cast(compute_metrics(*s.map, s.r.path));
-            return s.metrics;
+            if (!s.r.metrics) s.r.metrics = compute_metrics(*s.map, s.r.path);
+            return *s.r.metrics;
           },
-          "PathMetrics of the path (computed on first access).")
+          "PathMetrics of the path: PlanResult::metrics, computed by plan() with "
+          "metrics=True, else on first access.")
       .def_property_readonly(
           "route", [](const PyPlanResult& s) { return route_list(*s.map, s.r); },
           "The route as driven, in order: lane pieces {\"lane\": feature id, \"piece\": k, "
@@ -302,114 +434,109 @@ void bind_planner(py::module_& m) {
                to_string(s.r.plan_case) + "', length=" + std::to_string(s.r.length) +
                ", points=" + std::to_string(s.r.path.size()) + ")";
       });
+}
 
-  py::class_<PyPlanner>(m, "Planner",
-                        "Global paths on a Map. plan() is thread-safe and releases the GIL.")
-      .def(py::init([](std::shared_ptr<PyMap> map, const std::string& mode, double spacing,
-                       bool fallback, bool smooth, double tie_tolerance, int widen_lanes,
-                       const std::string& reverse, double cut_radius, double on_lane_tolerance,
-                       const std::string& intersection, bool line_of_sight,
-                       double smooth_max_offset, double smooth_max_heading, double smooth_pull) {
-             if (!map) throw UsageError("Planner: map is None");
-             PlannerOptions o;
-             o.mode = search_mode(mode);
-             o.spacing = spacing;
-             o.fallback = fallback;
-             o.smooth = smooth;
-             o.tie_tolerance = tie_tolerance;
-             o.widen_lanes = widen_lanes;
-             o.reverse_mapping = reverse_mapping(reverse);
-             o.cut_radius = cut_radius;
-             o.on_lane_tolerance = on_lane_tolerance;
-             o.intersection_mode = intersection_mode(intersection);
-             o.line_of_sight = line_of_sight;
-             o.smooth_max_offset = smooth_max_offset;
-             o.smooth_max_heading = smooth_max_heading;
-             o.smooth_pull = smooth_pull;
-             Planner planner(map->map, o);  // validates: UsageError
-             return PyPlanner{std::move(map), std::move(planner)};
-           }),
-           py::arg("map"), py::arg("mode") = "hierarchy", py::arg("spacing") = 0.1,
-           py::arg("fallback") = true, py::arg("smooth") = false, py::kw_only(),
-           py::arg("tie_tolerance") = 1e-5, py::arg("widen_lanes") = 4,
-           py::arg("reverse_mapping") = "paper_rules", py::arg("cut_radius") = 0.0,
-           py::arg("on_lane_tolerance") = 0.05, py::arg("intersection_mode") = "exact",
-           py::arg("line_of_sight") = true, py::arg("smooth_max_offset") = 0.3,
-           py::arg("smooth_max_heading") = 0.5235987755982988, py::arg("smooth_pull") = 0.001,
-           "Options as laneplan::PlannerOptions (docs/planning.md); mode is \"hierarchy\", "
-           "\"multi_source\", \"branch_and_bound\" or \"brute_force\". Options out of range "
-           "raise UsageError.")
-      .def_property_readonly(
-          "map", [](const PyPlanner& p) { return p.map; }, "The Map planned on.")
-      .def_property_readonly("mode",
-                             [](const PyPlanner& p) { return to_string(p.planner.options().mode); })
-      .def_property_readonly("spacing",
-                             [](const PyPlanner& p) { return p.planner.options().spacing; })
-      .def_property_readonly("fallback",
-                             [](const PyPlanner& p) { return p.planner.options().fallback; })
-      .def_property_readonly("smooth",
-                             [](const PyPlanner& p) { return p.planner.options().smooth; })
-      .def(
-          "plan",
-          [](const PyPlanner& p, const py::object& start, const py::object& goal,
-             const py::object& via, const py::object& closed, const py::object& blocked) {
-            const PlanRequest req = to_request(start, goal, via, closed, blocked);
-            PyPlanResult out{p.map->map, {}, {}};
-            {
-              py::gil_scoped_release release;
-              out.r = p.planner.plan(req);
-            }
-            return out;
-          },
-          py::arg("start"), py::arg("goal"), py::arg("via") = py::tuple(),
-          py::arg("closed") = py::tuple(), py::arg("blocked") = py::tuple(),
-          "Plans from start to goal, (x, y) or (x, y, theta), through the via points in "
-          "order, without the lanes of the feature ids in closed and around the blocked "
-          "polygons (each a sequence of (x, y) or an (N, 2) array) for this query only. "
-          "Failures are statuses; an unknown lane id or a bad polygon raises UsageError.")
-      .def(
-          "plan_many",
-          [](const PyPlanner& p, const py::sequence& requests, py::object threads) {
-            std::vector<PlanRequest> reqs;
-            reqs.reserve(py::len(requests));
-            std::size_t k = 0;
-            for (const py::handle item : requests) reqs.push_back(request_of(item, k++));
-            BatchOptions options;
-            options.threads = threads.is_none() ? 0 : threads.cast<int>();
-            std::vector<BatchAnswer> answers;
-            {
-              py::gil_scoped_release release;
-              answers = plan_batch(p.planner, reqs, options);
-            }
-            for (std::size_t i = 0; i < answers.size(); ++i)
-              if (answers[i].refused)
-                throw UsageError("request " + std::to_string(i) + ": " + answers[i].message);
-            py::list out(answers.size());
-            for (std::size_t i = 0; i < answers.size(); ++i)
-              out[i] = py::cast(PyPlanResult{p.map->map, std::move(answers[i].result), {}});
-            return out;
-          },
-          py::arg("requests"), py::arg("threads") = py::none(),
-          "Plans every request, each a dict {\"start\", \"goal\", \"via\"?, \"closed\"?, "
-          "\"blocked\"?} with the arguments of plan(), on `threads` threads (None: one per "
-          "core) without the GIL. Results in input order, equal to plan() one by one. A "
-          "request plan() would refuse raises UsageError naming it.")
-      .def(
-          "_time_plan",
-          [](const PyPlanner& p, const py::object& start, const py::object& goal, int runs) {
-            const PlanRequest req = to_request(start, goal, {}, {}, {});
-            std::vector<double> ns(static_cast<std::size_t>(runs > 0 ? runs : 0));
-            py::gil_scoped_release release;
-            for (double& t : ns) {
-              const auto t0 = std::chrono::steady_clock::now();
-              const PlanResult r = p.planner.plan(req);
-              const auto t1 = std::chrono::steady_clock::now();
-              t = std::chrono::duration<double, std::nano>(t1 - t0).count();
-            }
-            return ns;
-          },
-          py::arg("start"), py::arg("goal"), py::arg("runs"),
-          "For bench_python.py: the C++ time of plan(start, goal), nanoseconds per run.");
+/// Planner(...) and one read-only property an option.
+py::class_<PyPlanner> bind_planner_options(py::module_& m) {
+  py::class_<PyPlanner> cls(m, "Planner",
+                            "Global paths on a Map. plan() is thread-safe and releases the GIL.");
+  cls.def(py::init([](std::shared_ptr<PyMap> map, const py::args& args, const py::kwargs& kwargs) {
+            if (!map) throw UsageError("Planner: map is None");
+            const PlannerOptions o = options_of(args, kwargs);
+            Planner planner(map->map, o);  // validates: UsageError
+            return PyPlanner{std::move(map), std::move(planner)};
+          }),
+          py::arg("map"), planner_doc().c_str());
+  cls.def_property_readonly(
+      "map", [](const PyPlanner& p) { return p.map; }, "The Map planned on.");
+  for (const PlannerOptionSpec& spec : planner_option_specs()) {
+    cls.def_property_readonly(
+        spec.name,
+        [&spec](const PyPlanner& p) { return py_value(spec, spec.get(p.planner.options())); },
+        spec.doc);
+  }
+  m.def("planner_option_specs", &specs_list,
+        "The planner options, one dict each: name (the Planner keyword), flag (the CLI's), "
+        "type, default, unit, range, min, max, min_inclusive, max_inclusive, words (of an "
+        "enum), doc; the table of laneplan::planner_option_specs().");
+  return cls;
+}
+
+void bind_plan_methods(py::class_<PyPlanner>& cls) {
+  cls.def(
+      "plan",
+      [](const PyPlanner& p, const py::object& start, const py::object& goal, const py::object& via,
+         const py::object& closed, const py::object& blocked) {
+        const PlanRequest req = to_request(start, goal, via, closed, blocked);
+        PyPlanResult out{p.map->map, {}};
+        {
+          py::gil_scoped_release release;
+          out.r = p.planner.plan(req);
+        }
+        return out;
+      },
+      py::arg("start"), py::arg("goal"), py::arg("via") = py::tuple(),
+      py::arg("closed") = py::tuple(), py::arg("blocked") = py::tuple(),
+      "Plans from start to goal, (x, y) or (x, y, theta), through the via points in "
+      "order, without the lanes of the feature ids in closed and around the blocked "
+      "polygons (each a sequence of (x, y) or an (N, 2) array) for this query only. "
+      "Failures are statuses; an unknown lane id or a bad polygon raises UsageError.");
+  cls.def(
+      "plan_many",
+      [](const PyPlanner& p, const py::sequence& requests, const py::object& threads) {
+        std::vector<PlanRequest> reqs;
+        reqs.reserve(py::len(requests));
+        std::size_t k = 0;
+        for (const py::handle item : requests) reqs.push_back(request_of(item, k++));
+        BatchOptions options;
+        options.threads = threads.is_none() ? 0 : threads.cast<int>();
+        std::vector<BatchAnswer> answers;
+        {
+          py::gil_scoped_release release;
+          answers = plan_batch(p.planner, reqs, options);
+        }
+        for (std::size_t i = 0; i < answers.size(); ++i)
+          if (answers[i].refused)
+            throw UsageError("request " + std::to_string(i) + ": " + answers[i].message);
+        py::list out(answers.size());
+        for (std::size_t i = 0; i < answers.size(); ++i)
+          out[i] = py::cast(PyPlanResult{p.map->map, std::move(answers[i].result)});
+        return out;
+      },
+      py::arg("requests"), py::arg("threads") = py::none(),
+      "Plans every request, each a dict {\"start\", \"goal\", \"via\"?, \"closed\"?, "
+      "\"blocked\"?} with the arguments of plan(), on `threads` threads (None: one per "
+      "core) without the GIL. Results in input order, equal to plan() one by one. A "
+      "request plan() would refuse raises UsageError naming it.");
+}
+
+void bind_timing(py::class_<PyPlanner>& cls) {
+  cls.def(
+      "_time_plan",
+      [](const PyPlanner& p, const py::object& start, const py::object& goal, int runs) {
+        const PlanRequest req = to_request(start, goal, {}, {}, {});
+        std::vector<double> ns(static_cast<std::size_t>(runs > 0 ? runs : 0));
+        py::gil_scoped_release release;
+        for (double& t : ns) {
+          const auto t0 = std::chrono::steady_clock::now();
+          const PlanResult r = p.planner.plan(req);
+          const auto t1 = std::chrono::steady_clock::now();
+          t = std::chrono::duration<double, std::nano>(t1 - t0).count();
+        }
+        return ns;
+      },
+      py::arg("start"), py::arg("goal"), py::arg("runs"),
+      "For bench_python.py: the C++ time of plan(start, goal), nanoseconds per run.");
+}
+
+}  // namespace
+
+void bind_planner(py::module_& m) {
+  bind_path_metrics(m);
+  bind_plan_result(m);
+  py::class_<PyPlanner> cls = bind_planner_options(m);
+  bind_plan_methods(cls);
+  bind_timing(cls);
 }
 
 }  // namespace laneplan::python

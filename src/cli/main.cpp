@@ -3,11 +3,14 @@
 //   laneplan plan MAP.yaml --start X,Y[,THETA] --goal X,Y[,THETA]
 //                [--format json|geojson|csv] [-o FILE] [--svg FILE] [--png FILE] [--png-scale
 //                PX_PER_M] [--repeat N]
-//                [--intersection-mode exact|piecewise] [--reverse-mapping paper|projection]
-//                [--cut-radius R] [--no-line-of-sight] [--no-fallback] [--via X,Y[,THETA]]...
-//                [--close LANE_ID]...
-//                [--block "X1,Y1 X2,Y2 X3,Y3 ..."]... [--smooth]
-//   laneplan batch MAP.yaml --queries Q.jsonl [--threads N] [-o R.jsonl]
+//                [--via X,Y[,THETA]]... [--close LANE_ID]...
+//                [--block "X1,Y1 X2,Y2 X3,Y3 ..."]... [PLANNER FLAGS]
+//   laneplan batch MAP.yaml --queries Q.jsonl [--threads N] [-o R.jsonl] [PLANNER FLAGS]
+//     PLANNER FLAGS: one a PlannerOptions field (planner_option_specs(), docs/planning.md):
+//                [--mode hierarchy|multi_source|branch_and_bound|brute_force] [--spacing M]
+//                [--intersection-mode exact|piecewise]
+//                [--reverse-mapping paper_rules|projection_only] [--cut-radius R]
+//                [--no-line-of-sight] [--no-fallback] [--smooth] ...
 //   laneplan validate MAP.yaml
 //   laneplan info MAP.yaml [--json]
 //   laneplan import nav2 GRAPH.geojson [--occupancy MAP.yaml] [--corridor W]

@@ -1,13 +1,10 @@
 #include "cli/plan_command.hpp"
 
-#include <algorithm>
 #include <iostream>
 
 #include "cli/arguments.hpp"
 #include "cli/cli_io.hpp"
-#include "laneplan/metrics.hpp"
 #include "laneplan/output.hpp"
-#include "output/json.hpp"
 
 namespace laneplan::cli {
 namespace {
@@ -16,24 +13,11 @@ namespace {
 // take minutes.
 constexpr int kMaxRepeat = 100000;
 
-detail::RunTimes summarise(std::vector<double> us) {
-  detail::RunTimes t;
-  t.runs = static_cast<int>(us.size());
-  if (us.empty()) return t;
-  std::sort(us.begin(), us.end());
-  const std::size_t n = us.size();
-  t.min = us.front();
-  t.max = us.back();
-  t.median = n % 2 == 1 ? us[n / 2] : 0.5 * (us[n / 2 - 1] + us[n / 2]);
-  return t;
-}
-
 std::string format_result(const std::string& format, const Map& map, const PlanResult& result,
-                          const detail::RunTimes& times) {
+                          const RunTimes& times) {
   if (format == "csv") return plan_to_csv(map, result);
-  const PathMetrics metrics = compute_metrics(map, result.path);
-  if (format == "geojson") return plan_to_geojson(map, result, metrics);
-  return detail::plan_to_json(map, result, metrics, times);
+  if (format == "geojson") return plan_to_geojson(map, result);
+  return plan_to_json(map, result, times);
 }
 
 /// The --svg and --png pictures, with what the request asked drawn in.
@@ -100,18 +84,17 @@ int run_plan_command(const PlanArgs& args) {
   const LoadedMap loaded = load_map_file(args.map);
   const Planner planner(loaded.map, planner_options(args.planner));
 
-  // Only plan() is timed: loading and building the map are excluded, and so is
-  // freeing the previous run's result.
-  std::vector<double> us;
-  us.reserve(args.repeat);
+  // Only plan() is timed (its own PlanTiming): loading and building the map are
+  // excluded, and so is freeing the previous run's result.
+  std::vector<PlanTiming> timings;
+  timings.reserve(args.repeat);
   PlanResult result;
   for (int i = 0; i < args.repeat; ++i) {
-    const auto t0 = std::chrono::steady_clock::now();
     PlanResult run = planner.plan(request);
-    us.push_back(1000.0 * ms_since(t0));
+    timings.push_back(run.timing);
     result = std::move(run);
   }
-  const detail::RunTimes times = summarise(std::move(us));
+  const RunTimes times = summarize(timings);
 
   write_output(args.output, format_result(args.format, *loaded.map, result, times));
   write_pictures(args, *loaded.map, result, request);

@@ -1,42 +1,83 @@
 #include "cli/planner_flags.hpp"
 
+#include <string>
+
+#include "cli/arguments.hpp"
+#include "laneplan/error.hpp"
+#include "laneplan/planner_options.hpp"
+
 namespace laneplan::cli {
+namespace {
+
+/// The help line: the spec's doc and its default (the validator shows the range).
+std::string help_of(const PlannerOptionSpec& spec) {
+  if (spec.type == OptionType::kBool)
+    return std::string(spec.name) + ": " + spec.doc + " (default " +
+           value_text(spec, spec.default_value) + "; this flag sets it to " +
+           value_text(spec, 1.0 - spec.default_value) + ")";
+  return std::string(spec.doc) + " (default " + value_text(spec, spec.default_value) + ")";
+}
+
+const char* type_name(const PlannerOptionSpec& spec) {
+  switch (spec.type) {
+    case OptionType::kEnum:
+      return "WORD";
+    case OptionType::kInteger:
+      return "INT";
+    case OptionType::kNumber:
+    case OptionType::kBool:
+      break;
+  }
+  return "NUMBER";
+}
+
+/// The value of a flag's text, or a message why it is not one ("" when it is).
+std::string check_text(const PlannerOptionSpec& spec, const std::string& text, double& value) {
+  if (spec.type == OptionType::kEnum) {
+    const std::optional<double> index = parse_word(spec, text);
+    if (!index) return "\"" + text + "\" is none of " + range_text(spec);
+    value = *index;
+    return "";
+  }
+  if (!parse_number(text, value)) return "\"" + text + "\" is not a number";
+  try {
+    PlannerOptions scratch;
+    set_option(scratch, spec, value);
+  } catch (const UsageError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
 
 void add_planner_flags(CLI::App& cmd, PlannerFlags& flags) {
-  cmd.add_option("--intersection-mode", flags.intersection_mode,
-                 "exact (default): minimal total over every exit/entry pair; piecewise: the "
-                 "paper's Alg. 3, exit and entry by graph length alone")
-      ->check(CLI::IsMember({"exact", "piecewise"}));
-  cmd.add_option("--reverse-mapping", flags.reverse_mapping,
-                 "paper (default): the three mapping rules on every lane of Psi; projection: "
-                 "a reverse lane maps only where the point projects onto it")
-      ->check(CLI::IsMember({"paper", "projection"}));
-  cmd.add_option("--cut-radius", flags.cut_radius,
-                 "Also map start and goal onto every lane within R metres whose cut is "
-                 "obstacle-free (default 0: off)")
-      ->check(CLI::Range(0.0, 100.0));
-  cmd.add_flag("--no-line-of-sight", flags.no_line_of_sight,
-               "Inside intersections, the grid paths alone (the paper): no straight "
-               "segment to a crossing in sight");
-  cmd.add_flag("--no-fallback", flags.no_fallback,
-               "Fail instead of planning on the whole-map grid when the road network "
-               "gives no path");
-  cmd.add_flag("--smooth", flags.smooth,
-               "Smooth the output into a reference line (max offset 0.3 m, heading along "
-               "lanes within 30 degrees)");
+  for (const PlannerOptionSpec& spec : planner_option_specs()) {
+    if (spec.type == OptionType::kBool) {
+      cmd.add_flag_callback(
+          spec.flag, [&flags, &spec] { spec.set(flags.options, 1.0 - spec.default_value); },
+          help_of(spec));
+      continue;
+    }
+    const CLI::Validator valid(
+        [&spec](std::string& text) {
+          double value = 0.0;
+          return check_text(spec, text, value);
+        },
+        range_text(spec));
+    cmd.add_option_function<std::string>(
+           spec.flag,
+           [&flags, &spec](const std::string& text) {
+             double value = 0.0;
+             check_text(spec, text, value);  // checked by the validator
+             spec.set(flags.options, value);
+           },
+           help_of(spec))
+        ->type_name(type_name(spec))
+        ->check(valid);
+  }
 }
 
-PlannerOptions planner_options(const PlannerFlags& flags) {
-  PlannerOptions options;
-  options.intersection_mode = flags.intersection_mode == "piecewise" ? IntersectionMode::kPiecewise
-                                                                     : IntersectionMode::kExact;
-  options.reverse_mapping = flags.reverse_mapping == "projection" ? ReverseMapping::kProjectionOnly
-                                                                  : ReverseMapping::kPaperRules;
-  options.cut_radius = flags.cut_radius;
-  options.line_of_sight = !flags.no_line_of_sight;
-  options.fallback = !flags.no_fallback;
-  options.smooth = flags.smooth;
-  return options;
-}
+PlannerOptions planner_options(const PlannerFlags& flags) { return flags.options; }
 
 }  // namespace laneplan::cli

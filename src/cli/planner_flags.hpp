@@ -1,31 +1,25 @@
-// The planner flags that `plan` and `batch` share: the same names, defaults
-// and checks on both.
+// The planner flags that `plan`, `batch` and `cover` share, one for every field
+// of PlannerOptions, made from planner_option_specs(): the same names, defaults
+// and checks on every command, in C++ and in Python.
 #pragma once
 
 #include <CLI/CLI.hpp>
-
-#include <string>
 
 #include "laneplan/planner.hpp"
 
 namespace laneplan::cli {
 
-/// The planner options of the command line: --intersection-mode, --reverse-mapping,
-/// --cut-radius, --no-line-of-sight, --no-fallback, --smooth (the same names,
-/// defaults and checks as `plan`'s).
+/// The planner options of the command line: PlannerOptions{} with the flags given
+/// applied (each checked against its spec while the command line is parsed).
 struct PlannerFlags {
-  std::string intersection_mode = "exact";
-  std::string reverse_mapping = "paper";
-  double cut_radius = 0.0;
-  bool no_line_of_sight = false;
-  bool no_fallback = false;
-  bool smooth = false;
+  PlannerOptions options;
 };
 
-/// Adds the six flags to a subcommand.
+/// Adds a flag for every planner option to a subcommand: the spec's flag, taking
+/// a number, an integer or an enum word; a bool's flag takes no value.
 void add_planner_flags(CLI::App& cmd, PlannerFlags& flags);
 
-/// PlannerOptions{} with the flags applied.
+/// The options the flags set.
 PlannerOptions planner_options(const PlannerFlags& flags);
 
 }  // namespace laneplan::cli

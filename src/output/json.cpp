@@ -11,7 +11,6 @@
 #include <nlohmann/json.hpp>
 
 #include "laneplan/output.hpp"
-#include "output/json.hpp"
 #include "output/json_common.hpp"
 
 namespace laneplan {
@@ -27,6 +26,12 @@ using detail::json::str;
 
 // d_e and theta_e are NaN on a map without lanes: not defined, so null.
 Json number_or_null(double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); }
+
+/// The result's metrics, or those of its path when it has none
+/// (PlannerOptions::metrics off).
+PathMetrics metrics_of(const Map& map, const PlanResult& result) {
+  return result.metrics ? *result.metrics : compute_metrics(map, result.path);
+}
 
 Json metrics_json(const PathMetrics& metrics) {
   Json j;
@@ -107,10 +112,7 @@ std::string csv_field(const std::string& s) {
 
 }  // namespace
 
-namespace detail {
-
-std::string plan_to_json(const Map& map, const PlanResult& result, const PathMetrics& metrics,
-                         const RunTimes& times) {
+std::string plan_to_json(const Map& map, const PlanResult& result, const RunTimes& times) {
   std::ostringstream out;
   out << "{\n";
   out << "  \"status\": " << str(to_string(result.status)) << ",\n";
@@ -118,9 +120,10 @@ std::string plan_to_json(const Map& map, const PlanResult& result, const PathMet
   out << "  \"case\": " << str(to_string(result.plan_case)) << ",\n";
   out << "  \"length\": " << num(result.length) << ",\n";
   out << "  \"cost\": " << num(result.cost) << ",\n";
-  out << "  \"metrics\": " << dump(metrics_json(metrics)) << ",\n";
-  out << "  \"time_us\": {\"median\": " << num(times.median) << ", \"min\": " << num(times.min)
-      << ", \"max\": " << num(times.max) << ", \"runs\": " << times.runs << "},\n";
+  out << "  \"metrics\": " << dump(metrics_json(metrics_of(map, result))) << ",\n";
+  out << "  \"time_us\": {\"median\": " << num(times.total.median)
+      << ", \"min\": " << num(times.total.min) << ", \"max\": " << num(times.total.max)
+      << ", \"runs\": " << times.runs << "},\n";
   out << "  \"route\": " << dump(route_json(map, driven_route(map, result))) << ",\n";
   out << "  \"legs\": [";
   const Json legs = legs_json(map, result);
@@ -139,11 +142,8 @@ std::string plan_to_json(const Map& map, const PlanResult& result, const PathMet
   return out.str();
 }
 
-}  // namespace detail
-
-std::string plan_to_json(const Map& map, const PlanResult& result, const PathMetrics& metrics) {
-  const double us = result.timing.total_us;
-  return detail::plan_to_json(map, result, metrics, detail::RunTimes{us, us, us, 1});
+std::string plan_to_json(const Map& map, const PlanResult& result) {
+  return plan_to_json(map, result, summarize({result.timing}));
 }
 
 std::string plan_to_json_line(const Map& map, const PlanResult& result,
@@ -154,6 +154,7 @@ std::string plan_to_json_line(const Map& map, const PlanResult& result,
   out += ",\"case\":" + str(to_string(result.plan_case));
   out += ",\"length\":" + num(result.length);
   out += ",\"cost\":" + num(result.cost);
+  if (result.metrics) out += ",\"metrics\":" + dump(metrics_json(*result.metrics));
   out += ",\"time_us\":" + num(result.timing.total_us);
   out += ",\"route\":" + dump(route_json(map, driven_route(map, result)));
   out += ",\"legs\":" + dump(legs_json(map, result));
@@ -174,7 +175,7 @@ std::string plan_to_json_line(const Map& map, const PlanResult& result,
   return out;
 }
 
-std::string plan_to_geojson(const Map& map, const PlanResult& result, const PathMetrics& metrics) {
+std::string plan_to_geojson(const Map& map, const PlanResult& result) {
   Json path_props;
   path_props["role"] = "path";
   path_props["status"] = to_string(result.status);
@@ -182,7 +183,7 @@ std::string plan_to_geojson(const Map& map, const PlanResult& result, const Path
   path_props["case"] = to_string(result.plan_case);
   path_props["length"] = finite_or_zero(result.length);
   path_props["cost"] = finite_or_zero(result.cost);
-  path_props["metrics"] = metrics_json(metrics);
+  path_props["metrics"] = metrics_json(metrics_of(map, result));
   path_props["lanes"] = lane_names(map, result.lanes);
   path_props["route"] = route_json(map, driven_route(map, result));
   path_props["curvature"] = curvature_json(result.curvature);

@@ -12,6 +12,7 @@
 
 #include "core/geometry.hpp"
 #include "laneplan/error.hpp"
+#include "laneplan/metrics.hpp"
 #include "map/map_impl.hpp"
 #include "plan/assembly.hpp"
 #include "plan/candidates.hpp"
@@ -92,39 +93,7 @@ const char* to_string(IntersectionMode mode) {
   return mode == IntersectionMode::kExact ? "exact" : "piecewise";
 }
 
-namespace {
-/// The smallest PlannerOptions::spacing, metres.
-constexpr double kMinSpacing = 0.001;
-}  // namespace
-
-void validate(const PlannerOptions& o) {
-  // Not just > 0: a leg has length / spacing points, so a spacing of 1e-9 m
-  // asks for billions of them (and overflowed the step count in densify).
-  if (!(o.spacing >= kMinSpacing && o.spacing <= 100))
-    throw UsageError("planner option spacing = " + std::to_string(o.spacing) +
-                     " is out of range [0.001, 100] m");
-  if (!(o.tie_tolerance >= 0 && o.tie_tolerance <= 1))
-    throw UsageError("planner option tie_tolerance = " + std::to_string(o.tie_tolerance) +
-                     " is out of range [0, 1] m");
-  if (!(o.cut_radius >= 0 && o.cut_radius <= 100))
-    throw UsageError("planner option cut_radius = " + std::to_string(o.cut_radius) +
-                     " is out of range [0, 100] m");
-  if (!(o.on_lane_tolerance >= 0 && o.on_lane_tolerance <= 1))
-    throw UsageError("planner option on_lane_tolerance = " + std::to_string(o.on_lane_tolerance) +
-                     " is out of range [0, 1] m");
-  if (o.widen_lanes < 1 || o.widen_lanes > 1000)
-    throw UsageError("planner option widen_lanes = " + std::to_string(o.widen_lanes) +
-                     " is out of range [1, 1000]");
-  if (!(o.smooth_max_offset >= 0 && o.smooth_max_offset <= 10))
-    throw UsageError("planner option smooth_max_offset = " + std::to_string(o.smooth_max_offset) +
-                     " is out of range [0, 10] m");
-  if (!(o.smooth_max_heading >= 0 && o.smooth_max_heading <= detail::kPi / 2))
-    throw UsageError("planner option smooth_max_heading = " + std::to_string(o.smooth_max_heading) +
-                     " is out of range [0, pi/2] rad");
-  if (!(o.smooth_pull > 0 && o.smooth_pull <= 1e6))
-    throw UsageError("planner option smooth_pull = " + std::to_string(o.smooth_pull) +
-                     " is out of range (0, 1e6]");
-}
+// validate(PlannerOptions) is in plan/planner_options.cpp, on the spec table.
 
 Planner::Planner(std::shared_ptr<const Map> map, PlannerOptions options)
     : map_(std::move(map)), options_(options) {
@@ -467,11 +436,19 @@ PlanResult plan_in_frame(const Map& map, const PlannerOptions& options,
 }  // namespace
 
 PlanResult Planner::plan(const PlanRequest& request) const {
+  const auto t0 = Clock::now();
   validate_blocked(request.blocked);
-  const Point2 offset = detail::impl_of(*map_).offset;
-  if (local_ == map_) return plan_in_frame(*map_, options_, request);
-  PlanResult r = plan_in_frame(*local_, options_, detail::moved(request, {-offset.x, -offset.y}));
-  detail::move(r, offset);
+  PlanResult r;
+  if (local_ == map_) {
+    r = plan_in_frame(*map_, options_, request);
+  } else {
+    const Point2 offset = detail::impl_of(*map_).offset;
+    r = plan_in_frame(*local_, options_, detail::moved(request, {-offset.x, -offset.y}));
+    detail::move(r, offset);
+  }
+  // On the map as the caller gave it, so the figures are those of the path returned.
+  if (options_.metrics) r.metrics = compute_metrics(*map_, r.path);
+  r.timing.total_us = us_since(t0);  // the whole call, the metrics included
   return r;
 }
 
