@@ -20,6 +20,7 @@
 //   laneplan export nav2 MAP.yaml [-o GRAPH.geojson]
 //   laneplan cover MAP.yaml --lanes [all] | --areas ID[,ID]... [--width W]
 //                  [--angle DEG|auto] [--start X,Y] [-o FILE.json] [--svg FILE.svg]
+//                  [PLANNER FLAGS]
 //   laneplan render MAP.yaml --layer static|semantic|combined --intersection ID
 //                  -o FILE.png|.pgm|.svg [--scale PX_PER_M]
 //

@@ -167,7 +167,7 @@ std::vector<PlannerOptionSpec> make_specs() {
                               "smoother)"),
       boolean<&O::metrics>("metrics", "--metrics", false,
                            "fill PlanResult::metrics (l, d_e, theta_e of the path): a "
-                           "closest-lane query a point, often more than the plan itself"),
+                           "closest-lane query a point, about a thousand times a Case 1 plan"),
   };
 }
 
