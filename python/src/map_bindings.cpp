@@ -117,7 +117,7 @@ void bind_map_stats(py::module_& m) {
       });
 }
 
-void bind_lane(py::module_& m) {
+void bind_lanes_and_areas(py::module_& m) {
   py::class_<PyLane>(m, "Lane", "One two-node lane (a piece of a lane feature's polyline).")
       .def_readonly("index", &PyLane::index, "Index in Map.lanes.")
       .def_readonly("id", &PyLane::id, "Feature id: properties.id, or \"#<feature index>\".")
@@ -133,9 +133,7 @@ void bind_lane(py::module_& m) {
       .def("__repr__", [](const PyLane& l) {
         return "Lane(index=" + std::to_string(l.index) + ", name='" + l.name + "')";
       });
-}
 
-void bind_area(py::module_& m) {
   py::class_<PyArea>(m, "Area", "A semantic area (passage, intersection, parking, obstacle).")
       .def_property_readonly(
           "index", [](const PyArea& a) { return a.index; }, "Index among the map's areas.")
@@ -161,9 +159,7 @@ void bind_area(py::module_& m) {
         return "Area(index=" + std::to_string(a.index) + ", id='" + area_id(a.data()) +
                "', kind='" + to_string(a.data().kind) + "')";
       });
-}
 
-void bind_lane_distance(py::module_& m) {
   py::class_<LaneDistance>(m, "LaneDistance", "Result of a closest-lane query.")
       .def_readonly("lane", &LaneDistance::lane, "Lane index (Map.lanes).")
       .def_readonly("distance", &LaneDistance::distance, "Metres, exact to the segment.")
@@ -236,9 +232,7 @@ void bind_map_class(py::module_& m) {
 
 void bind_map(py::module_& m) {
   bind_map_stats(m);
-  bind_lane(m);
-  bind_area(m);
-  bind_lane_distance(m);
+  bind_lanes_and_areas(m);
   bind_map_class(m);
 }
 
