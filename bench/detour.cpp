@@ -38,7 +38,7 @@
 #include "laneplan/error.hpp"
 #include "laneplan/io.hpp"
 #include "laneplan/map.hpp"
-#include "laneplan/output.hpp"
+#include "laneplan/picture.hpp"
 #include "laneplan/planner.hpp"
 
 namespace {

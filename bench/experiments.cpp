@@ -39,7 +39,7 @@
 #include "laneplan/io.hpp"
 #include "laneplan/map.hpp"
 #include "laneplan/metrics.hpp"
-#include "laneplan/output.hpp"
+#include "laneplan/picture.hpp"
 
 namespace {
 

@@ -21,7 +21,7 @@
 
 #include "laneplan/demo/sampling.hpp"
 #include "laneplan/io.hpp"
-#include "laneplan/output.hpp"
+#include "laneplan/picture.hpp"
 #include "laneplan/planner.hpp"
 #include "plan/smoothing.hpp"
 

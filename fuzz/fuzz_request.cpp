@@ -17,7 +17,7 @@
 #include "laneplan/demo/garage.hpp"
 #include "laneplan/error.hpp"
 #include "laneplan/map.hpp"
-#include "laneplan/output.hpp"
+#include "laneplan/plan_output.hpp"
 #include "laneplan/planner.hpp"
 
 namespace {

@@ -3,13 +3,14 @@ include(GoogleTest)
 # One executable for all unit tests keeps link time low on 2 cores. The test
 # files sit in the folder of the stage they test (test/<stage>/, as src/); the
 # helpers they share in test/ itself.
-# LANEPLAN_TEST_GLOBS narrows the set while developing (e.g. "plan/planner_test.cpp").
-set(LANEPLAN_TEST_GLOBS "*/*_test.cpp" CACHE STRING "Unit test files to build (globs)")
+# LANEPLAN_TEST_GLOBS narrows the set while developing (e.g. "planner_test.cpp"),
+# each glob matched in every folder of test/.
+set(LANEPLAN_TEST_GLOBS "*_test.cpp" CACHE STRING "Unit test files to build (globs)")
 set(_globs)
 foreach(g ${LANEPLAN_TEST_GLOBS})
   list(APPEND _globs ${CMAKE_CURRENT_SOURCE_DIR}/${g})
 endforeach()
-file(GLOB LANEPLAN_TEST_SOURCES CONFIGURE_DEPENDS ${_globs})
+file(GLOB_RECURSE LANEPLAN_TEST_SOURCES CONFIGURE_DEPENDS ${_globs})
 if(NOT LANEPLAN_TEST_SOURCES)
   return()
 endif()

@@ -28,7 +28,7 @@
 #include "batch/request_json.hpp"
 #include "laneplan/batch.hpp"
 #include "laneplan/error.hpp"
-#include "laneplan/output.hpp"
+#include "laneplan/plan_output.hpp"
 #include "laneplan/planner.hpp"
 
 namespace laneplan {

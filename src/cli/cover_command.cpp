@@ -6,9 +6,10 @@
 
 #include "cli/arguments.hpp"
 #include "cli/cli_io.hpp"
+#include "laneplan/cover_output.hpp"
 #include "laneplan/error.hpp"
 #include "laneplan/io.hpp"
-#include "laneplan/output.hpp"
+#include "laneplan/picture.hpp"
 
 namespace laneplan::cli {
 namespace {

@@ -4,7 +4,8 @@
 
 #include "cli/arguments.hpp"
 #include "cli/cli_io.hpp"
-#include "laneplan/output.hpp"
+#include "laneplan/picture.hpp"
+#include "laneplan/plan_output.hpp"
 
 namespace laneplan::cli {
 namespace {

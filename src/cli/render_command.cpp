@@ -6,7 +6,8 @@
 
 #include "cli/cli_io.hpp"
 #include "laneplan/error.hpp"
-#include "laneplan/output.hpp"
+#include "laneplan/picture.hpp"
+#include "laneplan/potential_picture.hpp"
 
 namespace laneplan::cli {
 namespace {

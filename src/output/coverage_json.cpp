@@ -3,7 +3,7 @@
 #include <sstream>
 #include <string>
 
-#include "laneplan/output.hpp"
+#include "laneplan/cover_output.hpp"
 #include "output/json_common.hpp"
 
 namespace laneplan {

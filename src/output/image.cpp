@@ -10,7 +10,8 @@
 #include <vector>
 
 #include "laneplan/error.hpp"
-#include "laneplan/output.hpp"
+#include "laneplan/picture.hpp"
+#include "laneplan/potential_picture.hpp"
 #include "output/png.hpp"
 #include "output/svg_text.hpp"
 

@@ -10,7 +10,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "laneplan/output.hpp"
+#include "laneplan/metrics.hpp"
+#include "laneplan/plan_output.hpp"
 #include "output/json_common.hpp"
 
 namespace laneplan {

@@ -7,7 +7,7 @@
 
 #include "core/geometry.hpp"
 #include "laneplan/error.hpp"
-#include "laneplan/output.hpp"
+#include "laneplan/picture.hpp"
 #include "output/png.hpp"
 
 namespace laneplan {

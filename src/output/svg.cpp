@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "laneplan/error.hpp"
-#include "laneplan/output.hpp"
+#include "laneplan/picture.hpp"
 #include "output/svg_text.hpp"
 
 namespace laneplan {

@@ -24,7 +24,7 @@
 #include "laneplan/io.hpp"
 #include "laneplan/map.hpp"
 #include "laneplan/metrics.hpp"
-#include "laneplan/output.hpp"
+#include "laneplan/plan_output.hpp"
 #include "laneplan/planner.hpp"
 #include "temp_dir.hpp"
 

@@ -14,7 +14,8 @@
 #include "laneplan/error.hpp"
 #include "laneplan/map.hpp"
 #include "laneplan/metrics.hpp"
-#include "laneplan/output.hpp"
+#include "laneplan/picture.hpp"
+#include "laneplan/plan_output.hpp"
 #include "test_maps.hpp"
 
 namespace laneplan {

@@ -18,9 +18,10 @@
 #include "cli_run.hpp"
 #include "laneplan/error.hpp"
 #include "laneplan/io.hpp"
-#include "laneplan/output.hpp"
+#include "laneplan/picture.hpp"
 #include "laneplan/planner.hpp"
 #include "laneplan/potential_map.hpp"
+#include "laneplan/potential_picture.hpp"
 #include "test_maps.hpp"
 
 namespace laneplan {
