@@ -86,23 +86,25 @@ const Pose2 kGarageGoal{66.0, 100.0, -M_PI / 2};
 /// Distances from cell s by repeated relaxation of every move until nothing changes,
 /// with the move rules written out again (StaticCell::kFree only, no corner cutting).
 std::vector<double> bellman_ford(const GridView& g, int s) {
-  const int n = g.width * g.height;
+  const int n = g.frame().width * g.frame().height;
   std::vector<double> d(n, std::numeric_limits<double>::infinity());
   d[s] = 0.0;
-  auto free_at = [&](int c, int r) { return g.in_bounds(c, r) && g.at(c, r) == StaticCell::kFree; };
+  auto free_at = [&](int c, int r) {
+    return g.frame().in_bounds(c, r) && g.at(c, r) == StaticCell::kFree;
+  };
   bool changed = true;
   while (changed) {
     changed = false;
-    for (int r = 0; r < g.height; ++r) {
-      for (int c = 0; c < g.width; ++c) {
+    for (int r = 0; r < g.frame().height; ++r) {
+      for (int c = 0; c < g.frame().width; ++c) {
         if (!free_at(c, r)) continue;
-        const int i = r * g.width + c;
+        const int i = r * g.frame().width + c;
         for (int dr = -1; dr <= 1; ++dr) {
           for (int dc = -1; dc <= 1; ++dc) {
             if ((dr == 0 && dc == 0) || !free_at(c + dc, r + dr)) continue;
             if (dr != 0 && dc != 0 && !(free_at(c + dc, r) && free_at(c, r + dr))) continue;
-            const int j = (r + dr) * g.width + c + dc;
-            const double w = g.resolution * std::hypot(dr, dc);
+            const int j = (r + dr) * g.frame().width + c + dc;
+            const double w = g.frame().resolution * std::hypot(dr, dc);
             if (d[j] + w < d[i] - 1e-12) {
               d[i] = d[j] + w;
               changed = true;
@@ -148,14 +150,14 @@ void expect_spacing(const Path& path, const Pose2& start, const Pose2& goal,
 TEST(GridSearchTest, CostsMatchBellmanFord) {
   const auto map = tiny_map();
   const GridView g = map->static_layer();
-  ASSERT_LE(g.width * g.height, 10000);  // (the layer has a margin round the areas)
+  ASSERT_LE(g.frame().width * g.frame().height, 10000);  // (the layer has a margin round the areas)
   GridSearch search(*map);
   const std::int64_t s = search.cell_of(Point2{0.6, 0.6});
   ASSERT_TRUE(search.free_cell(s));
   ASSERT_TRUE(search.run(s, -1));
   const std::vector<double> oracle = bellman_ford(g, static_cast<int>(s));
   int reached = 0;
-  for (int i = 0; i < g.width * g.height; ++i) {
+  for (int i = 0; i < g.frame().width * g.frame().height; ++i) {
     if (std::isinf(oracle[i])) {
       EXPECT_TRUE(std::isinf(search.cost(i))) << "cell " << i;
     } else {
@@ -207,7 +209,7 @@ TEST(DijkstraPlannerTest, DisconnectedIsNoPath) {
 TEST(LaneDistanceFieldTest, MatchesMapDistanceInsideTheBand) {
   const auto map = garage();
   const LaneDistanceField field(*map, 3.0);
-  const GridView g = field.grid();
+  const GridFrame& g = field.grid();
   std::mt19937 rng(7);
   std::uniform_int_distribution<int> col(0, g.width - 1), row(0, g.height - 1);
   for (int i = 0; i < 2000; ++i) {

@@ -157,7 +157,7 @@ void BM_PotentialMaps(benchmark::State& state) {
     benchmark::DoNotOptimize(maps.data());
   }
   std::size_t cells = 0;
-  for (const laneplan::PotentialMap& p : maps) cells += p.combined.size();
+  for (const laneplan::PotentialMap& p : maps) cells += p.frame().cell_count();
   state.counters["maps"] = static_cast<double>(maps.size());
   state.counters["cells"] = static_cast<double>(cells);
   state.counters["bytes"] = static_cast<double>(cells * 3 * sizeof(std::uint16_t));
@@ -194,7 +194,7 @@ void BM_FallbackGrid(benchmark::State& state) {
     grid = laneplan::detail::build_fallback_grid(m.static_layer, *m.network, m.options);
     benchmark::DoNotOptimize(grid.combined.tile_pointers());
   }
-  state.counters["cells"] = static_cast<double>(grid.width) * grid.height;
+  state.counters["cells"] = static_cast<double>(grid.frame.width) * grid.frame.height;
   state.counters["bytes"] = static_cast<double>(grid.combined.bytes());
   state.SetLabel(d.label);
 }

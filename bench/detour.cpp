@@ -285,7 +285,7 @@ int run(const Args& a) {
   for (const Variant& v : vs) sums.push_back(run_variant(map, v, queries));
   const std::string md = table(sums, queries.size());
   std::cout << "\nratio = plan length / free-space shortest path (grid Dijkstra, "
-            << map->static_layer().resolution << " m cells)\n\n"
+            << map->static_layer().frame().resolution << " m cells)\n\n"
             << md;
   const std::vector<std::size_t> w = worst(sums[0], 5);
   std::ostringstream wt;

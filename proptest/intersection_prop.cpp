@@ -89,26 +89,30 @@ std::vector<char> blocked_cells(const Map& map, const oracle::OracleLimits* lim)
   const GridView g = map.static_layer();
   std::vector<char> out;
   if (!lim || lim->blocked.empty()) return out;
-  out.assign(static_cast<std::size_t>(g.width) * g.height, 0);
-  const double d = lim->radius + g.resolution * std::sqrt(0.5);
+  out.assign(static_cast<std::size_t>(g.frame().width) * g.frame().height, 0);
+  const double d = lim->radius + g.frame().resolution * std::sqrt(0.5);
   for (const Ring& ring : lim->blocked) {
     double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
     for (const Point2& p : ring) {
       x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x),
       y1 = std::max(y1, p.y);
     }
-    const int c0 = std::max(0, static_cast<int>((x0 - d - g.origin.x) / g.resolution) - 1);
+    const int c0 =
+        std::max(0, static_cast<int>((x0 - d - g.frame().origin.x) / g.frame().resolution) - 1);
     const int c1 =
-        std::min(g.width - 1, static_cast<int>((x1 + d - g.origin.x) / g.resolution) + 1);
-    const int r0 = std::max(0, static_cast<int>((y0 - d - g.origin.y) / g.resolution) - 1);
+        std::min(g.frame().width - 1,
+                 static_cast<int>((x1 + d - g.frame().origin.x) / g.frame().resolution) + 1);
+    const int r0 =
+        std::max(0, static_cast<int>((y0 - d - g.frame().origin.y) / g.frame().resolution) - 1);
     const int r1 =
-        std::min(g.height - 1, static_cast<int>((y1 + d - g.origin.y) / g.resolution) + 1);
+        std::min(g.frame().height - 1,
+                 static_cast<int>((y1 + d - g.frame().origin.y) / g.frame().resolution) + 1);
     for (int r = r0; r <= r1; ++r)
       for (int c = c0; c <= c1; ++c) {
-        const Point2 centre{g.origin.x + (c + 0.5) * g.resolution,
-                            g.origin.y + (r + 0.5) * g.resolution};
+        const Point2 centre{g.frame().origin.x + (c + 0.5) * g.frame().resolution,
+                            g.frame().origin.y + (r + 0.5) * g.frame().resolution};
         if (oracle::polygon_dist(ring, centre, centre) <= d)
-          out[static_cast<std::size_t>(r) * g.width + c] = 1;
+          out[static_cast<std::size_t>(r) * g.frame().width + c] = 1;
       }
   }
   return out;
@@ -164,8 +168,8 @@ bool flood_connected(const Map& map, Point2 a, Point2 b,
   const GridView g = map.static_layer();
   const std::vector<char> blocked = blocked_cells(map, lim);
   auto free = [&](int c, int r) {
-    return g.in_bounds(c, r) && g.at(c, r) == StaticCell::kFree &&
-           (blocked.empty() || !blocked[static_cast<std::size_t>(r) * g.width + c]);
+    return g.frame().in_bounds(c, r) && g.at(c, r) == StaticCell::kFree &&
+           (blocked.empty() || !blocked[static_cast<std::size_t>(r) * g.frame().width + c]);
   };
   // Where a point joins the cells: its own when free; else (a point that keeps
   // robot_radius exactly, in a cell kept clear for a polygon's squares) the free
@@ -173,16 +177,16 @@ bool flood_connected(const Map& map, Point2 a, Point2 b,
   // and of the request's blocks (docs/design.md §3.10).
   auto seeds = [&](Point2 p) {
     std::vector<std::pair<int, int>> out;
-    const int c0 = static_cast<int>(std::floor((p.x - g.origin.x) / g.resolution));
-    const int r0 = static_cast<int>(std::floor((p.y - g.origin.y) / g.resolution));
+    const int c0 = static_cast<int>(std::floor((p.x - g.frame().origin.x) / g.frame().resolution));
+    const int r0 = static_cast<int>(std::floor((p.y - g.frame().origin.y) / g.frame().resolution));
     if (free(c0, r0)) return std::vector<std::pair<int, int>>{{c0, r0}};
     if (map.static_cell(p) != StaticCell::kFree) return out;
     for (int dr = -2; dr <= 2; ++dr)
       for (int dc = -2; dc <= 2; ++dc) {
         const int c = c0 + dc, r = r0 + dr;
         if (!free(c, r)) continue;
-        const Point2 centre{g.origin.x + (c + 0.5) * g.resolution,
-                            g.origin.y + (r + 0.5) * g.resolution};
+        const Point2 centre{g.frame().origin.x + (c + 0.5) * g.frame().resolution,
+                            g.frame().origin.y + (r + 0.5) * g.frame().resolution};
         if (segment_clear(map, p, centre) && map.segment_free(p, centre) &&
             (!lim || oracle::clear_of_blocks(*lim, p, centre)))
           out.push_back({c, r});
@@ -191,21 +195,21 @@ bool flood_connected(const Map& map, Point2 a, Point2 b,
   };
   const auto from = seeds(a), to = seeds(b);
   if (from.empty() || to.empty()) return false;
-  std::vector<char> goal(static_cast<std::size_t>(g.width) * g.height, 0);
-  for (const auto& [c, r] : to) goal[static_cast<std::size_t>(r) * g.width + c] = 1;
-  std::vector<char> seen(static_cast<std::size_t>(g.width) * g.height, 0);
+  std::vector<char> goal(static_cast<std::size_t>(g.frame().width) * g.frame().height, 0);
+  for (const auto& [c, r] : to) goal[static_cast<std::size_t>(r) * g.frame().width + c] = 1;
+  std::vector<char> seen(static_cast<std::size_t>(g.frame().width) * g.frame().height, 0);
   std::vector<std::pair<int, int>> stack = from;
-  for (const auto& [c, r] : from) seen[static_cast<std::size_t>(r) * g.width + c] = 1;
+  for (const auto& [c, r] : from) seen[static_cast<std::size_t>(r) * g.frame().width + c] = 1;
   while (!stack.empty()) {
     const auto [c, r] = stack.back();
     stack.pop_back();
-    if (goal[static_cast<std::size_t>(r) * g.width + c]) return true;
+    if (goal[static_cast<std::size_t>(r) * g.frame().width + c]) return true;
     for (int dr = -1; dr <= 1; ++dr)
       for (int dc = -1; dc <= 1; ++dc) {
         const int nc = c + dc, nr = r + dr;
         if ((dc == 0 && dr == 0) || !free(nc, nr)) continue;
         if (dc != 0 && dr != 0 && (!free(nc, r) || !free(c, nr))) continue;
-        char& s = seen[static_cast<std::size_t>(nr) * g.width + nc];
+        char& s = seen[static_cast<std::size_t>(nr) * g.frame().width + nc];
         if (!s) {
           s = 1;
           stack.push_back({nc, nr});
@@ -233,8 +237,10 @@ std::vector<Point2> endpoints(const Map& map, std::uint64_t seed, int n) {
   const auto in_p = sample_free_points(map, static_cast<std::size_t>(n), seed + 1);
   std::mt19937_64 rng(seed + 2);
   const GridView g = map.static_layer();
-  std::uniform_real_distribution<double> ux(g.origin.x, g.origin.x + g.width * g.resolution),
-      uy(g.origin.y, g.origin.y + g.height * g.resolution), u01(0, 1);
+  std::uniform_real_distribution<double> ux(
+      g.frame().origin.x, g.frame().origin.x + g.frame().width * g.frame().resolution),
+      uy(g.frame().origin.y, g.frame().origin.y + g.frame().height * g.frame().resolution),
+      u01(0, 1);
   std::vector<Point2> out;
   for (int k = 0; k < n; ++k) {
     const double u = u01(rng);

@@ -74,14 +74,19 @@ Oracle own_coverage(const Map& map, std::size_t index, const std::vector<Point2>
     for (const Point2& p : poly.outer)
       x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x),
       y1 = std::max(y1, p.y);
-  const int c0 = std::max(0, static_cast<int>((x0 - g.origin.x) / g.resolution) - 1);
-  const int r0 = std::max(0, static_cast<int>((y0 - g.origin.y) / g.resolution) - 1);
-  const int c1 = std::min(g.width, static_cast<int>((x1 - g.origin.x) / g.resolution) + 2);
-  const int r1 = std::min(g.height, static_cast<int>((y1 - g.origin.y) / g.resolution) + 2);
+  const int c0 =
+      std::max(0, static_cast<int>((x0 - g.frame().origin.x) / g.frame().resolution) - 1);
+  const int r0 =
+      std::max(0, static_cast<int>((y0 - g.frame().origin.y) / g.frame().resolution) - 1);
+  const int c1 = std::min(g.frame().width,
+                          static_cast<int>((x1 - g.frame().origin.x) / g.frame().resolution) + 2);
+  const int r1 = std::min(g.frame().height,
+                          static_cast<int>((y1 - g.frame().origin.y) / g.frame().resolution) + 2);
   Oracle o;
   for (int r = r0; r < r1; ++r) {
     for (int c = c0; c < c1; ++c) {
-      const Point2 p{g.origin.x + (c + 0.5) * g.resolution, g.origin.y + (r + 0.5) * g.resolution};
+      const Point2 p{g.frame().origin.x + (c + 0.5) * g.frame().resolution,
+                     g.frame().origin.y + (r + 0.5) * g.frame().resolution};
       if (g.at(c, r) == StaticCell::kObstacle || !in_area(area, p)) continue;
       ++o.cells;
       for (std::size_t i = 0; i + 1 < path.size(); ++i) {
@@ -106,20 +111,21 @@ Oracle own_coverage(const Map& map, std::size_t index, const std::vector<Point2>
 std::size_t out_of_reach(const Map& map, std::size_t index, const std::vector<Point2>& path,
                          double width) {
   const GridView g = map.static_layer();
-  const int k = static_cast<int>(std::ceil(width / 2 / g.resolution)) + 1;
+  const int k = static_cast<int>(std::ceil(width / 2 / g.frame().resolution)) + 1;
   std::size_t n = 0;
   for (const Point2& p : cover::measure_coverage(map, index, path, width).uncovered) {
-    const int c = static_cast<int>((p.x - g.origin.x) / g.resolution);
-    const int r = static_cast<int>((p.y - g.origin.y) / g.resolution);
+    const int c = static_cast<int>((p.x - g.frame().origin.x) / g.frame().resolution);
+    const int r = static_cast<int>((p.y - g.frame().origin.y) / g.frame().resolution);
     bool reach = false;
     for (int dr = -k; dr <= k && !reach; ++dr)
       for (int dc = -k; dc <= k && !reach; ++dc) {
-        if (!g.in_bounds(c + dc, r + dr) || g.at(c + dc, r + dr) != StaticCell::kFree) continue;
+        if (!g.frame().in_bounds(c + dc, r + dr) || g.at(c + dc, r + dr) != StaticCell::kFree)
+          continue;
         // Distance from p to the free cell's square.
-        const double x0 = g.origin.x + (c + dc) * g.resolution,
-                     y0 = g.origin.y + (r + dr) * g.resolution;
-        const double dx = std::max({x0 - p.x, 0.0, p.x - x0 - g.resolution});
-        const double dy = std::max({y0 - p.y, 0.0, p.y - y0 - g.resolution});
+        const double x0 = g.frame().origin.x + (c + dc) * g.frame().resolution,
+                     y0 = g.frame().origin.y + (r + dr) * g.frame().resolution;
+        const double dx = std::max({x0 - p.x, 0.0, p.x - x0 - g.frame().resolution});
+        const double dy = std::max({y0 - p.y, 0.0, p.y - y0 - g.frame().resolution});
         reach = std::hypot(dx, dy) <= width / 2;
       }
     if (!reach) ++n;

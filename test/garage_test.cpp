@@ -162,9 +162,9 @@ bool same_map(const MapData& a, const MapData& b) {
     }
   }
   if (a.occupancy.has_value() != b.occupancy.has_value()) return false;
-  return !a.occupancy ||
-         (a.occupancy->cells == b.occupancy->cells && a.occupancy->width == b.occupancy->width &&
-          a.occupancy->height == b.occupancy->height);
+  return !a.occupancy || (a.occupancy->cells == b.occupancy->cells &&
+                          a.occupancy->frame.width == b.occupancy->frame.width &&
+                          a.occupancy->frame.height == b.occupancy->frame.height);
 }
 
 /// Eq. (2) by brute force over every two-node lane: each lane end must have a
@@ -392,15 +392,16 @@ TEST(GarageTest, OccupancyMatchesTheSemanticMap) {
   const MapData map = generate_garage(spec);
   ASSERT_TRUE(map.occupancy.has_value());
   const OccupancyData& occ = *map.occupancy;
-  EXPECT_EQ(occ.width, static_cast<int>(std::lround(spec.width / spec.occupancy_resolution)));
-  EXPECT_EQ(occ.height, static_cast<int>(std::lround(spec.length / spec.occupancy_resolution)));
-  EXPECT_EQ(occ.resolution, spec.occupancy_resolution);
-  EXPECT_EQ(occ.origin, (Point2{0.0, 0.0}));
-  ASSERT_EQ(occ.cells.size(), static_cast<std::size_t>(occ.width) * occ.height);
+  EXPECT_EQ(occ.frame.width, static_cast<int>(std::lround(spec.width / spec.occupancy_resolution)));
+  EXPECT_EQ(occ.frame.height,
+            static_cast<int>(std::lround(spec.length / spec.occupancy_resolution)));
+  EXPECT_EQ(occ.frame.resolution, spec.occupancy_resolution);
+  EXPECT_EQ(occ.frame.origin, (Point2{0.0, 0.0}));
+  ASSERT_EQ(occ.cells.size(), static_cast<std::size_t>(occ.frame.width) * occ.frame.height);
   int checked = 0, free = 0;
-  for (int row = 0; row < occ.height; row += 7) {
-    for (int col = 0; col < occ.width; col += 5) {
-      const Point2 c{(col + 0.5) * occ.resolution, (row + 0.5) * occ.resolution};
+  for (int row = 0; row < occ.frame.height; row += 7) {
+    for (int col = 0; col < occ.frame.width; col += 5) {
+      const Point2 c{(col + 0.5) * occ.frame.resolution, (row + 0.5) * occ.frame.resolution};
       bool in_passable = false, in_obstacle = false, tie = false;
       for (const AreaData& area : map.areas) {
         const Where w = locate(c, area);
@@ -461,8 +462,8 @@ TEST(GarageTest, ExtraPillarsAreInTheOccupancyGrid) {
     ++extra;
     const Ring& r = area.polygons[0].outer;
     const Point2 c{(r[0].x + r[2].x) / 2, (r[0].y + r[2].y) / 2};
-    const int col = static_cast<int>(c.x / map.occupancy->resolution);
-    const int row = static_cast<int>(c.y / map.occupancy->resolution);
+    const int col = static_cast<int>(c.x / map.occupancy->frame.resolution);
+    const int row = static_cast<int>(c.y / map.occupancy->frame.resolution);
     EXPECT_EQ(map.occupancy->at(col, row), 100) << area.id;
     // Inside one parking area.
     const bool in_parking = std::any_of(map.areas.begin(), map.areas.end(), [&](const AreaData& a) {
@@ -760,7 +761,8 @@ TEST(GarageTest, EveryLaneStaysUsableWithParkedCars) {
   // Each car is occupied in the grid; the margin between car and passage is free.
   const OccupancyData& occ = *data.occupancy;
   auto cell = [&](Point2 p) {
-    return occ.at(static_cast<int>(p.x / occ.resolution), static_cast<int>(p.y / occ.resolution));
+    return occ.at(static_cast<int>(p.x / occ.frame.resolution),
+                  static_cast<int>(p.y / occ.frame.resolution));
   };
   for (const AreaData* car : cars_of(data)) {
     const Box c = box_of(car->polygons[0].outer);

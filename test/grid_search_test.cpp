@@ -17,11 +17,18 @@
 #include <vector>
 
 #include "laneplan/potential_map.hpp"
+#include "map/potential_map_access.hpp"
 
 namespace laneplan::detail {
 namespace {
 
 constexpr double kRes = 0.05;
+
+// The combined layer, the one a search reads (the tests draw their maps on it).
+std::vector<std::uint16_t>& cells(PotentialMap& m) { return PotentialMapAccess::combined(m); }
+const std::vector<std::uint16_t>& cells(const PotentialMap& m) {
+  return PotentialMapAccess::combined(m);
+}
 // A diagonal step costs ceil(4096 sqrt 2) / 4096 cell edges, a knight's move
 // ceil(4096 sqrt 5) / 4096 (grid_search.hpp).
 const double kSqrt2 = static_cast<double>(kDiagonalUnits) / kCostScale;
@@ -35,28 +42,27 @@ struct Sketch {
   PotentialMap map;
 
   explicit Sketch(std::vector<std::string> lines, double res = kRes) : rows(std::move(lines)) {
-    map.height = static_cast<int>(rows.size());
-    map.width = static_cast<int>(rows.front().size());
-    map.resolution = res;
-    map.origin = {1.0, -2.0};
-    map.combined.assign(static_cast<std::size_t>(map.width) * map.height, 0);
-    for (int r = 0; r < map.height; ++r) {
-      const std::string& line = rows[map.height - 1 - r];
-      EXPECT_EQ(static_cast<int>(line.size()), map.width);
-      for (int c = 0; c < map.width; ++c) {
+    const GridFrame f{
+        static_cast<int>(rows.front().size()), static_cast<int>(rows.size()), res, {1.0, -2.0}};
+    map = PotentialMapAccess::make(0, "", f);
+    cells(map).assign(f.cell_count(), 0);
+    for (int r = 0; r < f.height; ++r) {
+      const std::string& line = rows[f.height - 1 - r];
+      EXPECT_EQ(static_cast<int>(line.size()), f.width);
+      for (int c = 0; c < f.width; ++c) {
         std::uint16_t v = 0;
         if (line[c] == '#') v = kLethal;
         if (line[c] == '*') v = kPotentialScale;
-        map.combined[map.index(c, r)] = v;
+        cells(map)[f.index(c, r)] = v;
       }
     }
   }
   // The cell marked with `ch` (exactly one expected).
   std::int32_t at(char ch) const {
-    for (int r = 0; r < map.height; ++r) {
-      const std::size_t c = rows[map.height - 1 - r].find(ch);
+    for (int r = 0; r < map.frame().height; ++r) {
+      const std::size_t c = rows[map.frame().height - 1 - r].find(ch);
       if (c != std::string::npos)
-        return static_cast<std::int32_t>(map.index(static_cast<int>(c), r));
+        return static_cast<std::int32_t>(map.frame().index(static_cast<int>(c), r));
     }
     ADD_FAILURE() << "no cell " << ch;
     return -1;
@@ -64,14 +70,11 @@ struct Sketch {
 };
 
 PotentialMap random_map(std::mt19937& rng, int width, int height, double lethal_fraction) {
-  PotentialMap m;
-  m.width = width;
-  m.height = height;
-  m.resolution = kRes;
-  m.combined.resize(static_cast<std::size_t>(width) * height);
+  PotentialMap m = PotentialMapAccess::make(0, "", {width, height, kRes, {}});
+  cells(m).resize(static_cast<std::size_t>(width) * height);
   std::uniform_real_distribution<double> u01(0.0, 1.0);
   std::uniform_int_distribution<int> pot(0, kPotentialScale);
-  for (auto& v : m.combined)
+  for (auto& v : cells(m))
     v = u01(rng) < lethal_fraction ? kLethal : static_cast<std::uint16_t>(pot(rng));
   return m;
 }
@@ -81,9 +84,9 @@ PotentialMap random_map(std::mt19937& rng, int width, int height, double lethal_
 /// neighbours. Written from the rule, not from the search's step table.
 bool passed_cells(const PotentialMap& m, std::int32_t a, std::int32_t b,
                   std::vector<std::int32_t>& passed) {
-  const int ac = a % m.width, ar = a / m.width;
-  const int dc = b % m.width - ac, dr = b / m.width - ar;
-  const auto cell = [&](int c, int r) { return static_cast<std::int32_t>(m.index(c, r)); };
+  const int ac = a % m.frame().width, ar = a / m.frame().width;
+  const int dc = b % m.frame().width - ac, dr = b / m.frame().width - ar;
+  const auto cell = [&](int c, int r) { return static_cast<std::int32_t>(m.frame().index(c, r)); };
   passed.clear();
   if (std::abs(dc) + std::abs(dr) == 1) return true;
   if (std::abs(dc) == 1 && std::abs(dr) == 1) {
@@ -110,10 +113,10 @@ void expect_valid_path(const PotentialMap& m, const std::vector<std::int32_t>& p
   EXPECT_EQ(path.back(), to);
   std::vector<std::int32_t> passed;
   for (std::size_t i = 0; i < path.size(); ++i) {
-    EXPECT_NE(m.combined[path[i]], kLethal) << "path cell " << path[i] << " is lethal";
+    EXPECT_NE(cells(m)[path[i]], kLethal) << "path cell " << path[i] << " is lethal";
     if (i == 0) continue;
     EXPECT_TRUE(passed_cells(m, path[i - 1], path[i], passed)) << path[i - 1] << "->" << path[i];
-    for (std::int32_t p : passed) EXPECT_NE(m.combined[p], kLethal) << "step passes " << p;
+    for (std::int32_t p : passed) EXPECT_NE(cells(m)[p], kLethal) << "step passes " << p;
   }
 }
 
@@ -147,31 +150,32 @@ TEST(GridSearch, LatticeCostsOnUniformZeroGrid) {
   const GridField f = grid_dijkstra(s.map, {s.at('A')}, {});
   for (int r = 0; r < 5; ++r) {
     for (int c = 0; c < 7; ++c) {
-      EXPECT_NEAR(f.metres(s.map.index(c, r)), lattice(c, r) * kRes, 1e-9) << c << "," << r;
+      EXPECT_NEAR(f.metres(s.map.frame().index(c, r)), lattice(c, r) * kRes, 1e-9) << c << "," << r;
     }
   }
   // Pure diagonal: n * res * sqrt(2), n + 1 cells.
-  EXPECT_NEAR(f.metres(s.map.index(4, 4)), 4 * kRes * kSqrt2, 1e-9);
-  const auto path = extract_cells(f, static_cast<std::int32_t>(s.map.index(4, 4)));
+  EXPECT_NEAR(f.metres(s.map.frame().index(4, 4)), 4 * kRes * kSqrt2, 1e-9);
+  const auto path = extract_cells(f, static_cast<std::int32_t>(s.map.frame().index(4, 4)));
   ASSERT_EQ(path.size(), 5u);
-  for (int i = 0; i < 5; ++i) EXPECT_EQ(path[i], static_cast<std::int32_t>(s.map.index(i, i)));
+  for (int i = 0; i < 5; ++i)
+    EXPECT_EQ(path[i], static_cast<std::int32_t>(s.map.frame().index(i, i)));
   // A knight's move: one step, sqrt 5 cells long; two of them to (4, 2).
-  EXPECT_NEAR(f.metres(s.map.index(2, 1)), kRes * kSqrt5, 1e-9);
-  EXPECT_EQ(extract_cells(f, static_cast<std::int32_t>(s.map.index(2, 1))).size(), 2u);
-  EXPECT_NEAR(f.metres(s.map.index(4, 2)), 2 * kRes * kSqrt5, 1e-9);
-  EXPECT_EQ(extract_cells(f, static_cast<std::int32_t>(s.map.index(4, 2))).size(), 3u);
+  EXPECT_NEAR(f.metres(s.map.frame().index(2, 1)), kRes * kSqrt5, 1e-9);
+  EXPECT_EQ(extract_cells(f, static_cast<std::int32_t>(s.map.frame().index(2, 1))).size(), 2u);
+  EXPECT_NEAR(f.metres(s.map.frame().index(4, 2)), 2 * kRes * kSqrt5, 1e-9);
+  EXPECT_EQ(extract_cells(f, static_cast<std::int32_t>(s.map.frame().index(4, 2))).size(), 3u);
 }
 
 TEST(GridSearch, TurnedStraightLinesCostWithinTheLatticeBound) {
   // On open ground every direction's grid distance is within 2.8 % of the
   // Euclidean one (8-connected: 8.2 %), the worst near 13.3°.
   Sketch s(std::vector<std::string>(41, std::string(81, '.')));
-  s.map.combined[s.map.index(0, 0)] = 0;
+  cells(s.map)[s.map.frame().index(0, 0)] = 0;
   const GridField f = grid_dijkstra(s.map, {0}, {});
   double worst = 0.0;
   for (int r = 0; r <= 40; ++r)
     for (int c = 1; c <= 80; ++c) {
-      const double ratio = f.metres(s.map.index(c, r)) / (kRes * std::hypot(c, r));
+      const double ratio = f.metres(s.map.frame().index(c, r)) / (kRes * std::hypot(c, r));
       EXPECT_GE(ratio, 1.0 - 1e-12) << c << "," << r;
       worst = std::max(worst, ratio);
     }
@@ -185,9 +189,9 @@ TEST(GridSearch, WeightScalesUniformPotentialCost) {
   //   * * * * * *
   //   A * * * * *
   Sketch s({"******", "******", "A*****"});
-  s.map.combined[s.at('A')] = kPotentialScale;
-  const std::int32_t straight = static_cast<std::int32_t>(s.map.index(5, 0));
-  const std::int32_t diag = static_cast<std::int32_t>(s.map.index(2, 2));
+  cells(s.map)[s.at('A')] = kPotentialScale;
+  const std::int32_t straight = static_cast<std::int32_t>(s.map.frame().index(5, 0));
+  const std::int32_t diag = static_cast<std::int32_t>(s.map.frame().index(2, 2));
   for (double w : {0.0, 0.5, 1.0, 3.0}) {
     GridSearchOptions opt;
     opt.weight = w;
@@ -243,14 +247,14 @@ TEST(GridSearch, WallWithGapPathGoesThroughGap) {
   const GridField f = grid_dijkstra(s.map, {a}, {});
   const auto path = extract_cells(f, b);
   expect_valid_path(s.map, path, a, b);
-  const std::int32_t gap = static_cast<std::int32_t>(s.map.index(3, 0));
+  const std::int32_t gap = static_cast<std::int32_t>(s.map.frame().index(3, 0));
   EXPECT_NE(std::find(path.begin(), path.end(), gap), path.end());
   // The wall's end blocks the diagonals (2,1)->(3,0) and (3,0)->(4,1), so the optimum
   // is a diagonal to (1,1), a knight's move through (2,1) and (2,0) into the gap,
   // and the same mirrored up to B (6,2).
   EXPECT_NEAR(f.metres(b), 2 * kRes * kSqrt2 + 2 * kRes * kSqrt5, 1e-9);
   for (std::size_t i = 0; i < f.cost.size(); ++i) {
-    if (s.map.combined[i] == kLethal) {
+    if (cells(s.map)[i] == kLethal) {
       EXPECT_TRUE(std::isinf(f.metres(i)));
       EXPECT_EQ(f.parent[i], -1);
     }
@@ -333,7 +337,7 @@ TEST(GridSearch, InvalidSourcesAndTargetsAreIgnored) {
 TEST(GridSearch, RejectsMalformedMapAndWeight) {
   Sketch s({"A.."});
   PotentialMap bad = s.map;
-  bad.combined.pop_back();
+  cells(bad).pop_back();
   EXPECT_THROW(grid_dijkstra(bad, {0}, {}), std::invalid_argument);
   GridSearchOptions neg;
   neg.weight = -1.0;
@@ -348,7 +352,7 @@ TEST(GridSearch, CellOf) {
   EXPECT_EQ(cell_of(s.map, {1.49, -1.51}), 0);
   EXPECT_EQ(cell_of(s.map, {1.5, -2.0}), 1);
   EXPECT_EQ(cell_of(s.map, {2.99, -1.01}), 7);
-  EXPECT_EQ(cell_of(s.map, {2.25, -1.25}), static_cast<std::int32_t>(s.map.index(2, 1)));
+  EXPECT_EQ(cell_of(s.map, {2.25, -1.25}), static_cast<std::int32_t>(s.map.frame().index(2, 1)));
   EXPECT_EQ(cell_of(s.map, {3.0, -1.5}), -1);  // right edge is outside (half-open)
   EXPECT_EQ(cell_of(s.map, {2.0, -1.0}), -1);  // top edge
   EXPECT_EQ(cell_of(s.map, {0.99, -1.5}), -1);
@@ -362,7 +366,7 @@ TEST(GridSearch, EarlyStopGivesTheSameTargetCosts) {
   std::mt19937 rng(7);
   for (int trial = 0; trial < 20; ++trial) {
     const PotentialMap m = random_map(rng, 30, 25, 0.2);
-    const std::int32_t n = m.width * m.height;
+    const std::int32_t n = m.frame().width * m.frame().height;
     std::uniform_int_distribution<std::int32_t> cell(0, n - 1);
     std::vector<std::int32_t> sources = {cell(rng), cell(rng)};
     std::vector<std::int32_t> targets = {cell(rng), cell(rng), cell(rng)};
@@ -382,7 +386,7 @@ TEST(GridSearch, EarlyStopSettlesFewerCells) {
   Sketch s({std::string(50, '.'), std::string(50, '.'), "AT" + std::string(48, '.')});
   const GridField f = grid_dijkstra(s.map, {s.at('A')}, {s.at('T')});
   EXPECT_NEAR(f.metres(s.at('T')), kRes, 1e-12);
-  EXPECT_TRUE(std::isinf(f.metres(s.map.index(49, 2))));
+  EXPECT_TRUE(std::isinf(f.metres(s.map.frame().index(49, 2))));
 }
 
 TEST(GridSearch, CostsAreSymmetric) {
@@ -390,8 +394,8 @@ TEST(GridSearch, CostsAreSymmetric) {
   for (int trial = 0; trial < 10; ++trial) {
     const PotentialMap m = random_map(rng, 20, 16, 0.15);
     std::vector<std::int32_t> passable;
-    for (std::int32_t i = 0; i < static_cast<std::int32_t>(m.combined.size()); ++i) {
-      if (m.combined[i] != kLethal) passable.push_back(i);
+    for (std::int32_t i = 0; i < static_cast<std::int32_t>(cells(m).size()); ++i) {
+      if (cells(m)[i] != kLethal) passable.push_back(i);
     }
     std::uniform_int_distribution<std::size_t> pick(0, passable.size() - 1);
     std::vector<std::int32_t> cells;
@@ -414,42 +418,42 @@ TEST(GridSearch, CostsAreSymmetric) {
 // passed_cells above).
 std::vector<GridCost> bellman_ford(const PotentialMap& m, const std::vector<std::int32_t>& sources,
                                    double w) {
-  std::vector<GridCost> d(m.combined.size(), kUnreached);
-  auto lethal = [&](int c, int r) { return m.combined[m.index(c, r)] == kLethal; };
+  std::vector<GridCost> d(cells(m).size(), kUnreached);
+  auto lethal = [&](int c, int r) { return cells(m)[m.frame().index(c, r)] == kLethal; };
   for (std::int32_t s : sources) {
-    if (m.combined[s] != kLethal) d[s] = 0;
+    if (cells(m)[s] != kLethal) d[s] = 0;
   }
   for (bool changed = true; changed;) {
     changed = false;
-    for (int r = 0; r < m.height; ++r) {
-      for (int c = 0; c < m.width; ++c) {
-        if (lethal(c, r) || d[m.index(c, r)] == kUnreached) continue;
+    for (int r = 0; r < m.frame().height; ++r) {
+      for (int c = 0; c < m.frame().width; ++c) {
+        if (lethal(c, r) || d[m.frame().index(c, r)] == kUnreached) continue;
         for (int dr = -2; dr <= 2; ++dr) {
           for (int dc = -2; dc <= 2; ++dc) {
             const int nc = c + dc, nr = r + dr;
-            if (!m.in_bounds(nc, nr) || lethal(nc, nr)) continue;
+            if (!m.frame().in_bounds(nc, nr) || lethal(nc, nr)) continue;
             std::vector<std::int32_t> passed;
-            const auto u = static_cast<std::int32_t>(m.index(c, r));
-            const auto v = static_cast<std::int32_t>(m.index(nc, nr));
+            const auto u = static_cast<std::int32_t>(m.frame().index(c, r));
+            const auto v = static_cast<std::int32_t>(m.frame().index(nc, nr));
             if (u == v || !passed_cells(m, u, v, passed)) continue;
             if (std::any_of(passed.begin(), passed.end(),
-                            [&](std::int32_t i) { return m.combined[i] == kLethal; }))
+                            [&](std::int32_t i) { return cells(m)[i] == kLethal; }))
               continue;
             const int steps2 = dc * dc + dr * dr;  // 1, 2 or 5
             const double base = steps2 == 1 ? 4096.0 : steps2 == 2 ? 5793.0 : 9159.0;
             // A diagonal is charged its ends, a knight its four cells.
-            double sum = static_cast<double>(m.combined[u]) + m.combined[v];
-            double cells = 2.0;
+            double sum = static_cast<double>(cells(m)[u]) + cells(m)[v];
+            double n = 2.0;
             if (steps2 == 5) {
-              for (std::int32_t i : passed) sum += m.combined[i];
-              cells = 4.0;
+              for (std::int32_t i : passed) sum += cells(m)[i];
+              n = 4.0;
             }
-            const double per_potential = base * w / (cells * kPotentialScale);
+            const double per_potential = base * w / (n * kPotentialScale);
             const GridCost step = static_cast<GridCost>(base) +
                                   static_cast<GridCost>(std::floor(per_potential * sum + 0.5));
-            const GridCost cand = d[m.index(c, r)] + step;
-            if (cand < d[m.index(nc, nr)]) {  // strictly positive steps: terminates
-              d[m.index(nc, nr)] = cand;
+            const GridCost cand = d[m.frame().index(c, r)] + step;
+            if (cand < d[m.frame().index(nc, nr)]) {  // strictly positive steps: terminates
+              d[m.frame().index(nc, nr)] = cand;
               changed = true;
             }
           }
@@ -464,7 +468,7 @@ TEST(GridSearchOracle, MatchesBellmanFordOnRandomGrids) {
   std::mt19937 rng(2026);
   for (int trial = 0; trial < 60; ++trial) {
     const PotentialMap m = random_map(rng, 12, 9, 0.2);
-    std::uniform_int_distribution<std::int32_t> cell(0, m.width * m.height - 1);
+    std::uniform_int_distribution<std::int32_t> cell(0, m.frame().width * m.frame().height - 1);
     std::vector<std::int32_t> sources = {cell(rng)};
     if (trial % 3 == 0) sources.push_back(cell(rng));
     GridSearchOptions opt;
@@ -491,7 +495,7 @@ TEST(GridSearchOracle, AStarAndStoredFieldsAgreeWithDijkstra) {
   std::mt19937 rng(99);
   for (int trial = 0; trial < 40; ++trial) {
     const PotentialMap m = random_map(rng, 25, 18, 0.2);
-    std::uniform_int_distribution<std::int32_t> cell(0, m.width * m.height - 1);
+    std::uniform_int_distribution<std::int32_t> cell(0, m.frame().width * m.frame().height - 1);
     const std::int32_t a = cell(rng), b = cell(rng);
     GridSearchOptions opt;
     opt.weight = std::vector<double>{0.0, 1.0, 3.0}[trial % 3];
@@ -499,7 +503,7 @@ TEST(GridSearchOracle, AStarAndStoredFieldsAgreeWithDijkstra) {
     const GridField astar = grid_dijkstra(m, {a}, {b}, opt, true);
     EXPECT_EQ(astar.cost[b], full.cost[b]) << trial;
     const std::vector<std::uint32_t> f32 = grid_field32(m, a, opt);
-    if (m.combined[a] == kLethal) {
+    if (cells(m)[a] == kLethal) {
       EXPECT_TRUE(f32.empty());
       continue;
     }
@@ -524,14 +528,14 @@ TEST(GridSearchOracle, AStarAndStoredFieldsAgreeWithDijkstra) {
     std::vector<std::int32_t> passed;
     for (std::size_t k = 1; k < down.size(); ++k) {
       ASSERT_TRUE(passed_cells(m, down[k - 1], down[k], passed));
-      const int dc = down[k] % m.width - down[k - 1] % m.width;
-      const int dr = down[k] / m.width - down[k - 1] / m.width;
+      const int dc = down[k] % m.frame().width - down[k - 1] % m.frame().width;
+      const int dr = down[k] / m.frame().width - down[k - 1] / m.frame().width;
       const StepKind kind = dc * dc + dr * dr == 1   ? StepKind::kOrthogonal
                             : dc * dc + dr * dr == 2 ? StepKind::kDiagonal
                                                      : StepKind::kKnight;
-      auto p = static_cast<std::uint32_t>(m.combined[down[k]]) + m.combined[down[k - 1]];
+      auto p = static_cast<std::uint32_t>(cells(m)[down[k]]) + cells(m)[down[k - 1]];
       if (kind == StepKind::kKnight)
-        for (std::int32_t i : passed) p += m.combined[i];
+        for (std::int32_t i : passed) p += cells(m)[i];
       sum += steps.step(kind, p);
     }
     EXPECT_EQ(sum, full.cost[b]) << trial;
@@ -545,10 +549,10 @@ TEST(GridSearchOracle, ABoundedPathIsTheSameOrNone) {
   int none = 0, same = 0;
   for (int trial = 0; trial < 40; ++trial) {
     const PotentialMap m = random_map(rng, 25, 18, 0.15);
-    std::uniform_int_distribution<std::int32_t> cell(0, m.width * m.height - 1);
+    std::uniform_int_distribution<std::int32_t> cell(0, m.frame().width * m.frame().height - 1);
     const std::int32_t a = cell(rng), b = cell(rng);
     const GridField full = grid_dijkstra(m, {a}, {});
-    if (m.combined[a] == kLethal || full.cost[b] == kUnreached) continue;
+    if (cells(m)[a] == kLethal || full.cost[b] == kUnreached) continue;
     const GridPath unbounded = grid_path(m, a, b);
     for (const GridCost bound : {full.cost[b] - 1, full.cost[b], full.cost[b] + 1000}) {
       GridSearchOptions opt;
@@ -573,7 +577,7 @@ TEST(GridSearch, AStarStopsEarlyOnOpenGround) {
   Sketch s({std::string(60, '.'), std::string(60, '.'), "A...T" + std::string(55, '.')});
   const GridField f = grid_dijkstra(s.map, {s.at('A')}, {s.at('T')}, {}, true);
   EXPECT_NEAR(f.metres(s.at('T')), 4 * kRes, 1e-12);
-  EXPECT_EQ(f.cost[s.map.index(59, 0)], kUnreached);  // never reached behind the goal
+  EXPECT_EQ(f.cost[s.map.frame().index(59, 0)], kUnreached);  // never reached behind the goal
   EXPECT_EQ(extract_cells(f, s.at('T')).size(), 5u);
 }
 

@@ -19,6 +19,7 @@
 #include "laneplan/metrics.hpp"
 #include "laneplan/planner.hpp"
 #include "map/map_impl.hpp"
+#include "map/potential_map_access.hpp"
 #include "test_maps.hpp"
 
 namespace laneplan {
@@ -98,27 +99,26 @@ double network_cost(const Map& map, LaneIndex a, double ta, LaneIndex b, double 
 /// cell of its midpoint. +inf when a piece's cell is lethal or off the grid, or the
 /// static layer blocks ab.
 double straight_cost(const Map& map, const PotentialMap& pm, Point2 a, Point2 b) {
+  const GridFrame& f = pm.frame();
   if (!map.segment_free(a, b)) return kInf;
   std::vector<double> ts{0.0, 1.0};
   const auto lines = [&](double from, double to, double origin) {
     if (from == to) return;
     const double lo = std::min(from, to), hi = std::max(from, to);
-    for (double k = std::ceil((lo - origin) / pm.resolution); origin + k * pm.resolution < hi; ++k)
-      ts.push_back((origin + k * pm.resolution - from) / (to - from));
+    for (double k = std::ceil((lo - origin) / f.resolution); origin + k * f.resolution < hi; ++k)
+      ts.push_back((origin + k * f.resolution - from) / (to - from));
   };
-  lines(a.x, b.x, pm.origin.x);
-  lines(a.y, b.y, pm.origin.y);
+  lines(a.x, b.x, f.origin.x);
+  lines(a.y, b.y, f.origin.y);
   std::sort(ts.begin(), ts.end());
   const double len = std::hypot(b.x - a.x, b.y - a.y), w = map.options().potential_weight;
   double cost = 0;
   for (std::size_t k = 1; k < ts.size(); ++k) {
     const double t = 0.5 * (ts[k - 1] + ts[k]);
-    const int c =
-        static_cast<int>(std::floor((a.x + t * (b.x - a.x) - pm.origin.x) / pm.resolution));
-    const int r =
-        static_cast<int>(std::floor((a.y + t * (b.y - a.y) - pm.origin.y) / pm.resolution));
-    if (c < 0 || r < 0 || c >= pm.width || r >= pm.height) return kInf;
-    const std::uint16_t v = pm.combined[static_cast<std::size_t>(r) * pm.width + c];
+    const int c = static_cast<int>(std::floor((a.x + t * (b.x - a.x) - f.origin.x) / f.resolution));
+    const int r = static_cast<int>(std::floor((a.y + t * (b.y - a.y) - f.origin.y) / f.resolution));
+    if (c < 0 || r < 0 || c >= f.width || r >= f.height) return kInf;
+    const std::uint16_t v = pm.combined(c, r);
     if (v == kLethal) return kInf;
     cost += (ts[k] - ts[k - 1]) * len * (1.0 + w * v / kPotentialScale);
   }
@@ -139,10 +139,12 @@ std::vector<double> grid_costs(const Map& map, Point2 p, std::size_t slot) {
   std::vector<double> out;
   for (const detail::BoundaryCrossing& c : x.crossings.crossings) {
     const std::int32_t cc = detail::cell_of(pm, c.point);
-    auto centre = [&](std::int32_t i) { return pm.cell_centre(i % pm.width, i / pm.width); };
+    auto centre = [&](std::int32_t i) {
+      return pm.frame().cell_centre(i % pm.frame().width, i / pm.frame().width);
+    };
     auto d = [&](Point2 a, std::int32_t i) {
       return std::hypot(a.x - centre(i).x, a.y - centre(i).y) *
-             (1.0 + o.weight * pm.combined[i] / kPotentialScale);
+             (1.0 + o.weight * detail::combined_cells(pm)[i] / kPotentialScale);
     };
     out.push_back(cc < 0 || f.cost[cc] == detail::kUnreached
                       ? kInf
@@ -429,11 +431,11 @@ TEST(Intersections, MarginBetweenAreasOnAnOccupancyMap) {
   d.lanes.push_back(lane("eastX", {{-3, -1.5}, {3, -1.5}}));
   d.lanes.push_back(lane("east2", {{3, -1.5}, {20, -1.5}}));
   OccupancyData occ;
-  occ.resolution = 0.05;
-  occ.origin = {-24, -6};
-  occ.width = 960;
-  occ.height = 240;
-  occ.cells.assign(static_cast<std::size_t>(occ.width) * occ.height, 0);
+  occ.frame.resolution = 0.05;
+  occ.frame.origin = {-24, -6};
+  occ.frame.width = 960;
+  occ.frame.height = 240;
+  occ.cells.assign(static_cast<std::size_t>(occ.frame.width) * occ.frame.height, 0);
   d.occupancy = occ;
   MapOptions o;
   o.robot_radius = 0.2;
@@ -493,9 +495,9 @@ TEST(Intersections, SameIntersectionDirectPathIsTheGridOrTheSegment) {
     const detail::GridField f = detail::grid_dijkstra(pm, {ca}, {cb}, go);
     // The straight bits to the cells' centres, priced by their cells.
     const auto to_centre = [&](std::int32_t c, Point2 p) {
-      const Point2 m = pm.cell_centre(c % pm.width, c / pm.width);
+      const Point2 m = pm.frame().cell_centre(c % pm.frame().width, c / pm.frame().width);
       return std::hypot(p.x - m.x, p.y - m.y) *
-             (1.0 + go.weight * pm.combined[c] / kPotentialScale);
+             (1.0 + go.weight * detail::combined_cells(pm)[c] / kPotentialScale);
     };
     const double grid = f.metres(cb) + to_centre(ca, a) + to_centre(cb, b);
     const double line = straight_cost(*map, pm, a, b);
@@ -529,7 +531,8 @@ TEST(GridPath, SmoothingNeverRaisesTheCostNorEntersALethalCell) {
     const std::vector<std::int32_t> cells = detail::extract_cells(f, b);
     if (cells.empty()) continue;
     std::vector<Point2> stair{pts[i]};
-    for (std::int32_t c : cells) stair.push_back(pm.cell_centre(c % pm.width, c / pm.width));
+    for (std::int32_t c : cells)
+      stair.push_back(pm.frame().cell_centre(c % pm.frame().width, c / pm.frame().width));
     stair.push_back(pts[i + 1]);
     const std::vector<Point2> smooth =
         detail::smooth_cells(pm, cells, pts[i], pts[i + 1], 1.0, free);
@@ -572,12 +575,8 @@ TEST(Intersections, AccessPathsJoinTheLaneWithoutAKink) {
 }
 
 TEST(GridPath, BlendArrivesAlongTheLaneWithinTheBudget) {
-  PotentialMap pm;
-  pm.width = 60;
-  pm.height = 60;
-  pm.resolution = 0.05;
-  pm.origin = {0, 0};
-  pm.combined.assign(60 * 60, 0);
+  PotentialMap pm = detail::PotentialMapAccess::make(0, "", {60, 60, 0.05, {0, 0}});
+  detail::PotentialMapAccess::combined(pm).assign(60 * 60, 0);
   const Point2 a{0.2, 0.2}, c{2.5, 1.5};
   const std::vector<Point2> poly{a, c};
   const Point2 dir{0.0, 1.0};  // the lane leaves C northwards
@@ -598,19 +597,16 @@ TEST(GridPath, BlendArrivesAlongTheLaneWithinTheBudget) {
   PotentialMap walled = pm;
   for (int r = 0; r < 60; ++r)
     for (int col = 0; col < 60; ++col)
-      if (col >= 40 && col <= 48 && r <= 26) walled.combined[walled.index(col, r)] = kLethal;
+      if (col >= 40 && col <= 48 && r <= 26)
+        detail::PotentialMapAccess::combined(walled)[walled.frame().index(col, r)] = kLethal;
   const auto around = detail::blend_into(walled, {a, {1.9, 1.5}}, dir, 1.0, 10.0, any);
   for (std::size_t k = 1; k < around.size(); ++k)
     EXPECT_TRUE(detail::segment_passable(walled, around[k - 1], around[k]));
 }
 
 TEST(GridPath, OpenGroundIsOneStraightSegment) {
-  PotentialMap pm;
-  pm.width = 40;
-  pm.height = 30;
-  pm.resolution = 0.1;
-  pm.origin = {0, 0};
-  pm.combined.assign(40 * 30, 0);
+  PotentialMap pm = detail::PotentialMapAccess::make(0, "", {40, 30, 0.1, {0, 0}});
+  detail::PotentialMapAccess::combined(pm).assign(40 * 30, 0);
   const Point2 a{0.33, 0.41}, b{3.71, 2.52};
   const std::int32_t ca = detail::cell_of(pm, a), cb = detail::cell_of(pm, b);
   const detail::GridField f = detail::grid_dijkstra(pm, {ca}, {cb}, {}, true);

@@ -337,8 +337,8 @@ TEST(IoOccupancy, TopImageRowBecomesTopGridRow) {
   image.pixels = {0, 254, 254, 205, 0, 0};
   const OccupancyYaml y = yaml();
   const OccupancyData grid = occupancy_from_image(image, y, kYaml);
-  EXPECT_EQ(grid.width, 2);
-  EXPECT_EQ(grid.height, 3);
+  EXPECT_EQ(grid.frame.width, 2);
+  EXPECT_EQ(grid.frame.height, 3);
   EXPECT_EQ(grid.at(0, 2), 100);
   EXPECT_EQ(grid.at(1, 2), 0);
   EXPECT_EQ(grid.at(0, 1), 0);
@@ -366,8 +366,8 @@ TEST(IoOccupancy, LoadsImageRelativeToYamlFolder) {
   const OccupancyData grid = load_occupancy(yaml_path);
   EXPECT_EQ(grid.file, yaml_path);
   EXPECT_EQ(fs::path(grid.image_file), fs::path(dir.path("maps/img/occ.pgm")));
-  EXPECT_EQ(grid.resolution, 0.1);
-  EXPECT_EQ(grid.origin, (Point2{1, 2}));
+  EXPECT_EQ(grid.frame.resolution, 0.1);
+  EXPECT_EQ(grid.frame.origin, (Point2{1, 2}));
   EXPECT_EQ(grid.cells, (std::vector<std::int8_t>{100, 0}));
 }
 
@@ -419,10 +419,10 @@ TEST(IoOccupancy, LoadsNav2Depot) {
   if (!fs::exists(kNav2 / "depot.yaml"))
     GTEST_SKIP() << "Nav2 sample maps not found in " << kNav2 << " (set LANEPLAN_NAV2_MAPS)";
   const OccupancyData grid = load_occupancy((kNav2 / "depot.yaml").string());
-  EXPECT_EQ(grid.width, 604);
-  EXPECT_EQ(grid.height, 307);
-  EXPECT_EQ(grid.resolution, 0.05);
-  EXPECT_EQ(grid.origin, (Point2{0.0, 0.0}));
+  EXPECT_EQ(grid.frame.width, 604);
+  EXPECT_EQ(grid.frame.height, 307);
+  EXPECT_EQ(grid.frame.resolution, 0.05);
+  EXPECT_EQ(grid.frame.origin, (Point2{0.0, 0.0}));
   ASSERT_EQ(grid.cells.size(), 604u * 307u);
   // free_thresh 0.25 makes the grey 205 (occ 0.196) free; 0 is a wall.
   EXPECT_EQ(histogram(grid), (std::array<int, 3>{179481, 5947, 0}));
@@ -435,10 +435,10 @@ TEST(IoOccupancy, LoadsNav2Warehouse) {
   if (!fs::exists(kNav2 / "warehouse.yaml"))
     GTEST_SKIP() << "Nav2 sample maps not found in " << kNav2 << " (set LANEPLAN_NAV2_MAPS)";
   const OccupancyData grid = load_occupancy((kNav2 / "warehouse.yaml").string());
-  EXPECT_EQ(grid.width, 1006);
-  EXPECT_EQ(grid.height, 1674);
-  EXPECT_EQ(grid.resolution, 0.03);
-  EXPECT_EQ(grid.origin, (Point2{-15.1, -25.0}));
+  EXPECT_EQ(grid.frame.width, 1006);
+  EXPECT_EQ(grid.frame.height, 1674);
+  EXPECT_EQ(grid.frame.resolution, 0.03);
+  EXPECT_EQ(grid.frame.origin, (Point2{-15.1, -25.0}));
   // free_thresh 0.1 leaves 205 unknown.
   EXPECT_EQ(histogram(grid), (std::array<int, 3>{1422292, 30951, 230801}));
   EXPECT_EQ(grid.at(0, 1673), -1);   // image pixel (0, 0) = 205

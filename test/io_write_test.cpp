@@ -80,10 +80,10 @@ MapData small_map() {
 
 OccupancyData grid_3x2(std::vector<std::int8_t> cells) {
   OccupancyData occ;
-  occ.width = 3;
-  occ.height = 2;
-  occ.resolution = 0.5;
-  occ.origin = {-1.25, 2.0};
+  occ.frame.width = 3;
+  occ.frame.height = 2;
+  occ.frame.resolution = 0.5;
+  occ.frame.origin = {-1.25, 2.0};
   occ.cells = std::move(cells);
   return occ;
 }
@@ -186,8 +186,8 @@ TEST(IoWriteTest, GreysReadBackAsTheirClassUnderMapServerRules) {
   TempDir dir("greys");
   MapData map;
   OccupancyData occ;
-  occ.width = 102;
-  occ.height = 1;
+  occ.frame.width = 102;
+  occ.frame.height = 1;
   for (int v = -1; v <= 100; ++v) occ.cells.push_back(static_cast<std::int8_t>(v));
   map.occupancy = occ;
   io::write_map(map, dir.path().string(), "g");
@@ -261,10 +261,10 @@ void expect_same_map(const MapData& written, const MapData& loaded) {
   ASSERT_EQ(loaded.occupancy.has_value(), written.occupancy.has_value());
   if (written.occupancy) {
     const OccupancyData &a = *written.occupancy, &b = *loaded.occupancy;
-    EXPECT_EQ(b.width, a.width);
-    EXPECT_EQ(b.height, a.height);
-    EXPECT_EQ(b.resolution, a.resolution);
-    EXPECT_EQ(b.origin, a.origin);
+    EXPECT_EQ(b.frame.width, a.frame.width);
+    EXPECT_EQ(b.frame.height, a.frame.height);
+    EXPECT_EQ(b.frame.resolution, a.frame.resolution);
+    EXPECT_EQ(b.frame.origin, a.frame.origin);
     EXPECT_TRUE(b.cells == a.cells);
   }
 }

@@ -76,10 +76,11 @@ TEST(LocalFrame, AccessorsAnswerInTheMapFrame) {
   }
   expect_moved({near.bounds().min_x, near.bounds().min_y}, {far.bounds().min_x, far.bounds().min_y},
                "bounds");
-  expect_moved(near.static_layer().origin, far.static_layer().origin, "static layer origin");
+  expect_moved(near.static_layer().frame().origin, far.static_layer().frame().origin,
+               "static layer origin");
   ASSERT_EQ(near.potential_maps().size(), far.potential_maps().size());
   for (std::size_t k = 0; k < near.potential_maps().size(); ++k)
-    expect_moved(near.potential_maps()[k].origin, far.potential_maps()[k].origin,
+    expect_moved(near.potential_maps()[k].frame().origin, far.potential_maps()[k].frame().origin,
                  "potential map origin");
   for (const Point2& p : sample_free_points(near, 200, 3)) {
     const Point2 q = shifted(p);

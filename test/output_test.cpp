@@ -539,8 +539,8 @@ TEST(OutputSvg, StaticLayerCellsAreMergedIntoFewRectangles) {
   const auto map = Map::build(d);
   const GridView grid = map->static_layer();
   std::size_t obstacle_cells = 0;
-  for (int row = 0; row < grid.height; ++row) {
-    for (int col = 0; col < grid.width; ++col)
+  for (int row = 0; row < grid.frame().height; ++row) {
+    for (int col = 0; col < grid.frame().width; ++col)
       obstacle_cells += grid.at(col, row) == StaticCell::kObstacle;
   }
   ASSERT_GE(obstacle_cells, 1600u);
@@ -550,7 +550,7 @@ TEST(OutputSvg, StaticLayerCellsAreMergedIntoFewRectangles) {
   ASSERT_NE(at, std::string::npos);
   std::size_t rects = 0;
   const double drawn = rect_area(attribute(svg, "id=\"static_obstacles\"", "d"), rects);
-  EXPECT_NEAR(drawn, obstacle_cells * grid.resolution * grid.resolution, 1e-3);
+  EXPECT_NEAR(drawn, obstacle_cells * grid.frame().resolution * grid.frame().resolution, 1e-3);
   EXPECT_LT(rects, obstacle_cells / 20)
       << rects << " rectangles for " << obstacle_cells << " cells";
 

@@ -12,11 +12,13 @@
 
 #include "laneplan/map.hpp"
 #include "laneplan/potential_map.hpp"
+#include "map/potential_map_access.hpp"
 #include "test_maps.hpp"
 
 namespace laneplan {
 namespace {
 
+using detail::PotentialMapAccess;
 using test::area;
 using test::finish;
 using test::lane;
@@ -55,17 +57,17 @@ TEST(PotentialMap, GridCoversIntersectionPlusMargin) {
   const auto map = test::build(crossing_map());
   ASSERT_EQ(map->potential_maps().size(), 1u);
   const PotentialMap& m = map->potential_maps()[0];
-  EXPECT_EQ(m.id, "X");
-  EXPECT_EQ(m.area, 1u);
-  EXPECT_EQ(m.width, 160);
-  EXPECT_EQ(m.height, 160);
-  EXPECT_DOUBLE_EQ(m.resolution, 0.05);
-  EXPECT_NEAR(m.origin.x, 4.0, 1e-12);
-  EXPECT_NEAR(m.origin.y, -1.0, 1e-12);
+  EXPECT_EQ(m.id(), "X");
+  EXPECT_EQ(m.area(), 1u);
+  EXPECT_EQ(m.frame().width, 160);
+  EXPECT_EQ(m.frame().height, 160);
+  EXPECT_DOUBLE_EQ(m.frame().resolution, 0.05);
+  EXPECT_NEAR(m.frame().origin.x, 4.0, 1e-12);
+  EXPECT_NEAR(m.frame().origin.y, -1.0, 1e-12);
   const std::size_t n = 160u * 160u;
-  EXPECT_EQ(m.static_layer.size(), n);
-  EXPECT_EQ(m.semantic_layer.size(), n);
-  EXPECT_EQ(m.combined.size(), n);
+  EXPECT_EQ(PotentialMapAccess::static_layer(m).size(), n);
+  EXPECT_EQ(PotentialMapAccess::semantic_layer(m).size(), n);
+  EXPECT_EQ(PotentialMapAccess::combined(m).size(), n);
   EXPECT_EQ(map->stats().potential_maps, 1u);
   EXPECT_EQ(map->stats().potential_cells, n);
   EXPECT_GE(map->stats().potential_build_ms, 0.0);
@@ -75,7 +77,7 @@ TEST(PotentialMap, GridCoversIntersectionPlusMargin) {
 TEST(PotentialMap, SemanticLayerFollowsEquation4) {
   const auto map = test::build(crossing_map());
   const PotentialMap& m = *map->potential_map("X");
-  const auto at = [&m](int c, int r) { return m.semantic_layer[m.index(c, r)]; };
+  const auto at = [&m](int c, int r) { return m.semantic(c, r); };
   // Column 40: x = 6.025, inside X.
   EXPECT_EQ(at(40, 80), 0);  // d = 0: on the lane
   EXPECT_NEAR(at(40, 100), kAtSigma, 1.0);
@@ -96,7 +98,7 @@ TEST(PotentialMap, StaticLayerIsLethalAtInflatedObstacles) {
   o.robot_radius = 0.35;
   const auto map = test::build(crossing_map(), o);
   const PotentialMap& m = *map->potential_map("X");
-  const auto at = [&m](int c, int r) { return m.static_layer[m.index(c, r)]; };
+  const auto at = [&m](int c, int r) { return m.static_value(c, r); };
   // Cell (110, 50): centre (9.525, 1.525), inside O.
   EXPECT_EQ(at(110, 50), kLethal);
   // Cell (95, 50): centre (8.775, 1.525), 0.225 m left of O: inflated, lethal.
@@ -110,12 +112,14 @@ TEST(PotentialMap, StaticLayerIsLethalAtInflatedObstacles) {
   // that keeps robot_radius from O still reads free as a point.
   const GridView g = map->static_layer();
   int exact_only = 0;
-  for (int r = 0; r < m.height; ++r)
-    for (int c = 0; c < m.width; ++c) {
-      const Point2 p = m.cell_centre(c, r);
-      const int sc = static_cast<int>(std::floor((p.x - g.origin.x) / g.resolution));
-      const int sr = static_cast<int>(std::floor((p.y - g.origin.y) / g.resolution));
-      if (!g.in_bounds(sc, sr)) {
+  for (int r = 0; r < m.frame().height; ++r)
+    for (int c = 0; c < m.frame().width; ++c) {
+      const Point2 p = m.frame().cell_centre(c, r);
+      const int sc =
+          static_cast<int>(std::floor((p.x - g.frame().origin.x) / g.frame().resolution));
+      const int sr =
+          static_cast<int>(std::floor((p.y - g.frame().origin.y) / g.frame().resolution));
+      if (!g.frame().in_bounds(sc, sr)) {
         ASSERT_EQ(at(c, r), kLethal) << c << "," << r;  // off the static grid
         continue;
       }
@@ -130,13 +134,20 @@ TEST(PotentialMap, CombinedIsTheMaxOfBothLayers) {
   const auto map = test::build(crossing_map());
   const PotentialMap& m = *map->potential_map("X");
   std::size_t lethal = 0;
-  for (std::size_t i = 0; i < m.combined.size(); ++i) {
-    ASSERT_EQ(m.combined[i], std::max(m.static_layer[i], m.semantic_layer[i])) << i;
-    lethal += m.combined[i] == kLethal;
+  const GridFrame& f = m.frame();
+  for (int r = 0; r < f.height; ++r) {
+    for (int c = 0; c < f.width; ++c) {
+      const std::uint16_t v = m.combined(c, r);
+      ASSERT_EQ(v, std::max(m.static_value(c, r), m.semantic(c, r))) << c << "," << r;
+      ASSERT_EQ(m.value(PotentialLayer::kCombined, c, r), v);
+      ASSERT_EQ(m.value(PotentialLayer::kStatic, c, r), m.static_value(c, r));
+      ASSERT_EQ(m.value(PotentialLayer::kSemantic, c, r), m.semantic(c, r));
+      lethal += v == kLethal;
+    }
   }
   EXPECT_GT(lethal, 0u);
-  EXPECT_EQ(m.combined[m.index(110, 50)], kLethal);
-  EXPECT_NEAR(m.combined[m.index(40, 100)], kAtSigma, 1.0);
+  EXPECT_EQ(m.combined(110, 50), kLethal);
+  EXPECT_NEAR(m.combined(40, 100), kAtSigma, 1.0);
 }
 
 TEST(PotentialMap, AccessorById) {
@@ -146,7 +157,7 @@ TEST(PotentialMap, AccessorById) {
   ASSERT_EQ(map->potential_maps().size(), 2u);
   EXPECT_EQ(map->potential_map("X"), &map->potential_maps()[0]);
   EXPECT_EQ(map->potential_map("Y"), &map->potential_maps()[1]);
-  EXPECT_EQ(map->potential_map("Y")->area, 4u);
+  EXPECT_EQ(map->potential_map("Y")->area(), 4u);
   EXPECT_EQ(map->potential_map("nope"), nullptr);
   EXPECT_EQ(map->potential_map("P1"), nullptr);  // a passage has none
 }
@@ -159,10 +170,10 @@ TEST(PotentialMap, MultiPolygonIntersectionCoversEveryPolygon) {
   d.lanes.push_back(lane("L", {{0, 1}, {6, 5.5}}));
   const auto map = test::build(finish(std::move(d)));
   const PotentialMap& m = *map->potential_map("X");
-  EXPECT_NEAR(m.origin.x, -1.0, 1e-12);
-  EXPECT_NEAR(m.origin.y, -1.0, 1e-12);
-  EXPECT_EQ(m.width, 160);   // -1 .. 7
-  EXPECT_EQ(m.height, 160);  // -1 .. 7
+  EXPECT_NEAR(m.frame().origin.x, -1.0, 1e-12);
+  EXPECT_NEAR(m.frame().origin.y, -1.0, 1e-12);
+  EXPECT_EQ(m.frame().width, 160);   // -1 .. 7
+  EXPECT_EQ(m.frame().height, 160);  // -1 .. 7
 }
 
 TEST(PotentialMap, NoIntersectionNoMaps) {
@@ -177,9 +188,9 @@ TEST(PotentialMap, Deterministic) {
   const auto b = test::build(crossing_map());
   const PotentialMap& x = a->potential_maps()[0];
   const PotentialMap& y = b->potential_maps()[0];
-  EXPECT_EQ(x.static_layer, y.static_layer);
-  EXPECT_EQ(x.semantic_layer, y.semantic_layer);
-  EXPECT_EQ(x.combined, y.combined);
+  EXPECT_EQ(PotentialMapAccess::static_layer(x), PotentialMapAccess::static_layer(y));
+  EXPECT_EQ(PotentialMapAccess::semantic_layer(x), PotentialMapAccess::semantic_layer(y));
+  EXPECT_EQ(PotentialMapAccess::combined(x), PotentialMapAccess::combined(y));
 }
 
 /// Eq. (4) scaled, from the exact distance (the oracle's formula, written apart).
@@ -230,19 +241,19 @@ TEST(PotentialMapOracle, SemanticLayerMatchesBruteForce) {
     const auto map = test::build(finish(std::move(d)), o);
     ASSERT_EQ(map->potential_maps().size(), 2u);
     for (const PotentialMap& m : map->potential_maps()) {
-      for (int r = 0; r < m.height; ++r) {
-        for (int c = 0; c < m.width; ++c) {
-          const Point2 p = m.cell_centre(c, r);
+      for (int r = 0; r < m.frame().height; ++r) {
+        for (int c = 0; c < m.frame().width; ++c) {
+          const Point2 p = m.frame().cell_centre(c, r);
           const bool in = !map->locate_all(p).empty();
           const double want =
               in ? expected_value(map->distance_to_network(p), o.potential_sigma) : 0.0;
-          const std::uint16_t got = m.semantic_layer[m.index(c, r)];
+          const std::uint16_t got = m.semantic(c, r);
           if (!in) {
-            ASSERT_EQ(got, 0) << m.id << " cell " << c << "," << r << " outside";
+            ASSERT_EQ(got, 0) << m.id() << " cell " << c << "," << r << " outside";
             ++outside;
           } else {
             ASSERT_NEAR(got, want, 1.0)
-                << m.id << " cell " << c << "," << r << " d=" << map->distance_to_network(p);
+                << m.id() << " cell " << c << "," << r << " d=" << map->distance_to_network(p);
             graded += want > 0 && want < kPotentialScale;
           }
         }

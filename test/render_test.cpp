@@ -21,6 +21,7 @@
 #include "laneplan/output.hpp"
 #include "laneplan/planner.hpp"
 #include "laneplan/potential_map.hpp"
+#include "map/potential_map_access.hpp"
 #include "test_maps.hpp"
 
 namespace laneplan {
@@ -36,25 +37,23 @@ using test::slurp;
 
 // --- a hand-filled potential map ---------------------------------------------------------
 
-/// width x height cells; every layer filled by value(c, r).
+using detail::PotentialMapAccess;
+
+/// width x height cells of intersection "X" (area `area`); every layer filled by value(c, r).
 template <typename F>
-PotentialMap filled(int width, int height, F value) {
-  PotentialMap m;
-  m.id = "X";
-  m.width = width;
-  m.height = height;
-  m.resolution = 0.5;
-  m.origin = {9.0, -1.0};
+PotentialMap filled(int width, int height, F value, std::size_t area = 0) {
+  const GridFrame f{width, height, 0.5, {9.0, -1.0}};
+  PotentialMap m = PotentialMapAccess::make(area, "X", f);
   const std::size_t n = static_cast<std::size_t>(width) * height;
-  m.static_layer.assign(n, 0);
-  m.semantic_layer.assign(n, 0);
-  m.combined.assign(n, 0);
+  PotentialMapAccess::static_layer(m).assign(n, 0);
+  PotentialMapAccess::semantic_layer(m).assign(n, 0);
+  PotentialMapAccess::combined(m).assign(n, 0);
   for (int r = 0; r < height; ++r) {
     for (int c = 0; c < width; ++c) {
       const std::uint16_t v = value(c, r);
-      m.static_layer[m.index(c, r)] = v == kLethal ? kLethal : 0;
-      m.semantic_layer[m.index(c, r)] = v == kLethal ? 0 : v;
-      m.combined[m.index(c, r)] = v;
+      PotentialMapAccess::static_layer(m)[f.index(c, r)] = v == kLethal ? kLethal : 0;
+      PotentialMapAccess::semantic_layer(m)[f.index(c, r)] = v == kLethal ? 0 : v;
+      PotentialMapAccess::combined(m)[f.index(c, r)] = v;
     }
   }
   return m;
@@ -236,7 +235,7 @@ TEST(RenderPgm, EachLayerIsItsOwnGrid) {
 
 TEST(RenderPgm, WrongSizeIsAUsageError) {
   PotentialMap m = small();
-  m.semantic_layer.pop_back();
+  PotentialMapAccess::semantic_layer(m).pop_back();
   EXPECT_THROW(render_layer_pgm(m, PotentialLayer::kSemantic), UsageError);
   EXPECT_NO_THROW(render_layer_pgm(m, PotentialLayer::kStatic));
   EXPECT_THROW(render_layer_png(m, PotentialLayer::kSemantic), UsageError);
@@ -365,8 +364,8 @@ std::shared_ptr<const Map> crossing_map() {
 TEST(RenderSvg, ImageInMetresLanesAndOutline) {
   const auto map = crossing_map();
   // 24 x 24 cells of 0.5 m from (9, -1): the intersection plus a 1 m margin.
-  PotentialMap m = filled(24, 24, [](int c, int) -> std::uint16_t { return c == 0 ? kLethal : 0; });
-  m.area = 1;
+  PotentialMap m = filled(
+      24, 24, [](int c, int) -> std::uint16_t { return c == 0 ? kLethal : 0; }, 1);
   const std::string svg = render_layer_svg(*map, m, PotentialLayer::kCombined, SvgOptions{20.0});
   EXPECT_EQ(svg.rfind("<?xml", 0), 0u);
   EXPECT_NE(svg.find("viewBox=\"0 0 12 12\""), std::string::npos) << svg.substr(0, 400);

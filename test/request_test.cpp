@@ -108,10 +108,11 @@ TEST(PlanRequest, BadViaPointsAreStatusesNamingThem) {
   const GridView g = map->static_layer();
   Point2 wall{};
   bool found = false;
-  for (int r0 = 0; r0 < g.height && !found; ++r0)
-    for (int c = 0; c < g.width && !found; ++c)
-      if (g.at(c, r0) == StaticCell::kObstacle && map->locate(g.origin) == std::nullopt) {
-        wall = {g.origin.x + (c + 0.5) * g.resolution, g.origin.y + (r0 + 0.5) * g.resolution};
+  for (int r0 = 0; r0 < g.frame().height && !found; ++r0)
+    for (int c = 0; c < g.frame().width && !found; ++c)
+      if (g.at(c, r0) == StaticCell::kObstacle && map->locate(g.frame().origin) == std::nullopt) {
+        wall = {g.frame().origin.x + (c + 0.5) * g.frame().resolution,
+                g.frame().origin.y + (r0 + 0.5) * g.frame().resolution};
         found = map->static_cell(wall) == StaticCell::kObstacle;
       }
   ASSERT_TRUE(found);
@@ -275,9 +276,9 @@ TEST(PlanRequest, ABlockInAnIntersectionReroutesItsGridPaths) {
     ASSERT_TRUE(area && area->kind == AreaKind::kIntersection);
     const PotentialMap* pm = nullptr;
     for (const PotentialMap& p : map->potential_maps())
-      if (p.area == area->index) pm = &p;
+      if (p.area() == area->index) pm = &p;
     ASSERT_NE(pm, nullptr);
-    const Point2 corner{pm->origin.x + 0.05, pm->origin.y + 0.05};
+    const Point2 corner{pm->frame().origin.x + 0.05, pm->frame().origin.y + 0.05};
     bool far_from_path = true;
     for (const PathPoint& p : base.path)
       far_from_path = far_from_path && std::hypot(p.x - corner.x, p.y - corner.y) > 1.5;
@@ -320,9 +321,10 @@ TEST(PlanRequest, ABlockReachingFarPastTheGridIsMarkedOnIt) {
     ASSERT_TRUE(area && area->kind == AreaKind::kIntersection);
     const PotentialMap* pm = nullptr;
     for (const PotentialMap& p : map->potential_maps())
-      if (p.area == area->index) pm = &p;
+      if (p.area() == area->index) pm = &p;
     ASSERT_NE(pm, nullptr);
-    const Point2 a{pm->origin.x + 0.05, pm->origin.y + 0.05}, b{a.x + 0.05, a.y}, c{-1e9, -1e9};
+    const Point2 a{pm->frame().origin.x + 0.05, pm->frame().origin.y + 0.05}, b{a.x + 0.05, a.y},
+        c{-1e9, -1e9};
     PlanRequest req;
     req.start = starts[q];
     req.goal = goals[q];

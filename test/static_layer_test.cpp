@@ -91,8 +91,7 @@ double square_distance(const double e[4], double x0, double y0, double h) {
 /// is kept clear when its square comes closer than the radius to an obstacle
 /// polygon's edge (the tolerance of 1e-5 m counting as on it), or an edge passes
 /// through the square shrunk by the tolerance.
-bool near_obstacle_polygon(const MapData& d, const detail::GridSpec& g, int c, int r,
-                           double radius) {
+bool near_obstacle_polygon(const MapData& d, const GridFrame& g, int c, int r, double radius) {
   const double h = g.resolution, x0 = g.origin.x + c * h, y0 = g.origin.y + r * h;
   constexpr double kTol = 1e-5;
   for (const auto& a : d.areas) {
@@ -118,7 +117,7 @@ TEST(StaticLayer, InflationMatchesBruteForce) {
   MapData d = corridor();
   d.areas.push_back(area(AreaKind::kObstacle, "dot", rect(7.02, 0.98, 7.09, 1.07)));
   const auto layer = detail::StaticLayer::build(d, o);
-  const auto& g = layer.grid();
+  const auto& g = layer.frame();
   // The raw obstacle mask, before inflation.
   std::vector<std::uint8_t> raw(static_cast<std::size_t>(g.width) * g.height, 1);
   for (const auto& a : d.areas)
@@ -167,10 +166,10 @@ TEST(StaticLayer, OccupancyCellsAndUnknownAreObstacles) {
   d.areas.pop_back();  // no pillar
   OccupancyData occ;
   occ.file = "occ.yaml";
-  occ.width = 4;
-  occ.height = 2;
-  occ.resolution = 1.0;
-  occ.origin = {0, 0};
+  occ.frame.width = 4;
+  occ.frame.height = 2;
+  occ.frame.resolution = 1.0;
+  occ.frame.origin = {0, 0};
   //  row 1 (top):    0   -1    0    0
   //  row 0 (bottom): 0    0  100    0
   occ.cells = {0, 0, 100, 0, 0, -1, 0, 0};
@@ -178,7 +177,7 @@ TEST(StaticLayer, OccupancyCellsAndUnknownAreObstacles) {
   MapOptions o;
   o.robot_radius = 0;
   const auto layer = detail::StaticLayer::build(d, o);
-  EXPECT_EQ(layer.grid().width, 4);
+  EXPECT_EQ(layer.frame().width, 4);
   EXPECT_EQ(layer.at({0.5, 0.5}), StaticCell::kFree);
   EXPECT_EQ(layer.at({2.5, 0.5}), StaticCell::kObstacle);
   EXPECT_EQ(layer.at({1.5, 1.5}), StaticCell::kObstacle);
@@ -206,8 +205,7 @@ TEST(StaticLayer, AbsurdGridIsRefused) {
 // The dense layer the tiles must reproduce: every cell rasterised into one byte
 // array and inflated by brute force over the disc of the radius, and the cells
 // near the obstacle polygons.
-std::vector<std::uint8_t> dense_reference(const MapData& d, const detail::GridSpec& g,
-                                          double radius) {
+std::vector<std::uint8_t> dense_reference(const MapData& d, const GridFrame& g, double radius) {
   const std::size_t n = static_cast<std::size_t>(g.width) * g.height;
   std::vector<std::uint8_t> raw(n, 2);
   if (d.occupancy)
@@ -268,16 +266,16 @@ TEST(StaticLayer, TiledLayerMatchesADenseReferenceOnRandomMaps) {
     o.robot_radius = 0.05 * static_cast<double>(rng() % 12);
     if (trial % 4 == 3) {  // a random occupancy grid instead of the areas
       OccupancyData occ;
-      occ.width = 70 + static_cast<int>(rng() % 90);
-      occ.height = 1 + static_cast<int>(rng() % 140);
-      occ.resolution = o.grid_resolution;
-      occ.cells.resize(static_cast<std::size_t>(occ.width) * occ.height);
+      occ.frame.width = 70 + static_cast<int>(rng() % 90);
+      occ.frame.height = 1 + static_cast<int>(rng() % 140);
+      occ.frame.resolution = o.grid_resolution;
+      occ.cells.resize(static_cast<std::size_t>(occ.frame.width) * occ.frame.height);
       for (std::size_t i = 0; i < occ.cells.size(); ++i)
         occ.cells[i] = (i / 97) % 3 == 0 ? 100 : (rng() % 50 == 0 ? -1 : 0);
       d.occupancy = occ;
     }
     const auto layer = detail::StaticLayer::build(d, o);
-    const auto& g = layer.grid();
+    const auto& g = layer.frame();
     const std::vector<std::uint8_t> want = dense_reference(d, g, o.robot_radius);
     for (int r = 0; r < g.height; ++r)
       for (int c = 0; c < g.width; ++c)
@@ -297,7 +295,7 @@ TEST(StaticLayer, MemoryFollowsThePassableAreaNotTheBox) {
   MapOptions o;
   o.grid_resolution = 0.05;
   const auto layer = detail::StaticLayer::build(d, o);
-  EXPECT_GT(static_cast<double>(layer.grid().width) * layer.grid().height, 8e7);
+  EXPECT_GT(static_cast<double>(layer.frame().width) * layer.frame().height, 8e7);
   EXPECT_LT(layer.bytes(), std::size_t{1} << 20);  // the dense box: 87 MB
   EXPECT_EQ(layer.at({5, 5}), StaticCell::kFree);
   EXPECT_EQ(layer.at({20005, 5}), StaticCell::kFree);
@@ -306,7 +304,7 @@ TEST(StaticLayer, MemoryFollowsThePassableAreaNotTheBox) {
 }
 
 TEST(Raster, FillsCellCentresInsideAndSkipsHoles) {
-  detail::GridSpec g{10, 10, 1.0, {0, 0}};
+  GridFrame g{10, 10, 1.0, {0, 0}};
   std::vector<std::uint8_t> m(100, 0);
   PolygonData p = rect(0, 0, 10, 10);
   p.holes.push_back({{3, 3}, {7, 3}, {7, 7}, {3, 7}});

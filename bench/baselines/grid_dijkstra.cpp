@@ -19,9 +19,13 @@ constexpr int kDr[8] = {0, 1, 0, -1, 1, 1, -1, -1};
 }  // namespace
 
 GridSearch::GridSearch(const Map& map, std::vector<float> extra)
-    : GridSearch(map.static_layer(), std::move(extra)) {}
+    : GridSearch(
+          map.static_layer().frame(),
+          [view = map.static_layer()](int c, int r) { return view.at(c, r) == StaticCell::kFree; },
+          std::move(extra)) {}
 
-GridSearch::GridSearch(const GridView& grid, std::vector<float> extra)
+GridSearch::GridSearch(const GridFrame& grid, const std::function<bool(int, int)>& is_free,
+                       std::vector<float> extra)
     : grid_(grid), extra_(std::move(extra)) {
   const int w = grid_.width;
   const int h = grid_.height;
@@ -31,8 +35,7 @@ GridSearch::GridSearch(const GridView& grid, std::vector<float> extra)
   }
   free_.assign(n, 0);
   for (int r = 0; r < h; ++r)
-    for (int c = 0; c < w; ++c)
-      free_[static_cast<std::size_t>(r) * w + c] = grid_.at(c, r) == StaticCell::kFree ? 1 : 0;
+    for (int c = 0; c < w; ++c) free_[static_cast<std::size_t>(r) * w + c] = is_free(c, r) ? 1 : 0;
   for (int k = 0; k < 8; ++k) {
     offset_[k] = static_cast<std::int64_t>(kDr[k]) * w + kDc[k];
     step_[k] = static_cast<float>(grid_.resolution * (k < 4 ? 1.0 : std::sqrt(2.0)));
@@ -60,8 +63,6 @@ GridSearch::GridSearch(const GridView& grid, std::vector<float> extra)
   }
   dist_.assign(n, std::numeric_limits<float>::infinity());
   from_.assign(n, 0);
-  grid_.tiles = nullptr;  // not kept: the grid may be a temporary
-  grid_.fills = nullptr;
 }
 
 std::int64_t GridSearch::cell_of(Point2 p) const {
@@ -74,8 +75,7 @@ std::int64_t GridSearch::cell_of(Point2 p) const {
 Point2 GridSearch::centre(std::int64_t cell) const {
   const std::int64_t r = cell / grid_.width;
   const std::int64_t c = cell % grid_.width;
-  return Point2{grid_.origin.x + (c + 0.5) * grid_.resolution,
-                grid_.origin.y + (r + 0.5) * grid_.resolution};
+  return grid_.cell_centre(static_cast<int>(c), static_cast<int>(r));
 }
 
 namespace {

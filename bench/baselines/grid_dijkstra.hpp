@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -28,11 +29,12 @@ class GridSearch {
  public:
   /// extra: one factor per cell (row-major, static layer size) or empty for none.
   explicit GridSearch(const Map& map, std::vector<float> extra = {});
-  /// On any grid of StaticCell values (e.g. a coarser copy of the static layer);
-  /// The grid's cells are read here only.
-  explicit GridSearch(const GridView& grid, std::vector<float> extra = {});
+  /// On any grid (e.g. a coarser copy of the static layer): is_free(col, row) tells
+  /// the StaticCell::kFree cells, and is called here only.
+  GridSearch(const GridFrame& grid, const std::function<bool(int, int)>& is_free,
+             std::vector<float> extra = {});
 
-  const GridView& grid() const { return grid_; }
+  const GridFrame& grid() const { return grid_; }
   /// Cell index of p, or -1 outside the grid.
   std::int64_t cell_of(Point2 p) const;
   Point2 centre(std::int64_t cell) const;
@@ -49,7 +51,7 @@ class GridSearch {
   std::size_t settled() const { return settled_; }
 
  private:
-  GridView grid_;
+  GridFrame grid_;
   std::vector<std::uint8_t> free_;   ///< 1 for StaticCell::kFree cells
   std::vector<std::uint8_t> moves_;  ///< bit k: move k allowed from this cell
   std::vector<float> extra_;

@@ -48,46 +48,39 @@ void check(const HybridAStarOptions& o) {
 }
 
 /// The static layer at a coarser cell size; a coarse cell is StaticCell::kFree when any cell
-/// whose centre lies in it is, so that the grid distance stays optimistic. Stored as one
-/// dense tile of GridView's layout (a power-of-two side), in `cells`, viewed through `tiles`.
-GridView coarsen(const GridView& fine, double cell, std::vector<std::uint8_t>& cells,
-                 std::vector<const std::uint8_t*>& tiles) {
-  GridView g;
+/// whose centre lies in it is, so that the grid distance stays optimistic. Its cells
+/// (StaticCell values, row-major) go to `cells`.
+GridFrame coarsen(const GridView& fine_view, double cell, std::vector<std::uint8_t>& cells) {
+  const GridFrame& fine = fine_view.frame();
+  GridFrame g;
   g.resolution = cell;
   g.origin = fine.origin;
   g.width = std::max(1, static_cast<int>(std::ceil(fine.width * fine.resolution / cell)));
   g.height = std::max(1, static_cast<int>(std::ceil(fine.height * fine.resolution / cell)));
-  g.tile_shift = 0;
-  while ((1 << g.tile_shift) < std::max(g.width, g.height)) ++g.tile_shift;
-  g.tiles_per_row = 1;
-  cells.assign(std::size_t{1} << (2 * g.tile_shift),
-               static_cast<std::uint8_t>(StaticCell::kObstacle));
+  cells.assign(g.cell_count(), static_cast<std::uint8_t>(StaticCell::kObstacle));
   for (int r = 0; r < fine.height; ++r) {
     const int cr = std::min(g.height - 1, static_cast<int>((r + 0.5) * fine.resolution / cell));
     for (int c = 0; c < fine.width; ++c) {
-      if (fine.at(c, r) != StaticCell::kFree) continue;
+      if (fine_view.at(c, r) != StaticCell::kFree) continue;
       const int cc = std::min(g.width - 1, static_cast<int>((c + 0.5) * fine.resolution / cell));
-      cells[(static_cast<std::size_t>(cr) << g.tile_shift) | static_cast<std::size_t>(cc)] =
-          static_cast<std::uint8_t>(StaticCell::kFree);
+      cells[g.index(cc, cr)] = static_cast<std::uint8_t>(StaticCell::kFree);
     }
   }
-  tiles.assign(1, cells.data());
-  g.tiles = tiles.data();
-  g.fills = cells.data();  // never read: the one tile is dense
   return g;
 }
 
 /// C_G x the smallest saturated lane distance over the free fine cells of each
 /// coarse cell: the heuristic's extra cost factor.
-std::vector<float> coarse_factors(const GridView& fine, const GridView& coarse,
+std::vector<float> coarse_factors(const GridView& fine_view, const GridFrame& coarse,
                                   const LaneDistanceField& field, const HybridAStarOptions& o) {
+  const GridFrame& fine = fine_view.frame();
   std::vector<float> f(static_cast<std::size_t>(coarse.width) * coarse.height,
                        static_cast<float>(o.deviation_band));
   for (int r = 0; r < fine.height; ++r) {
     const int cr = std::min(coarse.height - 1,
                             static_cast<int>((r + 0.5) * fine.resolution / coarse.resolution));
     for (int c = 0; c < fine.width; ++c) {
-      if (fine.at(c, r) != StaticCell::kFree) continue;
+      if (fine_view.at(c, r) != StaticCell::kFree) continue;
       const int cc = std::min(coarse.width - 1,
                               static_cast<int>((c + 0.5) * fine.resolution / coarse.resolution));
       float& v = f[static_cast<std::size_t>(cr) * coarse.width + cc];
@@ -107,14 +100,19 @@ HybridAStarPlanner::HybridAStarPlanner(std::shared_ptr<const Map> map, HybridASt
       options_((check(options), options)),
       field_(field_for(*map_, options_, std::move(field))),
       grid_(map_->static_layer()),
-      coarse_(coarsen(grid_, options_.heuristic_cell, coarse_cells_, coarse_tiles_)),
-      heuristic_search_(coarse_, options_.heuristic_deviation
-                                     ? coarse_factors(grid_, coarse_, *field_, options_)
-                                     : std::vector<float>{}) {
+      coarse_(coarsen(grid_, options_.heuristic_cell, coarse_cells_)),
+      heuristic_search_(
+          coarse_,
+          [this](int c, int r) {
+            return coarse_cells_[coarse_.index(c, r)] ==
+                   static_cast<std::uint8_t>(StaticCell::kFree);
+          },
+          options_.heuristic_deviation ? coarse_factors(grid_, coarse_, *field_, options_)
+                                       : std::vector<float>{}) {
   // Primitives in the frame of their start pose: sampled at half the static layer
   // resolution so that no cell the robot's centre crosses is skipped.
   const double r = options_.turning_radius;
-  const double ds = 0.5 * grid_.resolution;
+  const double ds = 0.5 * grid_.frame().resolution;
   const int n = std::max(1, static_cast<int>(std::ceil(options_.step / ds)));
   for (int kind : {0, 1, -1}) {
     std::vector<Sample> samples;
@@ -130,15 +128,17 @@ HybridAStarPlanner::HybridAStarPlanner(std::shared_ptr<const Map> map, HybridASt
     primitive_turn_.push_back(kind * options_.step / r);
     primitives_.push_back(std::move(samples));
   }
-  state_cols_ = static_cast<int>(std::ceil(grid_.width * grid_.resolution / options_.cell_size));
-  state_rows_ = static_cast<int>(std::ceil(grid_.height * grid_.resolution / options_.cell_size));
+  state_cols_ = static_cast<int>(
+      std::ceil(grid_.frame().width * grid_.frame().resolution / options_.cell_size));
+  state_rows_ = static_cast<int>(
+      std::ceil(grid_.frame().height * grid_.frame().resolution / options_.cell_size));
   best_.reserve(1 << 20);
 }
 
 bool HybridAStarPlanner::pose_free(double x, double y) const {
-  const double fc = std::floor((x - grid_.origin.x) / grid_.resolution);
-  const double fr = std::floor((y - grid_.origin.y) / grid_.resolution);
-  if (!(fc >= 0 && fr >= 0 && fc < grid_.width && fr < grid_.height)) return false;
+  const double fc = std::floor((x - grid_.frame().origin.x) / grid_.frame().resolution);
+  const double fr = std::floor((y - grid_.frame().origin.y) / grid_.frame().resolution);
+  if (!(fc >= 0 && fr >= 0 && fc < grid_.frame().width && fr < grid_.frame().height)) return false;
   return grid_.at(static_cast<int>(fc), static_cast<int>(fr)) == StaticCell::kFree;
 }
 
@@ -147,10 +147,10 @@ double HybridAStarPlanner::deviation_at(double x, double y) const {
 }
 
 std::uint64_t HybridAStarPlanner::state_key(double x, double y, double theta) const {
-  const auto c = static_cast<std::uint64_t>(
-      std::clamp(static_cast<int>((x - grid_.origin.x) / options_.cell_size), 0, state_cols_ - 1));
-  const auto r = static_cast<std::uint64_t>(
-      std::clamp(static_cast<int>((y - grid_.origin.y) / options_.cell_size), 0, state_rows_ - 1));
+  const auto c = static_cast<std::uint64_t>(std::clamp(
+      static_cast<int>((x - grid_.frame().origin.x) / options_.cell_size), 0, state_cols_ - 1));
+  const auto r = static_cast<std::uint64_t>(std::clamp(
+      static_cast<int>((y - grid_.frame().origin.y) / options_.cell_size), 0, state_rows_ - 1));
   const int bins = options_.heading_bins;
   int b = static_cast<int>(std::floor(wrap_2pi(theta) / (2.0 * M_PI) * bins + 0.5)) % bins;
   return (static_cast<std::uint64_t>(b) * state_rows_ + r) * state_cols_ + c;
@@ -238,7 +238,7 @@ PlanOutput HybridAStarPlanner::plan(const Pose2& start, const Pose2& goal) {
     if (to_goal <= options_.shot_distance) {
       const Pose2 here{node.x, node.y, node.theta};
       const DubinsPath shot = dubins_shortest(here, goal, options_.turning_radius);
-      shot_poses = shot.sample(0.5 * grid_.resolution);
+      shot_poses = shot.sample(0.5 * grid_.frame().resolution);
       if (check_poses(shot_poses) >= 0.0) {
         build_path(id, shot_poses, out);
         return out;

@@ -117,9 +117,8 @@ class HybridAStarPlanner : public BaselinePlanner {
   HybridAStarOptions options_;
   std::shared_ptr<const LaneDistanceField> field_;
   GridView grid_;
-  std::vector<std::uint8_t> coarse_cells_;         ///< the heuristic's grid (StaticCell values)
-  std::vector<const std::uint8_t*> coarse_tiles_;  ///< its one tile, for coarse_
-  GridView coarse_;
+  std::vector<std::uint8_t> coarse_cells_;  ///< the heuristic's grid (StaticCell values)
+  GridFrame coarse_;                        ///< its frame
   GridSearch heuristic_search_;
   std::vector<std::vector<Sample>> primitives_;  ///< samples after the start, end last
   std::vector<double> primitive_turn_;           ///< heading change of each primitive

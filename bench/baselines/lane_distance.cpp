@@ -6,7 +6,7 @@
 namespace laneplan::baselines {
 
 LaneDistanceField::LaneDistanceField(const Map& map, double band)
-    : grid_(map.static_layer()), band_(band) {
+    : grid_(map.static_layer().frame()), band_(band) {
   const int w = grid_.width;
   const int h = grid_.height;
   const double res = grid_.resolution;

@@ -23,7 +23,7 @@ class LaneDistanceField {
   /// band: distances above it are stored as band. Unit: metres. DEFAULT: 5
   explicit LaneDistanceField(const Map& map, double band = 5.0);
 
-  const GridView& grid() const { return grid_; }
+  const GridFrame& grid() const { return grid_; }
   double band() const { return band_; }
   /// Distance of the centre of cell (col, row); the caller checks bounds.
   float at(int col, int row) const { return d_[static_cast<std::size_t>(row) * grid_.width + col]; }
@@ -33,7 +33,7 @@ class LaneDistanceField {
   const std::vector<float>& values() const { return d_; }
 
  private:
-  GridView grid_;
+  GridFrame grid_;
   double band_ = 5.0;
   std::vector<float> d_;
 };

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "laneplan/grid_frame.hpp"
 #include "laneplan/map_data.hpp"
 #include "laneplan/map_options.hpp"
 #include "laneplan/potential_map.hpp"
@@ -63,35 +64,35 @@ enum class StaticCell : std::uint8_t {
 /// "free", "inflated", "obstacle".
 const char* to_string(StaticCell cell);
 
-/// A read-only view of the static layer. The cells are stored in square tiles of
-/// 2^tile_shift cells a side (row-major, bottom row first), each either uniform
-/// (one value) or dense; read them with at().
-struct GridView {
-  int width = 0;
-  int height = 0;
-  double resolution = 0.0;  ///< metres per cell
-  Point2 origin;            ///< lower-left corner of cell (0, 0)
-  int tile_shift = 6;
-  std::size_t tiles_per_row = 0;
-  /// Per tile: its cells (StaticCell values, row-major within the tile), or null
-  /// when the tile is uniform.
-  const std::uint8_t* const* tiles = nullptr;
-  const std::uint8_t* fills = nullptr;  ///< per tile: its value when uniform
+/// A read-only view of the static layer: its frame and the value of every cell.
+/// Cheap to copy (it holds no cells), valid while the Map it came from lives.
+class GridView {
+ public:
+  GridView() = default;  ///< a view of no cells
 
-  bool in_bounds(int col, int row) const {
-    return col >= 0 && row >= 0 && col < width && row < height;
-  }
-  /// Cell (col, row), which must be in bounds.
+  const GridFrame& frame() const { return frame_; }
+  /// Cell (col, row), which must be in bounds (frame().in_bounds(col, row)).
   StaticCell at(int col, int row) const {
-    const std::size_t t = static_cast<std::size_t>(row >> tile_shift) * tiles_per_row +
-                          static_cast<std::size_t>(col >> tile_shift);
-    const int mask = (1 << tile_shift) - 1;
-    const std::uint8_t* cells = tiles[t];
+    const std::size_t t = static_cast<std::size_t>(row >> tile_shift_) * tiles_per_row_ +
+                          static_cast<std::size_t>(col >> tile_shift_);
+    const int mask = (1 << tile_shift_) - 1;
+    const std::uint8_t* cells = tiles_[t];
     return static_cast<StaticCell>(
-        cells ? cells[(static_cast<std::size_t>(row & mask) << tile_shift) |
+        cells ? cells[(static_cast<std::size_t>(row & mask) << tile_shift_) |
                       static_cast<std::size_t>(col & mask)]
-              : fills[t]);
+              : fills_[t]);
   }
+
+ private:
+  friend class Map;  // Map::static_layer() points the view at its tiles
+  // The layer's storage, which may change: square tiles of 2^tile_shift_ cells
+  // a side (row-major, bottom row first), each either uniform (its value in
+  // fills_) or dense (its cells, row-major within the tile, in tiles_).
+  GridFrame frame_;
+  int tile_shift_ = 6;
+  std::size_t tiles_per_row_ = 0;
+  const std::uint8_t* const* tiles_ = nullptr;  ///< per tile: its cells, or null when uniform
+  const std::uint8_t* fills_ = nullptr;         ///< per tile: its value when uniform
 };
 
 /// Counts and timings of a built map (laneplan info).

@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "laneplan/grid_frame.hpp"
 #include "laneplan/map_options.hpp"
 #include "laneplan/types.hpp"
 
@@ -54,20 +55,14 @@ struct LaneData {
 
 /// An occupancy grid as ROS map_server produces it: one value per cell,
 /// 0..100 (occupancy probability in percent) or -1 (unknown).
-/// Cell (col, row) covers [origin.x + col*res, +res) x [origin.y + row*res, +res);
-/// row 0 is the bottom row (the image's last line).
+/// Cells as GridFrame numbers them: row 0 is the bottom row (the image's last line).
 struct OccupancyData {
-  std::string file;        ///< the map_server YAML it came from (for messages)
-  std::string image_file;  ///< the image it names
-  int width = 0;
-  int height = 0;
-  double resolution = 0.05;        ///< metres per cell
-  Point2 origin;                   ///< map-frame position of cell (0,0)'s lower-left corner
-  std::vector<std::int8_t> cells;  ///< row-major, bottom row first, size width*height
+  std::string file;                ///< the map_server YAML it came from (for messages)
+  std::string image_file;          ///< the image it names
+  GridFrame frame;                 ///< size, resolution and origin (the YAML's, x and y)
+  std::vector<std::int8_t> cells;  ///< row-major, bottom row first, size frame.cell_count()
 
-  std::int8_t at(int col, int row) const {
-    return cells[static_cast<std::size_t>(row) * width + col];
-  }
+  std::int8_t at(int col, int row) const { return cells[frame.index(col, row)]; }
 };
 
 /// The whole map as read from disk.

@@ -77,9 +77,6 @@ std::string render_png(const Map& map, const PlanResult& result, const PlanReque
 
 // --- pictures of an intersection's potential map (laneplan render, Fig. 5) ---------------
 
-/// Which grid of a PotentialMap to draw.
-enum class PotentialLayer { kStatic, kSemantic, kCombined };
-
 /// "static", "semantic", "combined".
 const char* to_string(PotentialLayer layer);
 

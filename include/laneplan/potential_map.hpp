@@ -2,10 +2,12 @@
 // one grid per intersection, built once in Map::build and read-only afterwards.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
 
+#include "laneplan/grid_frame.hpp"
 #include "laneplan/types.hpp"
 
 namespace laneplan {
@@ -15,31 +17,50 @@ namespace laneplan {
 inline constexpr std::uint16_t kPotentialScale = 65534;
 inline constexpr std::uint16_t kLethal = 65535;
 
-/// One intersection's grids. All layers are row-major, bottom row first,
-/// width*height cells; cell (c, r) covers [origin.x + c*res, +res) x
-/// [origin.y + r*res, +res) and its value is taken at the cell centre.
-struct PotentialMap {
-  std::size_t area = 0;  ///< index into MapData::areas (an intersection)
-  std::string id;        ///< the intersection's id
-  int width = 0;
-  int height = 0;
-  double resolution = 0.05;  ///< metres per cell (MapOptions::grid_resolution)
-  Point2 origin;             ///< lower-left corner of cell (0, 0)
+namespace detail {
+struct PotentialMapAccess;
+}
+
+/// Which layer of a PotentialMap.
+enum class PotentialLayer { kStatic, kSemantic, kCombined };
+
+/// One intersection's grids, all on frame(): a value per cell, taken at the cell
+/// centre. Read-only; Map::build makes them (a default-constructed one has no
+/// cells). The cell accessors are unchecked: (c, r) must be in bounds
+/// (frame().in_bounds(c, r)).
+class PotentialMap {
+ public:
+  PotentialMap() = default;
+
+  std::size_t area() const { return area_; }     ///< index into MapData::areas (an intersection)
+  const std::string& id() const { return id_; }  ///< the intersection's id
+  const GridFrame& frame() const { return frame_; }  ///< resolution: MapOptions::grid_resolution
+
   /// Layer 1: kLethal where the static layer (occupancy + semantic obstacles,
   /// inflated by robot_radius) is not free, else 0.
-  std::vector<std::uint16_t> static_layer;
+  std::uint16_t static_value(int c, int r) const { return static_layer_[frame_.index(c, r)]; }
   /// Layer 2: Eq. (4), p = p0 [1 - exp(-d^2 / 2 sigma^2)] with d the exact distance
   /// from the cell centre to the nearest lane, scaled by kPotentialScale / p0, for
   /// cells in a passable area; 0 elsewhere.
-  std::vector<std::uint16_t> semantic_layer;
-  /// max(layer 1, layer 2) per cell: the map the grid search runs on.
-  std::vector<std::uint16_t> combined;
-
-  bool in_bounds(int c, int r) const { return c >= 0 && r >= 0 && c < width && r < height; }
-  std::size_t index(int c, int r) const { return static_cast<std::size_t>(r) * width + c; }
-  Point2 cell_centre(int c, int r) const {
-    return {origin.x + (c + 0.5) * resolution, origin.y + (r + 0.5) * resolution};
+  std::uint16_t semantic(int c, int r) const { return semantic_layer_[frame_.index(c, r)]; }
+  /// max(layer 1, layer 2): the map the grid search runs on.
+  std::uint16_t combined(int c, int r) const { return combined_[frame_.index(c, r)]; }
+  /// The cell's value on the given layer.
+  std::uint16_t value(PotentialLayer layer, int c, int r) const {
+    return layer == PotentialLayer::kStatic     ? static_value(c, r)
+           : layer == PotentialLayer::kSemantic ? semantic(c, r)
+                                                : combined(c, r);
   }
+
+ private:
+  friend struct detail::PotentialMapAccess;  // the builders and the grid search, in src/
+  std::size_t area_ = 0;
+  std::string id_;
+  GridFrame frame_;
+  // Row-major, bottom row first, frame_.cell_count() cells each: the storage, which may change.
+  std::vector<std::uint16_t> static_layer_;
+  std::vector<std::uint16_t> semantic_layer_;
+  std::vector<std::uint16_t> combined_;
 };
 
 }  // namespace laneplan

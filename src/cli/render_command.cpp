@@ -54,7 +54,7 @@ int run_render_command(const RenderArgs& args) {
   if (potential == nullptr) {
     std::string ids;
     for (const PotentialMap& p : loaded.map->potential_maps()) {
-      ids += (ids.empty() ? "" : ", ") + p.id;
+      ids += (ids.empty() ? "" : ", ") + p.id();
     }
     throw UsageError("unknown intersection \"" + args.intersection + "\" in " + args.map +
                      (ids.empty() ? ": the map has no intersection" : "; valid ids: " + ids));

@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "core/tolerance.hpp"
+#include "laneplan/grid_frame.hpp"
 #include "laneplan/types.hpp"
 
 namespace laneplan::detail {
@@ -17,14 +18,15 @@ namespace laneplan::detail {
 /// whose parameters round differently, must not pass on the other side of a corner.
 inline constexpr double kCornerSlack = 1e-9;
 
-/// Calls visit(col, row, length of ab inside that cell) for every cell of a
-/// width x height grid (cell (0, 0) at `origin`, `res` metres a side) that the
-/// closed segment ab touches, in order; a crossing through (or within rounding of)
-/// a corner also visits both side cells, with length 0. Returns false when both
+/// Calls visit(col, row, length of ab inside that cell) for every cell of the
+/// grid that the closed segment ab touches, in order; a crossing through (or
+/// within rounding of) a corner also visits both side cells, with length 0. Returns false when both
 /// ends are not inside the grid, when the walk leaves it, or as soon as visit does.
 template <typename Visit>
-bool walk_segment(int width, int height, Point2 origin, double res, Point2 a, Point2 b,
-                  Visit&& visit) {
+bool walk_segment(const GridFrame& grid, Point2 a, Point2 b, Visit&& visit) {
+  const int width = grid.width, height = grid.height;
+  const Point2 origin = grid.origin;
+  const double res = grid.resolution;
   // In cell units; an end on a cell edge (kCellEdgeTolerance) is put on it, so
   // that the walk starts and ends in the cells cell_index() gives in every frame.
   const auto cells = [res](double v, double o) { return snap_to_edge((v - o) / res, res); };

@@ -143,28 +143,30 @@ struct Window {
 };
 
 Window window_of(const GridView& g, const Bounds2& b, double pad) {
+  const GridFrame& f = g.frame();
   Window w;
-  if (b.empty() || g.width <= 0 || g.height <= 0) return w;
+  if (b.empty() || f.width <= 0 || f.height <= 0) return w;
   const auto col = [&](double x) {
-    return static_cast<int>(std::floor((x - g.origin.x) / g.resolution));
+    return static_cast<int>(std::floor((x - f.origin.x) / f.resolution));
   };
   const auto row = [&](double y) {
-    return static_cast<int>(std::floor((y - g.origin.y) / g.resolution));
+    return static_cast<int>(std::floor((y - f.origin.y) / f.resolution));
   };
-  w.c0 = std::clamp(col(b.min_x - pad), 0, g.width);
-  w.r0 = std::clamp(row(b.min_y - pad), 0, g.height);
-  w.c1 = std::clamp(col(b.max_x + pad) + 1, 0, g.width);
-  w.r1 = std::clamp(row(b.max_y + pad) + 1, 0, g.height);
+  w.c0 = std::clamp(col(b.min_x - pad), 0, f.width);
+  w.r0 = std::clamp(row(b.min_y - pad), 0, f.height);
+  w.c1 = std::clamp(col(b.max_x + pad) + 1, 0, f.width);
+  w.r1 = std::clamp(row(b.max_y + pad) + 1, 0, f.height);
   return w;
 }
 
-Window whole(const GridView& g) { return {0, 0, g.width, g.height}; }
+Window whole(const GridView& g) { return {0, 0, g.frame().width, g.frame().height}; }
 
 /// The rings around the free cells of the window, free side on the left (outer
 /// rings counter-clockwise, holes clockwise), every edge moved `margin` into the
 /// free side. Free cells touching only at a corner are kept apart (the rule of
 /// Map::segment_free: a corner crossing touches both other cells).
 std::vector<Ring> trace_free(const GridView& g, const Window& w, double margin) {
+  const GridFrame& f = g.frame();
   const int nw = w.width(), nh = w.height();
   if (nw <= 0 || nh <= 0) return {};
   std::vector<std::uint8_t> free(static_cast<std::size_t>(nw) * nh);
@@ -212,8 +214,8 @@ std::vector<Ring> trace_free(const GridView& g, const Window& w, double margin) 
             // Each edge moves margin along its left normal (direction + 90 deg).
             const double ox = kDx[(d + 1) % 4] + kDx[(nd + 1) % 4];
             const double oy = kDy[(d + 1) % 4] + kDy[(nd + 1) % 4];
-            ring.push_back({g.origin.x + (w.c0 + ni) * g.resolution + margin * ox,
-                            g.origin.y + (w.r0 + nj) * g.resolution + margin * oy});
+            ring.push_back({f.origin.x + (w.c0 + ni) * f.resolution + margin * ox,
+                            f.origin.y + (w.r0 + nj) * f.resolution + margin * oy});
           }
           if (ni == i && nj == j && nd == d0) break;
           out[vid(ni, nj)] &= static_cast<std::uint8_t>(~(1 << nd));
@@ -331,7 +333,7 @@ std::vector<PolygonData> free_region(const std::vector<PolygonData>& area,
 Ring simplify(const Map& map, const Ring& ring) {
   const std::size_t n = ring.size();
   if (n < 5) return ring;
-  const double in = 1.6 * map.static_layer().resolution, out = 0.9 * kMargin;
+  const double in = 1.6 * map.static_layer().frame().resolution, out = 0.9 * kMargin;
   std::size_t s = 0;
   while (s < n && cross(ring[(s + n - 1) % n], ring[s], ring[(s + 1) % n]) >= 0) ++s;
   if (s == n) s = 0;
@@ -692,9 +694,10 @@ CellRun run_cell(const SweepCell& cell, double width, bool reverse, bool start_t
 /// Map::segment_free; empty when there is none.
 std::vector<Point2> grid_move(const Map& map, Point2 a, Point2 b, const Window& w) {
   const GridView g = map.static_layer();
+  const GridFrame& gf = g.frame();
   const auto cell = [&](Point2 p, int& c, int& r) {
-    c = static_cast<int>(std::floor((p.x - g.origin.x) / g.resolution));
-    r = static_cast<int>(std::floor((p.y - g.origin.y) / g.resolution));
+    c = static_cast<int>(std::floor((p.x - gf.origin.x) / gf.resolution));
+    r = static_cast<int>(std::floor((p.y - gf.origin.y) / gf.resolution));
     return c >= w.c0 && r >= w.r0 && c < w.c1 && r < w.r1 && g.at(c, r) == StaticCell::kFree;
   };
   int ac, ar, bc, br;
@@ -744,8 +747,7 @@ std::vector<Point2> grid_move(const Map& map, Point2 a, Point2 b, const Window& 
   std::vector<Point2> raw{b};
   for (auto v = static_cast<std::int32_t>(goal); v >= 0; v = parent[static_cast<std::size_t>(v)]) {
     const int col = w.c0 + v % nw, row = w.r0 + v / nw;  // v is a window cell index
-    raw.push_back(
-        {g.origin.x + (col + 0.5) * g.resolution, g.origin.y + (row + 0.5) * g.resolution});
+    raw.push_back(gf.cell_centre(col, row));
   }
   raw.push_back(a);
   std::reverse(raw.begin(), raw.end());
@@ -988,7 +990,7 @@ AreaSweep sweep_area(const Map& map, std::size_t area_index, const SweepParams& 
   const Bounds2 box = bounds_of(area.polygons);
   const GridView grid = map.static_layer();
   std::vector<PolygonData> region = free_region(
-      area.polygons, nest(trace_free(grid, window_of(grid, box, grid.resolution), kMargin)),
+      area.polygons, nest(trace_free(grid, window_of(grid, box, grid.frame().resolution), kMargin)),
       grown_obstacles(data, box, map.options().robot_radius));
   if (region.empty()) {
     throw UsageError(name + " has no free space (all of it is an obstacle or within robot_radius " +
@@ -1035,9 +1037,7 @@ CoverageFigures measure_coverage(const Map& map, std::size_t area_index,
   const GridView g = map.static_layer();
   const Window w = window_of(g, bounds_of(area.polygons), 0.0);
   const int nw = w.width();
-  const auto centre = [&](int c, int r) {
-    return Point2{g.origin.x + (c + 0.5) * g.resolution, g.origin.y + (r + 0.5) * g.resolution};
-  };
+  const auto centre = [&](int c, int r) { return g.frame().cell_centre(c, r); };
   // 0: not counted, 1: counted, 2: counted and covered.
   std::vector<std::uint8_t> state(
       static_cast<std::size_t>(std::max(0, nw)) * std::max(0, w.height()), 0);
@@ -1076,7 +1076,8 @@ CoverageFigures measure_coverage(const Map& map, std::size_t area_index,
   fig.ratio =
       fig.cells == 0 ? 1.0 : static_cast<double>(fig.covered) / static_cast<double>(fig.cells);
   const double swept = path_length(path) * width;
-  const double covered_area = static_cast<double>(fig.covered) * g.resolution * g.resolution;
+  const double covered_area =
+      static_cast<double>(fig.covered) * g.frame().resolution * g.frame().resolution;
   fig.overlap =
       covered_area > 0 ? swept / covered_area - 1.0 : std::numeric_limits<double>::infinity();
   return fig;

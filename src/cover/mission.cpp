@@ -318,7 +318,7 @@ void add_figures(const Map& map, double width, Mission& m) {
     m.turns += a.turns;
   }
   m.coverage = cells == 0 ? 1.0 : static_cast<double>(covered) / static_cast<double>(cells);
-  const double res = map.static_layer().resolution;
+  const double res = map.static_layer().frame().resolution;
   m.overlap =
       covered == 0 ? 0.0 : m.sweep_length * width / (static_cast<double>(covered) * res * res) - 1;
   m.length = detail::path_length(m.path);

@@ -847,7 +847,7 @@ void add_parked_cars(const GarageSpec& s, MapData& map) {
 /// 100 outside the passable areas and inside obstacles, 0 elsewhere, judged at
 /// the cell centres by the same rasteriser the static layer uses.
 OccupancyData rasterise(const GarageSpec& s, const MapData& map) {
-  detail::GridSpec grid;
+  GridFrame grid;
   grid.resolution = s.occupancy_resolution;
   grid.width = static_cast<int>(std::ceil(s.width / s.occupancy_resolution - 1e-9));
   grid.height = static_cast<int>(std::ceil(s.length / s.occupancy_resolution - 1e-9));
@@ -862,10 +862,7 @@ OccupancyData rasterise(const GarageSpec& s, const MapData& map) {
     for (const PolygonData& poly : area.polygons) detail::fill_polygon(poly, grid, mask, 100);
   }
   OccupancyData occ;
-  occ.width = grid.width;
-  occ.height = grid.height;
-  occ.resolution = grid.resolution;
-  occ.origin = grid.origin;
+  occ.frame = grid;
   occ.cells.assign(mask.begin(), mask.end());
   return occ;
 }

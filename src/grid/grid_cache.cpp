@@ -71,14 +71,14 @@ void fill_fallback_tile(const StaticLayer& static_layer, const RoadNetwork& netw
   cells.tile_box(t, c0, r0, c1, r1);
   for (int br = r0; br < r1; br += kFallbackBlock) {
     for (int bc = c0; bc < c1; bc += kFallbackBlock) {
-      const int bc1 = std::min(bc + kFallbackBlock, m.width);
-      const int br1 = std::min(br + kFallbackBlock, m.height);
+      const int bc1 = std::min(bc + kFallbackBlock, m.frame.width);
+      const int br1 = std::min(br + kFallbackBlock, m.frame.height);
       bool any_free = false;
       for (int r = br; r < br1 && !any_free; ++r)
         for (int c = bc; c < bc1 && !any_free; ++c) any_free = free(c, r);
       if (!any_free) continue;  // only lethal cells: no distance query
-      const Point2 centre{m.origin.x + 0.5 * (bc + bc1) * m.resolution,
-                          m.origin.y + 0.5 * (br + br1) * m.resolution};
+      const Point2 centre{m.frame.origin.x + 0.5 * (bc + bc1) * m.frame.resolution,
+                          m.frame.origin.y + 0.5 * (br + br1) * m.frame.resolution};
       const double d = network.distance(centre);
       const std::uint16_t p =
           std::isfinite(d) ? quantised_potential(d * d, sigma) : kPotentialScale;
@@ -93,13 +93,10 @@ void fill_fallback_tile(const StaticLayer& static_layer, const RoadNetwork& netw
 
 TiledGrid build_fallback_grid(const StaticLayer& static_layer, const RoadNetwork& network,
                               const MapOptions& options) {
-  const GridSpec& g = static_layer.grid();
+  const GridFrame& g = static_layer.frame();
   TiledGrid m;
   m.id = "fallback";
-  m.width = g.width;
-  m.height = g.height;
-  m.resolution = g.resolution;
-  m.origin = g.origin;
+  m.frame = g;
   m.combined = TiledRaster<std::uint16_t>(g.width, g.height, kLethal);
   const TiledRaster<std::uint8_t>& cells = static_layer.cells();
   // The tiles share the static layer's: one without a free cell stays uniform kLethal.
@@ -111,7 +108,8 @@ TiledGrid build_fallback_grid(const StaticLayer& static_layer, const RoadNetwork
 
 TiledRaster<std::uint32_t> label_components(const TiledGrid& grid) {
   const TiledRaster<std::uint16_t>& v = grid.combined;
-  const int w = grid.width, h = grid.height;
+  const GridFrame& f = grid.frame;
+  const int w = f.width, h = f.height;
   TiledRaster<std::uint32_t> label(w, h, 0);
   std::vector<std::int32_t> stack;
   std::uint32_t next = 0;
@@ -125,7 +123,7 @@ TiledRaster<std::uint32_t> label_components(const TiledGrid& grid) {
       }
       if (!open(c0, r0)) continue;
       label.set(c0, r0, ++next);
-      stack.push_back(static_cast<std::int32_t>(grid.index(c0, r0)));
+      stack.push_back(static_cast<std::int32_t>(f.index(c0, r0)));
       while (!stack.empty()) {
         const std::int32_t u = stack.back();
         stack.pop_back();
@@ -134,11 +132,11 @@ TiledRaster<std::uint32_t> label_components(const TiledGrid& grid) {
           for (int dc = -1; dc <= 1; ++dc) {
             if (dr == 0 && dc == 0) continue;
             const int nc = c + dc, nr = r + dr;
-            if (!grid.in_bounds(nc, nr) || !open(nc, nr)) continue;
+            if (!f.in_bounds(nc, nr) || !open(nc, nr)) continue;
             if (dc != 0 && dr != 0 && (v.get(nc, r) == kLethal || v.get(c, nr) == kLethal))
               continue;
             label.set(nc, nr, next);
-            stack.push_back(static_cast<std::int32_t>(grid.index(nc, nr)));
+            stack.push_back(static_cast<std::int32_t>(f.index(nc, nr)));
           }
         }
       }

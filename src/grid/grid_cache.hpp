@@ -65,7 +65,7 @@ class GridCache {
 /// built by Map::build, so the map stage does not depend on this one.
 const GridCache& grids_of(const Map& map);
 
-/// The whole-map grid of the fallback: the geometry of the static layer, combined =
+/// The whole-map grid of the fallback: the frame of the static layer, combined =
 /// kLethal where the static layer is not StaticCell::kFree, else Eq. (4) of the distance to the
 /// nearest lane (every lane, usable or not: the potential describes the road, not
 /// its state), sampled once per block of kFallbackBlock x kFallbackBlock cells at

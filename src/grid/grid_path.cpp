@@ -23,7 +23,8 @@ std::vector<Point2> staircase_on(const Map& map, const std::vector<std::int32_t>
   std::vector<Point2> raw;
   raw.reserve(cells.size() + 2);
   raw.push_back(from);
-  for (std::int32_t i : cells) raw.push_back(map.cell_centre(i % map.width, i / map.width));
+  const GridFrame& f = frame_of(map);
+  for (std::int32_t i : cells) raw.push_back(f.cell_centre(i % f.width, i / f.width));
   raw.push_back(to);
   return raw;
 }

@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "core/grid_walk.hpp"
+#include "map/potential_map_access.hpp"
 
 namespace laneplan::detail {
 namespace {
@@ -56,7 +57,7 @@ static_assert(middles_match(), "kSteps' middle cells");
 template <typename Access>
 void neighbour_values(const Access& g, std::int32_t u, int c, int r, const std::int32_t* offset,
                       std::uint32_t* out) {
-  const int w = g.map.width, h = g.map.height;
+  const int w = g.frame.width, h = g.frame.height;
   const bool inner = c > 1 && r > 1 && c + 2 < w && r + 2 < h;
   for (int s = 0; s < kStepCount; ++s) {
     const int nc = c + kSteps[s].dc, nr = r + kSteps[s].dr;
@@ -117,14 +118,15 @@ class RadixHeap {
 };
 
 void check_map(const PotentialMap& map) {
-  if (map.width < 0 || map.height < 0 ||
-      map.combined.size() != static_cast<std::size_t>(map.width) * map.height) {
+  const GridFrame& f = map.frame();
+  if (f.width < 0 || f.height < 0 ||
+      combined_cells(map).size() != static_cast<std::size_t>(f.width) * f.height) {
     throw std::invalid_argument("grid search: combined layer size != width * height");
   }
 }
 
 void check_map(const TiledGrid& map) {
-  if (map.combined.width() != map.width || map.combined.height() != map.height)
+  if (map.combined.width() != map.frame.width || map.combined.height() != map.frame.height)
     throw std::invalid_argument("grid search: combined layer size != width * height");
 }
 
@@ -167,25 +169,27 @@ struct TiledStore {
 
 /// The combined layer of a map and the per-cell stores that fit it.
 struct DenseAccess {
-  const PotentialMap& map;
-  std::uint16_t value(std::int32_t i, int, int) const { return map.combined[i]; }
-  std::int32_t cells() const { return static_cast<std::int32_t>(map.combined.size()); }
+  const GridFrame& frame;
+  const std::vector<std::uint16_t>& combined;
+  std::uint16_t value(std::int32_t i, int, int) const { return combined[i]; }
+  std::int32_t cells() const { return static_cast<std::int32_t>(combined.size()); }
   /// `used` false: a store that is never read (no allocation).
   template <typename T>
   DenseStore<T> store(T fill, bool used = true) const {
-    return DenseStore<T>(used ? map.combined.size() : 0, fill);
+    return DenseStore<T>(used ? combined.size() : 0, fill);
   }
 };
 
 struct TiledAccess {
-  const TiledGrid& map;
-  std::uint16_t value(std::int32_t, int c, int r) const { return map.combined.get(c, r); }
+  const GridFrame& frame;
+  const TiledRaster<std::uint16_t>& combined;
+  std::uint16_t value(std::int32_t, int c, int r) const { return combined.get(c, r); }
   std::int32_t cells() const {
-    return static_cast<std::int32_t>(static_cast<std::int64_t>(map.width) * map.height);
+    return static_cast<std::int32_t>(static_cast<std::int64_t>(frame.width) * frame.height);
   }
   template <typename T>
   TiledStore<T> store(T fill, bool used = true) const {
-    return used ? TiledStore<T>(map.width, map.height, fill) : TiledStore<T>(0, 0, fill);
+    return used ? TiledStore<T>(frame.width, frame.height, fill) : TiledStore<T>(0, 0, fill);
   }
 };
 
@@ -197,18 +201,14 @@ constexpr std::int64_t kDenseSearchCells = std::int64_t{1} << 24;
 
 /// The tiled grid as a PotentialMap with only `combined` filled.
 PotentialMap dense_copy(const TiledGrid& g) {
-  PotentialMap m;
-  m.id = g.id;
-  m.width = g.width;
-  m.height = g.height;
-  m.resolution = g.resolution;
-  m.origin = g.origin;
-  m.combined.resize(static_cast<std::size_t>(g.width) * g.height);
+  PotentialMap m = PotentialMapAccess::make(0, g.id, g.frame);
+  std::vector<std::uint16_t>& combined = PotentialMapAccess::combined(m);
+  combined.resize(g.frame.cell_count());
   for (std::size_t t = 0; t < g.combined.tile_count(); ++t) {
     int c0 = 0, r0 = 0, c1 = 0, r1 = 0;
     g.combined.tile_box(t, c0, r0, c1, r1);
     for (int r = r0; r < r1; ++r) {  // [c0, c1) x [r0, r1)
-      std::uint16_t* line = m.combined.data() + static_cast<std::size_t>(r) * g.width;
+      std::uint16_t* line = combined.data() + g.frame.index(0, r);
       if (!g.combined.dense(t)) {
         std::fill(line + c0, line + c1, g.combined.fill(t));
         continue;
@@ -220,8 +220,8 @@ PotentialMap dense_copy(const TiledGrid& g) {
   return m;
 }
 
-DenseAccess access(const PotentialMap& map) { return {map}; }
-TiledAccess access(const TiledGrid& map) { return {map}; }
+DenseAccess access(const PotentialMap& map) { return {map.frame(), combined_cells(map)}; }
+TiledAccess access(const TiledGrid& map) { return {map.frame, map.combined}; }
 
 /// The search itself. `cost` and `parent` hold the maximum of Cost and -1;
 /// parent may be null. Cost is GridCost, or uint32_t to halve the memory of a big
@@ -231,7 +231,7 @@ bool search(const Access& g, const std::vector<std::int32_t>& sources,
             const std::vector<std::int32_t>& targets, const StepCosts& steps, bool astar,
             CostStore& cost, ParentStore* parent, GridCost bound = kUnreached) {
   constexpr GridCost kCostMax = std::numeric_limits<Cost>::max();
-  const int width = g.map.width;
+  const int width = g.frame.width;
   const std::int32_t n = g.cells();
   const auto value = [&](std::int32_t i) { return g.value(i, i % width, i / width); };
   std::int32_t offset[kStepCount];
@@ -312,7 +312,7 @@ template <typename Access, typename Field>
 std::vector<std::int32_t> descend(const Access& g, const StepCosts& steps, const Field& field,
                                   std::int32_t from) {
   constexpr std::uint32_t kMax32 = std::numeric_limits<std::uint32_t>::max();
-  const int w = g.map.width;
+  const int w = g.frame.width;
   const auto at = [&](const auto& f, std::int32_t i) { return f.get(i, i % w, i / w); };
   const std::int32_t n = g.cells();
   std::int32_t offset[kStepCount];
@@ -368,7 +368,7 @@ GridPath path_with(const Map& map, const Access& g, std::int32_t from, std::int3
   check_weight(options.weight);
   GridPath out;
   const std::int32_t n = g.cells();
-  const int w = map.width;
+  const int w = g.frame.width;
   const auto value = [&](std::int32_t i) { return g.value(i, i % w, i / w); };
   if (from < 0 || to < 0 || from >= n || to >= n || value(from) == kLethal || value(to) == kLethal)
     return out;
@@ -418,9 +418,10 @@ GridField grid_dijkstra(const PotentialMap& map, const std::vector<std::int32_t>
   check_map(map);
   check_weight(options.weight);
   GridField field;
-  field.unit = metres_per_unit(map.resolution);
-  DenseStore<GridCost> cost(map.combined.size(), kUnreached);
-  DenseStore<std::int32_t> parent(map.combined.size(), -1);
+  field.unit = metres_per_unit(map.frame().resolution);
+  const std::size_t n = combined_cells(map).size();
+  DenseStore<GridCost> cost(n, kUnreached);
+  DenseStore<std::int32_t> parent(n, -1);
   search<GridCost>(access(map), sources, targets, StepCosts(options.weight), astar, cost, &parent);
   field.cost = std::move(cost.v);
   field.parent = std::move(parent.v);
@@ -431,16 +432,17 @@ std::vector<std::uint32_t> grid_field32(const PotentialMap& map, std::int32_t so
                                         const GridSearchOptions& options) {
   check_map(map);
   check_weight(options.weight);
-  const auto n = static_cast<std::int32_t>(map.combined.size());
-  if (source < 0 || source >= n || map.combined[source] == kLethal) return {};
+  const std::vector<std::uint16_t>& combined = combined_cells(map);
+  const auto n = static_cast<std::int32_t>(combined.size());
+  if (source < 0 || source >= n || combined[source] == kLethal) return {};
   constexpr std::uint32_t kMax32 = std::numeric_limits<std::uint32_t>::max();
-  DenseStore<std::uint32_t> out(map.combined.size(), kMax32);
+  DenseStore<std::uint32_t> out(combined.size(), kMax32);
   DenseStore<std::int32_t>* no_parent = nullptr;
   if (search<std::uint32_t>(access(map), {source}, {}, StepCosts(options.weight), false, out,
                             no_parent))
     return std::move(out.v);
   // Costs beyond 32 bits (a grid of many thousand cells a side): search wide, saturate.
-  DenseStore<GridCost> cost(map.combined.size(), kUnreached);
+  DenseStore<GridCost> cost(combined.size(), kUnreached);
   search<GridCost>(access(map), {source}, {}, StepCosts(options.weight), false, cost, no_parent);
   for (std::size_t i = 0; i < cost.v.size(); ++i)
     out.v[i] = static_cast<std::uint32_t>(std::min<GridCost>(cost.v[i], kMax32));
@@ -454,7 +456,7 @@ GridPath grid_path(const PotentialMap& map, std::int32_t from, std::int32_t to,
 
 GridPath grid_path(const TiledGrid& map, std::int32_t from, std::int32_t to,
                    const GridSearchOptions& options) {
-  if (static_cast<std::int64_t>(map.width) * map.height <= kDenseSearchCells) {
+  if (static_cast<std::int64_t>(map.frame.width) * map.frame.height <= kDenseSearchCells) {
     const PotentialMap dense = dense_copy(map);
     return path_with(dense, access(dense), from, to, options);
   }
@@ -481,28 +483,27 @@ std::vector<std::int32_t> extract_cells(const GridField& field, std::int32_t tar
 std::vector<std::int32_t> descend_field(const PotentialMap& map, const StepCosts& steps,
                                         const std::vector<std::uint32_t>& field,
                                         std::int32_t from) {
-  if (field.size() != map.combined.size()) return {};
+  if (field.size() != combined_cells(map).size()) return {};
   return descend(access(map), steps, FieldView{field}, from);
 }
 
 namespace {
 
-std::uint16_t value_at(const PotentialMap& map, int c, int r) {
-  return map.combined[map.index(c, r)];
-}
+std::uint16_t value_at(const PotentialMap& map, int c, int r) { return map.combined(c, r); }
 std::uint16_t value_at(const TiledGrid& map, int c, int r) { return map.combined.get(c, r); }
 
 bool sized(const PotentialMap& map) {
-  return map.combined.size() == static_cast<std::size_t>(map.width) * map.height;
+  const GridFrame& f = map.frame();
+  return combined_cells(map).size() == static_cast<std::size_t>(f.width) * f.height;
 }
 bool sized(const TiledGrid& map) {
-  return map.combined.width() == map.width && map.combined.height() == map.height;
+  return map.combined.width() == map.frame.width && map.combined.height() == map.frame.height;
 }
 
 /// walk_segment on a map, with the value of each cell.
 template <typename Map, typename Visit>
 bool walk_values(const Map& map, Point2 a, Point2 b, Visit&& visit) {
-  return walk_segment(map.width, map.height, map.origin, map.resolution, a, b,
+  return walk_segment(frame_of(map), a, b,
                       [&](int c, int r, double len) { return visit(value_at(map, c, r), len); });
 }
 
@@ -526,12 +527,13 @@ double cost_on(const Map& map, Point2 a, Point2 b, double weight) {
 
 template <typename Map>
 std::int32_t cell_on(const Map& map, Point2 p) {
-  if (map.width <= 0 || map.height <= 0 || !(map.resolution > 0.0)) return -1;
-  const double fc = cell_index(p.x, map.origin.x, map.resolution);
-  const double fr = cell_index(p.y, map.origin.y, map.resolution);
+  const GridFrame& f = frame_of(map);
+  if (f.width <= 0 || f.height <= 0 || !(f.resolution > 0.0)) return -1;
+  const double fc = cell_index(p.x, f.origin.x, f.resolution);
+  const double fr = cell_index(p.y, f.origin.y, f.resolution);
   // Comparisons are false for NaN, so NaN falls through to -1.
-  if (!(fc >= 0.0 && fr >= 0.0 && fc < map.width && fr < map.height)) return -1;
-  return static_cast<std::int32_t>(map.index(static_cast<int>(fc), static_cast<int>(fr)));
+  if (!(fc >= 0.0 && fr >= 0.0 && fc < f.width && fr < f.height)) return -1;
+  return static_cast<std::int32_t>(f.index(static_cast<int>(fc), static_cast<int>(fr)));
 }
 
 }  // namespace

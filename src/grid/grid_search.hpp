@@ -49,24 +49,19 @@ inline constexpr std::uint32_t kKnightUnits = 9159;
 /// The three kinds of step between a cell and its 16 neighbours.
 enum class StepKind : int { kOrthogonal = 0, kDiagonal = 1, kKnight = 2 };
 
-/// A whole-map grid (the fallback's): a PotentialMap's geometry and its combined
+/// A whole-map grid (the fallback's): a PotentialMap's frame and its combined
 /// layer in 64 x 64-cell tiles, uniform kLethal away from the free space. Cells
-/// are indexed r * width + c like a PotentialMap's; the searches on it allocate
+/// are indexed frame.index(c, r) like a PotentialMap's; the searches on it allocate
 /// per-cell state only for the tiles they touch.
 struct TiledGrid {
   std::string id;
-  int width = 0;
-  int height = 0;
-  double resolution = 0.05;
-  Point2 origin;
-  TiledRaster<std::uint16_t> combined;
-
-  bool in_bounds(int c, int r) const { return c >= 0 && r >= 0 && c < width && r < height; }
-  std::size_t index(int c, int r) const { return static_cast<std::size_t>(r) * width + c; }
-  Point2 cell_centre(int c, int r) const {
-    return {origin.x + (c + 0.5) * resolution, origin.y + (r + 0.5) * resolution};
-  }
+  GridFrame frame;
+  TiledRaster<std::uint16_t> combined;  ///< frame.width x frame.height cells
 };
+
+/// The frame of either kind of grid, for code written once for both.
+inline const GridFrame& frame_of(const PotentialMap& map) { return map.frame(); }
+inline const GridFrame& frame_of(const TiledGrid& map) { return map.frame; }
 
 struct GridSearchOptions {
   /// w of the step cost: length x (1 + w * p/p0). 0 gives plain 16-connected

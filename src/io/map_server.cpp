@@ -213,10 +213,7 @@ OccupancyData occupancy_from_image(const PgmImage& image, const OccupancyYaml& y
   OccupancyData out;
   out.file = yaml_file;
   out.image_file = yaml.image;
-  out.width = image.width;
-  out.height = image.height;
-  out.resolution = yaml.resolution;
-  out.origin = {yaml.origin_x, yaml.origin_y};
+  out.frame = {image.width, image.height, yaml.resolution, {yaml.origin_x, yaml.origin_y}};
   out.cells.resize(cells);
   const auto w = static_cast<std::size_t>(image.width);
   for (std::size_t row = 0; row < static_cast<std::size_t>(image.height); ++row) {

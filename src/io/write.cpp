@@ -160,14 +160,15 @@ std::string manifest_text(const MapData& data, const std::string& stem, bool wit
 }
 
 void check_occupancy(const OccupancyData& occ) {
-  const bool ok = occ.width > 0 && occ.height > 0 &&
-                  occ.cells.size() == static_cast<std::size_t>(occ.width) * occ.height &&
-                  std::isfinite(occ.resolution) && occ.resolution > 0.0 &&
-                  std::isfinite(occ.origin.x) && std::isfinite(occ.origin.y);
+  const GridFrame& f = occ.frame;
+  const bool ok = f.width > 0 && f.height > 0 &&
+                  occ.cells.size() == static_cast<std::size_t>(f.width) * f.height &&
+                  std::isfinite(f.resolution) && f.resolution > 0.0 && std::isfinite(f.origin.x) &&
+                  std::isfinite(f.origin.y);
   if (!ok) {
     std::ostringstream out;
-    out << "write_map: bad occupancy grid (" << occ.width << " x " << occ.height << " cells, "
-        << occ.cells.size() << " values, resolution " << occ.resolution << " m)";
+    out << "write_map: bad occupancy grid (" << f.width << " x " << f.height << " cells, "
+        << occ.cells.size() << " values, resolution " << f.resolution << " m)";
     throw Error(out.str());
   }
 }
@@ -176,8 +177,8 @@ std::string occupancy_yaml_text(const OccupancyData& occ, const std::string& ima
   std::ostringstream out;
   out << "image: " << yaml_scalar(image) << "\n"
       << "mode: trinary\n"
-      << "resolution: " << number(occ.resolution) << "\n"
-      << "origin: [" << number(occ.origin.x) << ", " << number(occ.origin.y) << ", 0]\n"
+      << "resolution: " << number(occ.frame.resolution) << "\n"
+      << "origin: [" << number(occ.frame.origin.x) << ", " << number(occ.frame.origin.y) << ", 0]\n"
       << "negate: 0\n"
       << "occupied_thresh: " << number(kOccupiedThresh) << "\n"
       << "free_thresh: " << number(kFreeThresh) << "\n";
@@ -203,11 +204,11 @@ unsigned char grey(std::int8_t value, int col, int row) {
 /// P5, maxval 255; the first image line is the grid's top row.
 std::string pgm_bytes(const OccupancyData& occ) {
   std::string header =
-      "P5\n" + std::to_string(occ.width) + " " + std::to_string(occ.height) + "\n255\n";
+      "P5\n" + std::to_string(occ.frame.width) + " " + std::to_string(occ.frame.height) + "\n255\n";
   std::string bytes = header;
   bytes.reserve(header.size() + occ.cells.size());
-  for (int row = occ.height - 1; row >= 0; --row) {
-    for (int col = 0; col < occ.width; ++col) {
+  for (int row = occ.frame.height - 1; row >= 0; --row) {
+    for (int col = 0; col < occ.frame.width; ++col) {
       bytes.push_back(static_cast<char>(grey(occ.at(col, row), col, row)));
     }
   }

@@ -19,7 +19,7 @@ Bounds2 data_bounds(const MapData& data) {
   for (const LaneData& l : data.lanes)
     for (const Point2& p : l.points) b.extend(p);
   if (data.occupancy) {
-    const OccupancyData& o = *data.occupancy;
+    const GridFrame& o = data.occupancy->frame;
     b.extend(o.origin);
     b.extend({o.origin.x + o.width * o.resolution, o.origin.y + o.height * o.resolution});
   }
@@ -51,7 +51,7 @@ MapData moved(MapData data, Point2 by) {
       for (Ring& h : poly.holes) move(h, by);
     }
   for (LaneData& l : data.lanes) move(l.points, by);
-  if (data.occupancy) data.occupancy->origin = moved(data.occupancy->origin, by);
+  if (data.occupancy) data.occupancy->frame.origin = moved(data.occupancy->frame.origin, by);
   return data;
 }
 

@@ -7,6 +7,7 @@
 #include "map/local_frame.hpp"
 #include "map/map_impl.hpp"
 #include "map/potential_map.hpp"
+#include "map/potential_map_access.hpp"
 
 namespace laneplan {
 
@@ -30,7 +31,7 @@ void index_intersections(detail::MapImpl& impl,
                          std::vector<detail::IntersectionCrossings> crossings) {
   impl.intersection_of_area.assign(impl.data.areas.size(), -1);
   std::vector<const PotentialMap*> potential_of_area(impl.data.areas.size(), nullptr);
-  for (const PotentialMap& m : impl.potential_maps) potential_of_area[m.area] = &m;
+  for (const PotentialMap& m : impl.potential_maps) potential_of_area[m.area()] = &m;
   for (detail::IntersectionCrossings& c : crossings) {
     impl.intersection_of_area[c.area] = static_cast<int>(impl.intersections.size());
     detail::Intersection x;
@@ -69,7 +70,8 @@ std::shared_ptr<const Map> Map::build(MapData data, const MapOptions& options) {
     impl->map_frame_lanes.push_back(std::move(l));
   }
   for (PotentialMap m : impl->local->potential_maps()) {
-    m.origin = detail::moved(m.origin, offset);
+    GridFrame& f = detail::PotentialMapAccess::frame(m);
+    f.origin = detail::moved(f.origin, offset);
     impl->potential_maps.push_back(std::move(m));
   }
   impl->stats.build_ms =
@@ -135,7 +137,7 @@ std::shared_ptr<const Map> Map::build_in_frame(MapData data, const MapOptions& o
     s.bounds.extend({sb.min_x, sb.min_y});
     s.bounds.extend({sb.max_x, sb.max_y});
   }
-  const detail::GridSpec& g = layer.grid();
+  const GridFrame& g = layer.frame();
   if (g.width > 0) {
     s.bounds.extend(g.origin);
     s.bounds.extend({g.origin.x + g.width * g.resolution, g.origin.y + g.height * g.resolution});
@@ -146,7 +148,7 @@ std::shared_ptr<const Map> Map::build_in_frame(MapData data, const MapOptions& o
   s.potential_maps = impl->potential_maps.size();
   for (const auto& x : impl->intersections) s.boundary_crossings += x.crossings.crossings.size();
   s.potential_build_ms = potential_ms;
-  for (const PotentialMap& m : impl->potential_maps) s.potential_cells += m.combined.size();
+  for (const PotentialMap& m : impl->potential_maps) s.potential_cells += m.frame().cell_count();
   s.build_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   return std::shared_ptr<const Map>(new Map(std::move(impl)));
@@ -228,16 +230,16 @@ double Map::distance_to_network(Point2 p) const {
 GridView Map::static_layer() const {
   if (impl_->local) {
     GridView view = impl_->local->static_layer();
-    view.origin = detail::moved(view.origin, impl_->offset);
+    view.frame_.origin = detail::moved(view.frame_.origin, impl_->offset);
     return view;
   }
-  const detail::GridSpec& g = impl_->static_layer.grid();
   const detail::TiledRaster<std::uint8_t>& cells = impl_->static_layer.cells();
-  GridView view{g.width, g.height, g.resolution, g.origin};
-  view.tile_shift = detail::kTileShift;
-  view.tiles_per_row = cells.tiles_x();
-  view.tiles = cells.tile_pointers();
-  view.fills = cells.fills();
+  GridView view;
+  view.frame_ = impl_->static_layer.frame();
+  view.tile_shift_ = detail::kTileShift;
+  view.tiles_per_row_ = cells.tiles_x();
+  view.tiles_ = cells.tile_pointers();
+  view.fills_ = cells.fills();
   return view;
 }
 bool Map::in_map(Point2 p) const {
@@ -257,7 +259,7 @@ const std::vector<PotentialMap>& Map::potential_maps() const { return impl_->pot
 const PotentialMap* Map::potential_map(const std::string& intersection_id) const {
   // A dozen maps per garage: a linear scan beats keeping an index in sync.
   for (const PotentialMap& m : impl_->potential_maps)
-    if (m.id == intersection_id) return &m;
+    if (m.id() == intersection_id) return &m;
   return nullptr;
 }
 

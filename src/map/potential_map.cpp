@@ -9,6 +9,7 @@
 #include "io/limits.hpp"
 #include "laneplan/error.hpp"
 #include "map/lane_buckets.hpp"
+#include "map/potential_map_access.hpp"
 
 namespace laneplan::detail {
 
@@ -52,15 +53,16 @@ constexpr int kTile = 16;
 /// bounds the nearest distance of every cell centre in it, and a segment whose
 /// bounding box is farther than min(U, 6 sigma) from the tile cannot be the nearest
 /// one (or is saturated). Most cells then test one to three segments.
-void fill_semantic_layer(PotentialMap& m, const std::vector<Segment>& near,
-                         const std::vector<std::uint8_t>& passable, double sigma, double reach) {
+void fill_semantic_layer(const GridFrame& f, const std::vector<Segment>& near,
+                         const std::vector<std::uint8_t>& passable, double sigma, double reach,
+                         std::vector<std::uint16_t>& semantic_layer) {
   const double reach2 = reach * reach;
   std::vector<Segment> kept;
   kept.reserve(near.size());
-  for (int tr = 0; tr < m.height; tr += kTile) {
-    for (int tc = 0; tc < m.width; tc += kTile) {
-      const int c_end = std::min(tc + kTile, m.width), r_end = std::min(tr + kTile, m.height);
-      const Point2 lo = m.cell_centre(tc, tr), hi = m.cell_centre(c_end - 1, r_end - 1);
+  for (int tr = 0; tr < f.height; tr += kTile) {
+    for (int tc = 0; tc < f.width; tc += kTile) {
+      const int c_end = std::min(tc + kTile, f.width), r_end = std::min(tr + kTile, f.height);
+      const Point2 lo = f.cell_centre(tc, tr), hi = f.cell_centre(c_end - 1, r_end - 1);
       double upper2 = std::numeric_limits<double>::infinity();
       for (const Segment& s : near) {
         const double worst = std::max({distance2(s, lo.x, lo.y), distance2(s, hi.x, lo.y),
@@ -77,14 +79,14 @@ void fill_semantic_layer(PotentialMap& m, const std::vector<Segment>& near,
           kept.push_back(s);
       }
       for (int r = tr; r < r_end; ++r) {
-        const double py = m.origin.y + (r + 0.5) * m.resolution;
+        const double py = f.origin.y + (r + 0.5) * f.resolution;
         for (int c = tc; c < c_end; ++c) {
-          const std::size_t i = m.index(c, r);
+          const std::size_t i = f.index(c, r);
           if (!passable[i]) continue;  // stays 0: outside every passable area
-          const double px = m.origin.x + (c + 0.5) * m.resolution;
+          const double px = f.origin.x + (c + 0.5) * f.resolution;
           double best = std::numeric_limits<double>::infinity();
           for (const Segment& s : kept) best = std::min(best, distance2(s, px, py));
-          m.semantic_layer[i] = best >= reach2 ? kPotentialScale : quantised_potential(best, sigma);
+          semantic_layer[i] = best >= reach2 ? kPotentialScale : quantised_potential(best, sigma);
         }
       }
     }
@@ -97,16 +99,16 @@ struct Edge {
 };
 
 /// The ring edges of the passable areas whose polygons' boxes meet the grid.
-std::vector<Edge> edges_near(const MapData& data, const PotentialMap& m) {
+std::vector<Edge> edges_near(const MapData& data, const GridFrame& f) {
   std::vector<Edge> out;
-  const double gx1 = m.origin.x + m.width * m.resolution,
-               gy1 = m.origin.y + m.height * m.resolution;
+  const double gx1 = f.origin.x + f.width * f.resolution,
+               gy1 = f.origin.y + f.height * f.resolution;
   for (const AreaData& a : data.areas) {
     if (a.kind == AreaKind::kObstacle) continue;
     for (const PolygonData& poly : a.polygons) {
       Bounds2 b;
       for (const Point2& p : poly.outer) b.extend(p);
-      if (b.empty() || b.max_x < m.origin.x || b.min_x > gx1 || b.max_y < m.origin.y ||
+      if (b.empty() || b.max_x < f.origin.x || b.min_x > gx1 || b.max_y < f.origin.y ||
           b.min_y > gy1)
         continue;
       const auto add = [&out](const Ring& ring) {
@@ -127,13 +129,13 @@ std::vector<Edge> edges_near(const MapData& data, const PotentialMap& m) {
 /// calls: along a row, membership in every polygon is constant between two edge
 /// crossings, so one call per run of cells between crossings is exact; cells within
 /// kTol of a crossing (or rows along a horizontal edge) ask locate_all themselves.
-void fill_passable_mask(const PotentialMap& m, const SemanticMap& semantic,
+void fill_passable_mask(const GridFrame& f, const SemanticMap& semantic,
                         const std::vector<Edge>& edges, std::vector<std::uint8_t>& passable) {
   constexpr double kTol = kLengthTolerance;  // far above the rounding of a crossing
-  passable.assign(static_cast<std::size_t>(m.width) * m.height, 0);
+  passable.assign(static_cast<std::size_t>(f.width) * f.height, 0);
   std::vector<double> xs;
-  for (int r = 0; r < m.height; ++r) {
-    const double py = m.origin.y + (r + 0.5) * m.resolution;
+  for (int r = 0; r < f.height; ++r) {
+    const double py = f.origin.y + (r + 0.5) * f.resolution;
     xs.clear();
     bool probe_all = false;
     for (const Edge& e : edges) {
@@ -148,15 +150,15 @@ void fill_passable_mask(const PotentialMap& m, const SemanticMap& semantic,
     std::size_t k = 0;  // crossings left of the current centre (by more than kTol)
     auto run = static_cast<std::size_t>(-1);
     std::uint8_t state = 0;
-    for (int c = 0; c < m.width; ++c) {
-      const Point2 p = m.cell_centre(c, r);
+    for (int c = 0; c < f.width; ++c) {
+      const Point2 p = f.cell_centre(c, r);
       while (k < xs.size() && xs[k] < p.x - kTol) ++k;
       const bool on_edge = probe_all || (k < xs.size() && xs[k] <= p.x + kTol);
       if (on_edge || k != run) {
         state = semantic.locate_all(p).empty() ? 0 : 1;
         run = on_edge ? static_cast<std::size_t>(-1) : k;
       }
-      passable[m.index(c, r)] = state;
+      passable[f.index(c, r)] = state;
     }
   }
 }
@@ -173,13 +175,13 @@ void check_cells(const MapData& data, const AreaData& a, const Bounds2& box, dou
                      " m; more than " + io::limits::power_text(io::limits::kMaxRasterCells));
 }
 
-/// Cell (c, r) of m is clear when the static cells under it are free: then every
+/// Cell (c, r) of f is clear when the static cells under it are free: then every
 /// point of its square keeps the clearance the static layer guarantees. On an
 /// aligned grid that is the one static cell at its centre.
-bool cell_clear(const StaticLayer& layer, const PotentialMap& m, bool aligned, int c, int r) {
-  if (aligned) return layer.at(m.cell_centre(c, r)) == StaticCell::kFree;
-  const double x0 = m.origin.x + c * m.resolution, y0 = m.origin.y + r * m.resolution;
-  return layer.box_free({x0, y0, x0 + m.resolution, y0 + m.resolution});
+bool cell_clear(const StaticLayer& layer, const GridFrame& f, bool aligned, int c, int r) {
+  if (aligned) return layer.at(f.cell_centre(c, r)) == StaticCell::kFree;
+  const double x0 = f.origin.x + c * f.resolution, y0 = f.origin.y + r * f.resolution;
+  return layer.box_free({x0, y0, x0 + f.resolution, y0 + f.resolution});
 }
 
 }  // namespace
@@ -210,16 +212,14 @@ std::vector<PotentialMap> build_potential_maps(const MapData& data, const MapOpt
     for (const PolygonData& poly : a.polygons)
       for (const Point2& p : poly.outer) box.extend(p);
     if (box.empty()) continue;
-    PotentialMap m;
-    m.area = ai;
-    m.id = a.id;
-    m.resolution = res;
+    GridFrame f;
+    f.resolution = res;
     // Cell edges on multiples of res from the static layer's origin when it has the
     // same resolution (then every grid cell is exactly one static cell and the grid
     // search, the planner's checks and the fallback grid agree cell for cell), else
     // from (0, 0). The 1e-9 slack keeps a bound that is already on a multiple
     // (6.0 / 0.05 = 120.00000000000001) from gaining a cell.
-    const GridSpec& sg = static_layer.grid();
+    const GridFrame& sg = static_layer.frame();
     const bool aligned = std::abs(sg.resolution - res) <= 1e-12 * res;
     const double ax = aligned ? sg.origin.x : 0.0, ay = aligned ? sg.origin.y : 0.0;
     const long c0 = static_cast<long>(std::floor((box.min_x - options.margin - ax) / res + 1e-9));
@@ -228,21 +228,25 @@ std::vector<PotentialMap> build_potential_maps(const MapData& data, const MapOpt
     const long r1 = static_cast<long>(std::ceil((box.max_y + options.margin - ay) / res - 1e-9));
     check_cells(data, a, box, static_cast<double>(std::max(c1 - c0, 1L)) * std::max(r1 - r0, 1L),
                 res);
-    m.width = static_cast<int>(std::max(c1 - c0, 1L));
-    m.height = static_cast<int>(std::max(r1 - r0, 1L));
-    m.origin = {ax + c0 * res, ay + r0 * res};
-    const std::size_t n = static_cast<std::size_t>(m.width) * m.height;
-    m.static_layer.assign(n, 0);
-    m.semantic_layer.assign(n, 0);
-    m.combined.assign(n, 0);
+    f.width = static_cast<int>(std::max(c1 - c0, 1L));
+    f.height = static_cast<int>(std::max(r1 - r0, 1L));
+    f.origin = {ax + c0 * res, ay + r0 * res};
+    const std::size_t n = static_cast<std::size_t>(f.width) * f.height;
+    PotentialMap m = PotentialMapAccess::make(ai, a.id, f);
+    std::vector<std::uint16_t>& static_cells = PotentialMapAccess::static_layer(m);
+    std::vector<std::uint16_t>& semantic_cells = PotentialMapAccess::semantic_layer(m);
+    std::vector<std::uint16_t>& combined_cells = PotentialMapAccess::combined(m);
+    static_cells.assign(n, 0);
+    semantic_cells.assign(n, 0);
+    combined_cells.assign(n, 0);
 
     // Lanes that can come within 6 sigma of a cell centre: those whose bounding box
     // meets the grid's box grown by 6 sigma (a superset; the exact per-cell distance
     // decides), from a bucket grid of lane boxes (a scan of every lane per grid would
     // make a garage of 10^5 lanes and 10^3 intersections quadratic).
-    const double gx0 = m.origin.x - reach, gy0 = m.origin.y - reach;
-    const double gx1 = m.origin.x + m.width * res + reach,
-                 gy1 = m.origin.y + m.height * res + reach;
+    const double gx0 = f.origin.x - reach, gy0 = f.origin.y - reach;
+    const double gx1 = f.origin.x + f.width * res + reach,
+                 gy1 = f.origin.y + f.height * res + reach;
     near.clear();
     for (std::size_t li : buckets.query(gx0, gy0, gx1, gy1)) {
       const Lane& l = network.lanes()[li];
@@ -254,14 +258,14 @@ std::vector<PotentialMap> build_potential_maps(const MapData& data, const MapOpt
       near.push_back({l.start.x, l.start.y, dx, dy, len2 > 0 ? 1.0 / len2 : 0.0});
     }
 
-    fill_passable_mask(m, semantic, edges_near(data, m), passable);
-    fill_semantic_layer(m, near, passable, sigma, reach);
-    for (int r = 0; r < m.height; ++r) {
-      for (int c = 0; c < m.width; ++c) {
-        const std::size_t i = m.index(c, r);
-        const std::uint16_t st = cell_clear(static_layer, m, aligned, c, r) ? 0 : kLethal;
-        m.static_layer[i] = st;
-        m.combined[i] = std::max(st, m.semantic_layer[i]);
+    fill_passable_mask(f, semantic, edges_near(data, f), passable);
+    fill_semantic_layer(f, near, passable, sigma, reach, semantic_cells);
+    for (int r = 0; r < f.height; ++r) {
+      for (int c = 0; c < f.width; ++c) {
+        const std::size_t i = f.index(c, r);
+        const std::uint16_t st = cell_clear(static_layer, f, aligned, c, r) ? 0 : kLethal;
+        static_cells[i] = st;
+        combined_cells[i] = std::max(st, semantic_cells[i]);
       }
     }
     out.push_back(std::move(m));

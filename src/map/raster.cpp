@@ -9,7 +9,7 @@
 
 namespace laneplan::detail {
 
-void polygon_spans(const PolygonData& polygon, const GridSpec& grid,
+void polygon_spans(const PolygonData& polygon, const GridFrame& grid,
                    const std::function<void(int, int, int)>& span) {
   if (grid.width <= 0 || grid.height <= 0 || polygon.outer.size() < 3) return;
   // Collect the edges of every ring once; even-odd over all rings makes holes.
@@ -87,16 +87,16 @@ bool capsule_row(Point2 a, Point2 b, double reach, double yc, double& lo, double
   return lo <= hi;
 }
 
-void fill_polygon(const PolygonData& polygon, const GridSpec& grid, std::vector<std::uint8_t>& mask,
-                  std::uint8_t value) {
+void fill_polygon(const PolygonData& polygon, const GridFrame& grid,
+                  std::vector<std::uint8_t>& mask, std::uint8_t value) {
   polygon_spans(polygon, grid, [&](int row, int c0, int c1) {
     std::uint8_t* line = mask.data() + static_cast<std::size_t>(row) * grid.width;
     std::fill(line + c0, line + c1 + 1, value);
   });
 }
 
-void fill_polygon(const PolygonData& polygon, const GridSpec& grid, TiledRaster<std::uint8_t>& mask,
-                  std::uint8_t value) {
+void fill_polygon(const PolygonData& polygon, const GridFrame& grid,
+                  TiledRaster<std::uint8_t>& mask, std::uint8_t value) {
   int lo = grid.width, hi = -1, bottom = grid.height, top = -1;
   polygon_spans(polygon, grid, [&](int row, int c0, int c1) {
     mask.fill_row(row, c0, c1, value);

@@ -11,27 +11,21 @@
 #include "core/tiled_raster.hpp"
 #include "core/tolerance.hpp"
 
+#include "laneplan/grid_frame.hpp"
 #include "laneplan/map_data.hpp"
 
 namespace laneplan::detail {
 
-struct GridSpec {
-  int width = 0;
-  int height = 0;
-  double resolution = 0.05;
-  Point2 origin;  ///< lower-left corner of cell (0, 0)
-};
-
 /// Sets to `value` every cell of mask (row-major, bottom row first, size
 /// width*height) whose centre lies inside the polygon (holes excluded, even-odd
 /// rule over all its rings; a centre exactly on an edge counts as inside).
-void fill_polygon(const PolygonData& polygon, const GridSpec& grid, std::vector<std::uint8_t>& mask,
-                  std::uint8_t value);
+void fill_polygon(const PolygonData& polygon, const GridFrame& grid,
+                  std::vector<std::uint8_t>& mask, std::uint8_t value);
 /// The same on a tiled mask of the grid's size: no dense box is allocated.
-void fill_polygon(const PolygonData& polygon, const GridSpec& grid, TiledRaster<std::uint8_t>& mask,
-                  std::uint8_t value);
+void fill_polygon(const PolygonData& polygon, const GridFrame& grid,
+                  TiledRaster<std::uint8_t>& mask, std::uint8_t value);
 /// The cells fill_polygon sets, as row spans: span(row, c0, c1), c0 <= c1, inclusive.
-void polygon_spans(const PolygonData& polygon, const GridSpec& grid,
+void polygon_spans(const PolygonData& polygon, const GridFrame& grid,
                    const std::function<void(int, int, int)>& span);
 
 /// The x range [lo, hi] of the capsule {p : |p - ab| <= reach} on the line y = yc;
@@ -46,8 +40,8 @@ bool capsule_row(Point2 a, Point2 b, double reach, double yc, double& lo, double
 /// in the capsule of ab grown by half a cell diagonal are the candidates; the
 /// centre's distance decides where it can, the square's where it cannot.
 template <typename Candidate, typename Near>
-void cells_near_edge(Point2 a, Point2 b, const GridSpec& grid, double radius, Candidate&& candidate,
-                     Near&& near) {
+void cells_near_edge(Point2 a, Point2 b, const GridFrame& grid, double radius,
+                     Candidate&& candidate, Near&& near) {
   const double res = grid.resolution, half_diagonal = res * std::sqrt(0.5);
   // 1 % of a cell more than the half diagonal: rounding cannot drop a candidate.
   const double reach = radius + half_diagonal + 0.01 * res;
@@ -91,7 +85,7 @@ void cells_near_edge(Point2 a, Point2 b, const GridSpec& grid, double radius, Ca
 /// inside the polygon but farther than `radius` from its edges are not visited:
 /// fill_polygon has them.
 template <typename Candidate, typename Near>
-void cells_near_edges(const PolygonData& polygon, const GridSpec& grid, double radius,
+void cells_near_edges(const PolygonData& polygon, const GridFrame& grid, double radius,
                       Candidate&& candidate, Near&& near) {
   if (grid.width <= 0 || grid.height <= 0) return;
   const auto ring_edges = [&](const Ring& ring) {

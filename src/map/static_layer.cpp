@@ -27,12 +27,12 @@ constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
 
 bool is_passable(AreaKind kind) { return kind != AreaKind::kObstacle; }
 
-GridSpec grid_from_areas(const MapData& data, double resolution, double margin) {
+GridFrame grid_from_areas(const MapData& data, double resolution, double margin) {
   const io::limits::StaticGridEstimate e =
       io::limits::estimate_static_grid(data, resolution, margin);
   const std::string why = io::limits::static_grid_problem(e, resolution);
   if (!why.empty()) throw MapError(data.manifest_file, -1, "", why);
-  GridSpec grid;
+  GridFrame grid;
   grid.resolution = resolution;
   if (e.bounds.empty()) return grid;
   grid.origin = e.origin;
@@ -89,19 +89,19 @@ struct StaticLayer::Obstacles {
 };
 
 void StaticLayer::from_occupancy(const OccupancyData& occ) {
-  if (static_cast<std::size_t>(occ.width) * static_cast<std::size_t>(occ.height) !=
+  if (static_cast<std::size_t>(occ.frame.width) * static_cast<std::size_t>(occ.frame.height) !=
       occ.cells.size()) {
     throw MapError(occ.file, -1, "", "occupancy grid size does not match its cells");
   }
-  grid_ = {occ.width, occ.height, occ.resolution, occ.origin};
-  cells_ = TiledRaster<std::uint8_t>(occ.width, occ.height, kObstacleByte);
+  frame_ = occ.frame;
+  cells_ = TiledRaster<std::uint8_t>(frame_.width, frame_.height, kObstacleByte);
   // Tile by tile, each collapsed at once: at most one dense tile too many is held.
   for (std::size_t t = 0; t < cells_.tile_count(); ++t) {
     int c0, r0, c1, r1;
     cells_.tile_box(t, c0, r0, c1, r1);
     std::uint8_t* tile = cells_.materialise(t);
     for (int r = r0; r < r1; ++r) {
-      const std::int8_t* src = occ.cells.data() + static_cast<std::size_t>(r) * occ.width;
+      const std::int8_t* src = occ.cells.data() + frame_.index(0, r);
       std::uint8_t* line = tile + TiledRaster<std::uint8_t>::offset(0, r);
       // map_server values: 100 occupied, -1 unknown (an obstacle for us), anything
       // else below occupied_thresh, i.e. free.
@@ -119,12 +119,13 @@ StaticLayer StaticLayer::build(const MapData& data, const MapOptions& options) {
   } else {
     // A margin keeps the inflated rim of the outermost areas on the grid.
     const double margin = options.robot_radius + 2 * options.grid_resolution;
-    layer.grid_ = grid_from_areas(data, options.grid_resolution, margin);
-    layer.cells_ = TiledRaster<std::uint8_t>(layer.grid_.width, layer.grid_.height, kObstacleByte);
+    layer.frame_ = grid_from_areas(data, options.grid_resolution, margin);
+    layer.cells_ =
+        TiledRaster<std::uint8_t>(layer.frame_.width, layer.frame_.height, kObstacleByte);
     for (const AreaData& area : data.areas) {
       if (!is_passable(area.kind)) continue;
       for (const PolygonData& poly : area.polygons)
-        fill_polygon(poly, layer.grid_, layer.cells_, kFreeByte);
+        fill_polygon(poly, layer.frame_, layer.cells_, kFreeByte);
     }
   }
   // The obstacle polygons' cells are filled first with a byte inflate() does not
@@ -137,7 +138,7 @@ StaticLayer StaticLayer::build(const MapData& data, const MapOptions& options) {
   for (const AreaData& area : data.areas) {
     if (area.kind != AreaKind::kObstacle) continue;
     for (const PolygonData& poly : area.polygons)
-      fill_polygon(poly, layer.grid_, layer.cells_, kPolygonByte);
+      fill_polygon(poly, layer.frame_, layer.cells_, kPolygonByte);
   }
   layer.inflate(options.robot_radius);
   layer.cells_.replace(kPolygonByte, kObstacleByte);
@@ -148,9 +149,9 @@ StaticLayer StaticLayer::build(const MapData& data, const MapOptions& options) {
 }
 
 void StaticLayer::inflate(double radius) {
-  const int w = grid_.width, h = grid_.height;
+  const int w = frame_.width, h = frame_.height;
   if (w <= 0 || h <= 0 || radius <= 0) return;
-  const double res = grid_.resolution;
+  const double res = frame_.resolution;
   const int k = static_cast<int>(std::floor(radius / res + 1e-9));
   const double r2 = (radius / res) * (radius / res) + 1e-9;
   // Disc of cell offsets within the radius, as one half-width per row offset.
@@ -227,13 +228,13 @@ void StaticLayer::inflate(double radius) {
 }
 
 void StaticLayer::keep_clear_of_obstacles(const MapData& data, double radius) {
-  near_polygon_ = TiledRaster<std::uint8_t>(grid_.width, grid_.height, 0);
+  near_polygon_ = TiledRaster<std::uint8_t>(frame_.width, frame_.height, 0);
   obstacles_ = std::make_shared<const Obstacles>(data, radius);
   for (const AreaData& area : data.areas) {
     if (area.kind != AreaKind::kObstacle) continue;
     for (const PolygonData& poly : area.polygons)
       cells_near_edges(
-          poly, grid_, radius, [&](int c, int r) { return cells_.get(c, r) == kFreeByte; },
+          poly, frame_, radius, [&](int c, int r) { return cells_.get(c, r) == kFreeByte; },
           [&](int c, int r) {
             cells_.set(c, r, byte(StaticCell::kInflated));
             near_polygon_.set(c, r, 1);
@@ -242,18 +243,18 @@ void StaticLayer::keep_clear_of_obstacles(const MapData& data, double radius) {
 }
 
 bool StaticLayer::in_bounds(Point2 p) const {
-  const double cx = (p.x - grid_.origin.x) / grid_.resolution;
-  const double cy = (p.y - grid_.origin.y) / grid_.resolution;
-  return cx >= 0 && cy >= 0 && cx < grid_.width && cy < grid_.height;
+  const double cx = (p.x - frame_.origin.x) / frame_.resolution;
+  const double cy = (p.y - frame_.origin.y) / frame_.resolution;
+  return cx >= 0 && cy >= 0 && cx < frame_.width && cy < frame_.height;
 }
 
 bool StaticLayer::cell_of(Point2 p, int& c, int& r) const {
   if (!in_bounds(p)) return false;
   // A point on a cell edge (within kCellEdgeTolerance) is in the cell above it,
   // as in the grids of grid/grid_search.cpp, whatever the frame rounds.
-  const double res = grid_.resolution;
-  c = cell_in_grid((p.x - grid_.origin.x) / res, res, grid_.width);
-  r = cell_in_grid((p.y - grid_.origin.y) / res, res, grid_.height);
+  const double res = frame_.resolution;
+  c = cell_in_grid((p.x - frame_.origin.x) / res, res, frame_.width);
+  r = cell_in_grid((p.y - frame_.origin.y) / res, res, frame_.height);
   return true;
 }
 
@@ -263,13 +264,13 @@ StaticCell StaticLayer::at(Point2 p) const {
 }
 
 bool StaticLayer::box_free(const Box2& box) const {
-  const double res = grid_.resolution;
-  const double c0 = std::floor((box.x0 - grid_.origin.x) / res);
-  const double r0 = std::floor((box.y0 - grid_.origin.y) / res);
-  const double c1 = std::floor((box.x1 - grid_.origin.x) / res);
-  const double r1 = std::floor((box.y1 - grid_.origin.y) / res);
+  const double res = frame_.resolution;
+  const double c0 = std::floor((box.x0 - frame_.origin.x) / res);
+  const double r0 = std::floor((box.y0 - frame_.origin.y) / res);
+  const double c1 = std::floor((box.x1 - frame_.origin.x) / res);
+  const double r1 = std::floor((box.y1 - frame_.origin.y) / res);
   // Comparisons are false for NaN: such boxes are not free.
-  if (!(c0 >= 0 && r0 >= 0 && c1 < grid_.width && r1 < grid_.height)) return false;
+  if (!(c0 >= 0 && r0 >= 0 && c1 < frame_.width && r1 < frame_.height)) return false;
   for (int r = static_cast<int>(r0); r <= static_cast<int>(r1); ++r)
     for (int c = static_cast<int>(c0); c <= static_cast<int>(c1); ++c)
       if (cells_.get(c, r) != kFreeByte) return false;
@@ -280,13 +281,12 @@ bool StaticLayer::segment_free(Point2 a, Point2 b) const {
   // Every cell the closed segment touches must be free (core/grid_walk.hpp), or
   // marked for a polygon alone: then the exact distance decides.
   bool exact = false;
-  const bool cells_ok = walk_segment(grid_.width, grid_.height, grid_.origin, grid_.resolution, a,
-                                     b, [&](int c, int r, double) {
-                                       if (cells_.get(c, r) == kFreeByte) return true;
-                                       if (near_polygon_.get(c, r) == 0) return false;
-                                       exact = true;
-                                       return true;
-                                     });
+  const bool cells_ok = walk_segment(frame_, a, b, [&](int c, int r, double) {
+    if (cells_.get(c, r) == kFreeByte) return true;
+    if (near_polygon_.get(c, r) == 0) return false;
+    exact = true;
+    return true;
+  });
   return cells_ok && (!exact || clear_of_obstacles(a, b));
 }
 
@@ -303,7 +303,7 @@ bool StaticLayer::clear_of_obstacles(Point2 a, Point2 b) const {
   const Obstacles& o = *obstacles_;
   // Wide enough that a polygon holding a or b has an edge in it: a and b lie in
   // cells whose squares keep the radius (free) or come within it of an edge.
-  const double m = o.radius + 2 * grid_.resolution;
+  const double m = o.radius + 2 * frame_.resolution;
   const double x0 = std::min(a.x, b.x) - m, y0 = std::min(a.y, b.y) - m;
   const double x1 = std::max(a.x, b.x) + m, y1 = std::max(a.y, b.y) + m;
   const bool apart = o.buckets.for_each(x0, y0, x1, y1, [&](std::size_t k) {

@@ -29,7 +29,7 @@ class StaticLayer {
   /// memory (io/grid_limits.hpp).
   static StaticLayer build(const MapData& data, const MapOptions& options);
 
-  const GridSpec& grid() const { return grid_; }
+  const GridFrame& frame() const { return frame_; }
   /// StaticCell values as bytes; uniform tiles hold no cells.
   const TiledRaster<std::uint8_t>& cells() const { return cells_; }
   /// The value of cell (c, r), which must be on the grid.
@@ -59,7 +59,7 @@ class StaticLayer {
   void keep_clear_of_obstacles(const MapData& data, double radius);
   /// ab keeps the radius from every obstacle polygon (exact; core/tolerance.hpp).
   bool clear_of_obstacles(Point2 a, Point2 b) const;
-  GridSpec grid_;
+  GridFrame frame_;
   TiledRaster<std::uint8_t> cells_;
   /// 1 where a cell free by centre distance was marked for a polygon's edge.
   TiledRaster<std::uint8_t> near_polygon_;

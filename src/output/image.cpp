@@ -11,6 +11,7 @@
 
 #include "laneplan/error.hpp"
 #include "laneplan/output.hpp"
+#include "map/potential_map_access.hpp"
 #include "output/png.hpp"
 #include "output/svg_text.hpp"
 
@@ -27,24 +28,23 @@ constexpr std::size_t kMaxImageBytes = std::size_t{1} << 30;
 
 using detail::Rgb;
 
-/// The layer's cells after checking their count: a PotentialMap filled by hand
-/// (or a future bug) must not make us read past the vector.
+/// The layer's cells after checking their count: a PotentialMap without cells
+/// (default-constructed, or a future bug) must not make us read past the vector.
 const std::vector<std::uint16_t>& cells_of(const PotentialMap& map, PotentialLayer layer) {
-  const std::vector<std::uint16_t>* cells = &map.combined;
-  if (layer == PotentialLayer::kStatic) cells = &map.static_layer;
-  if (layer == PotentialLayer::kSemantic) cells = &map.semantic_layer;
-  const std::size_t expected =
-      map.width > 0 && map.height > 0
-          ? static_cast<std::size_t>(map.width) * static_cast<std::size_t>(map.height)
-          : 0;
+  using detail::PotentialMapAccess;
+  const std::vector<std::uint16_t>* cells = &PotentialMapAccess::combined(map);
+  if (layer == PotentialLayer::kStatic) cells = &PotentialMapAccess::static_layer(map);
+  if (layer == PotentialLayer::kSemantic) cells = &PotentialMapAccess::semantic_layer(map);
+  const GridFrame& f = map.frame();
+  const std::size_t expected = f.cell_count();
   if (expected == 0 || cells->size() != expected) {
-    throw UsageError("potential map of intersection \"" + map.id + "\": " + to_string(layer) +
+    throw UsageError("potential map of intersection \"" + map.id() + "\": " + to_string(layer) +
                      " layer has " + std::to_string(cells->size()) + " cells, expected " +
-                     std::to_string(map.width) + " x " + std::to_string(map.height) + " > 0");
+                     std::to_string(f.width) + " x " + std::to_string(f.height) + " > 0");
   }
   if (expected > kMaxImageBytes / 4) {
-    throw UsageError("potential map of intersection \"" + map.id +
-                     "\": " + std::to_string(map.width) + " x " + std::to_string(map.height) +
+    throw UsageError("potential map of intersection \"" + map.id() +
+                     "\": " + std::to_string(f.width) + " x " + std::to_string(f.height) +
                      " cells is too large to draw");
   }
   return *cells;
@@ -135,33 +135,34 @@ const char* to_string(PotentialLayer layer) {
 
 std::string render_layer_pgm(const PotentialMap& map, PotentialLayer layer) {
   const std::vector<std::uint16_t>& cells = cells_of(map, layer);
-  std::string out =
-      "P5\n" + std::to_string(map.width) + " " + std::to_string(map.height) + "\n255\n";
+  const GridFrame& f = map.frame();
+  std::string out = "P5\n" + std::to_string(f.width) + " " + std::to_string(f.height) + "\n255\n";
   const std::size_t header = out.size();
   out.resize(header + cells.size());
   // The grid is stored bottom row first, an image top row first: flip rows.
   std::size_t k = header;
-  for (int r = map.height - 1; r >= 0; --r) {
-    for (int c = 0; c < map.width; ++c) out[k++] = static_cast<char>(grey(cells[map.index(c, r)]));
+  for (int r = f.height - 1; r >= 0; --r) {
+    for (int c = 0; c < f.width; ++c) out[k++] = static_cast<char>(grey(cells[f.index(c, r)]));
   }
   return out;
 }
 
 std::string render_layer_png(const PotentialMap& map, PotentialLayer layer) {
   const std::vector<std::uint16_t>& cells = cells_of(map, layer);
-  const std::size_t row_bytes = 1 + 3 * static_cast<std::size_t>(map.width);
-  std::string raw(row_bytes * map.height, '\0');
+  const GridFrame& f = map.frame();
+  const std::size_t row_bytes = 1 + 3 * static_cast<std::size_t>(f.width);
+  std::string raw(row_bytes * f.height, '\0');
   std::size_t k = 0;
-  for (int r = map.height - 1; r >= 0; --r) {
+  for (int r = f.height - 1; r >= 0; --r) {
     raw[k++] = 0;  // filter type None: the data are stored, not compressed, anyway
-    for (int c = 0; c < map.width; ++c) {
-      const Rgb p = pixel(layer, cells[map.index(c, r)]);
+    for (int c = 0; c < f.width; ++c) {
+      const Rgb p = pixel(layer, cells[f.index(c, r)]);
       raw[k++] = static_cast<char>(p.r);
       raw[k++] = static_cast<char>(p.g);
       raw[k++] = static_cast<char>(p.b);
     }
   }
-  return detail::encode_png_rgb(map.width, map.height, raw);
+  return detail::encode_png_rgb(f.width, f.height, raw);
 }
 
 std::string render_layer_svg(const Map& map, const PotentialMap& potential, PotentialLayer layer,
@@ -171,19 +172,18 @@ std::string render_layer_svg(const Map& map, const PotentialMap& potential, Pote
                      " pixels per metre is out of range (0, 1000]");
   }
   const std::string png = render_layer_png(potential, layer);
-  const double w = potential.width * potential.resolution;
-  const double h = potential.height * potential.resolution;
-  const Bounds2 grid{potential.origin.x, potential.origin.y, potential.origin.x + w,
-                     potential.origin.y + h};
+  const GridFrame& pf = potential.frame();
+  const double w = pf.width * pf.resolution;
+  const double h = pf.height * pf.resolution;
+  const Bounds2 grid{pf.origin.x, pf.origin.y, pf.origin.x + w, pf.origin.y + h};
   // Map frame (y up) -> drawing frame (metres, y down, origin at the grid's top left).
   const auto pt = [&](Point2 p) { return fmt(p.x - grid.min_x) + "," + fmt(grid.max_y - p.y); };
   // Strokes in pixels, so that lanes look the same at any scale.
   const double px = 1.0 / options.scale;
 
-  const std::string title = "intersection " + potential.id + ": " + to_string(layer) + " layer (" +
-                            std::to_string(potential.width) + " x " +
-                            std::to_string(potential.height) + " cells at " +
-                            fmt(potential.resolution) + " m)";
+  const std::string title = "intersection " + potential.id() + ": " + to_string(layer) +
+                            " layer (" + std::to_string(pf.width) + " x " +
+                            std::to_string(pf.height) + " cells at " + fmt(pf.resolution) + " m)";
   std::string out;
   out += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
   out +=
@@ -204,9 +204,9 @@ std::string render_layer_svg(const Map& map, const PotentialMap& potential, Pote
          "\" preserveAspectRatio=\"none\" style=\"image-rendering:pixelated\" href=\"" + uri +
          "\" xlink:href=\"" + uri + "\"/>\n";
 
-  if (potential.area < map.data().areas.size()) {
+  if (potential.area() < map.data().areas.size()) {
     std::string d;
-    for (const PolygonData& polygon : map.data().areas[potential.area].polygons) {
+    for (const PolygonData& polygon : map.data().areas[potential.area()].polygons) {
       for (std::size_t i = 0; i < polygon.outer.size(); ++i) {
         d += (i == 0 ? 'M' : 'L') + pt(polygon.outer[i]);
       }

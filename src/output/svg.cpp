@@ -128,17 +128,18 @@ struct CellRect {
 // instead of thousands of cells, which keeps the garage's SVG small.
 std::vector<CellRect> merge_cells(const GridView& grid, StaticCell value) {
   std::vector<CellRect> done, open, next;
-  for (int row = 0; row < grid.height; ++row) {
+  const int width = grid.frame().width;
+  for (int row = 0; row < grid.frame().height; ++row) {
     next.clear();
     std::size_t k = 0;  // walks `open`, sorted by c0 like the runs of this row
     int col = 0;
-    while (col < grid.width) {
+    while (col < width) {
       if (grid.at(col, row) != value) {
         ++col;
         continue;
       }
       const int c0 = col;
-      while (col < grid.width && grid.at(col, row) == value) ++col;
+      while (col < width && grid.at(col, row) == value) ++col;
       while (k < open.size() && open[k].c0 < c0) done.push_back(open[k++]);
       if (k < open.size() && open[k].c0 == c0 && open[k].c1 == col) {
         next.push_back(open[k++]);
@@ -156,15 +157,16 @@ std::vector<CellRect> merge_cells(const GridView& grid, StaticCell value) {
 
 void draw_cells(const Frame& f, const GridView& grid, StaticCell value, const char* id,
                 const char* fill, const char* extra, std::string& out) {
-  if (grid.tiles == nullptr || grid.width <= 0 || grid.height <= 0) return;
+  const GridFrame& g = grid.frame();
+  if (g.cell_count() == 0) return;  // no cells (a default view has no tiles either)
   const std::vector<CellRect> rects = merge_cells(grid, value);
   if (rects.empty()) return;
   std::string d;
   d.reserve(rects.size() * 40);
-  const double res = grid.resolution;
+  const double res = g.resolution;
   for (const CellRect& r : rects) {
-    const double x0 = grid.origin.x + r.c0 * res;
-    const double y1 = grid.origin.y + r.r1 * res;  // top edge in the map frame
+    const double x0 = g.origin.x + r.c0 * res;
+    const double y1 = g.origin.y + r.r1 * res;  // top edge in the map frame
     const double w = (r.c1 - r.c0) * res;
     d += 'M' + f.pt(x0, y1) + 'h' + fmt(w) + 'v' + fmt((r.r1 - r.r0) * res) + 'h' + fmt(-w) + 'z';
   }

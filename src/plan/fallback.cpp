@@ -27,18 +27,19 @@ std::vector<Entry> entries(const QueryLimits& q, const TiledGrid& open,
                            Point2 p) {
   const std::int32_t own = cell_of(open, p);
   if (own < 0) return {};
-  const int c0 = own % open.width, r0 = own / open.width;
+  const GridFrame& f = open.frame;
+  const int c0 = own % f.width, r0 = own / f.width;
   if (component.get(c0, r0) != 0 && fg.combined.get(c0, r0) != kLethal)
     return {{own, centre_offset(fg, own, p, q.map().options().potential_weight)}};
   std::vector<Entry> out;
   for (int dr = -2; dr <= 2; ++dr)
     for (int dc = -2; dc <= 2; ++dc) {
       const int c = c0 + dc, r = r0 + dr;
-      if (!open.in_bounds(c, r) || component.get(c, r) == 0) continue;
+      if (!f.in_bounds(c, r) || component.get(c, r) == 0) continue;
       if (fg.combined.get(c, r) == kLethal) continue;  // the request's blocks
-      const Point2 centre = open.cell_centre(c, r);
+      const Point2 centre = f.cell_centre(c, r);
       if (q.segment_free(p, centre))
-        out.push_back({static_cast<std::int32_t>(open.index(c, r)), distance(p, centre)});
+        out.push_back({static_cast<std::int32_t>(f.index(c, r)), distance(p, centre)});
     }
   return out;
 }
@@ -64,7 +65,8 @@ bool fallback_path(const QueryLimits& q, Point2 a, Point2 b, FallbackPath& out) 
   const TiledRaster<std::uint32_t>& component = grids.fallback_components();
   const TiledGrid& open = grids.fallback_grid();
   const TiledGrid& fg = q.fallback_grid();
-  const auto label = [&](std::int32_t i) { return component.get(i % open.width, i / open.width); };
+  const int width = open.frame.width;
+  const auto label = [&](std::int32_t i) { return component.get(i % width, i / width); };
   // Pairs of entries in one component, nearest their points first (one pair
   // but where a point sits in a cell kept clear for a polygon). Blocked areas
   // only take cells away: apart without them, apart with them.
@@ -87,7 +89,7 @@ bool fallback_path(const QueryLimits& q, Point2 a, Point2 b, FallbackPath& out) 
     const GridPath gp = grid_path(fg, pairs[k].a, pairs[k].b, gopt);
     if (gp.cells.empty()) continue;
     out.polyline = smooth_cells(fg, gp.cells, a, b, w, query_free(q));
-    const double grid = static_cast<double>(gp.cost) * metres_per_unit(fg.resolution);
+    const double grid = static_cast<double>(gp.cost) * metres_per_unit(fg.frame.resolution);
     out.cost = std::min(grid + pairs[k].offset, driven_cost(fg, out.polyline, w));
     return true;
   }

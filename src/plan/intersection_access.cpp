@@ -11,6 +11,7 @@
 #include "grid/grid_path.hpp"
 #include "grid/grid_search.hpp"
 #include "map/map_impl.hpp"
+#include "map/potential_map_access.hpp"
 
 namespace laneplan::detail {
 
@@ -26,7 +27,8 @@ int intersection_index(const Map& map, Point2 p) {
 namespace {
 template <typename Grid>
 double offset_on(const Grid& grid, std::int32_t cell, Point2 p, double weight) {
-  const Point2 centre = grid.cell_centre(cell % grid.width, cell / grid.width);
+  const GridFrame& f = frame_of(grid);
+  const Point2 centre = f.cell_centre(cell % f.width, cell / f.width);
   const double cost = segment_cost(grid, p, centre, weight);
   return cost < std::numeric_limits<double>::infinity() ? cost : distance(p, centre);
 }
@@ -47,18 +49,20 @@ std::function<bool(Point2, Point2)> query_free(const QueryLimits& q) {
 std::int32_t access_cell(const QueryLimits& q, int x, Point2 p) {
   const PotentialMap& pm = q.intersection_grid(x);
   const std::int32_t own = cell_of(pm, p);
-  if (own < 0 || pm.combined[own] != kLethal) return own;
+  const std::vector<std::uint16_t>& combined = combined_cells(pm);
+  if (own < 0 || combined[own] != kLethal) return own;
   // p keeps robot_radius exactly in a cell made lethal for an obstacle
   // polygon's square (or a blocked area's): the nearest passable centre within
   // two cells that p reaches by a free segment, lowest index on a tie.
-  const int c0 = own % pm.width, r0 = own / pm.width;
+  const GridFrame& f = pm.frame();
+  const int c0 = own % f.width, r0 = own / f.width;
   std::int32_t best = -1;
   double best_d = std::numeric_limits<double>::infinity();
-  for (int r = std::max(0, r0 - 2); r <= std::min(pm.height - 1, r0 + 2); ++r)
-    for (int c = std::max(0, c0 - 2); c <= std::min(pm.width - 1, c0 + 2); ++c) {
-      const std::int32_t i = r * pm.width + c;
-      if (pm.combined[i] == kLethal) continue;
-      const Point2 centre = pm.cell_centre(c, r);
+  for (int r = std::max(0, r0 - 2); r <= std::min(f.height - 1, r0 + 2); ++r)
+    for (int c = std::max(0, c0 - 2); c <= std::min(f.width - 1, c0 + 2); ++c) {
+      const std::int32_t i = r * f.width + c;
+      if (combined[i] == kLethal) continue;
+      const Point2 centre = f.cell_centre(c, r);
       const double d = distance(p, centre);
       if (d < best_d && q.segment_free(p, centre)) {
         best = i;
@@ -145,7 +149,7 @@ void add_crossings(const QueryLimits& q, const PlannerOptions& o, Point2 p, std:
   const Intersection& record = impl_of(map).intersections[static_cast<std::size_t>(x)];
   const PotentialMap& pm = q.intersection_grid(x);
   const IntersectionFields& fields = grids_of(map).fields(static_cast<std::size_t>(x));
-  const double unit = metres_per_unit(pm.resolution);
+  const double unit = metres_per_unit(pm.frame().resolution);
   const double w = map.options().potential_weight;
   const double own = centre_offset(pm, cell, p, w);  // the same for every crossing
   const CrossingKind want = end == End::kStart ? CrossingKind::kExit : CrossingKind::kEntry;
@@ -218,7 +222,7 @@ DirectPath direct_path(const QueryLimits& q, int x, Point2 a, Point2 b, bool lin
   if (ca < 0 || cb < 0) return out;
   GridSearchOptions gopt;
   gopt.weight = q.map().options().potential_weight;
-  const double unit = metres_per_unit(pm.resolution);
+  const double unit = metres_per_unit(pm.frame().resolution);
   const double offsets =
       centre_offset(pm, ca, a, gopt.weight) + centre_offset(pm, cb, b, gopt.weight);
   // In sight, the segment is the path unless the grid is cheaper: the search

@@ -12,6 +12,7 @@
 #include "grid/grid_search.hpp"
 #include "laneplan/error.hpp"
 #include "map/map_impl.hpp"
+#include "map/potential_map_access.hpp"
 
 namespace laneplan::detail {
 
@@ -39,12 +40,15 @@ Bounds2 box_of(const Ring& ring) {
 /// Marks lethal every cell of g whose centre is inside the area or within d of
 /// its boundary: the inside by rows (even-odd crossings at the centre line),
 /// the boundary edge by edge over each edge's box.
-void set_lethal(PotentialMap& g, int c, int r) { g.combined[g.index(c, r)] = kLethal; }
+void set_lethal(PotentialMap& g, int c, int r) {
+  PotentialMapAccess::combined(g)[g.frame().index(c, r)] = kLethal;
+}
 void set_lethal(TiledGrid& g, int c, int r) { g.combined.set(c, r, kLethal); }
 
 template <typename Grid>
 void mark_cells(Grid& g, const BlockedArea& area, double d) {
-  const double res = g.resolution;
+  const GridFrame& f = frame_of(g);
+  const double res = f.resolution;
   // Clamped to [-1, size] before the cast: a polygon may reach far past the grid
   // (validate_blocked allows |x|, |y| up to 1e9 m, 2e10 cells of 0.05 m), where
   // the cell index overflowed an int.
@@ -53,25 +57,25 @@ void mark_cells(Grid& g, const BlockedArea& area, double d) {
     const double c = std::floor((v - origin) / res);
     return c >= -1.0 ? static_cast<int>(std::min(c, static_cast<double>(size))) : -1;
   };
-  auto col_of = [&](double x) { return cell_of(x, g.origin.x, g.width); };
-  auto row_of = [&](double y) { return cell_of(y, g.origin.y, g.height); };
+  auto col_of = [&](double x) { return cell_of(x, f.origin.x, f.width); };
+  auto row_of = [&](double y) { return cell_of(y, f.origin.y, f.height); };
   auto mark_near = [&](Point2 a, Point2 b) {
     const int c0 = std::max(0, col_of(std::min(a.x, b.x) - d));
-    const int c1 = std::min(g.width - 1, col_of(std::max(a.x, b.x) + d));
+    const int c1 = std::min(f.width - 1, col_of(std::max(a.x, b.x) + d));
     const int r0 = std::max(0, row_of(std::min(a.y, b.y) - d));
-    const int r1 = std::min(g.height - 1, row_of(std::max(a.y, b.y) + d));
+    const int r1 = std::min(f.height - 1, row_of(std::max(a.y, b.y) + d));
     for (int r = r0; r <= r1; ++r)
       for (int c = c0; c <= c1; ++c)
-        if (point_segment_distance(g.cell_centre(c, r), a, b) <= d) set_lethal(g, c, r);
+        if (point_segment_distance(f.cell_centre(c, r), a, b) <= d) set_lethal(g, c, r);
   };
   const Ring& ring = area.ring;
   for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++)
     mark_near(ring[j], ring[i]);
   const int r0 = std::max(0, row_of(area.box.min_y)),
-            r1 = std::min(g.height - 1, row_of(area.box.max_y));
+            r1 = std::min(f.height - 1, row_of(area.box.max_y));
   std::vector<double> xs;
   for (int r = r0; r <= r1; ++r) {
-    const double y = g.cell_centre(0, r).y;
+    const double y = f.cell_centre(0, r).y;
     xs.clear();
     for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) {
       const Point2 a = ring[i], b = ring[j];
@@ -81,9 +85,9 @@ void mark_cells(Grid& g, const BlockedArea& area, double d) {
     for (std::size_t k = 0; k + 1 < xs.size(); k += 2) {
       // Centres strictly between the crossings; those on them are near the edge.
       const int c0 = std::max(0, col_of(xs[k] - 0.5 * res));
-      const int c1 = std::min(g.width - 1, col_of(xs[k + 1] - 0.5 * res));
+      const int c1 = std::min(f.width - 1, col_of(xs[k + 1] - 0.5 * res));
       for (int c = c0; c <= c1; ++c) {
-        const double x = g.cell_centre(c, r).x;
+        const double x = f.cell_centre(c, r).x;
         if (x >= xs[k] && x <= xs[k + 1]) set_lethal(g, c, r);
       }
     }
@@ -92,20 +96,15 @@ void mark_cells(Grid& g, const BlockedArea& area, double d) {
 
 template <typename Grid>
 bool box_meets_grid(const Bounds2& box, const Grid& g, double d) {
-  return box.max_x + d >= g.origin.x && box.min_x - d <= g.origin.x + g.width * g.resolution &&
-         box.max_y + d >= g.origin.y && box.min_y - d <= g.origin.y + g.height * g.resolution;
+  const GridFrame& f = frame_of(g);
+  return box.max_x + d >= f.origin.x && box.min_x - d <= f.origin.x + f.width * f.resolution &&
+         box.max_y + d >= f.origin.y && box.min_y - d <= f.origin.y + f.height * f.resolution;
 }
 
-/// The grid's geometry and combined layer (all the searches read).
+/// The grid's frame and combined layer (all the searches read).
 PotentialMap combined_copy(const PotentialMap& g) {
-  PotentialMap out;
-  out.area = g.area;
-  out.id = g.id;
-  out.width = g.width;
-  out.height = g.height;
-  out.resolution = g.resolution;
-  out.origin = g.origin;
-  out.combined = g.combined;
+  PotentialMap out = PotentialMapAccess::make(g.area(), g.id(), g.frame());
+  PotentialMapAccess::combined(out) = combined_cells(g);
   return out;
 }
 
@@ -198,7 +197,7 @@ int QueryLimits::blocked_at(Point2 p) const {
 
 bool QueryLimits::grid_changed(int x) const {
   const PotentialMap& g = *impl_of(map_).intersections[static_cast<std::size_t>(x)].potential;
-  const double d = clearance_ + g.resolution * std::sqrt(0.5);
+  const double d = clearance_ + g.frame().resolution * std::sqrt(0.5);
   return std::any_of(blocks_.begin(), blocks_.end(),
                      [&](const BlockedArea& a) { return box_meets_grid(a.box, g, d); });
 }
@@ -209,7 +208,7 @@ const PotentialMap& QueryLimits::intersection_grid(int x) const {
   auto it = cache().grids.find(x);
   if (it != cache().grids.end()) return it->second;
   PotentialMap copy = combined_copy(g);
-  const double d = clearance_ + g.resolution * std::sqrt(0.5);
+  const double d = clearance_ + g.frame().resolution * std::sqrt(0.5);
   for (const BlockedArea& a : blocks_)
     if (box_meets_grid(a.box, g, d)) mark_cells(copy, a, d);
   return cache().grids.emplace(x, std::move(copy)).first->second;
@@ -220,7 +219,7 @@ const TiledGrid& QueryLimits::fallback_grid() const {
   if (!has_blocks()) return g;
   if (!cache().fallback) {
     cache().fallback = std::make_unique<TiledGrid>(g);
-    const double d = clearance_ + g.resolution * std::sqrt(0.5);
+    const double d = clearance_ + g.frame.resolution * std::sqrt(0.5);
     for (const BlockedArea& a : blocks_)
       if (box_meets_grid(a.box, g, d)) mark_cells(*cache().fallback, a, d);
   }

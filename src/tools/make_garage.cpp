@@ -152,8 +152,8 @@ void print_summary(const laneplan::MapData& map, const Args& args) {
               << parked_cars(laneplan::generate_garage(all)) << " stalls";
   }
   if (map.occupancy) {
-    std::cout << ", occupancy " << map.occupancy->width << " x " << map.occupancy->height
-              << " cells";
+    std::cout << ", occupancy " << map.occupancy->frame.width << " x "
+              << map.occupancy->frame.height << " cells";
   }
   std::cout << "\n";
 }
