@@ -10,9 +10,6 @@
 
 namespace laneplan {
 
-/// Which grid of a PotentialMap to draw.
-enum class PotentialLayer { kStatic, kSemantic, kCombined };
-
 /// "static", "semantic", "combined".
 const char* to_string(PotentialLayer layer);
 
