@@ -22,10 +22,17 @@ target_compile_definitions(laneplan_tests PRIVATE
   LANEPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   LANEPLAN_CLI="$<TARGET_FILE:laneplan_cli>")
 # Under the sanitizers a few heavy unit tests run fewer of their cases (the
-# release run has them all): they look for memory and UB errors there.
+# release run has them all): they look for memory and UB errors there
+# (area_sweep_test's parked-car garages, clearance_test's copies, request_test's
+# closures).
 if(LANEPLAN_SANITIZE OR LANEPLAN_TSAN)
   target_compile_definitions(laneplan_tests PRIVATE LANEPLAN_SANITIZED=1)
 endif()
 add_dependencies(laneplan_tests laneplan_cli)
+# The tests' own code at -O1 in Release (the library and the CLI under test stay at
+# -O3): it compiles in two thirds of the time, and what it runs is the library's.
+if(CMAKE_BUILD_TYPE STREQUAL "Release")
+  target_compile_options(laneplan_tests PRIVATE -O1)
+endif()
 laneplan_warnings(laneplan_tests)
 gtest_discover_tests(laneplan_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

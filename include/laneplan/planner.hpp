@@ -121,7 +121,7 @@ struct PlannerOptions {
   /// Fill PlanResult::metrics (compute_metrics of the path, laneplan/metrics.hpp).
   /// Off by default: it asks for the closest lanes of every output point, which
   /// on a Case 1 path costs about a thousand times the plan itself; the writers of
-  /// laneplan/output.hpp compute them when a result has none. DEFAULT: false
+  /// laneplan/plan_output.hpp compute them when a result has none. DEFAULT: false
   bool metrics = false;
 };
 

@@ -216,8 +216,15 @@ TEST_P(Clearance, MissionTransitsAndTheLaneTourKeepTheRadius) {
   EXPECT_GE(path_clearance(map->data(), t.path), r - kSlack);
 }
 
+#ifdef LANEPLAN_SANITIZED
+// Under the sanitizers, which look for memory and UB errors, one copy: turned and
+// far from the origin (test/CMakeLists.txt); the release run has all three.
+INSTANTIATE_TEST_SUITE_P(Demo, Clearance, ::testing::Values(kCopies[2]),
+                         [](const ::testing::TestParamInfo<Copy>& i) { return i.param.name; });
+#else
 INSTANTIATE_TEST_SUITE_P(Demo, Clearance, ::testing::ValuesIn(kCopies),
                          [](const ::testing::TestParamInfo<Copy>& i) { return i.param.name; });
+#endif
 
 }  // namespace
 }  // namespace laneplan

@@ -124,7 +124,12 @@ TEST(PlanRequest, BadViaPointsAreStatusesNamingThem) {
 
 TEST(PlanRequest, ClosuresEqualAMapWithThoseLanesClosed) {
   const auto open = demo();
-  const std::vector<Pose2> pts = free_poses(*open, 120, 21);
+#ifdef LANEPLAN_SANITIZED
+  const std::size_t n = 32;  // a map build a query: a quarter under the sanitizers
+#else
+  const std::size_t n = 120;
+#endif
+  const std::vector<Pose2> pts = free_poses(*open, n, 21);
   const Planner planner(open);
   int changed = 0;
   for (std::size_t q = 0; q + 1 < pts.size(); q += 2) {
@@ -150,7 +155,7 @@ TEST(PlanRequest, ClosuresEqualAMapWithThoseLanesClosed) {
     for (LaneIndex i : r.lanes) EXPECT_NE(feature_of(*open, i), id);
     changed += r.cost > base.cost + 1e-9;
   }
-  EXPECT_GT(changed, 10);  // the closures do reroute
+  EXPECT_GT(changed, static_cast<int>(10 * n / 120));  // the closures do reroute
   // The map is not changed: the open query is as before.
   EXPECT_DOUBLE_EQ(planner.plan(pts[0], pts[1]).cost, Planner(demo()).plan(pts[0], pts[1]).cost);
 }
