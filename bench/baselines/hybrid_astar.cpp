@@ -206,16 +206,13 @@ PlanOutput HybridAStarPlanner::plan(const Pose2& start, const Pose2& goal) {
   nodes_.clear();
   open_.clear();
   best_.clear();
-  const auto greater = [](const Entry& a, const Entry& b) { return a.f > b.f; };
   nodes_.push_back(Node{start.x, start.y, start.theta, 0.0, -1, -1, false});
   best_[state_key(start.x, start.y, start.theta)] = 0;
   open_.push_back(Entry{heuristic(start.x, start.y, start.theta, goal), 0});
 
-  const double c_g = options_.c_g;
-  std::vector<Pose2> shot_poses;
   std::int64_t iterations = 0;
   while (!open_.empty()) {
-    std::pop_heap(open_.begin(), open_.end(), greater);
+    std::pop_heap(open_.begin(), open_.end(), entry_after);
     const std::int32_t id = open_.back().node;
     open_.pop_back();
     if (nodes_[id].closed) continue;
@@ -234,62 +231,73 @@ PlanOutput HybridAStarPlanner::plan(const Pose2& start, const Pose2& goal) {
     ++iterations;
     out.expanded = static_cast<std::size_t>(iterations);
 
-    const double to_goal = std::hypot(goal.x - node.x, goal.y - node.y);
-    if (to_goal <= options_.shot_distance) {
-      const Pose2 here{node.x, node.y, node.theta};
-      const DubinsPath shot = dubins_shortest(here, goal, options_.turning_radius);
-      shot_poses = shot.sample(0.5 * grid_.frame().resolution);
-      if (check_poses(shot_poses) >= 0.0) {
-        build_path(id, shot_poses, out);
-        return out;
-      }
-      if (to_goal <= options_.goal_tolerance &&
-          map_->segment_free(Point2{node.x, node.y}, Point2{goal.x, goal.y})) {
-        build_path(id, {here, goal}, out);
-        return out;
-      }
-    }
+    if (reach_goal(id, goal, out)) return out;
 
-    const double c = std::cos(node.theta);
-    const double s = std::sin(node.theta);
-    for (std::size_t k = 0; k < primitives_.size(); ++k) {
-      double dev = 0.0;
-      double prev_d = deviation_at(node.x, node.y);
-      double px = node.x, py = node.y;
-      bool ok = true;
-      double x = 0.0, y = 0.0;
-      for (const Sample& smp : primitives_[k]) {
-        x = node.x + c * smp.dx - s * smp.dy;
-        y = node.y + s * smp.dx + c * smp.dy;
-        if (!pose_free(x, y)) {
-          ok = false;
-          break;
-        }
-        const double d = deviation_at(x, y);
-        dev += 0.5 * (d + prev_d) * std::hypot(x - px, y - py);
-        prev_d = d;
-        px = x;
-        py = y;
-      }
-      if (!ok) continue;
-      const double theta = node.theta + primitive_turn_[k];
-      const double g = node.g + options_.step + c_g * dev;
-      const std::uint64_t nkey = state_key(x, y, theta);
-      auto [slot, inserted] = best_.try_emplace(nkey, static_cast<std::int32_t>(nodes_.size()));
-      if (!inserted) {
-        const Node& other = nodes_[slot->second];
-        if (other.closed || other.g <= g) continue;
-        slot->second = static_cast<std::int32_t>(nodes_.size());
-      }
-      const double h = heuristic(x, y, theta, goal);
-      if (!(h < kInf)) continue;
-      nodes_.push_back(Node{x, y, theta, g, id, static_cast<std::int8_t>(k), false});
-      open_.push_back(Entry{g + h, static_cast<std::int32_t>(nodes_.size() - 1)});
-      std::push_heap(open_.begin(), open_.end(), greater);
-    }
+    expand(id, goal);
   }
   out.status = Status::kNoPath;
   return out;
+}
+
+bool HybridAStarPlanner::reach_goal(std::int32_t id, const Pose2& goal, PlanOutput& out) const {
+  const Node& node = nodes_[id];
+  const double to_goal = std::hypot(goal.x - node.x, goal.y - node.y);
+  if (to_goal > options_.shot_distance) return false;
+  const Pose2 here{node.x, node.y, node.theta};
+  const DubinsPath shot = dubins_shortest(here, goal, options_.turning_radius);
+  const std::vector<Pose2> shot_poses = shot.sample(0.5 * grid_.frame().resolution);
+  if (check_poses(shot_poses) >= 0.0) {
+    build_path(id, shot_poses, out);
+    return true;
+  }
+  if (to_goal <= options_.goal_tolerance &&
+      map_->segment_free(Point2{node.x, node.y}, Point2{goal.x, goal.y})) {
+    build_path(id, {here, goal}, out);
+    return true;
+  }
+  return false;
+}
+
+void HybridAStarPlanner::expand(std::int32_t id, const Pose2& goal) {
+  const Node node = nodes_[id];
+  const double c_g = options_.c_g;
+  const double c = std::cos(node.theta);
+  const double s = std::sin(node.theta);
+  for (std::size_t k = 0; k < primitives_.size(); ++k) {
+    double dev = 0.0;
+    double prev_d = deviation_at(node.x, node.y);
+    double px = node.x, py = node.y;
+    bool ok = true;
+    double x = 0.0, y = 0.0;
+    for (const Sample& smp : primitives_[k]) {
+      x = node.x + c * smp.dx - s * smp.dy;
+      y = node.y + s * smp.dx + c * smp.dy;
+      if (!pose_free(x, y)) {
+        ok = false;
+        break;
+      }
+      const double d = deviation_at(x, y);
+      dev += 0.5 * (d + prev_d) * std::hypot(x - px, y - py);
+      prev_d = d;
+      px = x;
+      py = y;
+    }
+    if (!ok) continue;
+    const double theta = node.theta + primitive_turn_[k];
+    const double g = node.g + options_.step + c_g * dev;
+    const std::uint64_t nkey = state_key(x, y, theta);
+    auto [slot, inserted] = best_.try_emplace(nkey, static_cast<std::int32_t>(nodes_.size()));
+    if (!inserted) {
+      const Node& other = nodes_[slot->second];
+      if (other.closed || other.g <= g) continue;
+      slot->second = static_cast<std::int32_t>(nodes_.size());
+    }
+    const double h = heuristic(x, y, theta, goal);
+    if (!(h < kInf)) continue;
+    nodes_.push_back(Node{x, y, theta, g, id, static_cast<std::int8_t>(k), false});
+    open_.push_back(Entry{g + h, static_cast<std::int32_t>(nodes_.size() - 1)});
+    std::push_heap(open_.begin(), open_.end(), entry_after);
+  }
 }
 
 void HybridAStarPlanner::build_path(std::int32_t last, const std::vector<Pose2>& tail,

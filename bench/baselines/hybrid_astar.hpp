@@ -101,6 +101,8 @@ class HybridAStarPlanner : public BaselinePlanner {
     double f;
     std::int32_t node;
   };
+  /// The heap order of the open list: smallest f on top.
+  static bool entry_after(const Entry& a, const Entry& b) { return a.f > b.f; }
   struct Sample {
     double dx, dy, dtheta;  ///< in the frame of the primitive's start pose
   };
@@ -112,6 +114,11 @@ class HybridAStarPlanner : public BaselinePlanner {
   /// Deviation integral of a sampled stretch, or < 0 when a sample is not free.
   double check_poses(const std::vector<Pose2>& poses) const;
   void build_path(std::int32_t last, const std::vector<Pose2>& tail, PlanOutput& out) const;
+  /// The analytic shot from node `id` to the goal (or the last free straight
+  /// segment within goal_tolerance): true, with out's path, when one is free.
+  bool reach_goal(std::int32_t id, const Pose2& goal, PlanOutput& out) const;
+  /// Pushes the successors of node `id` by every motion primitive that stays free.
+  void expand(std::int32_t id, const Pose2& goal);
 
   std::shared_ptr<const Map> map_;
   HybridAStarOptions options_;
