@@ -36,6 +36,7 @@
 #include "laneplan/map.hpp"
 #include "laneplan/planner.hpp"
 #include "map/contraction_hierarchy.hpp"
+#include "map/lane_graph.hpp"
 #include "map/map_impl.hpp"
 
 namespace {

@@ -24,6 +24,7 @@
 #include "laneplan/demo/transform.hpp"
 #include "laneplan/error.hpp"
 #include "laneplan/planner.hpp"
+#include "map/lane_graph.hpp"
 #include "map/map_impl.hpp"
 
 namespace laneplan {

@@ -29,6 +29,11 @@ if(LANEPLAN_SANITIZE OR LANEPLAN_TSAN)
   target_compile_definitions(laneplan_tests PRIVATE LANEPLAN_SANITIZED=1)
 endif()
 add_dependencies(laneplan_tests laneplan_cli)
+# Compiled in batches of eight files (a unity build): the headers every test file
+# reads (gtest, the library's) are parsed, and their inline code compiled, once a
+# batch instead of once a file. So the files keep their file-local names apart;
+# what several of them need lives in test/*.hpp.
+set_target_properties(laneplan_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
 # The tests' own code at -O1 in Release (the library and the CLI under test stay at
 # -O3): it compiles in two thirds of the time, and what it runs is the library's.
 if(CMAKE_BUILD_TYPE STREQUAL "Release")

@@ -4,6 +4,7 @@
 #include <initializer_list>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "laneplan/map.hpp"
@@ -30,10 +31,23 @@ inline AreaData area(AreaKind kind, std::string id, long feature_index, PolygonD
   return a;
 }
 
+inline constexpr double kPi = 3.14159265358979323846;
+
 inline LaneData lane(std::string id, std::initializer_list<Point2> pts, bool closed = false) {
   LaneData l;
   l.id = std::move(id);
   l.points = pts;
+  l.closed = closed;
+  return l;
+}
+
+/// A lane with its feature index set, as a loader would number it.
+inline LaneData lane(std::string id, long feature_index, std::vector<Point2> points,
+                     bool closed = false) {
+  LaneData l;
+  l.id = std::move(id);
+  l.feature_index = feature_index;
+  l.points = std::move(points);
   l.closed = closed;
   return l;
 }

@@ -27,16 +27,18 @@ namespace laneplan {
 namespace detail {
 namespace {
 
-using Json = nlohmann::json;
+using PlainJson = nlohmann::json;
 
-std::string dump(const Json& j) { return j.dump(-1, ' ', false, Json::error_handler_t::replace); }
+std::string dump(const PlainJson& j) {
+  return j.dump(-1, ' ', false, PlainJson::error_handler_t::replace);
+}
 
 }  // namespace
 
 std::string bad_request_line(const std::string& id_json, std::size_t line,
                              const std::string& message) {
   return "{\"id\":" + id_json + ",\"line\":" + std::to_string(line) +
-         ",\"status\":\"bad_request\",\"message\":" + dump(Json(message)) + "}";
+         ",\"status\":\"bad_request\",\"message\":" + dump(PlainJson(message)) + "}";
 }
 
 std::string too_long_message(std::size_t bytes) {
@@ -47,7 +49,7 @@ std::string too_long_message(std::size_t bytes) {
 
 namespace {
 
-using Json = nlohmann::json;
+using PlainJson = nlohmann::json;
 using detail::dump;
 
 constexpr const char* kPoseShape = ": expected [x, y] or [x, y, theta] of finite numbers";
@@ -82,7 +84,7 @@ enum class Role : std::uint8_t {
   kId,         ///< an array or object inside "id"
 };
 
-struct Frame {
+struct ReaderFrame {
   Role role = Role::kRoot;
   Member member = Member::kSkip;  ///< for kPose: kStart, kGoal or kVia
   bool array = false;             ///< for kId: array (else object)
@@ -92,8 +94,8 @@ struct Frame {
 
 /// A key as a message quotes it: JSON-escaped, at most kQuoteBytes of it.
 std::string quote_key(const std::string& key) {
-  if (key.size() <= kQuoteBytes) return dump(Json(key));
-  return dump(Json(key.substr(0, kQuoteBytes) + "..."));
+  if (key.size() <= kQuoteBytes) return dump(PlainJson(key));
+  return dump(PlainJson(key.substr(0, kQuoteBytes) + "..."));
 }
 
 /// nlohmann's parse error without its "[json.exception...] " prefix and "line 1"
@@ -121,21 +123,23 @@ std::string syntax_message(const std::string& what) {
 /// The SAX handler that fills a RequestLine (nlohmann::json::sax_parse).
 class RequestReader {
  public:
-  using number_integer_t = Json::number_integer_t;
-  using number_unsigned_t = Json::number_unsigned_t;
-  using number_float_t = Json::number_float_t;
-  using string_t = Json::string_t;
-  using binary_t = Json::binary_t;
+  using number_integer_t = PlainJson::number_integer_t;
+  using number_unsigned_t = PlainJson::number_unsigned_t;
+  using number_float_t = PlainJson::number_float_t;
+  using string_t = PlainJson::string_t;
+  using binary_t = PlainJson::binary_t;
 
   explicit RequestReader(RequestLine& out) : out_(out) {}
 
-  bool null() { return scalar(Json(nullptr)); }
-  bool boolean(bool value) { return scalar(Json(value)); }
-  bool number_integer(number_integer_t value) { return scalar(Json(value)); }
-  bool number_unsigned(number_unsigned_t value) { return scalar(Json(value)); }
-  bool number_float(number_float_t value, const string_t& /*text*/) { return scalar(Json(value)); }
-  bool string(string_t& value) { return scalar(Json(std::move(value))); }
-  bool binary(binary_t& /*value*/) { return scalar(Json()); }  // never in JSON text
+  bool null() { return scalar(PlainJson(nullptr)); }
+  bool boolean(bool value) { return scalar(PlainJson(value)); }
+  bool number_integer(number_integer_t value) { return scalar(PlainJson(value)); }
+  bool number_unsigned(number_unsigned_t value) { return scalar(PlainJson(value)); }
+  bool number_float(number_float_t value, const string_t& /*text*/) {
+    return scalar(PlainJson(value));
+  }
+  bool string(string_t& value) { return scalar(PlainJson(std::move(value))); }
+  bool binary(binary_t& /*value*/) { return scalar(PlainJson()); }  // never in JSON text
   bool start_object(std::size_t /*size*/) { return open(false); }
   bool start_array(std::size_t /*size*/) { return open(true); }
   bool end_object() { return close(); }
@@ -148,17 +152,17 @@ class RequestReader {
   std::string finish();
 
  private:
-  bool scalar(Json&& value);
+  bool scalar(PlainJson&& value);
   bool open(bool array);
   bool close();
   void open_member(bool array);
   void member_scalar();
-  void element_scalar(Frame& top, Json&& value);
-  void open_element(Frame& top, bool array);
-  void close_pose(const Frame& pose);
+  void element_scalar(ReaderFrame& top, PlainJson&& value);
+  void open_element(ReaderFrame& top, bool array);
+  void close_pose(const ReaderFrame& pose);
   void id_open(bool array);
   void id_value(const std::string& text);
-  void id_close(const Frame& closed);
+  void id_close(const ReaderFrame& closed);
 
   /// Keeps the first problem; what is still open above the request object is
   /// skipped from here on (nothing of it is stored).
@@ -181,17 +185,17 @@ class RequestReader {
   std::string pose_label(Member member, std::size_t depth_below_top) const {
     if (member == Member::kStart) return "start";
     if (member == Member::kGoal) return "goal";
-    const Frame& list = stack_[stack_.size() - 1 - depth_below_top];
+    const ReaderFrame& list = stack_[stack_.size() - 1 - depth_below_top];
     return "via[" + std::to_string(list.count - 1) + "]";
   }
   /// "block[i]" of the polygon being read; with its vertex, "block[i][j]".
   std::string polygon_label(std::size_t depth_below_top) const {
-    const Frame& list = stack_[stack_.size() - 1 - depth_below_top];
+    const ReaderFrame& list = stack_[stack_.size() - 1 - depth_below_top];
     return "block[" + std::to_string(list.count - 1) + "]";
   }
 
   RequestLine& out_;
-  std::vector<Frame> stack_;        ///< open arrays and objects read, the request first
+  std::vector<ReaderFrame> stack_;  ///< open arrays and objects read, the request first
   std::size_t skip_ = 0;            ///< open arrays and objects being skipped
   Member pending_ = Member::kSkip;  ///< the member whose value comes next
   std::array<bool, 6> seen_{};      ///< id .. block
@@ -204,10 +208,10 @@ class RequestReader {
 
 bool RequestReader::key(string_t& key) {
   if (skip_ > 0) return true;
-  Frame& top = stack_.back();  // a key is always inside an object
+  ReaderFrame& top = stack_.back();  // a key is always inside an object
   if (top.role == Role::kId) {
     if (top.count++ > 0) id_text_ += ',';
-    id_text_ += dump(Json(key)) + ":";
+    id_text_ += dump(PlainJson(key)) + ":";
     return true;
   }
   const Member m = member_of(key);
@@ -246,7 +250,7 @@ bool RequestReader::parse_error(std::size_t /*position*/, const std::string& /*t
 
 std::string RequestReader::where() const {
   if (stack_.size() <= 1 || skip_ > 0) return stack_.empty() ? "" : member_;
-  const Frame& list = stack_[1];
+  const ReaderFrame& list = stack_[1];
   switch (list.role) {
     case Role::kPose:
       return pose_label(list.member, 0);
@@ -261,13 +265,13 @@ std::string RequestReader::where() const {
   }
 }
 
-bool RequestReader::scalar(Json&& value) {
+bool RequestReader::scalar(PlainJson&& value) {
   if (skip_ > 0) return true;
   if (stack_.empty()) {
     fail(kNotObject);
     return true;
   }
-  Frame& top = stack_.back();
+  ReaderFrame& top = stack_.back();
   if (top.role == Role::kRoot) {
     if (pending_ == Member::kId) {
       out_.id_json = dump(value);
@@ -310,12 +314,12 @@ void RequestReader::member_scalar() {
   }
 }
 
-bool is_finite_number(const Json& value) {
+bool is_finite_number(const PlainJson& value) {
   return value.is_number() && std::isfinite(value.get<double>());
 }
 
 /// A number, string, true, false or null inside via, close, block or a point.
-void RequestReader::element_scalar(Frame& top, Json&& value) {
+void RequestReader::element_scalar(ReaderFrame& top, PlainJson&& value) {
   switch (top.role) {
     case Role::kPose:
       if (top.count >= 3 || !is_finite_number(value))
@@ -362,11 +366,11 @@ bool RequestReader::open(bool array) {
       fail(kNotObject);
       ++skip_;
     } else {
-      stack_.push_back(Frame{});
+      stack_.push_back(ReaderFrame{});
     }
     return true;
   }
-  Frame& top = stack_.back();
+  ReaderFrame& top = stack_.back();
   if (top.role == Role::kRoot) {
     open_member(array);
   } else if (top.role == Role::kId) {
@@ -381,7 +385,7 @@ bool RequestReader::open(bool array) {
 void RequestReader::open_member(bool array) {
   const Member m = pending_;
   pending_ = Member::kSkip;
-  Frame frame;
+  ReaderFrame frame;
   frame.member = m;
   switch (m) {
     case Member::kId:
@@ -414,8 +418,8 @@ void RequestReader::open_member(bool array) {
 }
 
 /// An array or object inside via, close, block or a point.
-void RequestReader::open_element(Frame& top, bool array) {
-  Frame frame;
+void RequestReader::open_element(ReaderFrame& top, bool array) {
+  ReaderFrame frame;
   if (top.role == Role::kViaList) {
     if (++top.count > detail::kMaxViaPoints) {
       fail("via: more than 10000 via points");
@@ -466,7 +470,7 @@ bool RequestReader::close() {
     if (--skip_ == 0 && stack_.size() == 1) member_.clear();
     return true;
   }
-  const Frame frame = stack_.back();
+  const ReaderFrame frame = stack_.back();
   stack_.pop_back();
   if (stack_.size() == 1) member_.clear();  // a member's value is read
   switch (frame.role) {
@@ -498,7 +502,7 @@ bool RequestReader::close() {
   return true;
 }
 
-void RequestReader::close_pose(const Frame& pose) {
+void RequestReader::close_pose(const ReaderFrame& pose) {
   if (pose.count < 2) return fail(pose_label(pose.member, 0) + kPoseShape);
   const Pose2 p{pose.v[0], pose.v[1], pose.count == 3 ? pose.v[2] : 0.0};
   if (pose.member == Member::kStart) {
@@ -518,7 +522,7 @@ void RequestReader::id_open(bool array) {
   }
   id_value(array ? "[" : "{");
   ++id_depth_;
-  Frame frame;
+  ReaderFrame frame;
   frame.role = Role::kId;
   frame.array = array;
   stack_.push_back(frame);
@@ -526,12 +530,12 @@ void RequestReader::id_open(bool array) {
 
 /// Appends a value (or the opening bracket of one) to the id's text.
 void RequestReader::id_value(const std::string& text) {
-  Frame& top = stack_.back();
+  ReaderFrame& top = stack_.back();
   if (top.role == Role::kId && top.array && top.count++ > 0) id_text_ += ',';
   id_text_ += text;
 }
 
-void RequestReader::id_close(const Frame& closed) {
+void RequestReader::id_close(const ReaderFrame& closed) {
   id_text_ += closed.array ? ']' : '}';
   if (--id_depth_ == 0) {
     out_.id_json = std::move(id_text_);
@@ -568,7 +572,7 @@ std::string parse_request_line(const std::string& line, RequestLine& out) {
       error = detail::too_long_message(line.size());
     } else {
       RequestReader reader(out);
-      Json::sax_parse(line, &reader);
+      PlainJson::sax_parse(line, &reader);
       error = reader.finish();
     }
   } catch (const std::exception& e) {

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 
 #include "laneplan/map_data.hpp"
 #include "laneplan/types.hpp"
@@ -12,6 +13,7 @@
 namespace laneplan::detail {
 
 inline constexpr double kPi = 3.14159265358979323846;
+inline constexpr double kInf = std::numeric_limits<double>::infinity();
 
 inline double distance(Point2 a, Point2 b) { return std::hypot(a.x - b.x, a.y - b.y); }
 

@@ -11,6 +11,7 @@
 #include "cover/postman.hpp"
 #include "cover/result_frame.hpp"
 #include "laneplan/coverage.hpp"
+#include "map/lane_graph.hpp"
 #include "map/map_impl.hpp"
 #include "plan/assembly.hpp"
 

@@ -19,6 +19,7 @@
 #include <sstream>
 #include <unordered_map>
 
+#include "core/geometry.hpp"
 #include "core/polygon_ops.hpp"
 #include "import/import_common.hpp"
 #include "import/osm_xml.hpp"
@@ -49,7 +50,6 @@ using detail::OsmTags;
 using detail::OsmWay;
 using detail::Reporter;
 
-constexpr double kMaxCoordinate = io::limits::kMaxCoordinate;  // map format v1 limit
 constexpr double kMinOverlapArea = 0.5;      // m^2: smaller lanelet overlaps are slivers
 constexpr double kShortLanelet = 30.0;       // m: a junction lanelet up to this long is whole
 constexpr double kJunctionMargin = 3.0;      // m: around the overlap of a longer one
@@ -126,7 +126,7 @@ struct Bound {
   }
 };
 
-double distance(Point2 a, Point2 b) { return std::hypot(b.x - a.x, b.y - a.y); }
+using laneplan::detail::distance;
 
 // Lanelet2's signedDistance(linestring, point): distance to the nearest segment,
 // positive when the point lies left of it.
@@ -427,7 +427,8 @@ class Importer {
                             "): " + e.what());
           continue;
         }
-        if (!(std::fabs(p.x) <= kMaxCoordinate && std::fabs(p.y) <= kMaxCoordinate)) {
+        if (!(std::fabs(p.x) <= io::limits::kMaxCoordinate &&
+              std::fabs(p.y) <= io::limits::kMaxCoordinate)) {
           std::ostringstream s;
           s << "lies at (" << p.x << ", " << p.y << ") m from the origin, beyond the map limit of "
             << io::limits::kMaxCoordinateText << " m: is the origin right?";

@@ -17,7 +17,6 @@ using nlohmann::json;
 
 // Larger coordinates are a unit mistake (degrees would be tiny, millimetres huge),
 // as in map format v1 itself.
-constexpr double kMaxCoordinate = io::limits::kMaxCoordinate;
 
 // The CRS names that mean "plain metres in the map frame": what nav2_route's
 // samples declare (it never projects; it uses the numbers as metres).
@@ -67,7 +66,7 @@ std::optional<Point2> read_point(const json& geometry, long index, const std::st
   const json& c = *it;
   for (std::size_t i = 0; i < c.size(); ++i) {
     if (!c[i].is_number() || !std::isfinite(c[i].get<double>()) ||
-        std::abs(c[i].get<double>()) > kMaxCoordinate) {
+        std::abs(c[i].get<double>()) > io::limits::kMaxCoordinate) {
       report.error(index, id,
                    "node coordinate " + std::to_string(i) +
                        " must be a finite number of metres with |value| <= " +

@@ -1,7 +1,9 @@
 // Diagnostics: the one format every loader, `laneplan validate` and MapError share.
 #include <algorithm>
+#include <sstream>
 #include <string>
 
+#include "io/parts.hpp"
 #include "laneplan/error.hpp"
 #include "laneplan/io.hpp"
 
@@ -32,6 +34,12 @@ std::string Diagnostic::format() const {
 bool has_errors(const Diagnostics& diagnostics) {
   return std::any_of(diagnostics.begin(), diagnostics.end(),
                      [](const Diagnostic& d) { return d.severity == Severity::kError; });
+}
+
+std::string number_text(double value) {
+  std::ostringstream out;
+  out << value;
+  return out.str();
 }
 
 void throw_first_error(const Diagnostics& diagnostics) {

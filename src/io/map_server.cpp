@@ -7,7 +7,6 @@
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
-#include <sstream>
 #include <string>
 
 #include "io/limits.hpp"
@@ -19,7 +18,6 @@ namespace laneplan::io {
 namespace {
 
 // Origins farther out than this are not a map's (the semantic map's limit too).
-constexpr double kMaxCoordinate = limits::kMaxCoordinate;
 
 // --- map_server YAML ----------------------------------------------------------------
 
@@ -52,7 +50,8 @@ void read_origin(const YAML::Node& node, OccupancyYaml& out, const std::string& 
   out.origin_x = yaml_number(node[0], "origin x", file);
   out.origin_y = yaml_number(node[1], "origin y", file);
   out.origin_yaw = yaml_number(node[2], "origin yaw", file);
-  if (std::abs(out.origin_x) > kMaxCoordinate || std::abs(out.origin_y) > kMaxCoordinate) {
+  if (std::abs(out.origin_x) > limits::kMaxCoordinate ||
+      std::abs(out.origin_y) > limits::kMaxCoordinate) {
     yaml_fail(file, node,
               "origin [" + node[0].Scalar() + ", " + node[1].Scalar() + "] is absurd (|c| > " +
                   std::string(limits::kMaxCoordinateText) + " m)");
@@ -82,12 +81,6 @@ OccupancyYaml::Mode read_mode(const YAML::Node& node, const std::string& file) {
   yaml_fail(file, node, "mode must be trinary, scale or raw, got " + scalar_text(node));
 }
 
-std::string number_text(double value) {
-  std::ostringstream out;
-  out << value;
-  return out.str();
-}
-
 // Shared by the YAML parser and occupancy_from_image, which may get a struct built
 // in code: scale mode divides by (occupied_thresh - free_thresh).
 void check_values(const OccupancyYaml& yaml, const std::string& file) {
@@ -105,7 +98,8 @@ void check_values(const OccupancyYaml& yaml, const std::string& file) {
     fail("free_thresh " + number_text(yaml.free_thresh) + " must be smaller than occupied_thresh " +
          number_text(yaml.occupied_thresh));
   }
-  if (!(std::abs(yaml.origin_x) <= kMaxCoordinate && std::abs(yaml.origin_y) <= kMaxCoordinate)) {
+  if (!(std::abs(yaml.origin_x) <= limits::kMaxCoordinate &&
+        std::abs(yaml.origin_y) <= limits::kMaxCoordinate)) {
     fail("origin [" + number_text(yaml.origin_x) + ", " + number_text(yaml.origin_y) +
          "] is absurd (|c| > " + std::string(limits::kMaxCoordinateText) + " m)");
   }

@@ -24,6 +24,9 @@ struct Manifest {
   MapOptions parameters;
 };
 
+/// A number as messages write it (ostream's default format: "0.05", "1e+07").
+std::string number_text(double value);
+
 /// Parses manifest YAML text. `file` is used in messages only.
 Manifest parse_manifest(std::string_view text, const std::string& file, Diagnostics& diagnostics);
 

@@ -7,7 +7,6 @@
 #include <cmath>
 #include <deque>
 #include <optional>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -24,7 +23,6 @@ namespace {
 using nlohmann::json;
 
 // Coordinates beyond this are a unit mistake (io/limits.hpp).
-constexpr double kMaxCoordinate = limits::kMaxCoordinate;
 
 // Thrown inside the geometry readers for the first problem of a geometry; caught
 // per feature so that the other features are still checked.
@@ -32,12 +30,6 @@ class GeometryError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
-
-std::string number_text(double value) {
-  std::ostringstream out;
-  out << value;
-  return out.str();
-}
 
 // What a JSON value is, for messages ("a string \"x\"", "an array").
 std::string describe(const json& value) {
@@ -70,7 +62,7 @@ Point2 read_position(const json& position, const std::string& where) {
       throw GeometryError(where + " coordinate " + kAxis[i] + " is not finite");
     }
     // z is ignored, so only x and y need to be plausible map coordinates.
-    if (i < 2 && std::abs(values[i]) > kMaxCoordinate) {
+    if (i < 2 && std::abs(values[i]) > limits::kMaxCoordinate) {
       throw GeometryError(where + " coordinate " + kAxis[i] + " = " + number_text(values[i]) +
                           " is absurd (|c| > " + std::string(limits::kMaxCoordinateText) + " m)");
     }

@@ -25,7 +25,7 @@
 namespace laneplan::io {
 namespace {
 
-using Json = nlohmann::ordered_json;  // keeps "type", "properties", "geometry" order
+using OrderedJson = nlohmann::ordered_json;  // keeps "type", "properties", "geometry" order
 
 /// The thresholds written with every occupancy YAML. free_thresh is ROS 1
 /// map_saver's 0.196, not Nav2's 0.25: unknown cells are grey 205, which map_server
@@ -39,40 +39,40 @@ constexpr unsigned char kFreeGrey = 254, kOccupiedGrey = 0, kUnknownGrey = 205;
   throw Error("semantic_to_geojson: " + describe_feature(index, id) + ": " + what);
 }
 
-Json point_json(const Point2& p, long index, const std::string& id) {
+OrderedJson point_json(const Point2& p, long index, const std::string& id) {
   if (!std::isfinite(p.x) || !std::isfinite(p.y)) fail_feature(index, id, "non-finite coordinate");
-  return Json::array({p.x, p.y});
+  return OrderedJson::array({p.x, p.y});
 }
 
 /// GeoJSON rings are closed: the first vertex is repeated at the end.
-Json ring_json(const Ring& ring, long index, const std::string& id) {
+OrderedJson ring_json(const Ring& ring, long index, const std::string& id) {
   if (ring.size() < 3) fail_feature(index, id, "a ring needs at least 3 vertices");
-  Json out = Json::array();
+  OrderedJson out = OrderedJson::array();
   for (const Point2& p : ring) out.push_back(point_json(p, index, id));
   if (ring.front() != ring.back()) out.push_back(point_json(ring.front(), index, id));
   return out;
 }
 
-Json polygon_json(const PolygonData& polygon, long index, const std::string& id) {
-  Json rings = Json::array({ring_json(polygon.outer, index, id)});
+OrderedJson polygon_json(const PolygonData& polygon, long index, const std::string& id) {
+  OrderedJson rings = OrderedJson::array({ring_json(polygon.outer, index, id)});
   for (const Ring& hole : polygon.holes) rings.push_back(ring_json(hole, index, id));
   return rings;
 }
 
-Json area_feature(const AreaData& area, long index) {
+OrderedJson area_feature(const AreaData& area, long index) {
   if (area.polygons.empty()) fail_feature(index, area.id, "area without a polygon");
-  Json geometry;
+  OrderedJson geometry;
   if (area.polygons.size() == 1) {
     geometry["type"] = "Polygon";
     geometry["coordinates"] = polygon_json(area.polygons[0], index, area.id);
   } else {
     geometry["type"] = "MultiPolygon";
-    geometry["coordinates"] = Json::array();
+    geometry["coordinates"] = OrderedJson::array();
     for (const PolygonData& p : area.polygons) {
       geometry["coordinates"].push_back(polygon_json(p, index, area.id));
     }
   }
-  Json feature;
+  OrderedJson feature;
   feature["type"] = "Feature";
   feature["properties"]["kind"] = to_string(area.kind);
   if (!area.id.empty()) feature["properties"]["id"] = area.id;
@@ -80,9 +80,9 @@ Json area_feature(const AreaData& area, long index) {
   return feature;
 }
 
-Json lane_feature(const LaneData& lane, long index) {
+OrderedJson lane_feature(const LaneData& lane, long index) {
   if (lane.points.size() < 2) fail_feature(index, lane.id, "a lane needs at least 2 vertices");
-  Json feature;
+  OrderedJson feature;
   feature["type"] = "Feature";
   feature["properties"]["kind"] = "lane";
   if (!lane.id.empty()) feature["properties"]["id"] = lane.id;
@@ -98,12 +98,12 @@ Json lane_feature(const LaneData& lane, long index) {
     feature["properties"]["cost"] = *lane.cost;
   }
   for (const auto& [key, text] : lane.extra) {
-    Json value = Json::parse(text, nullptr, false);
+    OrderedJson value = OrderedJson::parse(text, nullptr, false);
     if (value.is_discarded()) fail_feature(index, lane.id, "property " + key + " is not JSON");
     feature["properties"][key] = std::move(value);
   }
   feature["geometry"]["type"] = "LineString";
-  feature["geometry"]["coordinates"] = Json::array();
+  feature["geometry"]["coordinates"] = OrderedJson::array();
   for (const Point2& p : lane.points) {
     feature["geometry"]["coordinates"].push_back(point_json(p, index, lane.id));
   }
@@ -126,10 +126,10 @@ std::string yaml_scalar(const std::string& text) {
     for (char& ch : lower) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
     plain = plain && lower != word;
   }
-  return plain ? text : Json(text).dump();
+  return plain ? text : OrderedJson(text).dump();
 }
 
-std::string number(double value) { return Json(value).dump(); }
+std::string number(double value) { return OrderedJson(value).dump(); }
 
 void write_file(const std::filesystem::path& path, const std::string& bytes) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
@@ -226,7 +226,7 @@ std::string semantic_to_geojson(const MapData& data) {
   // One feature per line: readable, and a change shows up as a small diff.
   std::string out = "{\"type\":\"FeatureCollection\",\"features\":[\n";
   long index = 0;
-  auto append = [&](const Json& feature) {
+  auto append = [&](const OrderedJson& feature) {
     if (index > 0) out += ",\n";
     out += feature.dump();
     ++index;

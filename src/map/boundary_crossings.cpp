@@ -14,7 +14,7 @@
 namespace laneplan::detail {
 namespace {
 
-using Segment = Kernel::Segment_2;
+using Segment2 = Kernel::Segment_2;
 
 /// One intersection area as CGAL geometry, with a box per edge for the prefilter.
 struct AreaGeometry {
@@ -23,7 +23,7 @@ struct AreaGeometry {
     std::vector<CgalPolygon> holes;
   };
   std::vector<Part> parts;
-  std::vector<Segment> edges;  ///< every ring edge, outer and holes
+  std::vector<Segment2> edges;  ///< every ring edge, outer and holes
   std::vector<CGAL::Bbox_2> edge_boxes;
   CGAL::Bbox_2 box;
 };
@@ -117,14 +117,14 @@ void collect(const Result& res, const CgalPoint& a, const CgalPoint& b,
 #if CGAL_VERSION_MAJOR >= 6
   if (const CgalPoint* p = std::get_if<CgalPoint>(&*res)) {
     add(*p);
-  } else if (const Segment* s = std::get_if<Segment>(&*res)) {
+  } else if (const Segment2* s = std::get_if<Segment2>(&*res)) {
     add(s->source());
     add(s->target());
   }
 #else
   if (const CgalPoint* p = boost::get<CgalPoint>(&*res)) {
     add(*p);
-  } else if (const Segment* s = boost::get<Segment>(&*res)) {
+  } else if (const Segment2* s = boost::get<Segment2>(&*res)) {
     add(s->source());
     add(s->target());
   }
@@ -145,7 +145,7 @@ void fill_sides(const AreaGeometry& g, const Lane& lane, LaneHits& h) {
 LaneHits lane_hits(const AreaGeometry& g, const Lane& lane) {
   LaneHits h;
   const CgalPoint a = to_cgal(lane.start), b = to_cgal(lane.end);
-  const Segment seg(a, b);
+  const Segment2 seg(a, b);
   const CGAL::Bbox_2 lb = grow(seg.bbox(), kBoundaryTolerance);
   if (!CGAL::do_overlap(lb, g.box) || a == b) return h;
   const double len = lane.length > 0 ? lane.length : std::sqrt(seg.squared_length());

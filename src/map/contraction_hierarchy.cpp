@@ -11,11 +11,13 @@
 #include <queue>
 #include <utility>
 
+#include "core/geometry.hpp"
+#include "map/lane_graph.hpp"
+
 namespace laneplan::detail {
 
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
 /// Arcs a witness search scans before it gives up (then: a shortcut); the
 /// source's own arcs are always scanned, so a direct arc is always a witness.
 constexpr int kWitnessScans = 20000;

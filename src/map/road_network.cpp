@@ -13,6 +13,7 @@
 #include "core/tolerance.hpp"
 #include "laneplan/error.hpp"
 #include "map/contraction_hierarchy.hpp"
+#include "map/lane_graph.hpp"
 
 namespace laneplan::detail {
 
@@ -74,7 +75,7 @@ RoadNetwork::RoadNetwork(const MapData& data, const MapOptions& options,
   connect(data, options);
   find_reverse(options);
   make_graph(segment_free);
-  hierarchy_ = std::make_unique<ContractionHierarchy>(graph_);
+  hierarchy_ = std::make_unique<ContractionHierarchy>(*graph_);
 }
 
 RoadNetwork::~RoadNetwork() = default;
@@ -239,7 +240,8 @@ void RoadNetwork::find_reverse(const MapOptions& options) {
 
 void RoadNetwork::make_graph(const SegmentFree& segment_free) {
   // Built in place: assigning or swapping an adjacency_list copies it.
-  LaneGraph& g = graph_;
+  graph_ = std::make_unique<LaneGraph>();
+  LaneGraph& g = *graph_;
   for (std::size_t v = 0; v < 2 * lanes_.size(); ++v) boost::add_vertex(g);
   vertex_points_.resize(2 * lanes_.size());
   for (const Lane& l : lanes_) {

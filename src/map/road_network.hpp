@@ -1,13 +1,14 @@
 // RoadNetwork: two-node lanes, Eq. (2) connections, Alg. 1 reverse lanes (with
-// the corrections of docs/design.md §3.2), the lane graph (Boost.Graph) and an AABB
-// tree of lane segments (CGAL, hidden in road_network.cpp).
+// the corrections of docs/design.md §3.2), the lane graph (Boost.Graph, declared in
+// map/lane_graph.hpp) and an AABB tree of lane segments (CGAL, hidden in
+// road_network.cpp).
 #pragma once
 
+#include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <vector>
-
-#include <boost/graph/adjacency_list.hpp>
 
 #include "laneplan/map.hpp"
 #include "laneplan/map_data.hpp"
@@ -28,9 +29,9 @@ struct LaneEdge {
   EdgeKind kind = EdgeKind::kLane;
 };
 
-using LaneGraph =
-    boost::adjacency_list<boost::vecS, boost::vecS, boost::directedS, boost::no_property, LaneEdge>;
-using GraphVertex = boost::graph_traits<LaneGraph>::vertex_descriptor;
+struct LaneGraph;  // map/lane_graph.hpp
+/// A vertex of the lane graph (its vertex_descriptor; lane_graph.hpp checks it).
+using GraphVertex = std::size_t;
 
 inline GraphVertex start_vertex(LaneIndex i) { return 2 * static_cast<GraphVertex>(i); }
 inline GraphVertex end_vertex(LaneIndex i) { return 2 * static_cast<GraphVertex>(i) + 1; }
@@ -58,7 +59,7 @@ class RoadNetwork {
   const std::vector<LaneIndex>& successors(LaneIndex i) const { return successors_[i]; }
   const std::vector<LaneIndex>& predecessors(LaneIndex i) const { return predecessors_[i]; }
   const std::vector<LaneIndex>& reverse(LaneIndex i) const { return reverse_[i]; }
-  const LaneGraph& graph() const { return graph_; }
+  const LaneGraph& graph() const { return *graph_; }
   /// The contraction hierarchy of graph(), built with it.
   const ContractionHierarchy& hierarchy() const { return *hierarchy_; }
   /// Position of every graph vertex (lane start and end nodes), by vertex id.
@@ -98,7 +99,7 @@ class RoadNetwork {
 
   std::vector<Lane> lanes_;
   std::vector<std::vector<LaneIndex>> successors_, predecessors_, reverse_;
-  LaneGraph graph_;
+  std::unique_ptr<LaneGraph> graph_;
   std::vector<Point2> vertex_points_;
   std::unique_ptr<LaneTree> tree_;
   std::unique_ptr<ContractionHierarchy> hierarchy_;

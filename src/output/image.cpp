@@ -88,7 +88,7 @@ Rgb pixel(PotentialLayer layer, std::uint16_t v) {
 
 // --- SVG ---------------------------------------------------------------------------------
 
-std::string fmt(double v) { return detail::svg_number(v); }
+using detail::svg_number;
 
 using detail::xml_escape;
 
@@ -117,7 +117,7 @@ bool clip(Point2& a, Point2& b, const Bounds2& r) {
   return true;
 }
 
-constexpr const char* kLaneColour = "#1565C0";
+constexpr const char* kLayerLaneColour = "#1565C0";
 constexpr const char* kOutlineColour = "#00C853";
 
 }  // namespace
@@ -169,7 +169,7 @@ std::string render_layer_png(const PotentialMap& map, PotentialLayer layer) {
 std::string render_layer_svg(const Map& map, const PotentialMap& potential, PotentialLayer layer,
                              const SvgOptions& options) {
   if (!(options.scale > 0.0 && options.scale <= 1000.0)) {
-    throw UsageError("render_layer_svg: scale " + fmt(options.scale) +
+    throw UsageError("render_layer_svg: scale " + svg_number(options.scale) +
                      " pixels per metre is out of range (0, 1000]");
   }
   const std::string png = render_layer_png(potential, layer);
@@ -178,30 +178,34 @@ std::string render_layer_svg(const Map& map, const PotentialMap& potential, Pote
   const double h = pf.height * pf.resolution;
   const Bounds2 grid{pf.origin.x, pf.origin.y, pf.origin.x + w, pf.origin.y + h};
   // Map frame (y up) -> drawing frame (metres, y down, origin at the grid's top left).
-  const auto pt = [&](Point2 p) { return fmt(p.x - grid.min_x) + "," + fmt(grid.max_y - p.y); };
+  const auto pt = [&](Point2 p) {
+    return svg_number(p.x - grid.min_x) + "," + svg_number(grid.max_y - p.y);
+  };
   // Strokes in pixels, so that lanes look the same at any scale.
   const double px = 1.0 / options.scale;
 
   const std::string title = "intersection " + potential.id() + ": " + to_string(layer) +
                             " layer (" + std::to_string(pf.width) + " x " +
-                            std::to_string(pf.height) + " cells at " + fmt(pf.resolution) + " m)";
+                            std::to_string(pf.height) + " cells at " + svg_number(pf.resolution) +
+                            " m)";
   std::string out;
   out += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
   out +=
       "<svg xmlns=\"http://www.w3.org/2000/svg\" xmlns:xlink=\"http://www.w3.org/1999/xlink\" "
       "version=\"1.1\" width=\"" +
-      fmt(w * options.scale) + "\" height=\"" + fmt(h * options.scale) + "\" viewBox=\"0 0 " +
-      fmt(w) + ' ' + fmt(h) + "\">\n";
+      svg_number(w * options.scale) + "\" height=\"" + svg_number(h * options.scale) +
+      "\" viewBox=\"0 0 " + svg_number(w) + ' ' + svg_number(h) + "\">\n";
   out += "<title>" + xml_escape(title) + "</title>\n";
   out +=
       "<defs><marker id=\"arrow\" viewBox=\"0 0 10 10\" refX=\"5\" refY=\"5\" markerWidth=\"6\" "
       "markerHeight=\"6\" orient=\"auto\" markerUnits=\"strokeWidth\"><path "
       "d=\"M0,1L10,5L0,9z\" fill=\"" +
-      std::string(kLaneColour) + "\"/></marker></defs>\n";
+      std::string(kLayerLaneColour) + "\"/></marker></defs>\n";
   // Both href spellings: SVG 2 viewers read href, older ones only xlink:href.
   // Pixelated, because each pixel is a cell and smoothing would invent values.
   const std::string uri = "data:image/png;base64," + detail::base64(png);
-  out += "<image id=\"layer\" x=\"0\" y=\"0\" width=\"" + fmt(w) + "\" height=\"" + fmt(h) +
+  out += "<image id=\"layer\" x=\"0\" y=\"0\" width=\"" + svg_number(w) + "\" height=\"" +
+         svg_number(h) +
          "\" preserveAspectRatio=\"none\" style=\"image-rendering:pixelated\" href=\"" + uri +
          "\" xlink:href=\"" + uri + "\"/>\n";
 
@@ -214,14 +218,14 @@ std::string render_layer_svg(const Map& map, const PotentialMap& potential, Pote
       if (!polygon.outer.empty()) d += 'Z';
     }
     out += "<path id=\"outline\" d=\"" + d + "\" fill=\"none\" stroke=\"" + kOutlineColour +
-           "\" stroke-width=\"" + fmt(2 * px) + "\" stroke-dasharray=\"" + fmt(8 * px) + "," +
-           fmt(4 * px) + "\"/>\n";
+           "\" stroke-width=\"" + svg_number(2 * px) + "\" stroke-dasharray=\"" +
+           svg_number(8 * px) + "," + svg_number(4 * px) + "\"/>\n";
   }
 
   // Each lane clipped to the grid, as three points so that marker-mid puts an
   // arrow in the middle of the part that is seen.
-  out += "<g id=\"lanes\" fill=\"none\" stroke=\"" + std::string(kLaneColour) +
-         "\" stroke-width=\"" + fmt(2 * px) + "\">\n";
+  out += "<g id=\"lanes\" fill=\"none\" stroke=\"" + std::string(kLayerLaneColour) +
+         "\" stroke-width=\"" + svg_number(2 * px) + "\">\n";
   for (const Lane& lane : map.lanes()) {
     Point2 a = lane.start, b = lane.end;
     if (!clip(a, b, grid)) continue;

@@ -45,7 +45,7 @@ constexpr double kTitleFontPx = 15.0;
 constexpr double kLegendFontPx = 12.0;
 constexpr double kMinWidthPx = 720.0;
 
-std::string fmt(double v) { return detail::svg_number(v); }
+using detail::svg_number;
 
 using detail::xml_escape;
 
@@ -59,7 +59,7 @@ struct Frame {
 
   double x(double mx) const { return mx - bounds.min_x + margin; }
   double y(double my) const { return header + margin + (bounds.max_y - my); }
-  std::string pt(double mx, double my) const { return fmt(x(mx)) + "," + fmt(y(my)); }
+  std::string pt(double mx, double my) const { return svg_number(x(mx)) + "," + svg_number(y(my)); }
 };
 
 Frame make_frame(const Map& map, double scale) {
@@ -168,7 +168,8 @@ void draw_cells(const Frame& f, const GridView& grid, StaticCell value, const ch
     const double x0 = g.origin.x + r.c0 * res;
     const double y1 = g.origin.y + r.r1 * res;  // top edge in the map frame
     const double w = (r.c1 - r.c0) * res;
-    d += 'M' + f.pt(x0, y1) + 'h' + fmt(w) + 'v' + fmt((r.r1 - r.r0) * res) + 'h' + fmt(-w) + 'z';
+    d += 'M' + f.pt(x0, y1) + 'h' + svg_number(w) + 'v' + svg_number((r.r1 - r.r0) * res) + 'h' +
+         svg_number(-w) + 'z';
   }
   out += std::string("<path id=\"") + id + "\" fill=\"" + fill + "\" " + extra + " d=\"" + d +
          "\"/>\n";
@@ -237,9 +238,10 @@ void draw_via(const Frame& f, const PlanRequest& request, std::string& out) {
   out += "<g id=\"via\">\n";
   for (std::size_t k = 0; k < request.via.size(); ++k) {
     const Pose2& v = request.via[k];
-    out += "<circle cx=\"" + fmt(f.x(v.x)) + "\" cy=\"" + fmt(f.y(v.y)) + "\" r=\"0.45\" fill=\"" +
-           kViaColour + "\" stroke=\"white\" stroke-width=\"0.1\"><title>via-point " +
-           std::to_string(k + 1) + "</title></circle>\n";
+    out += "<circle cx=\"" + svg_number(f.x(v.x)) + "\" cy=\"" + svg_number(f.y(v.y)) +
+           "\" r=\"0.45\" fill=\"" + kViaColour +
+           "\" stroke=\"white\" stroke-width=\"0.1\"><title>via-point " + std::to_string(k + 1) +
+           "</title></circle>\n";
   }
   out += "</g>\n";
 }
@@ -254,7 +256,7 @@ void draw_polyline(const Frame& f, const std::vector<Point2>& points, const char
     pts += f.pt(p.x, p.y);
   }
   out += std::string("<polyline id=\"") + id + "\" points=\"" + pts + "\" fill=\"none\" stroke=\"" +
-         colour + "\" stroke-width=\"" + fmt(width) +
+         colour + "\" stroke-width=\"" + svg_number(width) +
          "\" stroke-linejoin=\"round\" stroke-linecap=\"round\"/>\n";
 }
 
@@ -268,9 +270,9 @@ void draw_result(const Frame& f, const PlanResult& result, std::string& out) {
   draw_polyline(f, result.start_cut, "start_cut", kCutColour, 0.25, out);
   draw_polyline(f, result.goal_cut, "goal_cut", kCutColour, 0.25, out);
   const Point2 s = points.front(), g = points.back();
-  out += "<circle id=\"start\" cx=\"" + fmt(f.x(s.x)) + "\" cy=\"" + fmt(f.y(s.y)) +
+  out += "<circle id=\"start\" cx=\"" + svg_number(f.x(s.x)) + "\" cy=\"" + svg_number(f.y(s.y)) +
          "\" r=\"0.5\" fill=\"" + kStartColour + "\" stroke=\"white\" stroke-width=\"0.1\"/>\n";
-  out += "<circle id=\"goal\" cx=\"" + fmt(f.x(g.x)) + "\" cy=\"" + fmt(f.y(g.y)) +
+  out += "<circle id=\"goal\" cx=\"" + svg_number(f.x(g.x)) + "\" cy=\"" + svg_number(f.y(g.y)) +
          "\" r=\"0.5\" fill=\"" + kGoalColour + "\" stroke=\"white\" stroke-width=\"0.1\"/>\n";
   out += "</g>\n";
 }
@@ -296,15 +298,16 @@ std::string title_text(const Map& map, const PlanResult* result) {
 double legend_item(double x, double y, double px, const char* colour, const char* label, bool line,
                    std::string& out) {
   if (line) {
-    out += "<line x1=\"" + fmt(x) + "\" y1=\"" + fmt(y - 4 * px) + "\" x2=\"" + fmt(x + 14 * px) +
-           "\" y2=\"" + fmt(y - 4 * px) + "\" stroke=\"" + colour + "\" stroke-width=\"" +
-           fmt(3 * px) + "\"/>\n";
+    out += "<line x1=\"" + svg_number(x) + "\" y1=\"" + svg_number(y - 4 * px) + "\" x2=\"" +
+           svg_number(x + 14 * px) + "\" y2=\"" + svg_number(y - 4 * px) + "\" stroke=\"" + colour +
+           "\" stroke-width=\"" + svg_number(3 * px) + "\"/>\n";
   } else {
-    out += "<rect x=\"" + fmt(x) + "\" y=\"" + fmt(y - 10 * px) + "\" width=\"" + fmt(14 * px) +
-           "\" height=\"" + fmt(10 * px) + "\" fill=\"" + colour +
-           "\" stroke=\"#333\" stroke-width=\"" + fmt(0.5 * px) + "\"/>\n";
+    out += "<rect x=\"" + svg_number(x) + "\" y=\"" + svg_number(y - 10 * px) + "\" width=\"" +
+           svg_number(14 * px) + "\" height=\"" + svg_number(10 * px) + "\" fill=\"" + colour +
+           "\" stroke=\"#333\" stroke-width=\"" + svg_number(0.5 * px) + "\"/>\n";
   }
-  out += "<text x=\"" + fmt(x + 18 * px) + "\" y=\"" + fmt(y) + "\">" + label + "</text>\n";
+  out += "<text x=\"" + svg_number(x + 18 * px) + "\" y=\"" + svg_number(y) + "\">" + label +
+         "</text>\n";
   // About 0.6 em a character for a sans-serif font, plus a gap.
   return x + (18.0 + 0.6 * kLegendFontPx * std::string(label).size() + 14.0) * px;
 }
@@ -319,9 +322,10 @@ void draw_header(const Frame& f, const std::string& title, double scale, std::st
                  const LegendExtras& extras = {}) {
   const double px = 1.0 / scale;
   out += "<g id=\"header\" font-family=\"sans-serif\" fill=\"#111\">\n";
-  out += "<text x=\"" + fmt(8 * px) + "\" y=\"" + fmt(19 * px) + "\" font-size=\"" +
-         fmt(kTitleFontPx * px) + "\" font-weight=\"bold\">" + xml_escape(title) + "</text>\n";
-  out += "<g font-size=\"" + fmt(kLegendFontPx * px) + "\">\n";
+  out += "<text x=\"" + svg_number(8 * px) + "\" y=\"" + svg_number(19 * px) + "\" font-size=\"" +
+         svg_number(kTitleFontPx * px) + "\" font-weight=\"bold\">" + xml_escape(title) +
+         "</text>\n";
+  out += "<g font-size=\"" + svg_number(kLegendFontPx * px) + "\">\n";
   const double y = 40 * px;
   double x = 8 * px;
   x = legend_item(x, y, px, kPassageFill, "passage", false, out);
@@ -336,13 +340,14 @@ void draw_header(const Frame& f, const std::string& title, double scale, std::st
   if (extras.via) x = legend_item(x, y, px, kViaColour, "via-point", false, out);
   if (extras.blocked) legend_item(x, y, px, kBlockFill, "blocked area", false, out);
   out += "</g>\n</g>\n";
-  out += "<line x1=\"0\" y1=\"" + fmt(f.header) + "\" x2=\"" + fmt(f.width) + "\" y2=\"" +
-         fmt(f.header) + "\" stroke=\"#999\" stroke-width=\"" + fmt(px) + "\"/>\n";
+  out += "<line x1=\"0\" y1=\"" + svg_number(f.header) + "\" x2=\"" + svg_number(f.width) +
+         "\" y2=\"" + svg_number(f.header) + "\" stroke=\"#999\" stroke-width=\"" + svg_number(px) +
+         "\"/>\n";
 }
 
 void check(const SvgOptions& options) {
   if (!(options.scale > 0.0 && options.scale <= 1000.0)) {
-    throw UsageError("render_svg: scale " + fmt(options.scale) +
+    throw UsageError("render_svg: scale " + svg_number(options.scale) +
                      " pixels per metre is out of range (0, 1000]");
   }
 }
@@ -361,8 +366,9 @@ std::string render_map(const Map& map, const std::string& title, const SvgOption
   out.reserve(1 << 20);
   out += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
   out += "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"" +
-         fmt(f.width * options.scale) + "\" height=\"" + fmt(f.height * options.scale) +
-         "\" viewBox=\"0 0 " + fmt(f.width) + ' ' + fmt(f.height) + "\">\n";
+         svg_number(f.width * options.scale) + "\" height=\"" +
+         svg_number(f.height * options.scale) + "\" viewBox=\"0 0 " + svg_number(f.width) + ' ' +
+         svg_number(f.height) + "\">\n";
   out += "<title>" + xml_escape(title) + "</title>\n";
   out += "<defs>\n" + arrow_marker("arrow", kLaneColour) +
          arrow_marker("arrow-closed", kClosedLaneColour) +
@@ -411,8 +417,8 @@ void draw_ordered_path(const Frame& f, const Path& path, const char* id, std::st
 }
 
 void draw_marker(const Frame& f, Point2 p, const char* id, const char* colour, std::string& out) {
-  out += std::string("<circle id=\"") + id + "\" cx=\"" + fmt(f.x(p.x)) + "\" cy=\"" +
-         fmt(f.y(p.y)) + "\" r=\"0.5\" fill=\"" + colour +
+  out += std::string("<circle id=\"") + id + "\" cx=\"" + svg_number(f.x(p.x)) + "\" cy=\"" +
+         svg_number(f.y(p.y)) + "\" r=\"0.5\" fill=\"" + colour +
          "\" stroke=\"white\" stroke-width=\"0.1\"/>\n";
 }
 

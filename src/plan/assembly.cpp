@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/geometry.hpp"
+#include "map/lane_graph.hpp"
 #include "map/map_impl.hpp"
 
 namespace laneplan::detail {

@@ -6,14 +6,15 @@
 #include <functional>
 #include <utility>
 
+#include "core/geometry.hpp"
+
 namespace laneplan::detail {
 
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
 
-using Entry = std::pair<double, std::uint32_t>;
+using HeapEntry = std::pair<double, std::uint32_t>;
 
 /// One direction's state.
 struct Side {
@@ -21,7 +22,7 @@ struct Side {
   std::vector<std::uint32_t> pred;  ///< hierarchy edge into the vertex, kNone at a seed
   std::vector<int> seed;            ///< Seed::index at a seed vertex
   std::vector<std::uint32_t> touched;
-  std::vector<Entry> heap;  ///< min-heap by std::greater
+  std::vector<HeapEntry> heap;  ///< min-heap by std::greater
 
   void reset(std::size_t n) {
     if (dist.size() != n) {
@@ -54,20 +55,20 @@ struct Side {
     }
   }
   double top() const { return heap.empty() ? kInf : heap.front().first; }
-  Entry pop() {
+  HeapEntry pop() {
     std::pop_heap(heap.begin(), heap.end(), std::greater<>());
-    const Entry e = heap.back();
+    const HeapEntry e = heap.back();
     heap.pop_back();
     return e;
   }
 };
 
-struct Workspace {
+struct HierarchyWorkspace {
   Side forward, backward;
 };
 
-Workspace& workspace() {
-  static thread_local Workspace w;
+HierarchyWorkspace& workspace() {
+  static thread_local HierarchyWorkspace w;
   return w;
 }
 
@@ -96,9 +97,9 @@ void step(Side& s, const Side& other, ContractionHierarchy::Arcs ahead,
 }
 
 /// Lane-graph edges from the forward seed to `meet` and on to the backward seed.
-std::vector<std::uint32_t> unpacked_edges(const ContractionHierarchy& ch, const Workspace& w,
-                                          std::uint32_t meet, std::uint32_t& source,
-                                          std::uint32_t& target) {
+std::vector<std::uint32_t> unpacked_edges(const ContractionHierarchy& ch,
+                                          const HierarchyWorkspace& w, std::uint32_t meet,
+                                          std::uint32_t& source, std::uint32_t& target) {
   std::vector<std::uint32_t> up;
   std::uint32_t v = meet;
   for (; w.forward.pred[v] != kNone; v = ch.edge(w.forward.pred[v]).from)
@@ -116,7 +117,7 @@ std::vector<std::uint32_t> unpacked_edges(const ContractionHierarchy& ch, const 
 
 HierarchyPath search_hierarchy(const ContractionHierarchy& ch, const std::vector<Seed>& sources,
                                const std::vector<Seed>& targets, double bound) {
-  Workspace& w = workspace();
+  HierarchyWorkspace& w = workspace();
   w.forward.reset(ch.vertex_count());
   w.backward.reset(ch.vertex_count());
   w.forward.add_seeds(sources);

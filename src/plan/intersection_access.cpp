@@ -74,8 +74,6 @@ std::int32_t access_cell(const QueryLimits& q, int x, Point2 p) {
 
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
-
 /// The cost of the straight segment ab inside intersection grid pm when it is in
 /// line of sight (passable on pm, obstacle-free for the query), +inf otherwise.
 double sight_cost(const QueryLimits& q, const PotentialMap& pm, Point2 a, Point2 b) {

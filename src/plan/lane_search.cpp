@@ -4,6 +4,7 @@
 // the pair loops of the paper's branch and bound (exact bound) and of brute force.
 #include "plan/lane_search.hpp"
 
+#include "core/geometry.hpp"
 #include "core/tolerance.hpp"
 
 #include <algorithm>
@@ -14,14 +15,13 @@
 #include <boost/property_map/function_property_map.hpp>
 
 #include "map/contraction_hierarchy.hpp"
+#include "map/lane_graph.hpp"
 #include "map/map_impl.hpp"
 #include "plan/hierarchy_search.hpp"
 
 namespace laneplan::detail {
 
 namespace {
-
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 /// Per-thread search buffers, so a query neither allocates them nor clears the
 /// whole graph: only the vertices the last search touched are reset.

@@ -111,7 +111,7 @@ using detail::Piece;
 using detail::Route;
 using Clock = std::chrono::steady_clock;
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
+using detail::kInf;
 
 double us_since(Clock::time_point t0) {
   return std::chrono::duration<double, std::micro>(Clock::now() - t0).count();

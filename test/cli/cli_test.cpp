@@ -16,9 +16,12 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_run.hpp"
+#include "demo_garage.hpp"
 #include "laneplan/version.hpp"
 
 namespace {
+
+using laneplan::test::kDemoGarage;
 
 namespace fs = std::filesystem;
 using laneplan::test::CliRun;
@@ -471,7 +474,6 @@ TEST(CliInfo, BadMapExitsTwo) {
 
 // --- the demo garage -------------------------------------------------------------------
 
-const std::string kGarage = std::string(LANEPLAN_SOURCE_DIR) + "/data/garage/garage.yaml";
 const std::string kGarageGeojson = std::string(LANEPLAN_SOURCE_DIR) + "/data/garage/garage.geojson";
 
 using Ring = std::vector<std::pair<double, double>>;
@@ -536,11 +538,11 @@ std::string pose(const std::pair<double, double>& p) {
 }
 
 TEST(CliGarage, PlansAcrossTheGarageAndDrawsIt) {
-  if (!fs::exists(kGarage) || !fs::exists(kGarageGeojson)) GTEST_SKIP() << "no " << kGarage;
+  if (!fs::exists(kDemoGarage) || !fs::exists(kGarageGeojson)) GTEST_SKIP() << "no " << kDemoGarage;
   std::pair<double, double> start, goal;
   ASSERT_TRUE(passage_points(start, goal));
   const std::string svg = (scratch() / "garage.svg").string();
-  const CliRun r = laneplan("plan " + q(kGarage) + " --start " + pose(start) + " --goal " +
+  const CliRun r = laneplan("plan " + q(kDemoGarage) + " --start " + pose(start) + " --goal " +
                             pose(goal) + " --repeat 5 --svg " + q(svg));
   ASSERT_EQ(r.code, 0) << describe(r);
   const json j = parse(r.out);
@@ -574,7 +576,7 @@ std::vector<std::pair<double, double>> intersection_points() {
 }
 
 TEST(CliGarage, EveryCombinationPlansFromTheCli) {
-  if (!fs::exists(kGarage) || !fs::exists(kGarageGeojson)) GTEST_SKIP() << "no " << kGarage;
+  if (!fs::exists(kDemoGarage) || !fs::exists(kGarageGeojson)) GTEST_SKIP() << "no " << kDemoGarage;
   std::pair<double, double> start, goal;
   ASSERT_TRUE(passage_points(start, goal));
   const auto inter = intersection_points();
@@ -591,7 +593,7 @@ TEST(CliGarage, EveryCombinationPlansFromTheCli) {
   };
   for (const auto& qy : queries) {
     for (const char* mode : {"exact", "piecewise"}) {
-      const CliRun r = laneplan("plan " + q(kGarage) + " --start " + pose(qy.s) + " --goal " +
+      const CliRun r = laneplan("plan " + q(kDemoGarage) + " --start " + pose(qy.s) + " --goal " +
                                 pose(qy.g) + " --intersection-mode " + mode);
       ASSERT_EQ(r.code, 0) << describe(r);
       const json j = parse(r.out);
@@ -600,16 +602,16 @@ TEST(CliGarage, EveryCombinationPlansFromTheCli) {
       EXPECT_LT(j["metrics"]["d_e"].get<double>(), 1.0) << qy.want;
     }
   }
-  const CliRun bad = laneplan("plan " + q(kGarage) + " --start " + pose(start) + " --goal " +
+  const CliRun bad = laneplan("plan " + q(kDemoGarage) + " --start " + pose(start) + " --goal " +
                               pose(goal) + " --intersection-mode best");
   EXPECT_EQ(bad.code, 2) << describe(bad);
 }
 
 TEST(CliGarage, ValidateAndInfo) {
-  if (!fs::exists(kGarage)) GTEST_SKIP() << "no " << kGarage;
-  const CliRun v = laneplan("validate " + q(kGarage));
+  if (!fs::exists(kDemoGarage)) GTEST_SKIP() << "no " << kDemoGarage;
+  const CliRun v = laneplan("validate " + q(kDemoGarage));
   EXPECT_EQ(v.code, 0) << describe(v);
-  const CliRun i = laneplan("info " + q(kGarage) + " --json");
+  const CliRun i = laneplan("info " + q(kDemoGarage) + " --json");
   ASSERT_EQ(i.code, 0) << describe(i);
   const json j = parse(i.out);
   EXPECT_GE(j["areas"]["intersection"].get<int>(), 6);

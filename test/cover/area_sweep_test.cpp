@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "demo_garage.hpp"
 #include "laneplan/demo/garage.hpp"
 #include "laneplan/error.hpp"
 #include "laneplan/io.hpp"
@@ -24,10 +25,13 @@
 namespace laneplan {
 namespace {
 
+using test::demo_garage;
+
+using test::kPi;
+
 using detail::AreaSweep;
 using detail::SweepParams;
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kW = 0.7;
 
 // --- oracle -------------------------------------------------------------------
@@ -184,12 +188,6 @@ std::vector<std::size_t> parking_areas(const Map& map) {
   return out;
 }
 
-const Map& demo() {
-  static const std::shared_ptr<const Map> map =
-      Map::build(io::load_map(LANEPLAN_SOURCE_DIR "/data/garage/garage.yaml"));
-  return *map;
-}
-
 SweepParams params(std::optional<double> angle, double width = kW) {
   SweepParams p;
   p.width = width;
@@ -239,12 +237,12 @@ void check_parking(const Map& map, double min_ratio, const std::string& label,
 
 // --- tests ------------------------------------------------------------------------
 
-TEST(AreaSweep, DemoParkingAreasAreCovered) { check_parking(demo(), 0.95, "demo"); }
+TEST(AreaSweep, DemoParkingAreasAreCovered) { check_parking(*demo_garage(), 0.95, "demo"); }
 
 // Oblique directions on the demo's staircases (straightened for them): still
 // free, still covered.
 TEST(AreaSweep, DemoAtObliqueAngles) {
-  const Map& map = demo();
+  const Map& map = *demo_garage();
   const std::vector<std::size_t> areas = parking_areas(map);
   for (std::size_t k = 0; k < areas.size(); k += 5) {
     for (const double angle : {0.3, 2.5}) {
@@ -321,7 +319,7 @@ void expect_usage_error(const Map& map, std::size_t index, const SweepParams& p,
 }
 
 TEST(AreaSweep, BadInput) {
-  const Map& map = demo();
+  const Map& map = *demo_garage();
   std::size_t obstacle = 0;
   while (map.data().areas[obstacle].kind != AreaKind::kObstacle) ++obstacle;
   const std::size_t parking = parking_areas(map).front();
@@ -345,7 +343,7 @@ TEST(AreaSweep, BadInput) {
 }
 
 TEST(AreaSweep, MeasureCoverageOfNothing) {
-  const Map& map = demo();
+  const Map& map = *demo_garage();
   const std::size_t parking = parking_areas(map).front();
   const detail::CoverageFigures none = detail::measure_coverage(map, parking, {}, kW);
   EXPECT_GT(none.cells, 0u);
@@ -356,7 +354,7 @@ TEST(AreaSweep, MeasureCoverageOfNothing) {
 
 // Timing, printed only (no assertion: machines differ).
 TEST(AreaSweep, TimePerArea) {
-  const Map& map = demo();
+  const Map& map = *demo_garage();
   const std::vector<std::size_t> areas = parking_areas(map);
   for (const bool automatic : {true, false}) {
     const auto t0 = std::chrono::steady_clock::now();

@@ -24,11 +24,13 @@
 #include "laneplan/demo/transform.hpp"
 #include "laneplan/map.hpp"
 #include "laneplan/planner.hpp"
+#include "test_maps.hpp"
 
 namespace laneplan {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using test::kPi;
+
 constexpr double kSlack = 1e-5;  // the documented geometry tolerance
 
 double point_to_segment(Point2 p, Point2 a, Point2 b) {

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "cover/postman.hpp"
+#include "demo_garage.hpp"
 #include "laneplan/coverage.hpp"
 #include "laneplan/demo/garage.hpp"
 #include "laneplan/demo/transform.hpp"
@@ -21,12 +22,9 @@
 namespace laneplan {
 namespace {
 
-using detail::Arc;
+using test::demo_garage;
 
-std::shared_ptr<const Map> demo() {
-  static const auto map = Map::build(io::load_map(LANEPLAN_SOURCE_DIR "/data/garage/garage.yaml"));
-  return map;
-}
+using detail::Arc;
 
 // --- the solver on random small graphs ---------------------------------------------------
 
@@ -107,10 +105,10 @@ TEST(Postman, RequiredArcsOffTheMainComponentAreListed) {
 // --- the demo garage ----------------------------------------------------------------------
 
 TEST(LaneTour, DemoDrivesEveryPassageLaneInItsDirection) {
-  const Planner planner(demo());
+  const Planner planner(demo_garage());
   const LaneTour t = plan_lane_tour(planner);
-  const auto req = test::tour_required(*demo(), TourLanes::kPassages);
-  EXPECT_EQ(test::check_tour_route(*demo(), t, req), "");
+  const auto req = test::tour_required(*demo_garage(), TourLanes::kPassages);
+  EXPECT_EQ(test::check_tour_route(*demo_garage(), t, req), "");
   EXPECT_TRUE(t.unreachable.empty());
   EXPECT_EQ(t.required, req.size());
   EXPECT_GE(t.tour_cost, t.bound - 1e-6);
@@ -118,7 +116,8 @@ TEST(LaneTour, DemoDrivesEveryPassageLaneInItsDirection) {
   EXPECT_NEAR(t.length, t.required_length + t.deadhead, 1e-6);
   // Joining parts costs little here (docs/coverage.md has the figures).
   EXPECT_LT(t.gap, 0.06 * t.bound);
-  for (const PathPoint& p : t.path) ASSERT_EQ(demo()->static_cell({p.x, p.y}), StaticCell::kFree);
+  for (const PathPoint& p : t.path)
+    ASSERT_EQ(demo_garage()->static_cell({p.x, p.y}), StaticCell::kFree);
 }
 
 // The tour's lanes, in order, are the road it drives: each the previous one's
@@ -159,7 +158,7 @@ void expect_lanes_add_up(const Map& map, const LaneTour& t) {
 }
 
 TEST(LaneTour, LanesAddUpToTheLength) {
-  expect_lanes_add_up(*demo(), plan_lane_tour(Planner(demo())));
+  expect_lanes_add_up(*demo_garage(), plan_lane_tour(Planner(demo_garage())));
   GarageSpec spec;
   spec.long_passages = 4;
   spec.cross_passages = 5;
@@ -173,36 +172,36 @@ TEST(LaneTour, LanesAddUpToTheLength) {
 }
 
 TEST(LaneTour, AllLanesIncludesTheTurns) {
-  const Planner planner(demo());
+  const Planner planner(demo_garage());
   const LaneTour passages = plan_lane_tour(planner);
   LaneTourOptions o;
   o.lanes = TourLanes::kAll;
   const LaneTour all = plan_lane_tour(planner, o);
-  const auto req = test::tour_required(*demo(), TourLanes::kAll);
-  EXPECT_EQ(test::check_tour_route(*demo(), all, req), "");
+  const auto req = test::tour_required(*demo_garage(), TourLanes::kAll);
+  EXPECT_EQ(test::check_tour_route(*demo_garage(), all, req), "");
   EXPECT_GT(all.required, passages.required);
   EXPECT_GE(all.bound, passages.bound);
 }
 
 TEST(LaneTour, FromAStartLeavesAndReturnsThere) {
-  const Planner planner(demo());
+  const Planner planner(demo_garage());
   LaneTourOptions o;
   o.start = Pose2{8.3, 20.0, 0};
   const LaneTour t = plan_lane_tour(planner, o);
-  const auto req = test::tour_required(*demo(), TourLanes::kPassages);
-  ASSERT_EQ(test::check_tour_route(*demo(), t, req), "");
+  const auto req = test::tour_required(*demo_garage(), TourLanes::kPassages);
+  ASSERT_EQ(test::check_tour_route(*demo_garage(), t, req), "");
   EXPECT_DOUBLE_EQ(t.path.front().x, 8.3);
   EXPECT_DOUBLE_EQ(t.path.front().y, 20.0);
   ASSERT_TRUE(t.leg_out && t.leg_back);
   EXPECT_TRUE(t.leg_out->ok() && t.leg_back->ok());
-  expect_route_is_driven(*demo(), t);
+  expect_route_is_driven(*demo_garage(), t);
   // The legs replace one connection of the closed tour.
   EXPECT_GE(t.cost, t.tour_cost - 0.5);
   EXPECT_LE(t.cost, t.tour_cost + t.leg_out->cost + t.leg_back->cost);
 }
 
 TEST(LaneTour, BadStartsAreStatuses) {
-  const Planner planner(demo());
+  const Planner planner(demo_garage());
   LaneTourOptions o;
   o.start = Pose2{-50, -50, 0};
   EXPECT_EQ(plan_lane_tour(planner, o).status, PlanStatus::kStartOutsideMap);

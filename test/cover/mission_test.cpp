@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_run.hpp"
+#include "demo_garage.hpp"
 #include "laneplan/coverage.hpp"
 #include "laneplan/error.hpp"
 #include "laneplan/io.hpp"
@@ -20,16 +21,12 @@
 namespace laneplan {
 namespace {
 
+using test::demo_garage;
+using test::kDemoGarage;
+
 using json = nlohmann::json;
 using test::CliRun;
 using test::q;
-
-constexpr const char* kDemo = LANEPLAN_SOURCE_DIR "/data/garage/garage.yaml";
-
-std::shared_ptr<const Map> demo() {
-  static const auto map = Map::build(io::load_map(kDemo));
-  return map;
-}
 
 std::vector<std::string> parking_ids(const Map& map) {
   std::vector<std::string> ids;
@@ -69,7 +66,7 @@ std::string check_mission(const Planner& planner, const Mission& m) {
 }
 
 TEST(Mission, FiveAreasInTheOrderOfLeastTransit) {
-  const Planner planner(demo());
+  const Planner planner(demo_garage());
   MissionOptions o;
   o.areas = {"K-1-1", "K-3-3-W", "K-5-5-E", "K-9-2", "K-1-7"};
   const Mission m = plan_mission(planner, o);
@@ -113,9 +110,9 @@ TEST(Mission, FiveAreasInTheOrderOfLeastTransit) {
 }
 
 TEST(Mission, EveryParkingAreaOfTheDemoWithAStart) {
-  const Planner planner(demo());
+  const Planner planner(demo_garage());
   MissionOptions o;
-  o.areas = parking_ids(*demo());
+  o.areas = parking_ids(*demo_garage());
   o.start = Pose2{8.3, 20.0, 0};
   const Mission m = plan_mission(planner, o);
   ASSERT_EQ(check_mission(planner, m), "");
@@ -131,8 +128,8 @@ TEST(Mission, EveryParkingAreaOfTheDemoWithAStart) {
 TEST(Mission, InsertionOrderAgainstTheExactOrder) {
   // Beyond exact_limit the order is a heuristic: measured against the DP on
   // random sets of 11 parking areas (docs/coverage.md quotes the figures).
-  const Planner planner(demo());
-  std::vector<std::string> ids = parking_ids(*demo());
+  const Planner planner(demo_garage());
+  std::vector<std::string> ids = parking_ids(*demo_garage());
   std::mt19937_64 rng(11);
   double worst = 1, sum = 0;
   const int sets = 8;
@@ -160,14 +157,14 @@ TEST(Mission, InsertionOrderAgainstTheExactOrder) {
 }
 
 TEST(Mission, BadInputIsAnErrorOrAStatus) {
-  const Planner planner(demo());
+  const Planner planner(demo_garage());
   MissionOptions o;
   o.areas = {"K-1-1", "no-such-area"};
   EXPECT_THROW(plan_mission(planner, o), UsageError);
   o.areas = {};
   EXPECT_THROW(plan_mission(planner, o), UsageError);
   std::string obstacle;
-  for (const AreaData& a : demo()->data().areas)
+  for (const AreaData& a : demo_garage()->data().areas)
     if (a.kind == AreaKind::kObstacle) obstacle = a.id;
   o.areas = {obstacle};
   EXPECT_THROW(plan_mission(planner, o), UsageError);
@@ -188,7 +185,7 @@ TEST(Mission, BadInputIsAnErrorOrAStatus) {
 // --- the command line ------------------------------------------------------------------------
 
 TEST(CliCover, LanesTourJson) {
-  const CliRun r = test::laneplan("cover " + q(kDemo) + " --lanes");
+  const CliRun r = test::laneplan("cover " + q(kDemoGarage) + " --lanes");
   ASSERT_EQ(r.code, 0) << test::describe(r);
   const json j = json::parse(r.out);
   EXPECT_EQ(j["status"], "ok");
@@ -198,14 +195,14 @@ TEST(CliCover, LanesTourJson) {
   EXPECT_GT(j["route"].size(), 100u);
   EXPECT_TRUE(j["route"][0]["lane"].is_string());
   EXPECT_EQ(j["path"][0].size(), 3u);
-  const CliRun all = test::laneplan("cover " + q(kDemo) + " --lanes all --start 8.3,20");
+  const CliRun all = test::laneplan("cover " + q(kDemoGarage) + " --lanes all --start 8.3,20");
   ASSERT_EQ(all.code, 0) << test::describe(all);
   EXPECT_GT(json::parse(all.out)["required"].get<int>(), j["required"].get<int>());
 }
 
 TEST(CliCover, AreasMissionJsonAndSvg) {
   const std::string svg = (test::scratch() / "mission.svg").string();
-  const CliRun r = test::laneplan("cover " + q(kDemo) +
+  const CliRun r = test::laneplan("cover " + q(kDemoGarage) +
                                   " --areas K-1-1,K-9-7 --width 0.7 --angle auto --svg " + q(svg));
   ASSERT_EQ(r.code, 0) << test::describe(r);
   const json j = json::parse(r.out);
@@ -215,7 +212,7 @@ TEST(CliCover, AreasMissionJsonAndSvg) {
   for (const json& p : j["path"]) transit |= p[3] == "transit";
   EXPECT_TRUE(transit);
   EXPECT_NE(test::slurp(svg).find("swath"), std::string::npos);
-  const CliRun deg = test::laneplan("cover " + q(kDemo) + " --areas K-1-1 --angle 30");
+  const CliRun deg = test::laneplan("cover " + q(kDemoGarage) + " --areas K-1-1 --angle 30");
   ASSERT_EQ(deg.code, 0) << test::describe(deg);
   EXPECT_NEAR(json::parse(deg.out)["areas"][0]["angle_deg"].get<double>(), 30.0, 1e-6);
 }
@@ -226,14 +223,14 @@ TEST(CliCover, BadArgumentsExitTwoAndFailuresOne) {
         std::string(" --areas K-1-1 --width 1e9"), std::string(" --lanes --areas K-1-1"),
         std::string(""), std::string(" --lanes sideways"), std::string(" --areas K-1-1 --angle x"),
         std::string(" --lanes --start 1,nan")}) {
-    const CliRun r = test::laneplan("cover " + q(kDemo) + args);
+    const CliRun r = test::laneplan("cover " + q(kDemoGarage) + args);
     EXPECT_EQ(r.code, 2) << args << "\n" << test::describe(r);
     EXPECT_NE(r.err.find("laneplan: "), std::string::npos) << args;
   }
-  const CliRun wall = test::laneplan("cover " + q(kDemo) + " --areas K-1-1 --start 0.1,0.1");
+  const CliRun wall = test::laneplan("cover " + q(kDemoGarage) + " --areas K-1-1 --start 0.1,0.1");
   EXPECT_EQ(wall.code, 1) << test::describe(wall);
   EXPECT_NE(wall.err.find("start_in_obstacle"), std::string::npos);
-  const CliRun tour = test::laneplan("cover " + q(kDemo) + " --lanes --start 0.1,0.1");
+  const CliRun tour = test::laneplan("cover " + q(kDemoGarage) + " --lanes --start 0.1,0.1");
   EXPECT_EQ(tour.code, 1) << test::describe(tour);
 }
 

@@ -36,11 +36,13 @@
 #include "laneplan/map.hpp"
 #include "laneplan/validate.hpp"
 #include "temp_dir.hpp"
+#include "test_maps.hpp"
 
 namespace laneplan {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using test::kPi;
+
 constexpr double kEps = 1e-9;  // boundary tolerance of the point tests, metres
 
 // --- small geometry oracle -----------------------------------------------------------

@@ -22,9 +22,12 @@
 #include "laneplan/planner.hpp"
 #include "laneplan/validate.hpp"
 #include "temp_dir.hpp"
+#include "test_text.hpp"
 
 namespace laneplan {
 namespace {
+
+using test::all_text;
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -43,12 +46,6 @@ std::size_t errors_of(const io::Diagnostics& diagnostics) {
   return static_cast<std::size_t>(
       std::count_if(diagnostics.begin(), diagnostics.end(),
                     [](const io::Diagnostic& d) { return d.severity == io::Severity::kError; }));
-}
-
-std::string all_text(const io::Diagnostics& diagnostics) {
-  std::string out;
-  for (const auto& d : diagnostics) out += d.format() + "\n";
-  return out;
 }
 
 // --- the oracle: the route graph as the file states it ------------------------------

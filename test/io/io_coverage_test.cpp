@@ -13,15 +13,12 @@
 #include "io/parts.hpp"
 #include "laneplan/error.hpp"
 #include "laneplan/io.hpp"
+#include "test_text.hpp"
 
 namespace laneplan::io {
 namespace {
 
-std::string all_text(const Diagnostics& diagnostics) {
-  std::string out;
-  for (const auto& d : diagnostics) out += d.format() + "\n";
-  return out;
-}
+using test::all_text;
 
 // A lane with a NaN or an infinite vertex (an importer's projection gone wrong)
 // is one error naming the lane; it is not also counted as "fewer than 2 distinct

@@ -21,9 +21,12 @@
 #include "laneplan/map.hpp"
 #include "map/map_impl.hpp"
 #include "temp_dir.hpp"
+#include "test_text.hpp"
 
 namespace laneplan::io {
 namespace {
+
+using test::same_file;
 
 namespace fs = std::filesystem;
 using test::TempDir;
@@ -33,10 +36,6 @@ const std::string kSemantic = R"({"type": "FeatureCollection", "features": [
    "geometry": {"type": "Polygon", "coordinates": [[[0,0],[10,0],[10,4],[0,4],[0,0]]]}},
   {"type": "Feature", "properties": {"kind": "lane", "id": "L"},
    "geometry": {"type": "LineString", "coordinates": [[1,2],[9,2]]}}]})";
-
-bool same_file(const std::string& a, const std::string& b) {
-  return fs::path(a).lexically_normal() == fs::path(b).lexically_normal();
-}
 
 // The MapError of f: tied to file (and feature index), its message holding every
 // fragment.

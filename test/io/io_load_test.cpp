@@ -15,23 +15,17 @@
 #include "laneplan/error.hpp"
 #include "laneplan/io.hpp"
 #include "temp_dir.hpp"
+#include "test_text.hpp"
 
 namespace laneplan::io {
 namespace {
 
+using test::all_text;
+using test::same_file;
+
 namespace fs = std::filesystem;
 
 using test::TempDir;
-
-std::string all_text(const Diagnostics& diagnostics) {
-  std::string out;
-  for (const auto& d : diagnostics) out += d.format() + "\n";
-  return out;
-}
-
-bool same_file(const std::string& a, const std::string& b) {
-  return fs::path(a).lexically_normal() == fs::path(b).lexically_normal();
-}
 
 std::string collection(const std::string& features) {
   return R"({"type": "FeatureCollection", "features": [)" + features + "]}";

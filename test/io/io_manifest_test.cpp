@@ -10,20 +10,17 @@
 #include "laneplan/map_options.hpp"
 #include "laneplan/validate.hpp"
 #include "temp_dir.hpp"
+#include "test_text.hpp"
 
 namespace laneplan::io {
 namespace {
+
+using test::all_text;
 
 const std::string kFile = "maps/demo.yaml";
 
 Manifest parse(const std::string& text, Diagnostics& diagnostics) {
   return parse_manifest(text, kFile, diagnostics);
-}
-
-std::string all_text(const Diagnostics& diagnostics) {
-  std::string out;
-  for (const auto& d : diagnostics) out += d.format() + "\n";
-  return out;
 }
 
 // Exactly one error, tied to no feature, whose formatted line names the file and

@@ -9,9 +9,12 @@
 
 #include "io/parts.hpp"
 #include "laneplan/io.hpp"
+#include "test_text.hpp"
 
 namespace laneplan::io {
 namespace {
+
+using test::all_text;
 
 const std::string kFile = "maps/demo.geojson";
 
@@ -31,12 +34,6 @@ std::string feature(const std::string& properties, const std::string& geometry) 
 const std::string kSquare =
     R"({"type": "Polygon", "coordinates": [[[0,0],[1,0],[1,1],[0,1],[0,0]]]})";
 const std::string kLane = R"({"type": "LineString", "coordinates": [[0,0],[5,0]]})";
-
-std::string all_text(const Diagnostics& diagnostics) {
-  std::string out;
-  for (const auto& d : diagnostics) out += d.format() + "\n";
-  return out;
-}
 
 struct Parsed {
   MapData data;

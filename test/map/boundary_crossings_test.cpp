@@ -10,6 +10,7 @@
 #include <tuple>
 #include <vector>
 
+#include "demo_garage.hpp"
 #include "laneplan/io.hpp"
 #include "laneplan/map.hpp"
 #include "map/boundary_crossings.hpp"
@@ -19,6 +20,8 @@
 namespace laneplan {
 namespace {
 
+using test::kDemoGarage;
+
 using detail::BoundaryCrossing;
 using detail::CrossingKind;
 using detail::IntersectionCrossings;
@@ -27,8 +30,6 @@ using test::find_lane;
 using test::finish;
 using test::lane;
 using test::rect;
-
-const std::string kGarage = std::string(LANEPLAN_SOURCE_DIR) + "/data/garage/garage.yaml";
 
 // One square intersection X (0,0)-(10,10) between two passages W and E.
 //
@@ -303,7 +304,7 @@ std::size_t arms(const std::string& id) {
 }
 
 TEST(BoundaryCrossingsGarage, EveryArmHasOneEntryAndOneExit) {
-  auto map = Map::build(io::load_map(kGarage));
+  auto map = Map::build(io::load_map(kDemoGarage));
   const auto all = all_crossings(*map);
   ASSERT_EQ(all.size(), 12U);
   std::size_t total = 0;
@@ -342,7 +343,7 @@ std::map<std::string, PointKinds> point_kinds(const Map& map) {
 }
 
 TEST(BoundaryCrossingsGarage, FeatureOrderDoesNotMatter) {
-  const MapData data = io::load_map(kGarage);
+  const MapData data = io::load_map(kDemoGarage);
   const auto expected = point_kinds(*Map::build(data));
   MapData shuffled = data;
   std::mt19937 rng(7);

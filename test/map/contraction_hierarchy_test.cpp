@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "map/contraction_hierarchy.hpp"
+#include "map/lane_graph.hpp"
 #include "plan/hierarchy_search.hpp"
 
 namespace laneplan::detail {

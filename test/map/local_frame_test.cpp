@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "demo_garage.hpp"
 #include "laneplan/coverage.hpp"
 #include "laneplan/demo/sampling.hpp"
 #include "laneplan/io.hpp"
@@ -16,7 +17,8 @@
 namespace laneplan {
 namespace {
 
-constexpr const char* kDemo = LANEPLAN_SOURCE_DIR "/data/garage/garage.yaml";
+using test::kDemoGarage;
+
 const Point2 kShift{512345.678, 5412345.678};
 /// Moving the garage rounds its coordinates at 1e-9 m: positions agree to this.
 constexpr double kPositionSlack = 1e-6;
@@ -31,7 +33,7 @@ struct Garages {
 /// moves cells at exact ties of the grid.
 const Garages& garages() {
   static const Garages g = [] {
-    const MapData far = detail::moved(io::load_map(kDemo), kShift);
+    const MapData far = detail::moved(io::load_map(kDemoGarage), kShift);
     return Garages{Map::build(detail::moved(far, {-kShift.x, -kShift.y})), Map::build(far)};
   }();
   return g;

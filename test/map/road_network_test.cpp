@@ -8,6 +8,7 @@
 #include <boost/range/iterator_range.hpp>
 
 #include "laneplan/error.hpp"
+#include "map/lane_graph.hpp"
 #include "map/map_impl.hpp"
 #include "test_maps.hpp"
 

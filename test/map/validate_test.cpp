@@ -15,20 +15,14 @@
 namespace laneplan {
 namespace {
 
+using test::lane;
+
 using io::Diagnostic;
 using io::Diagnostics;
 using io::Severity;
 
 using test::area;
 using test::rect;
-
-LaneData lane(const std::string& id, long index, std::vector<Point2> points) {
-  LaneData l;
-  l.id = id;
-  l.feature_index = index;
-  l.points = std::move(points);
-  return l;
-}
 
 // A one-way loop in a 20 m x 20 m passage. The polyline starts and ends at
 // (10, 2) heading +x, so its last piece connects to its first (Eq. 2) and the

@@ -17,23 +17,18 @@
 #include "laneplan/picture.hpp"
 #include "laneplan/plan_output.hpp"
 #include "test_maps.hpp"
+#include "test_text.hpp"
 
 namespace laneplan {
 namespace {
+
+using test::lane;
+using test::occurrences;
 
 using nlohmann::json;
 
 using test::area;
 using test::rect;
-
-LaneData lane(const std::string& id, long index, std::vector<Point2> points, bool closed = false) {
-  LaneData l;
-  l.id = id;
-  l.feature_index = index;
-  l.points = std::move(points);
-  l.closed = closed;
-  return l;
-}
 
 // A two-lane passage, right-hand traffic:
 //
@@ -420,14 +415,6 @@ std::string attribute(const std::string& svg, const std::string& marker, const s
   return tag.substr(v, tag.find('"', v) - v);
 }
 
-std::size_t count(const std::string& text, const std::string& what) {
-  std::size_t n = 0;
-  for (std::size_t pos = 0; (pos = text.find(what, pos)) != std::string::npos; pos += what.size()) {
-    ++n;
-  }
-  return n;
-}
-
 TEST(OutputSvg, IsWellFormedWithViewBoxPathAndLanes) {
   const auto map = Map::build(two_lane_passage());
   const PlanResult r = straight_result();
@@ -452,7 +439,7 @@ TEST(OutputSvg, IsWellFormedWithViewBoxPathAndLanes) {
   EXPECT_NE(svg.find("<circle id=\"start\""), std::string::npos);
   EXPECT_NE(svg.find("<circle id=\"goal\""), std::string::npos);
   // One arrowed polyline a two-node lane.
-  EXPECT_EQ(count(svg, "marker-mid=\"url(#arrow)\""), map->lane_count());
+  EXPECT_EQ(occurrences(svg, "marker-mid=\"url(#arrow)\""), map->lane_count());
   EXPECT_NE(svg.find("status ok, case1, length 14.00 m"), std::string::npos);
 }
 
@@ -465,10 +452,10 @@ TEST(OutputSvg, DrawsTheQuerysViaPointsClosedLanesAndBlockedAreas) {
   q.blocked = {{{10, 4}, {11, 4}, {11, 5}}};
   const std::string svg = render_svg(*map, r, q);
   check_balanced(svg);
-  EXPECT_EQ(count(svg, "<title>via-point "), 2u);
+  EXPECT_EQ(occurrences(svg, "<title>via-point "), 2u);
   EXPECT_NE(svg.find("<title>via-point 2</title>"), std::string::npos);
-  EXPECT_EQ(count(svg, "<title>blocked in this query: area "), 1u);
-  EXPECT_EQ(count(svg, "<title>closed in this query: lane B:"), map->lanes_of("B").size());
+  EXPECT_EQ(occurrences(svg, "<title>blocked in this query: area "), 1u);
+  EXPECT_EQ(occurrences(svg, "<title>closed in this query: lane B:"), map->lanes_of("B").size());
   EXPECT_NE(svg.find(">via-point</text>"), std::string::npos);     // in the legend
   EXPECT_NE(svg.find(">blocked area</text>"), std::string::npos);  // in the legend
   // The via-points at y = 1 are drawn at the start's height, 4 m apart.
@@ -546,10 +533,10 @@ TEST(OutputSvg, AreasByKindWithHolesAndClosedLanesDashed) {
     EXPECT_NE(svg.find(std::string("<g id=\"") + kind + "\""), std::string::npos) << kind;
   }
   const std::string passage_d = attribute(svg, "<title>passage feature 0", "d");
-  EXPECT_EQ(count(passage_d, "M"), 2u) << passage_d;  // outer ring + hole
+  EXPECT_EQ(occurrences(passage_d, "M"), 2u) << passage_d;  // outer ring + hole
   EXPECT_NE(svg.find("fill-rule=\"evenodd\""), std::string::npos);
   EXPECT_NE(attribute(svg, "<title>lane C:0", "stroke-dasharray"), "");
-  EXPECT_EQ(count(svg, "marker-mid=\"url(#arrow-closed)\""), 1u);
+  EXPECT_EQ(occurrences(svg, "marker-mid=\"url(#arrow-closed)\""), 1u);
 }
 
 // Sum of the rectangle areas in a path of "M x,y h w v h h -w z" pieces.

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "cli_run.hpp"
+#include "demo_garage.hpp"
 #include "laneplan/error.hpp"
 #include "laneplan/io.hpp"
 #include "laneplan/picture.hpp"
@@ -24,9 +25,14 @@
 #include "laneplan/potential_picture.hpp"
 #include "map/potential_map_access.hpp"
 #include "test_maps.hpp"
+#include "test_text.hpp"
 
 namespace laneplan {
 namespace {
+
+using test::kDemoGarage;
+
+using test::occurrences;
 
 namespace fs = std::filesystem;
 using test::CliRun;
@@ -343,12 +349,6 @@ std::string base64_decode(const std::string& s) {
   return out;
 }
 
-std::size_t count(const std::string& text, const std::string& what) {
-  std::size_t n = 0;
-  for (std::size_t p = text.find(what); p != std::string::npos; p = text.find(what, p + 1)) ++n;
-  return n;
-}
-
 // A passage crossed by two opposite lanes with an intersection in its middle,
 // and a second passage with a lane far away from the intersection's grid.
 std::shared_ptr<const Map> crossing_map() {
@@ -372,7 +372,7 @@ TEST(RenderSvg, ImageInMetresLanesAndOutline) {
   EXPECT_NE(svg.find("viewBox=\"0 0 12 12\""), std::string::npos) << svg.substr(0, 400);
   EXPECT_NE(svg.find("width=\"240\" height=\"240\""), std::string::npos);
   EXPECT_EQ(svg.substr(svg.size() - 7), "</svg>\n");
-  EXPECT_EQ(count(svg, "<svg"), 1u);
+  EXPECT_EQ(occurrences(svg, "<svg"), 1u);
 
   const std::string kUri = "href=\"data:image/png;base64,";
   const std::size_t at = svg.find(kUri);
@@ -382,9 +382,9 @@ TEST(RenderSvg, ImageInMetresLanesAndOutline) {
   EXPECT_EQ(png, render_layer_png(m, PotentialLayer::kCombined));
 
   // Lanes A and B cross the grid, F does not; each drawn with an arrow.
-  EXPECT_EQ(count(svg, "<polyline"), 2u);
-  EXPECT_EQ(count(svg, "</polyline>"), 2u);
-  EXPECT_EQ(count(svg, "marker-mid=\"url(#arrow)\""), 2u);
+  EXPECT_EQ(occurrences(svg, "<polyline"), 2u);
+  EXPECT_EQ(occurrences(svg, "</polyline>"), 2u);
+  EXPECT_EQ(occurrences(svg, "marker-mid=\"url(#arrow)\""), 2u);
   EXPECT_NE(svg.find("lane A:0"), std::string::npos);
   EXPECT_NE(svg.find("lane B:0"), std::string::npos);
   EXPECT_EQ(svg.find("lane F:0"), std::string::npos);
@@ -403,16 +403,14 @@ TEST(RenderSvg, BadScaleIsAUsageError) {
 
 // --- the command line ---------------------------------------------------------------------
 
-const std::string kGarage = std::string(LANEPLAN_SOURCE_DIR) + "/data/garage/garage.yaml";
-
 TEST(RenderCli, EveryLayerInEveryFormat) {
-  if (!fs::exists(kGarage)) GTEST_SKIP() << "no " << kGarage;
+  if (!fs::exists(kDemoGarage)) GTEST_SKIP() << "no " << kDemoGarage;
   std::uint32_t png_width = 0, png_height = 0;
   for (const char* layer : {"static", "semantic", "combined"}) {
     for (const char* ext : {"png", "pgm", "svg"}) {
       SCOPED_TRACE(std::string(layer) + "." + ext);
       const std::string file = (scratch() / (std::string(layer) + "." + ext)).string();
-      const CliRun r = laneplan("render " + q(kGarage) + " --layer " + layer +
+      const CliRun r = laneplan("render " + q(kDemoGarage) + " --layer " + layer +
                                 " --intersection X-1-1 -o " + q(file));
       ASSERT_EQ(r.code, 0) << describe(r);
       const std::string bytes = slurp(file);
@@ -497,8 +495,8 @@ TEST(RenderCli, CombinedIsTheDarkerOfTheTwoLayers) {
 }
 
 TEST(RenderCli, UnknownIntersectionListsTheValidIds) {
-  if (!fs::exists(kGarage)) GTEST_SKIP() << "no " << kGarage;
-  const CliRun r = laneplan("render " + q(kGarage) + " --intersection nowhere -o " +
+  if (!fs::exists(kDemoGarage)) GTEST_SKIP() << "no " << kDemoGarage;
+  const CliRun r = laneplan("render " + q(kDemoGarage) + " --intersection nowhere -o " +
                             q((scratch() / "x.png").string()));
   EXPECT_EQ(r.code, 2) << describe(r);
   EXPECT_NE(r.err.find("nowhere"), std::string::npos) << describe(r);
@@ -507,9 +505,9 @@ TEST(RenderCli, UnknownIntersectionListsTheValidIds) {
 }
 
 TEST(RenderCli, BadArgumentsExitTwo) {
-  if (!fs::exists(kGarage)) GTEST_SKIP() << "no " << kGarage;
+  if (!fs::exists(kDemoGarage)) GTEST_SKIP() << "no " << kDemoGarage;
   const std::string png = q((scratch() / "bad.png").string());
-  const std::string map = q(kGarage);
+  const std::string map = q(kDemoGarage);
   struct Case {
     std::string args, says;
   };

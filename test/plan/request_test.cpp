@@ -15,7 +15,7 @@
 namespace laneplan {
 namespace {
 
-std::shared_ptr<const Map> demo() {
+std::shared_ptr<const Map> generated_garage() {
   static const std::shared_ptr<const Map> map = Map::build(generate_garage(GarageSpec{}));
   return map;
 }
@@ -51,7 +51,7 @@ Ring rect_ring(double x0, double y0, double x1, double y1) {
 }
 
 TEST(PlanRequest, ViaPointsPlanEachLegAsAPlanOfItsOwn) {
-  const auto map = demo();
+  const auto map = generated_garage();
   const Planner planner(map);
   const std::vector<Pose2> pts = free_poses(*map, 40, 11);
   for (std::size_t q = 0; q + 3 < pts.size(); q += 4) {
@@ -91,7 +91,7 @@ TEST(PlanRequest, ViaPointsPlanEachLegAsAPlanOfItsOwn) {
 }
 
 TEST(PlanRequest, BadViaPointsAreStatusesNamingThem) {
-  const auto map = demo();
+  const auto map = generated_garage();
   const Planner planner(map);
   const std::vector<Pose2> pts = free_poses(*map, 3, 5);
   PlanRequest req;
@@ -123,7 +123,7 @@ TEST(PlanRequest, BadViaPointsAreStatusesNamingThem) {
 }
 
 TEST(PlanRequest, ClosuresEqualAMapWithThoseLanesClosed) {
-  const auto open = demo();
+  const auto open = generated_garage();
 #ifdef LANEPLAN_SANITIZED
   const std::size_t n = 32;  // a map build a query: a quarter under the sanitizers
 #else
@@ -157,11 +157,12 @@ TEST(PlanRequest, ClosuresEqualAMapWithThoseLanesClosed) {
   }
   EXPECT_GT(changed, static_cast<int>(10 * n / 120));  // the closures do reroute
   // The map is not changed: the open query is as before.
-  EXPECT_DOUBLE_EQ(planner.plan(pts[0], pts[1]).cost, Planner(demo()).plan(pts[0], pts[1]).cost);
+  EXPECT_DOUBLE_EQ(planner.plan(pts[0], pts[1]).cost,
+                   Planner(generated_garage()).plan(pts[0], pts[1]).cost);
 }
 
 TEST(PlanRequest, UnknownLaneIdIsAUsageErrorNamingIt) {
-  const Planner planner(demo());
+  const Planner planner(generated_garage());
   PlanRequest req;
   req.start = {8.3, 20, 0};
   req.goal = {66.7, 105, 0};
@@ -191,7 +192,7 @@ TEST(PlanRequest, BlockedPolygonsAreCheckedAndNamed) {
   EXPECT_TRUE(refuses({{{0, 0}, {1, 0}, {1, 0}, {0, 1}}}, "repeats"));  // a repeated vertex
   EXPECT_TRUE(refuses({{{0, 0}, {1, 1}, {2, 2}}}, "zero area"));        // collinear
   EXPECT_TRUE(refuses({{{0, 0}, {2, 0}, {1, 0}, {1, 1}}}, "overlap"));  // folds back on itself
-  const Planner planner(demo());
+  const Planner planner(generated_garage());
   PlanRequest req;
   req.start = {8.3, 20, 0};
   req.goal = {66.7, 105, 0};
@@ -213,7 +214,7 @@ void expect_clear(const Map& map, const PlanResult& r, double x0, double y0, dou
 }
 
 TEST(PlanRequest, ABlockAcrossTheRouteIsAvoided) {
-  const auto map = demo();
+  const auto map = generated_garage();
   const Planner planner(map);
   const std::vector<Pose2> pts = free_poses(*map, 80, 31);
   int rerouted = 0;
@@ -246,7 +247,7 @@ TEST(PlanRequest, ABlockAcrossTheRouteIsAvoided) {
 }
 
 TEST(PlanRequest, ABlockInAnIntersectionReroutesItsGridPaths) {
-  const auto map = demo();
+  const auto map = generated_garage();
   SampleOptions inside;
   inside.passages = inside.parkings = false;
   inside.intersections = true;
@@ -306,7 +307,7 @@ TEST(PlanRequest, ABlockInAnIntersectionReroutesItsGridPaths) {
 // first now. A thin triangle from a corner of the start's intersection grid to
 // (-1e9, -1e9) cuts across the map; every path keeps robot_radius from it.
 TEST(PlanRequest, ABlockReachingFarPastTheGridIsMarkedOnIt) {
-  const auto map = demo();
+  const auto map = generated_garage();
   SampleOptions inside;
   inside.passages = inside.parkings = false;
   inside.intersections = true;
@@ -347,7 +348,7 @@ TEST(PlanRequest, ABlockReachingFarPastTheGridIsMarkedOnIt) {
 }
 
 TEST(PlanRequest, StartInsideABlockIsAStatus) {
-  const Planner planner(demo());
+  const Planner planner(generated_garage());
   PlanRequest req;
   req.start = {8.3, 20, 0};
   req.goal = {66.7, 105, 0};
@@ -358,7 +359,7 @@ TEST(PlanRequest, StartInsideABlockIsAStatus) {
 }
 
 TEST(PlanRequest, ConcurrentRequestsDoNotSeeEachOthersLimits) {
-  const auto map = demo();
+  const auto map = generated_garage();
   const Planner planner(map);
   const std::vector<Pose2> pts = free_poses(*map, 60, 51);
   std::vector<PlanRequest> requests;
