@@ -128,6 +128,17 @@ add_library(laneplan::laneplan ALIAS laneplan)
 # pointers in a way UBSan's vptr check flags though it is sound (CGAL issues
 # #5241, #9140); only that check is left out, only in the files using them.
 set_source_files_properties(src/core/polygon_ops.cpp src/cover/area_sweep.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=vptr)
+# In a unity build (CMAKE_UNITY_BUILD, as ci/test and the sanitized presets
+# configure), one translation unit a stage: ci/layering.py reads from an object
+# which stage defines a symbol. (The two files above, with an option of their own,
+# stay apart.)
+get_target_property(_laneplan_sources laneplan SOURCES)
+foreach(_src IN LISTS _laneplan_sources)
+  if(_src MATCHES "^src/([a-z_]+)/")
+    set_source_files_properties(${_src} PROPERTIES UNITY_GROUP ${CMAKE_MATCH_1})
+  endif()
+endforeach()
+set_target_properties(laneplan PROPERTIES UNITY_BUILD_MODE GROUP)
 # include/laneplan/version.hpp, from the project version.
 configure_file(cmake/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/include/laneplan/version.hpp @ONLY)
 target_include_directories(laneplan

@@ -8,7 +8,8 @@ on map; cli and tools may use any stage.
 That holds for the internal headers (src/<stage>/x.hpp) by their folder, and for the
 public headers (include/laneplan/x.hpp) by the stage that implements them: the
 stage whose objects define what the header declares (its classes' members and its
-free functions), read from the release build's object files with nm. A public
+free functions), read from the release build's object files with nm (one a file,
+or one a stage in a unity build: CMakeLists.txt groups the batches so). A public
 header implemented by two stages is itself an error; one that only declares
 types and inline code belongs to no stage and may be included anywhere.
 
@@ -85,16 +86,43 @@ def defined(obj):
     return keys
 
 
+UNITY_INCLUDE = re.compile(r'#include "[^"]*/src/([a-z_]+)/[^"/]+\.cpp"')
+
+
+def unity_stage(obj):
+    """The stage of a unity build's object (one batch of files: CMakeLists.txt
+    groups the library's by stage), read from its generated source; None when
+    the batch is not of one stage of the library."""
+    batch = obj.with_suffix("")  # unity_<group>_cxx.cxx
+    if not batch.exists():
+        return None
+    stages = set(UNITY_INCLUDE.findall(batch.read_text()))
+    if len(stages) > 1 and stages & set(ALLOWED):
+        sys.exit(f"{batch}: a unity batch of several stages {sorted(stages)}: ci/layering.py "
+                 "cannot tell which defines what (CMakeLists.txt sets UNITY_GROUP by stage)")
+    return stages.pop() if len(stages) == 1 else None
+
+
+def stage_objects(build):
+    """(stage, object file) for every object of the library's stages."""
+    root = pathlib.Path(build)
+    for obj in root.glob("CMakeFiles/laneplan*.dir/src/*/*.o"):
+        source = pathlib.Path("src", obj.parent.name, obj.name[: -len(".o")])
+        if source.exists():  # else left behind by a source that moved or went
+            yield obj.parent.name, obj
+    for obj in root.glob("CMakeFiles/laneplan*.dir/Unity/*.o"):
+        stage = unity_stage(obj)
+        if stage:
+            yield stage, obj
+
+
 def header_stages(build):
     """Public header -> the set of stages implementing it (from object files)."""
     objects = {}
-    for obj in pathlib.Path(build).glob("CMakeFiles/laneplan*.dir/src/*/*.o"):
-        if obj.parent.name not in ALLOWED:
+    for stage, obj in stage_objects(build):
+        if stage not in ALLOWED:
             continue  # cli, tools: programs, not the library
-        source = pathlib.Path("src", obj.parent.name, obj.name[: -len(".o")])
-        if not source.exists():
-            continue  # left behind by a source that moved or went
-        objects.setdefault(obj.parent.name, set()).update(defined(obj))
+        objects.setdefault(stage, set()).update(defined(obj))
     stages = {}
     for header in sorted(pathlib.Path("include").rglob("*.hpp")):
         names = declared(header)

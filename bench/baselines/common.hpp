@@ -6,6 +6,7 @@
 // the benchmark's yardsticks, not part of the library.
 #pragma once
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,8 @@
 #include "laneplan/types.hpp"
 
 namespace laneplan::baselines {
+
+inline constexpr double kInf = std::numeric_limits<double>::infinity();
 
 /// How a query ended. Expected failures are values, never exceptions.
 enum class Status {

@@ -10,8 +10,6 @@
 namespace laneplan::baselines {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
-
 // Moves 0..3 orthogonal (E, N, W, S), 4..7 diagonal (NE, NW, SW, SE).
 constexpr int kDc[8] = {1, 0, -1, 0, 1, -1, -1, 1};
 constexpr int kDr[8] = {0, 1, 0, -1, 1, 1, -1, -1};

@@ -12,7 +12,6 @@ namespace laneplan::baselines {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 double wrap_2pi(double a) {
   a = std::fmod(a, 2.0 * M_PI);

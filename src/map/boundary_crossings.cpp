@@ -186,27 +186,27 @@ bool continues(const std::vector<Lane>& lanes, std::size_t i) {
          lanes[i + 1].piece == lanes[i].piece + 1 && lanes[i + 1].start == lanes[i].end;
 }
 
-constexpr std::size_t kNone = static_cast<std::size_t>(-1);
+constexpr std::size_t kNoPiece = static_cast<std::size_t>(-1);
 
 /// The piece travelled after lane i: the next piece, or the first piece of a
-/// closed polyline (last vertex = first vertex) after its last one. kNone if none.
+/// closed polyline (last vertex = first vertex) after its last one. kNoPiece if none.
 std::size_t next_piece(const std::vector<Lane>& lanes, std::size_t i) {
   if (continues(lanes, i)) return i + 1;
   const std::size_t first = i - static_cast<std::size_t>(lanes[i].piece);
   if (lanes[i].piece > 0 && lanes[first].source == lanes[i].source &&
       lanes[first].start == lanes[i].end)
     return first;
-  return kNone;
+  return kNoPiece;
 }
 
-/// The piece travelled before lane i (see next_piece). kNone if none.
+/// The piece travelled before lane i (see next_piece). kNoPiece if none.
 std::size_t prev_piece(const std::vector<Lane>& lanes, std::size_t i) {
   if (i > 0 && continues(lanes, i - 1)) return i - 1;
-  if (lanes[i].piece != 0) return kNone;
+  if (lanes[i].piece != 0) return kNoPiece;
   std::size_t last = i;
   while (continues(lanes, last)) ++last;
   if (last != i && lanes[last].end == lanes[i].start) return last;
-  return kNone;
+  return kNoPiece;
 }
 
 /// Side of lane i at its start / end when no candidate of it says so: outside
@@ -239,8 +239,8 @@ std::vector<IntersectionCrossings> build_boundary_crossings(const MapData& data,
     // Their polyline neighbours too: a candidate's side may be read on them.
     std::vector<std::size_t> touched = near;
     for (std::size_t i : near) {
-      if (prev_piece(lanes, i) != kNone) touched.push_back(prev_piece(lanes, i));
-      if (next_piece(lanes, i) != kNone) touched.push_back(next_piece(lanes, i));
+      if (prev_piece(lanes, i) != kNoPiece) touched.push_back(prev_piece(lanes, i));
+      if (next_piece(lanes, i) != kNoPiece) touched.push_back(next_piece(lanes, i));
     }
     for (std::size_t i : touched) hits[i] = lane_hits(g, lanes[i]);
     // A lane without candidates has its sides unset; a neighbour may need them.
@@ -249,7 +249,7 @@ std::vector<IntersectionCrossings> build_boundary_crossings(const MapData& data,
       const LaneHits& h = hits[i];
       if (h.t.empty() || !h.any_candidate()) continue;
       const std::size_t prev = prev_piece(lanes, i), next = next_piece(lanes, i);
-      const bool has_prev = prev != kNone, has_next = next != kNone;
+      const bool has_prev = prev != kNoPiece, has_next = next != kNoPiece;
       if (has_prev) ensure_sides(prev);
       if (has_next) ensure_sides(next);
       const std::size_t n = h.t.size();

@@ -16,6 +16,14 @@
 
 namespace laneplan::detail {
 
+/// An arc of the graph still being contracted (HierarchyBuilder holds them, so
+/// not in the anonymous namespace).
+struct HierarchyLink {
+  std::uint32_t other;
+  std::uint32_t edge;
+  double weight;
+};
+
 namespace {
 
 /// Arcs a witness search scans before it gives up (then: a shortcut); the
@@ -23,13 +31,6 @@ namespace {
 constexpr int kWitnessScans = 20000;
 /// The same while estimating a priority: cheaper, and only an estimate.
 constexpr int kEstimateScans = 500;
-
-/// An arc of the graph still being contracted.
-struct Link {
-  std::uint32_t other;
-  std::uint32_t edge;
-  double weight;
-};
 
 using MinHeap = std::priority_queue<std::pair<double, std::uint32_t>,
                                     std::vector<std::pair<double, std::uint32_t>>, std::greater<>>;
@@ -73,8 +74,8 @@ class HierarchyBuilder {
         }
       }
       ch_.rank_[v] = next_rank++;
-      for (const Link& l : out_[v]) up[v].push_back({l.other, l.edge, l.weight});
-      for (const Link& l : in_[v]) down[v].push_back({l.other, l.edge, l.weight});
+      for (const HierarchyLink& l : out_[v]) up[v].push_back({l.other, l.edge, l.weight});
+      for (const HierarchyLink& l : in_[v]) down[v].push_back({l.other, l.edge, l.weight});
       contract(v);
     }
     compress(up, ch_.up_first_, ch_.up_);
@@ -92,13 +93,13 @@ class HierarchyBuilder {
 
   /// The lane-graph edge u -> x of weight w; of two parallel edges the cheaper stays.
   void add_graph_edge(std::uint32_t u, std::uint32_t x, double w) {
-    for (Link& l : out_[u]) {
+    for (HierarchyLink& l : out_[u]) {
       if (l.other != x) continue;
       if (w >= l.weight) return;
       const std::uint32_t e = new_edge(u, x, w, -1, -1);
       l.edge = e;
       l.weight = w;
-      for (Link& r : in_[x])
+      for (HierarchyLink& r : in_[x])
         if (r.other == u) r = {u, e, w};
       return;
     }
@@ -117,14 +118,14 @@ class HierarchyBuilder {
   /// Shortcuts contracting v would need; with `apply`, adds them.
   int shortcuts(std::uint32_t v, bool apply) {
     int count = 0;
-    for (const Link& in : in_[v]) {
+    for (const HierarchyLink& in : in_[v]) {
       double limit = 0;
-      for (const Link& out : out_[v])
+      for (const HierarchyLink& out : out_[v])
         if (out.other != in.other) limit = std::max(limit, in.weight + out.weight);
       if (limit == 0) continue;
       witness(in.other, v, limit, apply ? kWitnessScans : kEstimateScans);
       if (apply) mark(in.other);
-      for (const Link& out : out_[v]) {
+      for (const HierarchyLink& out : out_[v]) {
         if (out.other == in.other) continue;
         const double w = in.weight + out.weight;
         if (dist_[out.other] <= w) continue;
@@ -144,18 +145,18 @@ class HierarchyBuilder {
       slot_[out_[u][k].other] = static_cast<std::int32_t>(k);
   }
   void unmark(std::uint32_t u) {
-    for (const Link& l : out_[u]) slot_[l.other] = -1;
+    for (const HierarchyLink& l : out_[u]) slot_[l.other] = -1;
   }
 
   /// The shortcut in.other -> out.other through v; replaces a dearer arc. No
   /// witness was found, so an existing arc is dearer than w.
-  void add_shortcut(const Link& in, const Link& out, double w) {
+  void add_shortcut(const HierarchyLink& in, const HierarchyLink& out, double w) {
     const std::uint32_t u = in.other, x = out.other;
     const std::uint32_t e =
         new_edge(u, x, w, static_cast<std::int32_t>(in.edge), static_cast<std::int32_t>(out.edge));
     if (slot_[x] >= 0) {
       out_[u][static_cast<std::size_t>(slot_[x])] = {x, e, w};
-      for (Link& r : in_[x])
+      for (HierarchyLink& r : in_[x])
         if (r.other == u) r = {u, e, w};
       return;
     }
@@ -179,7 +180,7 @@ class HierarchyBuilder {
       if (d > dist_[u]) continue;
       if (d > limit) break;
       scans -= static_cast<int>(out_[u].size());
-      for (const Link& l : out_[u]) {
+      for (const HierarchyLink& l : out_[u]) {
         if (l.other == v) continue;
         const double nd = d + l.weight;
         if (nd >= dist_[l.other] || nd > limit) continue;
@@ -205,8 +206,8 @@ class HierarchyBuilder {
   const std::vector<std::uint32_t>& neighbours(std::uint32_t v) {
     std::vector<std::uint32_t>& out = near_;
     out.clear();
-    for (const Link& l : in_[v]) out.push_back(l.other);
-    for (const Link& l : out_[v]) out.push_back(l.other);
+    for (const HierarchyLink& l : in_[v]) out.push_back(l.other);
+    for (const HierarchyLink& l : out_[v]) out.push_back(l.other);
     std::sort(out.begin(), out.end());
     out.erase(std::unique(out.begin(), out.end()), out.end());
     return out;
@@ -216,10 +217,10 @@ class HierarchyBuilder {
   void contract(std::uint32_t v) {
     shortcuts(v, true);
     for (std::uint32_t u : neighbours(v)) {
-      auto drop = [v](std::vector<Link>& links) {
-        links.erase(
-            std::remove_if(links.begin(), links.end(), [v](const Link& l) { return l.other == v; }),
-            links.end());
+      auto drop = [v](std::vector<HierarchyLink>& links) {
+        links.erase(std::remove_if(links.begin(), links.end(),
+                                   [v](const HierarchyLink& l) { return l.other == v; }),
+                    links.end());
       };
       drop(out_[u]);
       drop(in_[u]);
@@ -247,7 +248,7 @@ class HierarchyBuilder {
 
   ContractionHierarchy& ch_;
   std::uint32_t n_;
-  std::vector<std::vector<Link>> out_, in_;
+  std::vector<std::vector<HierarchyLink>> out_, in_;
   std::vector<double> dist_;
   std::vector<std::int32_t> slot_;  ///< see mark()
   std::vector<std::uint32_t> touched_;

@@ -8,14 +8,16 @@
 
 namespace laneplan::detail {
 
-namespace {
-
-struct IndexedPolygon {
+/// An area polygon with its bounding box (SemanticMap::Impl holds them, so not in
+/// the anonymous namespace).
+struct IndexedAreaPolygon {
   std::size_t area = 0;
   AreaKind kind = AreaKind::kPassage;
   Bounds2 box;
   CgalPolygonWithHoles polygon;
 };
+
+namespace {
 
 CgalPolygon make_ring(const Ring& ring, const MapData& data, const AreaData& area) {
   CgalPolygon poly;
@@ -52,7 +54,7 @@ int kind_rank(AreaKind kind) {
 }  // namespace
 
 struct SemanticMap::Impl {
-  std::vector<IndexedPolygon> polygons;
+  std::vector<IndexedAreaPolygon> polygons;
   Bounds2 bounds;
   // Uniform bucket grid over the bounds: each bucket lists the polygons whose box
   // overlaps it, so a query tests a handful of polygons, not all of them.
@@ -60,7 +62,7 @@ struct SemanticMap::Impl {
   double cell = 1.0;
   std::vector<std::vector<std::uint32_t>> buckets;
 
-  bool contains(const IndexedPolygon& ip, Point2 p) const {
+  bool contains(const IndexedAreaPolygon& ip, Point2 p) const {
     if (!ip.box.contains(p)) return false;
     const CgalPoint q = to_cgal(p);
     if (ip.polygon.outer_boundary().bounded_side(q) == CGAL::ON_UNBOUNDED_SIDE) return false;
@@ -115,7 +117,7 @@ SemanticMap::SemanticMap(const MapData& data) : impl_(std::make_unique<Impl>()) 
         if (hole.is_counterclockwise_oriented()) hole.reverse_orientation();
         holes.push_back(std::move(hole));
       }
-      IndexedPolygon ip;
+      IndexedAreaPolygon ip;
       ip.area = a;
       ip.kind = area.kind;
       for (const Point2& p : pd.outer) ip.box.extend(p);
@@ -137,7 +139,7 @@ std::vector<AreaRef> SemanticMap::locate_all(Point2 p) const {
   const auto* b = impl_->bucket(p);
   if (!b) return out;
   for (std::uint32_t i : *b) {
-    const IndexedPolygon& ip = impl_->polygons[i];
+    const IndexedAreaPolygon& ip = impl_->polygons[i];
     if (ip.kind == AreaKind::kObstacle || !impl_->contains(ip, p)) continue;
     if (!out.empty() && out.back().index == ip.area) continue;
     out.push_back({ip.area, ip.kind});
@@ -162,7 +164,7 @@ bool SemanticMap::in_obstacle(Point2 p) const {
   const auto* b = impl_->bucket(p);
   if (!b) return false;
   for (std::uint32_t i : *b) {
-    const IndexedPolygon& ip = impl_->polygons[i];
+    const IndexedAreaPolygon& ip = impl_->polygons[i];
     if (ip.kind == AreaKind::kObstacle && impl_->contains(ip, p)) return true;
   }
   return false;
