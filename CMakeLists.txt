@@ -58,6 +58,11 @@ find_package(pugixml 1.9 REQUIRED)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 find_package(GeographicLib REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+# COIN-OR Clp and CBC for the lane tour: its connected lower bound (src/cover/tour_bound.cpp)
+# and its exact order on small instances (src/cover/tour_exact.cpp);
+# Debian ships it with pkg-config files only.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LANEPLAN_COIN REQUIRED IMPORTED_TARGET cbc osi-clp clp)
 
 # The library, by stage; each folder includes only the ones before it:
 # core <- io <- map <- grid <- plan <- cover <- output <- batch; import (other formats in and out)
@@ -118,6 +123,9 @@ add_library(laneplan
   src/import/lanelet2_import.cpp
   src/import/import_common.cpp
   src/cover/postman.cpp
+  src/cover/tour_bound.cpp
+  src/cover/tour_exact.cpp
+  src/cover/tour_flow.cpp
   src/cover/lane_tour.cpp
   src/cover/area_sweep.cpp
   src/cover/mission.cpp
@@ -147,7 +155,7 @@ target_include_directories(laneplan
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(laneplan PRIVATE CGAL::CGAL Boost::graph nlohmann_json::nlohmann_json
                                        yaml-cpp pugixml::pugixml GeographicLib::GeographicLib
-                                       Eigen3::Eigen)
+                                       Eigen3::Eigen PkgConfig::LANEPLAN_COIN)
 laneplan_warnings(laneplan)
 set_target_properties(laneplan PROPERTIES POSITION_INDEPENDENT_CODE ON)
 

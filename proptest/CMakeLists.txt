@@ -1,6 +1,9 @@
 find_package(GTest REQUIRED)
 find_package(rapidcheck REQUIRED)
 include(GoogleTest)
+# COIN-OR CBC for the exact lane-tour oracle (test/rpp_exact_oracle.hpp).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LANEPLAN_CBC REQUIRED IMPORTED_TARGET cbc osi-clp)
 # One binary per *_prop.cpp, each with its own number of random cases
 # (LANEPLAN_PROP_CASES, read by main.cpp; RapidCheck's default is 100), times the
 # environment's LANEPLAN_PROPTEST_SCALE at run time; RC_PARAMS="max_success=N" overrides.
@@ -33,6 +36,9 @@ foreach(src ${LANEPLAN_PROPTEST_SOURCES})
   set(target laneplan_${key}_proptests)
   add_executable(${target} ${src} ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
   target_link_libraries(${target} PRIVATE laneplan::demo GTest::gtest rapidcheck)
+  if(key STREQUAL "coverage")
+    target_link_libraries(${target} PRIVATE PkgConfig::LANEPLAN_CBC)
+  endif()
   # src/ for internals, test/ for checks shared with the unit tests.
   target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/test)
   laneplan_warnings(${target})

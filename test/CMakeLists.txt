@@ -1,5 +1,9 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
+# COIN-OR CBC for the exact lane-tour oracle (rpp_exact_oracle.hpp). An imported
+# target's include directories are system ones, so its headers do not warn.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LANEPLAN_CBC REQUIRED IMPORTED_TARGET cbc osi-clp)
 # One executable for all unit tests keeps link time low on 2 cores. The test
 # files sit in the folder of the stage they test (test/<stage>/, as src/); the
 # helpers they share in test/ itself.
@@ -16,7 +20,7 @@ if(NOT LANEPLAN_TEST_SOURCES)
 endif()
 add_executable(laneplan_tests ${LANEPLAN_TEST_SOURCES})
 target_link_libraries(laneplan_tests PRIVATE laneplan::demo GTest::gtest GTest::gtest_main
-                                             nlohmann_json::nlohmann_json)
+                                             nlohmann_json::nlohmann_json PkgConfig::LANEPLAN_CBC)
 target_include_directories(laneplan_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(laneplan_tests PRIVATE
   LANEPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -34,6 +38,10 @@ add_dependencies(laneplan_tests laneplan_cli)
 # batch instead of once a file. So the files keep their file-local names apart;
 # what several of them need lives in test/*.hpp.
 set_target_properties(laneplan_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+# The CBC oracle's test on its own: only it reads COIN's headers, and the batches
+# of the other files stay as they were (file-local names apart within each).
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/cover/rpp_exact_oracle_test.cpp
+                            PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 # The tests' own code at -O1 in Release (the library and the CLI under test stay at
 # -O3): it compiles in two thirds of the time, and what it runs is the library's.
 if(CMAKE_BUILD_TYPE STREQUAL "Release")

@@ -48,9 +48,12 @@ struct LaneTour {
   double cost = 0.0;    ///< what was minimised (lane costs, gaps, the legs' costs)
   /// The closed tour's cost (without the legs to and from the start).
   double tour_cost = 0.0;
-  /// A lower bound on any closed route driving the required lanes: their costs
-  /// plus the minimum-cost balancing of their ends to their starts.
+  /// A lower bound on any closed route driving the required lanes: the better
+  /// of balance_bound and the balancing's linear program with connectivity cuts
+  /// (the route must be connected; docs/coverage.md).
   double bound = 0.0;
+  /// Their costs plus the minimum-cost balancing of their ends to their starts.
+  double balance_bound = 0.0;
   double gap = 0.0;  ///< tour_cost - bound (0: the tour is optimal)
   /// Metres driven that are not the first pass over a required lane.
   double deadhead = 0.0;

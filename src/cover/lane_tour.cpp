@@ -187,6 +187,7 @@ LaneTour plan_lane_tour(const Planner& planner, const LaneTourOptions& options) 
     return out;
   }
   out.bound = solved.bound;
+  out.balance_bound = solved.balance_bound;
   out.tour_cost = out.cost = solved.cost;
   out.gap = std::max(0.0, solved.cost - solved.bound);
   out.parts = solved.parts;

@@ -1,6 +1,9 @@
 #include "cover/postman.hpp"
 
 #include "core/tolerance.hpp"
+#include "cover/tour_bound.hpp"
+#include "cover/tour_exact.hpp"
+#include "cover/tour_flow.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -335,6 +338,118 @@ std::size_t count_parts(std::size_t n, const std::vector<Arc>& arcs,
   return static_cast<std::size_t>(std::unique(roots.begin(), roots.end()) - roots.begin());
 }
 
+/// Required arcs up to which the orders (Karp's patching, Or-opt) are tried too.
+constexpr std::size_t kOrderLimit = 400;
+
+double walk_cost(const std::vector<Arc>& arcs, const std::vector<std::size_t>& walk) {
+  double sum = 0;
+  for (std::size_t k : walk) sum += arcs[k].weight;
+  return sum;
+}
+
+/// Or-opt on the cyclic order: a run of one to three required arcs moved to
+/// another place wherever that shortens the deadheads, until none does.
+void or_opt(const std::vector<Arc>& arcs, const std::vector<std::size_t>& req, const Deadheads& dh,
+            std::vector<std::size_t>& order) {
+  const std::size_t n = order.size();
+  auto c = [&](std::size_t i, std::size_t j) { return dh.cost(arcs, req, order[i], order[j]); };
+  for (bool better = true; better && n > 3;) {
+    better = false;
+    for (std::size_t len = 1; len <= 3 && !better; ++len)
+      for (std::size_t s = 0; s + len < n && !better; ++s) {
+        const std::size_t e = s + len - 1, before = (s + n - 1) % n, after = (e + 1) % n;
+        const double cut = c(before, s) + c(e, after) - c(before, after);
+        for (std::size_t q = 0; q < n && !better; ++q) {
+          const std::size_t q1 = (q + 1) % n;
+          if ((q >= s && q <= e) || q == before) continue;
+          if (!detail::below(c(q, s) + c(e, q1) - c(q, q1), cut)) continue;
+          std::vector<std::size_t> run(order.begin() + static_cast<long>(s),
+                                       order.begin() + static_cast<long>(e + 1));
+          std::vector<std::size_t> rest;
+          for (std::size_t i = 0; i < n; ++i) {
+            if (i < s || i > e) rest.push_back(order[i]);
+            if (i == q) rest.insert(rest.end(), run.begin(), run.end());
+          }
+          order = std::move(rest);
+          better = true;
+        }
+      }
+  }
+}
+
+/// The required arcs (positions in req) in the order a walk first drives them.
+std::vector<std::size_t> order_of(const std::vector<std::size_t>& req,
+                                  const std::vector<std::size_t>& walk) {
+  std::vector<std::size_t> order;
+  std::vector<char> seen(req.size(), 0);
+  for (std::size_t k : walk) {
+    const auto it = std::lower_bound(req.begin(), req.end(), k);
+    if (it == req.end() || *it != k) continue;
+    const auto i = static_cast<std::size_t>(it - req.begin());
+    if (!seen[i]) seen[i] = 1, order.push_back(i);
+  }
+  return order;
+}
+
+/// Required arcs up to which the exact order is sought (an integer program).
+constexpr std::size_t kExactLimit = 60;
+
+struct OrderedTour {
+  std::vector<std::size_t> walk;
+  bool optimal = false;  ///< the exact order was found
+};
+
+/// Tours in the order of the required arcs with least deadheads between them:
+/// Karp's patching of the balancing's assignment, and the order of `walk`; each
+/// improved by Or-opt; up to kExactLimit arcs the exact order. The cheapest of
+/// them and `walk`.
+OrderedTour ordered_tour(std::size_t n, const std::vector<Arc>& arcs,
+                         const std::vector<std::size_t>& req, const std::vector<char>& inside,
+                         const std::vector<long>& flow, std::vector<std::size_t> walk) {
+  std::vector<char> is_required(arcs.size(), 0);
+  for (std::size_t k : req) is_required[k] = 1;
+  const OutArcs out = out_arcs(n, arcs, inside);
+  std::vector<std::size_t> next = successors_of(n, arcs, req, out, flow);
+  Deadheads dh;
+  for (std::size_t k : req) dh.from.push_back(dijkstra(out, arcs, n, arcs[k].to));
+  join_cycles(arcs, req, dh, next);
+  std::vector<std::vector<std::size_t>> orders{cyclic_order(next)};
+  if (!walk.empty()) orders.push_back(order_of(req, walk));
+  for (std::vector<std::size_t>& order : orders) or_opt(arcs, req, dh, order);
+  OrderedTour best{std::move(walk), false};
+  if (req.size() <= kExactLimit) {
+    std::vector<std::vector<double>> cost(req.size(), std::vector<double>(req.size()));
+    for (std::size_t i = 0; i < req.size(); ++i)
+      for (std::size_t j = 0; j < req.size(); ++j)
+        cost[i][j] = arcs[req[i]].weight + dh.cost(arcs, req, i, j);
+    std::vector<std::size_t> exact = exact_order(cost);
+    if (!exact.empty()) orders.push_back(std::move(exact)), best.optimal = true;
+  }
+  double best_cost = best.walk.empty() ? kInf : walk_cost(arcs, best.walk);
+  for (const std::vector<std::size_t>& order : orders) {
+    std::vector<std::size_t> w =
+        expand(arcs, req, dh, drop_driven(arcs, req, dh, is_required, order));
+    if (detail::below(walk_cost(arcs, w), best_cost))
+      best_cost = walk_cost(arcs, w), best.walk = std::move(w);
+  }
+  return best;
+}
+
+/// The tour by joining the balanced graph's parts with re-balanced forced paths
+/// (cover/tour_flow.hpp).
+std::vector<std::size_t> flow_tour(std::size_t n, const std::vector<Arc>& arcs,
+                                   const std::vector<std::size_t>& req,
+                                   const std::vector<char>& inside, const std::vector<long>& flow) {
+  FlowInstance in{n, &arcs, std::vector<long>(arcs.size()), inside};
+  const double scale = cost_scale(arcs);
+  for (std::size_t k = 0; k < arcs.size(); ++k) in.cost[k] = std::lround(arcs[k].weight * scale);
+  std::vector<long> lower(arcs.size(), 0), x = flow;
+  for (std::size_t k : req) ++lower[k], ++x[k];
+  const std::vector<long> joined = join_parts(in, lower, x);
+  if (joined.empty()) return {};
+  return euler_walk(in, joined, req.front());
+}
+
 void check_input(std::size_t n, const std::vector<Arc>& arcs,
                  const std::vector<std::size_t>& required) {
   for (const Arc& a : arcs)
@@ -361,26 +476,39 @@ PostmanTour solve_postman(std::size_t vertices, const std::vector<Arc>& arcs,
     (main >= 0 && comp[arcs[k].from] == main && comp[arcs[k].to] == main ? kept : tour.unreachable)
         .push_back(k);
   if (kept.empty()) return tour;
-  std::vector<char> inside(arcs.size(), 0), is_required(arcs.size(), 0);
+  std::vector<char> inside(arcs.size(), 0);
   for (std::size_t k = 0; k < arcs.size(); ++k)
     inside[k] = comp[arcs[k].from] == main && comp[arcs[k].to] == main;
-  for (std::size_t k : kept) is_required[k] = 1;
 
   const std::vector<long> flow = balance(vertices, arcs, kept, inside);
   std::vector<long> copies = flow;
-  for (std::size_t k = 0; k < arcs.size(); ++k) tour.bound += flow[k] * arcs[k].weight;
+  for (std::size_t k = 0; k < arcs.size(); ++k) tour.balance_bound += flow[k] * arcs[k].weight;
   for (std::size_t k : kept) {
-    tour.bound += arcs[k].weight;
+    tour.balance_bound += arcs[k].weight;
     ++copies[k];
   }
+  tour.bound = tour.balance_bound;
   tour.parts = count_parts(vertices, arcs, copies);
-  const OutArcs out = out_arcs(vertices, arcs, inside);
-  std::vector<std::size_t> next = successors_of(vertices, arcs, kept, out, flow);
-  Deadheads dh;
-  for (std::size_t k : kept) dh.from.push_back(dijkstra(out, arcs, vertices, arcs[k].to));
-  join_cycles(arcs, kept, dh, next);
-  tour.walk = expand(arcs, kept, dh, drop_driven(arcs, kept, dh, is_required, cyclic_order(next)));
-  for (std::size_t k : tour.walk) tour.cost += arcs[k].weight;
+  tour.walk = flow_tour(vertices, arcs, kept, inside, flow);
+  tour.cost = walk_cost(arcs, tour.walk);
+  // Orders with least deadheads need one shortest-path tree a required arc:
+  // tried too where that is cheap (docs/coverage.md).
+  bool optimal = tour.parts <= 1;
+  if (!optimal && (tour.walk.empty() || kept.size() <= kOrderLimit)) {
+    OrderedTour ordered = ordered_tour(vertices, arcs, kept, inside, flow, std::move(tour.walk));
+    tour.walk = std::move(ordered.walk);
+    tour.cost = walk_cost(arcs, tour.walk);
+    optimal = ordered.optimal;
+  }
+  if (optimal) {
+    tour.bound = std::max(tour.bound, tour.cost);  // proven: the tour is its own bound
+  } else {
+    tour.connected_bound = connected_bound(vertices, arcs, kept, inside);
+    // The program's optimum is found to the solver's tolerance: never above the
+    // walk found, which is a solution of it.
+    if (detail::above(tour.connected_bound, tour.bound))
+      tour.bound = std::min(tour.connected_bound, tour.cost);
+  }
   return tour;
 }
 

@@ -84,6 +84,7 @@ std::string tour_to_json(const Map& map, const LaneTour& t, double time_ms) {
   out << "  \"cost\": " << num(t.cost) << ",\n";
   out << "  \"tour_cost\": " << num(t.tour_cost) << ",\n";
   out << "  \"bound\": " << num(t.bound) << ",\n";
+  out << "  \"balance_bound\": " << num(t.balance_bound) << ",\n";
   out << "  \"gap\": " << num(t.gap) << ",\n";
   out << "  \"deadhead\": " << num(t.deadhead) << ",\n";
   out << "  \"required\": " << t.required << ",\n";

@@ -75,11 +75,12 @@ TEST(Postman, BoundAndOptimumOnRandomStronglyConnectedGraphs) {
     }
     const double bound = base + test::assignment_dp(m);
     const double opt = base + test::atsp_held_karp(m);
-    EXPECT_NEAR(t.bound, bound, 1e-9) << "round " << round;
-    EXPECT_GE(t.cost, opt - 1e-9) << "round " << round;
-    if (t.parts == 1) {
-      EXPECT_NEAR(t.cost, t.bound, 1e-9) << "round " << round;
-    }
+    EXPECT_NEAR(t.balance_bound, bound, 1e-9) << "round " << round;
+    EXPECT_GE(t.bound, t.balance_bound - 1e-9) << "round " << round;
+    EXPECT_LE(t.bound, opt + 1e-9) << "round " << round;
+    // Nine required arcs at most: the exact order (an integer program) is found.
+    EXPECT_NEAR(t.cost, opt, 1e-9) << "round " << round;
+    EXPECT_NEAR(t.cost, t.bound, 1e-9) << "round " << round;
     optimal += std::abs(t.cost - opt) < 1e-9;
     joined += t.parts > 1;
     worst = std::max(worst, t.cost / opt);
@@ -87,8 +88,7 @@ TEST(Postman, BoundAndOptimumOnRandomStronglyConnectedGraphs) {
   std::printf("postman on 300 random graphs: %d optimal, %d joined, worst %.4f\n", optimal, joined,
               worst);
   EXPECT_GT(joined, 10);  // the joining was exercised
-  EXPECT_GT(optimal, 250);
-  EXPECT_LE(worst, 1.1);
+  EXPECT_EQ(optimal, 300);
 }
 
 TEST(Postman, RequiredArcsOffTheMainComponentAreListed) {
