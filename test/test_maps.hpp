@@ -94,4 +94,19 @@ inline LaneIndex find_lane(const Map& map, const std::string& name) {
   return kNoLane;
 }
 
+/// A square of four lanes in one passage strip (corners joined) and a lane inside
+/// it that leads nowhere: a tour of 80 m and one unreachable lane, "dead:0".
+inline std::shared_ptr<const Map> square_with_dead_end() {
+  MapData d;
+  d.areas.push_back(area(AreaKind::kPassage, "P", rect(0, 0, 40, 20)));
+  d.lanes.push_back(lane("a", {{5, 5}, {35, 5}}));
+  d.lanes.push_back(lane("b", {{35, 5}, {35, 15}}));
+  d.lanes.push_back(lane("c", {{35, 15}, {5, 15}}));
+  d.lanes.push_back(lane("d", {{5, 15}, {5, 5}}));
+  d.lanes.push_back(lane("dead", {{20, 8}, {20, 12}}));
+  MapOptions o;
+  o.connect_angle_deg = 95;  // the square's corners connect
+  return build(finish(std::move(d)), o);
+}
+
 }  // namespace laneplan::test

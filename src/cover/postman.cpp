@@ -320,24 +320,6 @@ std::vector<std::size_t> cyclic_order(const std::vector<std::size_t>& next) {
   return order;
 }
 
-/// Components of the balanced graph (the required arcs and the balancing copies).
-std::size_t count_parts(std::size_t n, const std::vector<Arc>& arcs,
-                        const std::vector<long>& copies) {
-  std::vector<std::size_t> parent(n);
-  std::iota(parent.begin(), parent.end(), 0);
-  auto root = [&](std::size_t v) {
-    while (parent[v] != v) v = parent[v] = parent[parent[v]];
-    return v;
-  };
-  for (std::size_t k = 0; k < arcs.size(); ++k)
-    if (copies[k] > 0) parent[root(arcs[k].from)] = root(arcs[k].to);
-  std::vector<std::size_t> roots;
-  for (std::size_t k = 0; k < arcs.size(); ++k)
-    if (copies[k] > 0) roots.push_back(root(arcs[k].from));
-  std::sort(roots.begin(), roots.end());
-  return static_cast<std::size_t>(std::unique(roots.begin(), roots.end()) - roots.begin());
-}
-
 /// Required arcs up to which the orders (Karp's patching, Or-opt) are tried too.
 constexpr std::size_t kOrderLimit = 400;
 
@@ -462,6 +444,27 @@ void check_input(std::size_t n, const std::vector<Arc>& arcs,
 
 }  // namespace
 
+std::vector<std::size_t> weak_parts(std::size_t vertices, const std::vector<Arc>& arcs,
+                                    const std::vector<char>& used, std::size_t& count) {
+  std::vector<std::size_t> parent(vertices);
+  std::iota(parent.begin(), parent.end(), 0);
+  auto root = [&](std::size_t v) {
+    while (parent[v] != v) v = parent[v] = parent[parent[v]];
+    return v;
+  };
+  for (std::size_t k = 0; k < arcs.size(); ++k)
+    if (used[k]) parent[root(arcs[k].from)] = root(arcs[k].to);
+  std::vector<std::size_t> part(vertices, SIZE_MAX), number(vertices, SIZE_MAX);
+  count = 0;
+  for (std::size_t k = 0; k < arcs.size(); ++k)
+    if (used[k]) {
+      const std::size_t r = root(arcs[k].from);
+      if (number[r] == SIZE_MAX) number[r] = count++;
+      part[arcs[k].from] = part[arcs[k].to] = number[r];
+    }
+  return part;
+}
+
 PostmanTour solve_postman(std::size_t vertices, const std::vector<Arc>& arcs,
                           const std::vector<std::size_t>& required_in) {
   check_input(vertices, arcs, required_in);
@@ -488,7 +491,9 @@ PostmanTour solve_postman(std::size_t vertices, const std::vector<Arc>& arcs,
     ++copies[k];
   }
   tour.bound = tour.balance_bound;
-  tour.parts = count_parts(vertices, arcs, copies);
+  std::vector<char> used(arcs.size());
+  for (std::size_t k = 0; k < arcs.size(); ++k) used[k] = copies[k] > 0;
+  weak_parts(vertices, arcs, used, tour.parts);
   tour.walk = flow_tour(vertices, arcs, kept, inside, flow);
   tour.cost = walk_cost(arcs, tour.walk);
   // Orders with least deadheads need one shortest-path tree a required arc:

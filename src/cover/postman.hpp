@@ -34,6 +34,12 @@ struct PostmanTour {
   std::vector<std::size_t> unreachable;
 };
 
+/// Weak components of the arcs that `used` marks: per vertex its part, numbered
+/// from 0 in the order of the lowest such arc, SIZE_MAX where no such arc
+/// touches it; `count` gets the number of parts.
+std::vector<std::size_t> weak_parts(std::size_t vertices, const std::vector<Arc>& arcs,
+                                    const std::vector<char>& used, std::size_t& count);
+
 /// Throws std::invalid_argument for an arc index or vertex out of range.
 PostmanTour solve_postman(std::size_t vertices, const std::vector<Arc>& arcs,
                           const std::vector<std::size_t>& required);

@@ -60,18 +60,10 @@ struct Cut {
 /// copies included); kNoRow where none.
 std::vector<std::size_t> components(std::size_t n, const std::vector<Arc>& arcs,
                                     const std::vector<double>& x, double t) {
-  std::vector<std::size_t> parent(n);
-  std::iota(parent.begin(), parent.end(), 0);
-  auto root = [&](std::size_t v) {
-    while (parent[v] != v) v = parent[v] = parent[parent[v]];
-    return v;
-  };
-  for (std::size_t k = 0; k < arcs.size(); ++k)
-    if (x[k] > t) parent[root(arcs[k].from)] = root(arcs[k].to);
-  std::vector<std::size_t> comp(n, kNoRow);
-  for (std::size_t k = 0; k < arcs.size(); ++k)
-    if (x[k] > t) comp[arcs[k].from] = comp[arcs[k].to] = root(arcs[k].from);
-  return comp;
+  std::vector<char> used(x.size());
+  for (std::size_t k = 0; k < x.size(); ++k) used[k] = x[k] > t;
+  std::size_t count = 0;
+  return weak_parts(n, arcs, used, count);
 }
 
 /// The sets that hold required arcs, at each threshold, whose leaving copies add

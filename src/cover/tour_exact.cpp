@@ -79,13 +79,12 @@ void cut_subtours(OsiClpSolverInterface& lp, const Columns& c,
 /// One round's integer program; empty when not solved to optimality.
 std::vector<std::size_t> solve_round(const OsiClpSolverInterface& lp, const Columns& c,
                                      std::size_t n) {
-  OsiClpSolverInterface copy(lp);
-  CbcModel model(copy);
+  CbcModel model(lp);  // works on its own copy of lp
   model.setLogLevel(0);
   model.messageHandler()->setLogLevel(0);
   model.solver()->messageHandler()->setLogLevel(0);
-  model.setAllowableGap(1e-7);
-  model.setAllowableFractionGap(1e-10);
+  model.setAllowableGap(1e-9);
+  model.setAllowableFractionGap(0.0);
   model.setMaximumNodes(kMaxNodes);
   model.setNumberThreads(0);
   model.branchAndBound();

@@ -48,24 +48,9 @@ Adjacency adjacency(const FlowInstance& in) {
 /// from 0 in the order of the lowest such arc.
 std::vector<std::size_t> parts_of(const FlowInstance& in, const std::vector<long>& x,
                                   std::size_t& count) {
-  const std::vector<Arc>& arcs = *in.arcs;
-  std::vector<std::size_t> parent(in.vertices);
-  std::iota(parent.begin(), parent.end(), 0);
-  auto root = [&](std::size_t v) {
-    while (parent[v] != v) v = parent[v] = parent[parent[v]];
-    return v;
-  };
-  for (std::size_t k = 0; k < arcs.size(); ++k)
-    if (x[k] > 0) parent[root(arcs[k].from)] = root(arcs[k].to);
-  std::vector<std::size_t> part(in.vertices, kNone), number(in.vertices, kNone);
-  count = 0;
-  for (std::size_t k = 0; k < arcs.size(); ++k)
-    if (x[k] > 0) {
-      const std::size_t r = root(arcs[k].from);
-      if (number[r] == kNone) number[r] = count++;
-      part[arcs[k].from] = part[arcs[k].to] = number[r];
-    }
-  return part;
+  std::vector<char> used(x.size());
+  for (std::size_t k = 0; k < x.size(); ++k) used[k] = x[k] > 0;
+  return weak_parts(in.vertices, *in.arcs, used, count);
 }
 
 /// A path as arcs, each with its direction: +1 drives it, -1 cancels a copy.
@@ -134,50 +119,27 @@ bool settle(std::vector<std::pair<std::size_t, std::size_t>>& met, std::size_t q
 using Item = std::pair<long, std::size_t>;
 using Heap = std::priority_queue<Item, std::vector<Item>, std::greater<>>;
 
-/// Least forward cost from the vertices `from` of part `p` (Dijkstra, ties to
-/// the lower arc), until vertices of `wanted` other parts are settled.
-void forward_search(const FlowInstance& in, const Adjacency& adj,
-                    const std::vector<std::size_t>& part, const std::vector<std::size_t>& from,
-                    const Breadth& wanted, Search& t) {
+/// Least driving cost between the vertices `ends` of a part and every vertex
+/// (Dijkstra, ties to the lower arc): out of the part, or with `into` into it
+/// (arcs searched backwards, `via` the arc each vertex leaves by). Until
+/// vertices of `wanted` other parts are settled.
+void part_search(const FlowInstance& in, const Adjacency& adj, const std::vector<std::size_t>& part,
+                 const std::vector<std::size_t>& ends, const Breadth& wanted, bool into,
+                 Search& t) {
+  const std::vector<std::size_t>& begin = into ? adj.in_begin : adj.out_begin;
+  const std::vector<std::size_t>& list = into ? adj.in : adj.out;
   t.reset(in.vertices);
   std::vector<std::pair<std::size_t, std::size_t>> met;  // (part, vertices settled)
   Heap heap;
-  for (std::size_t v : from) t.label(v, 0, {kNone, 0}), heap.push({0, v});
-  const std::size_t p = part[from.front()];
+  for (std::size_t v : ends) t.label(v, 0, {kNone, 0}), heap.push({0, v});
+  const std::size_t p = part[ends.front()];
   while (!heap.empty()) {
     const auto [d, v] = heap.top();
     heap.pop();
     if (d > t.dist[v]) continue;
     if (part[v] != kNone && part[v] != p && settle(met, part[v], wanted)) break;
-    for (std::size_t i = adj.out_begin[v]; i < adj.out_begin[v + 1]; ++i) {
-      const std::size_t k = adj.out[i], w = (*in.arcs)[k].to;
-      const long nd = d + in.cost[k];
-      if (nd < t.dist[w] || (nd == t.dist[w] && t.via[w].arc != kNone && k < t.via[w].arc)) {
-        if (nd < t.dist[w]) heap.push({nd, w});
-        t.label(w, nd, {k, +1});
-      }
-    }
-  }
-}
-
-/// Least forward cost into the vertices `to` of a part from every vertex (a
-/// search over arcs backwards), until vertices of `wanted` other parts are
-/// settled; `via` holds the arc each vertex leaves by.
-void backward_search(const FlowInstance& in, const Adjacency& adj,
-                     const std::vector<std::size_t>& part, const std::vector<std::size_t>& to,
-                     const Breadth& wanted, Search& t) {
-  t.reset(in.vertices);
-  std::vector<std::pair<std::size_t, std::size_t>> met;  // (part, vertices settled)
-  Heap heap;
-  for (std::size_t v : to) t.label(v, 0, {kNone, 0}), heap.push({0, v});
-  const std::size_t p = part[to.front()];
-  while (!heap.empty()) {
-    const auto [d, v] = heap.top();
-    heap.pop();
-    if (d > t.dist[v]) continue;
-    if (part[v] != kNone && part[v] != p && settle(met, part[v], wanted)) break;
-    for (std::size_t i = adj.in_begin[v]; i < adj.in_begin[v + 1]; ++i) {
-      const std::size_t k = adj.in[i], w = (*in.arcs)[k].from;
+    for (std::size_t i = begin[v]; i < begin[v + 1]; ++i) {
+      const std::size_t k = list[i], w = into ? (*in.arcs)[k].from : (*in.arcs)[k].to;
       const long nd = d + in.cost[k];
       if (nd < t.dist[w] || (nd == t.dist[w] && t.via[w].arc != kNone && k < t.via[w].arc)) {
         if (nd < t.dist[w]) heap.push({nd, w});
@@ -299,7 +261,7 @@ std::vector<Item> nearest_parts(const std::vector<std::size_t>& part, std::size_
                                 const Search& t, const Breadth& wanted) {
   std::vector<Item> reached;
   for (std::size_t v : t.touched)
-    if (part[v] != kNone && part[v] != p) reached.push_back({t.dist[v], v});
+    if (part[v] != kNone && part[v] != p) reached.emplace_back(t.dist[v], v);
   std::sort(reached.begin(), reached.end());
   std::vector<std::pair<std::size_t, std::size_t>> taken;  // (part, vertices)
   std::vector<Item> out;
@@ -332,11 +294,11 @@ Join best_join_of(const FlowInstance& in, const Adjacency& adj,
                   const Joined& j, const Breadth& wanted, Workspace& ws) {
   const std::size_t p = part[members.front()];
   Join best;
-  forward_search(in, adj, part, members, wanted, ws.fwd);
+  part_search(in, adj, part, members, wanted, false, ws.fwd);
   for (const Item& n : nearest_parts(part, p, ws.fwd, wanted))
     try_join(in, adj, j, n.first, path_to(in, ws.fwd, n.second), ws, best);
   if (!wanted.inward) return best.owner = members.front(), best;
-  backward_search(in, adj, part, members, wanted, ws.fwd);
+  part_search(in, adj, part, members, wanted, true, ws.fwd);
   for (const Item& n : nearest_parts(part, p, ws.fwd, wanted))
     try_join(in, adj, j, n.first, path_from(in, ws.fwd, n.second), ws, best);
   best.owner = members.front();

@@ -210,17 +210,7 @@ TEST(LaneTour, BadStartsAreStatuses) {
 }
 
 TEST(LaneTour, ADeadEndLaneIsListedNotDriven) {
-  // Two loops' worth of lanes in one passage strip and a lane that leads nowhere.
-  MapData d;
-  d.areas.push_back(test::area(AreaKind::kPassage, "P", test::rect(0, 0, 40, 20)));
-  d.lanes.push_back(test::lane("a", {{5, 5}, {35, 5}}));
-  d.lanes.push_back(test::lane("b", {{35, 5}, {35, 15}}));
-  d.lanes.push_back(test::lane("c", {{35, 15}, {5, 15}}));
-  d.lanes.push_back(test::lane("d", {{5, 15}, {5, 5}}));
-  d.lanes.push_back(test::lane("dead", {{20, 8}, {20, 12}}));
-  MapOptions o;
-  o.connect_angle_deg = 95;  // the square's corners connect
-  const auto map = test::build(test::finish(std::move(d)), o);
+  const auto map = test::square_with_dead_end();
   const LaneTour t = plan_lane_tour(Planner(map));
   ASSERT_TRUE(t.ok()) << t.message;
   ASSERT_EQ(t.unreachable.size(), 1u);

@@ -96,17 +96,7 @@ TEST(RppExact, MatchesHeldKarpOnRandomLanesOfTheDemo) {
 }
 
 TEST(RppExact, ALaneOffTheStrongPartIsNotSolved) {
-  // A square of four lanes, and a lane inside it that leads nowhere.
-  MapData d;
-  d.areas.push_back(test::area(AreaKind::kPassage, "P", test::rect(0, 0, 40, 20)));
-  d.lanes.push_back(test::lane("a", {{5, 5}, {35, 5}}));
-  d.lanes.push_back(test::lane("b", {{35, 5}, {35, 15}}));
-  d.lanes.push_back(test::lane("c", {{35, 15}, {5, 15}}));
-  d.lanes.push_back(test::lane("d", {{5, 15}, {5, 5}}));
-  d.lanes.push_back(test::lane("dead", {{20, 8}, {20, 12}}));
-  MapOptions o;
-  o.connect_angle_deg = 95;  // the square's corners connect
-  const auto map = test::build(test::finish(std::move(d)), o);
+  const auto map = test::square_with_dead_end();
   const LaneIndex a = test::find_lane(*map, "a:0"), c = test::find_lane(*map, "c:0");
   const test::ExactTour one = test::exact_lane_tour(*map, {a});
   ASSERT_TRUE(one.solved);
