@@ -49,8 +49,8 @@ std::string too_long_message(std::size_t bytes) {
 
 namespace {
 
-using PlainJson = nlohmann::json;
 using detail::dump;
+using detail::PlainJson;
 
 constexpr const char* kPoseShape = ": expected [x, y] or [x, y, theta] of finite numbers";
 constexpr const char* kVertexShape = ": expected [x, y] of finite numbers";

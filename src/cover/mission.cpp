@@ -4,11 +4,11 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <limits>
 #include <random>
 #include <string>
 #include <utility>
 
+#include "core/geometry.hpp"
 #include "cover/area_sweep.hpp"
 #include "cover/result_frame.hpp"
 #include "laneplan/coverage.hpp"
@@ -22,7 +22,7 @@ const char* to_string(PartKind kind) { return kind == PartKind::kSweep ? "sweep"
 
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
+using detail::kInf;
 
 std::string area_name(const AreaData& a) {
   return a.id.empty() ? "#" + std::to_string(a.feature_index) : a.id;

@@ -1,5 +1,6 @@
 #include "cover/postman.hpp"
 
+#include "core/geometry.hpp"
 #include "core/tolerance.hpp"
 #include "cover/tour_bound.hpp"
 #include "cover/tour_exact.hpp"
@@ -8,7 +9,6 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
-#include <limits>
 #include <numeric>
 #include <queue>
 #include <stdexcept>
@@ -21,8 +21,6 @@
 
 namespace laneplan::detail {
 namespace {
-
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // --- strongly connected components -------------------------------------------------
 

@@ -174,7 +174,7 @@ std::vector<PlannerOptionSpec> make_specs() {
 /// The shortest text that reads back as the same double: plain between 1e-4 and
 /// 1e5, else with an exponent without '+' or leading zeros ("0.1", "100", "1e-5",
 /// "1e6").
-std::string number_text(double value) {
+std::string option_number_text(double value) {
   if (std::isnan(value)) return "nan";
   if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
   // Plain decimals where they stay short, as the docs write them.
@@ -214,8 +214,8 @@ std::string range_text(const PlannerOptionSpec& spec) {
     for (const char* word : spec.words) out += (out.empty() ? "" : " | ") + std::string(word);
     return out;
   }
-  out = (spec.min_inclusive ? "[" : "(") + number_text(spec.min) + ", " +
-        (spec.max_text != nullptr ? std::string(spec.max_text) : number_text(spec.max)) +
+  out = (spec.min_inclusive ? "[" : "(") + option_number_text(spec.min) + ", " +
+        (spec.max_text != nullptr ? std::string(spec.max_text) : option_number_text(spec.max)) +
         (spec.max_inclusive ? "]" : ")");
   if (spec.unit[0] != '\0') out += std::string(" ") + spec.unit;
   return out;
@@ -226,7 +226,7 @@ std::string value_text(const PlannerOptionSpec& spec, double value) {
     return value != 0.0 ? "true" : "false";
   if (spec.type == OptionType::kEnum && in_range(spec, value))
     return spec.words[static_cast<std::size_t>(value)];
-  return number_text(value);
+  return option_number_text(value);
 }
 
 bool in_range(const PlannerOptionSpec& spec, double value) {
