@@ -506,11 +506,10 @@ PostmanTour solve_postman(std::size_t vertices, const std::vector<Arc>& arcs,
   if (optimal) {
     tour.bound = std::max(tour.bound, tour.cost);  // proven: the tour is its own bound
   } else {
-    tour.connected_bound = connected_bound(vertices, arcs, kept, inside);
+    const double lp = connected_bound(vertices, arcs, kept, inside);
     // The program's optimum is found to the solver's tolerance: never above the
     // walk found, which is a solution of it.
-    if (detail::above(tour.connected_bound, tour.bound))
-      tour.bound = std::min(tour.connected_bound, tour.cost);
+    if (detail::above(lp, tour.bound)) tour.bound = std::min(lp, tour.cost);
   }
   return tour;
 }

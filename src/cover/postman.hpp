@@ -21,11 +21,11 @@ struct PostmanTour {
   /// Arc indices of the closed walk in driving order (it ends where it starts);
   /// empty when no required arc can be driven.
   std::vector<std::size_t> walk;
-  double cost = 0.0;           ///< summed weights of the walk
-  double bound = 0.0;          ///< the better of the two below
+  double cost = 0.0;  ///< summed weights of the walk
+  /// The best lower bound: balance_bound, the balancing's linear program with
+  /// connectivity cuts (cover/tour_bound.hpp), or the cost of a proven optimum.
+  double bound = 0.0;
   double balance_bound = 0.0;  ///< required weights + minimum-cost balancing
-  /// The balancing's linear program with connectivity cuts (cover/tour_bound.hpp).
-  double connected_bound = 0.0;
   /// Components of the balanced graph (required arcs + balancing copies): 1
   /// means the bound is reached.
   std::size_t parts = 0;

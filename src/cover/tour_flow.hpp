@@ -23,8 +23,9 @@ struct FlowInstance {
 };
 
 /// Arc counts `x` (a least-cost balanced multiset with x >= lower) joined into
-/// one part: at most `max_joins` forced paths, each the cheapest of the joins
-/// tried. Returns the joined counts; `x` unchanged when it is one part already.
+/// one part by forced paths, greedily and then by local search, from two starts
+/// (the cheaper kept). Returns the joined counts (`x` when it is one part
+/// already), or an empty vector when the joins run out.
 std::vector<long> join_parts(const FlowInstance& in, std::vector<long> lower, std::vector<long> x);
 
 /// An Euler walk over the counts (balanced and connected), from arc `first`.
