@@ -101,6 +101,8 @@ add_library(laneplan
   src/plan/assembly.cpp
   src/plan/query_limits.cpp
   src/plan/smoothing.cpp
+  src/plan/dubins.cpp
+  src/plan/drivable.cpp
   src/plan/planner.cpp
   src/plan/prepare_grids.cpp
   src/plan/planner_options.cpp

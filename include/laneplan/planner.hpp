@@ -118,6 +118,25 @@ struct PlannerOptions {
   /// "Smoothing"). Range: (0, 1e6]. DEFAULT: 0.001
   double smooth_pull = 0.001;
 
+  // --- drivable line (docs/planning.md, "Drivable reference line") -----------
+  /// The tightest turn the robot can drive forward. When > 0 the output is
+  /// rebuilt as a drivable line: arcs of at least this radius and straight
+  /// pieces (Dubins curves) through poses along the planned path, each curve
+  /// obstacle-free (static layer inflated by robot_radius, the query's blocked
+  /// areas) and inside the passable areas; the discrete curvature of the output
+  /// stays within 1/min_turn_radius (+1 %). The start and goal headings of the
+  /// request are met, via-points are passed through with a heading of the
+  /// planner's choice. Where no such curve is free the raw corner (or a turn in
+  /// place) is kept and PlanResult::warnings says where. Replaces `smooth`.
+  /// 0: the raw geometry, turns in place at a given start and goal heading.
+  /// Unit: metres. Range: [0, 100]. DEFAULT: 0
+  double min_turn_radius = 0.0;
+  /// Beyond the paper's f_theta: metres of cost per radian of turn in place at a
+  /// start or goal whose heading is given, counted in the choice of the straight
+  /// cut (min_turn_radius 0). 0: the paper's Eq. (1) without the angle term.
+  /// Unit: metres per radian. Range: [0, 100]. DEFAULT: 0
+  double turn_weight = 0.0;
+
   /// Fill PlanResult::metrics (compute_metrics of the path, laneplan/metrics.hpp).
   /// Off by default: it asks for the closest lanes of every output point, which
   /// on a Case 1 path costs about a thousand times the plan itself; the writers of
@@ -168,6 +187,12 @@ const char* to_string(PlanCase plan_case);
 struct PlanRequest {
   Pose2 start;
   Pose2 goal;
+  /// start.theta (goal.theta) is the robot's heading there, to be met: by a turn
+  /// in place (PlanResult::turn_in_place) or, with min_turn_radius, by the curve.
+  /// false: the heading is free (the path's own direction). A heading that is
+  /// not finite is a UsageError.
+  bool start_heading = false;
+  bool goal_heading = false;
   /// Points the path passes through, in order. Each leg (start -> via[0] -> ...
   /// -> goal) is planned exactly as a plan of its own would be.
   std::vector<Pose2> via;
@@ -240,6 +265,22 @@ struct PathCurvature {
   double rms = 0.0;
 };
 
+/// Something the plan could not do as asked (a curve of min_turn_radius that
+/// does not fit), and where: the plan is returned all the same.
+struct PlanWarning {
+  Point2 where;         ///< map frame, metres
+  std::string message;  ///< what and why, naming the point (start, via k, goal)
+};
+
+/// Turns in place the robot makes, radians, counter-clockwise positive, in
+/// (-pi, pi]: at the start from its heading to the path's first direction, at
+/// the goal from the path's last direction to the goal heading. 0 where the
+/// heading is free or a curve meets it.
+struct TurnInPlace {
+  double start = 0.0;
+  double goal = 0.0;
+};
+
 /// One leg of a planned route: start -> via[0], via[k-1] -> via[k], ... -> goal.
 struct PlanLeg {
   PlanStatus status = PlanStatus::kNoPath;
@@ -279,6 +320,9 @@ struct PlanResult {
   std::vector<PlanLeg> legs;
   /// Of the output path, smoothed or not.
   PathCurvature curvature;
+  TurnInPlace turn_in_place;
+  /// Empty unless min_turn_radius could not be met everywhere (PlanWarning).
+  std::vector<PlanWarning> warnings;
   /// With PlannerOptions::metrics: compute_metrics(map, path) on the Planner's
   /// Map (laneplan/metrics.hpp), of the empty path on failure. Else none.
   std::optional<PathMetrics> metrics;

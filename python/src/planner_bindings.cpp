@@ -69,13 +69,14 @@ int read_numbers(py::handle h, double* v, int max_n) {
   return static_cast<int>(n);
 }
 
-Pose2 pose_of(py::handle h, const char* what, long index) {
+Pose2 pose_of(py::handle h, const char* what, long index, bool* heading = nullptr) {
   double v[3] = {0.0, 0.0, 0.0};
   const int n = read_numbers(h, v, 3);
   if (n != 2 && n != 3) {
     throw UsageError(where(what, index) + ": expected (x, y) or (x, y, theta), got " +
                      std::string(py::repr(h)));
   }
+  if (heading != nullptr) *heading = n == 3;
   return {v[0], v[1], v[2]};
 }
 
@@ -206,8 +207,8 @@ Ring to_ring(py::handle h, const std::string&) { return ring_of(h, -1); }
 PlanRequest to_request(py::handle start, py::handle goal, py::handle via, py::handle closed,
                        py::handle blocked) {
   PlanRequest req;
-  req.start = pose_of(start, "start", -1);
-  req.goal = pose_of(goal, "goal", -1);
+  req.start = pose_of(start, "start", -1, &req.start_heading);
+  req.goal = pose_of(goal, "goal", -1, &req.goal_heading);
   if (via && !via.is_none()) {
     long k = 0;
     for (const py::handle p : as_sequence(via, "via", "a sequence of (x, y[, theta])"))
@@ -428,6 +429,30 @@ void bind_plan_result(py::module_& m) {
           "path_lanes", [](const PyPlanResult& s) { return path_lanes_array(s.r.path); },
           "(N,) int32 array: the lane index (Map.lanes) each path point runs along, -1 on a "
           "cut or a connection gap. A new array each access.")
+      .def_property_readonly(
+          "turn_in_place",
+          [](const PyPlanResult& s) {
+            py::dict d;
+            d["start"] = s.r.turn_in_place.start;
+            d["goal"] = s.r.turn_in_place.goal;
+            return d;
+          },
+          "{\"start\": rad, \"goal\": rad}: the turns in place at a given start and goal "
+          "heading (counter-clockwise positive); 0 where free or met by the curve.")
+      .def_property_readonly(
+          "warnings",
+          [](const PyPlanResult& s) {
+            py::list out;
+            for (const PlanWarning& w : s.r.warnings) {
+              py::dict d;
+              d["at"] = py::make_tuple(w.where.x, w.where.y);
+              d["message"] = w.message;
+              out.append(d);
+            }
+            return out;
+          },
+          "[{\"at\": (x, y), \"message\": str}]: where min_turn_radius could not be met "
+          "(the plan is returned all the same).")
       .def("__bool__", [](const PyPlanResult& s) { return s.r.ok(); })
       .def("__repr__", [](const PyPlanResult& s) {
         return std::string("PlanResult(status='") + to_string(s.r.status) + "', case='" +

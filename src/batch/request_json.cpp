@@ -507,8 +507,10 @@ void RequestReader::close_pose(const ReaderFrame& pose) {
   const Pose2 p{pose.v[0], pose.v[1], pose.count == 3 ? pose.v[2] : 0.0};
   if (pose.member == Member::kStart) {
     out_.request.start = p;
+    out_.request.start_heading = pose.count == 3;
   } else if (pose.member == Member::kGoal) {
     out_.request.goal = p;
+    out_.request.goal_heading = pose.count == 3;
   } else {
     out_.request.via.push_back(p);
   }

@@ -40,12 +40,13 @@ bool parse_number(std::string token, double& value) {
   return first != last && ec == std::errc() && end == last && std::isfinite(value);
 }
 
-Pose2 parse_pose(const std::string& option, const std::string& text) {
+Pose2 parse_pose(const std::string& option, const std::string& text, bool* heading) {
   std::vector<double> values;
   if (!parse_numbers(text, values) || values.size() < 2 || values.size() > 3) {
     throw UsageError(option + " \"" + text +
                      "\": expected X,Y or X,Y,THETA (2 or 3 finite numbers separated by commas)");
   }
+  if (heading != nullptr) *heading = values.size() == 3;
   return {values[0], values[1], values.size() == 3 ? values[2] : 0.0};
 }
 

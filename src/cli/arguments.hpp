@@ -14,7 +14,7 @@ namespace laneplan::cli {
 bool parse_number(std::string token, double& value);
 
 /// "X,Y" or "X,Y,THETA" (finite numbers, nothing else); option names the flag.
-Pose2 parse_pose(const std::string& option, const std::string& text);
+Pose2 parse_pose(const std::string& option, const std::string& text, bool* heading = nullptr);
 
 /// A blocked polygon "X1,Y1 X2,Y2 X3,Y3 ..." (3 or more points).
 Ring parse_polygon(const std::string& text);

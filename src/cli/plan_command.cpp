@@ -64,8 +64,8 @@ CLI::App* add_plan_command(CLI::App& app, PlanArgs& plan) {
 
 PlanRequest request_of(const PlanArgs& args) {
   PlanRequest request;
-  request.start = parse_pose("--start", args.start);
-  request.goal = parse_pose("--goal", args.goal);
+  request.start = parse_pose("--start", args.start, &request.start_heading);
+  request.goal = parse_pose("--goal", args.goal, &request.goal_heading);
   for (std::size_t k = 0; k < args.via.size(); ++k)
     request.via.push_back(parse_pose("--via " + std::to_string(k), args.via[k]));
   request.closed_lanes = args.close;

@@ -60,6 +60,18 @@ Json curvature_json(const PathCurvature& c) {
   return Json{{"max", finite_or_zero(c.max)}, {"rms", finite_or_zero(c.rms)}};
 }
 
+Json turn_json(const TurnInPlace& t) {
+  return Json{{"start", finite_or_zero(t.start)}, {"goal", finite_or_zero(t.goal)}};
+}
+
+Json warnings_json(const std::vector<PlanWarning>& warnings) {
+  Json out = Json::array();
+  for (const PlanWarning& w : warnings)
+    out.push_back(Json{{"at", Json::array({finite_or_zero(w.where.x), finite_or_zero(w.where.y)})},
+                       {"message", w.message}});
+  return out;
+}
+
 Json position(double x, double y) { return Json::array({finite_or_zero(x), finite_or_zero(y)}); }
 
 // A LineString needs two positions: a one-point line (start == goal, or a start
@@ -132,6 +144,8 @@ std::string plan_to_json(const Map& map, const PlanResult& result, const RunTime
     out << (i == 0 ? "\n    " : ",\n    ") << dump(legs[i]);
   out << (legs.empty() ? "],\n" : "\n  ],\n");
   out << "  \"curvature\": " << dump(curvature_json(result.curvature)) << ",\n";
+  out << "  \"turn_in_place\": " << dump(turn_json(result.turn_in_place)) << ",\n";
+  out << "  \"warnings\": " << dump(warnings_json(result.warnings)) << ",\n";
   out << "  \"path\": [";
   for (std::size_t i = 0; i < result.path.size(); ++i) {
     const PathPoint& p = result.path[i];
@@ -160,6 +174,8 @@ std::string plan_to_json_line(const Map& map, const PlanResult& result,
   out += ",\"route\":" + dump(route_json(map, driven_route(map, result)));
   out += ",\"legs\":" + dump(legs_json(map, result));
   out += ",\"curvature\":" + dump(curvature_json(result.curvature));
+  out += ",\"turn_in_place\":" + dump(turn_json(result.turn_in_place));
+  out += ",\"warnings\":" + dump(warnings_json(result.warnings));
   out += ",\"path\":[";
   out.reserve(out.size() + 64 * result.path.size());
   for (std::size_t i = 0; i < result.path.size(); ++i) {
@@ -188,6 +204,8 @@ std::string plan_to_geojson(const Map& map, const PlanResult& result) {
   path_props["lanes"] = lane_names(map, result.lanes);
   path_props["route"] = route_json(map, driven_route(map, result));
   path_props["curvature"] = curvature_json(result.curvature);
+  path_props["turn_in_place"] = turn_json(result.turn_in_place);
+  path_props["warnings"] = warnings_json(result.warnings);
 
   // A failed plan still yields its path feature (geometry null) so that the
   // status and reason are in the file the user asked for.

@@ -16,6 +16,7 @@
 #include "map/map_impl.hpp"
 #include "plan/assembly.hpp"
 #include "plan/candidates.hpp"
+#include "plan/drivable.hpp"
 #include "plan/fallback.hpp"
 #include "plan/intersection_access.hpp"
 #include "plan/lane_search.hpp"
@@ -324,7 +325,7 @@ PlanResult plan_leg(const detail::QueryLimits& q, const PlannerOptions& o, const
   }
   detail::densify(pieces, o.spacing, start.theta, r.path);
   r.length = detail::length_of(pieces);
-  if (o.smooth) {
+  if (o.smooth && !(o.min_turn_radius > 0)) {  // the drivable line replaces it
     r.path = detail::smooth_leg(map, r.path, o, detail::query_free(q), joints);
     r.length = detail::path_length(r.path);
   }
@@ -373,6 +374,89 @@ void append_leg(PlanResult& leg_result, PlanResult& r) {
   r.timing.search_us += leg_result.timing.search_us;
   r.timing.path_us += leg_result.timing.path_us;
   r.legs.push_back(std::move(leg));
+}
+
+/// The direction the path leaves its first point in (from the end: arrives at
+/// its last), or `none` when it has no segment.
+double first_direction(const Path& path, bool from_end, double none) {
+  const std::size_t n = path.size();
+  for (std::size_t m = 1; m < n; ++m) {
+    const PathPoint& a = from_end ? path[n - 1 - m] : path[0];
+    const PathPoint& b = from_end ? path[n - 1] : path[m];
+    const double dx = b.x - a.x, dy = b.y - a.y;
+    if (std::hypot(dx, dy) > 1e-9) return std::atan2(dy, dx);
+  }
+  return none;
+}
+
+/// (-pi, pi]: the turn from heading a to heading b.
+double heading_turn(double a, double b) {
+  double d = std::remainder(b - a, 2 * detail::kPi);
+  if (d <= -detail::kPi) d += 2 * detail::kPi;
+  return d;
+}
+
+/// min_turn_radius 0: the given headings met by turns in place, each a point of
+/// its own at the start (goal) with that heading.
+void turn_in_place(const PlannerOptions& o, const PlanRequest& req, PlanResult& r) {
+  if (req.start_heading && !r.path.empty()) {
+    const double out = first_direction(r.path, false, req.start.theta);
+    r.turn_in_place.start = heading_turn(req.start.theta, out);
+    PathPoint p = r.path.front();
+    p.theta = req.start.theta;
+    r.path.insert(r.path.begin(), p);
+    r.path[1].theta = out;
+    for (PlanLeg& leg : r.legs) {
+      if (&leg != &r.legs.front()) ++leg.first_point;
+      ++leg.last_point;
+    }
+  }
+  if (req.goal_heading && !r.path.empty()) {
+    const double in = first_direction(r.path, true, r.path.back().theta);
+    r.turn_in_place.goal = heading_turn(in, req.goal.theta);
+    PathPoint p = r.path.back();
+    p.theta = req.goal.theta;
+    r.path.push_back(p);
+    if (!r.legs.empty()) ++r.legs.back().last_point;
+  }
+  const double turns = std::abs(r.turn_in_place.start) + std::abs(r.turn_in_place.goal);
+  r.cost += o.turn_weight * turns;
+}
+
+/// min_turn_radius > 0: the path rebuilt as a drivable line; each leg's cost
+/// grows by what its length grew (never below the raw plan's).
+void drive(const detail::QueryLimits& q, const PlannerOptions& o, const PlanRequest& req,
+           PlanResult& r) {
+  std::vector<std::size_t> joints;
+  for (std::size_t k = 0; k + 1 < r.legs.size(); ++k) joints.push_back(r.legs[k].last_point);
+  detail::DrivableQuery dq;
+  dq.radius = o.min_turn_radius;
+  dq.spacing = o.spacing;
+  dq.max_offset = o.smooth_max_offset;
+  dq.start = req.start;
+  dq.goal = req.goal;
+  dq.start_heading = req.start_heading;
+  dq.goal_heading = req.goal_heading;
+  dq.free = detail::query_free(q);
+  const Map& map = q.map();
+  dq.passable = [&map](Point2 p) { return map.locate(p).has_value(); };
+  detail::DrivableLine line = detail::drivable_line(r.path, joints, dq);
+  r.path = std::move(line.path);
+  r.warnings = std::move(line.warnings);
+  r.turn_in_place = line.turn_in_place;
+  r.length = r.cost = 0;
+  for (std::size_t k = 0; k < r.legs.size(); ++k) {
+    PlanLeg& leg = r.legs[k];
+    leg.first_point = k == 0 ? 0 : line.joints[k - 1];
+    leg.last_point = k + 1 < r.legs.size() ? line.joints[k] : r.path.size() - 1;
+    const Path part(r.path.begin() + static_cast<std::ptrdiff_t>(leg.first_point),
+                    r.path.begin() + static_cast<std::ptrdiff_t>(leg.last_point) + 1);
+    const double length = detail::path_length(part);
+    leg.cost += std::max(0.0, length - leg.length);
+    leg.length = length;
+    r.length += leg.length;
+    r.cost += leg.cost;
+  }
 }
 
 }  // namespace
@@ -427,6 +511,11 @@ PlanResult plan_in_frame(const Map& map, const PlannerOptions& options,
     }
     append_leg(leg, r);
   }
+  if (options.min_turn_radius > 0) {
+    drive(q, options, request, r);
+  } else {
+    turn_in_place(options, request, r);
+  }
   r.curvature = detail::curvature_of(r.path);
   r.status = PlanStatus::kOk;
   r.timing.total_us = us_since(t0);
@@ -438,6 +527,10 @@ PlanResult plan_in_frame(const Map& map, const PlannerOptions& options,
 PlanResult Planner::plan(const PlanRequest& request) const {
   const auto t0 = Clock::now();
   validate_blocked(request.blocked);
+  if (request.start_heading && !std::isfinite(request.start.theta))
+    throw UsageError("start heading (start.theta) is not finite");
+  if (request.goal_heading && !std::isfinite(request.goal.theta))
+    throw UsageError("goal heading (goal.theta) is not finite");
   PlanResult r;
   if (local_ == map_) {
     r = plan_in_frame(*map_, options_, request);

@@ -165,6 +165,13 @@ std::vector<PlannerOptionSpec> make_specs() {
       ranged<&O::smooth_pull>("smooth_pull", "--smooth-pull", 0.001, "", {0, false, 1e6, true},
                               "weight of the pull towards the raw path, per point (smaller: "
                               "smoother)"),
+      ranged<&O::min_turn_radius>("min_turn_radius", "--min-turn-radius", 0.0, "m",
+                                  {0, true, 100, true},
+                                  "tightest forward turn: the output becomes a drivable line of "
+                                  "arcs of at least this radius (0: off; docs/planning.md)"),
+      ranged<&O::turn_weight>("turn_weight", "--turn-weight", 0.0, "m/rad", {0, true, 100, true},
+                              "cost of a turn in place at a given start or goal heading, counted "
+                              "in the choice of the straight cut (0: off)"),
       boolean<&O::metrics>("metrics", "--metrics", false,
                            "fill PlanResult::metrics (l, d_e, theta_e of the path): a "
                            "closest-lane query a point, about a thousand times a Case 1 plan"),

@@ -1,5 +1,7 @@
 #include "plan/query_frame.hpp"
 
+#include "core/geometry.hpp"
+
 namespace laneplan::detail {
 
 void move(Path& path, Point2 by) {
@@ -32,6 +34,7 @@ void move(PlanResult& result, Point2 by) {
     move(leg.start_cut, by);
     move(leg.goal_cut, by);
   }
+  for (PlanWarning& w : result.warnings) w.where = w.where + by;
 }
 
 }  // namespace laneplan::detail

@@ -1,0 +1,166 @@
+#include "plan/dubins.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/geometry.hpp"
+
+namespace laneplan::detail {
+namespace {
+
+double mod2pi(double a) {
+  const double m = std::fmod(a, 2 * kPi);
+  return m < 0 ? m + 2 * kPi : m;
+}
+
+/// The pose after driving `length` metres of piece `p` from `a`.
+Pose2 drive(const Pose2& a, const DubinsPiece& p, double length, double r) {
+  if (p.turn == 0)
+    return {a.x + length * std::cos(a.theta), a.y + length * std::sin(a.theta), a.theta};
+  const double k = static_cast<double>(p.turn);
+  const double phi = k * length / r;  // signed turn
+  const double th = a.theta + phi;
+  return {a.x + k * r * (std::sin(th) - std::sin(a.theta)),
+          a.y - k * r * (std::cos(th) - std::cos(a.theta)), th};
+}
+
+/// The normalised lengths (t, p, q) of one word in the frame where the goal lies
+/// d radii along +x, the headings alpha and beta; none when the word does not exist.
+struct Word {
+  std::array<int, 3> turns;
+  bool ok = false;
+  std::array<double, 3> len{};
+};
+
+Word lsl(double d, double a, double b) {
+  Word w{{1, 0, 1}};
+  const double sa = std::sin(a), sb = std::sin(b), ca = std::cos(a), cb = std::cos(b);
+  const double p2 = 2 + d * d - 2 * std::cos(a - b) + 2 * d * (sa - sb);
+  if (p2 < 0) return w;
+  const double th = std::atan2(cb - ca, d + sa - sb);
+  w.len = {mod2pi(th - a), std::sqrt(p2), mod2pi(b - th)};
+  w.ok = true;
+  return w;
+}
+
+Word rsr(double d, double a, double b) {
+  Word w{{-1, 0, -1}};
+  const double sa = std::sin(a), sb = std::sin(b), ca = std::cos(a), cb = std::cos(b);
+  const double p2 = 2 + d * d - 2 * std::cos(a - b) + 2 * d * (sb - sa);
+  if (p2 < 0) return w;
+  const double th = std::atan2(ca - cb, d - sa + sb);
+  w.len = {mod2pi(a - th), std::sqrt(p2), mod2pi(th - b)};
+  w.ok = true;
+  return w;
+}
+
+Word lsr(double d, double a, double b) {
+  Word w{{1, 0, -1}};
+  const double sa = std::sin(a), sb = std::sin(b), ca = std::cos(a), cb = std::cos(b);
+  const double p2 = -2 + d * d + 2 * std::cos(a - b) + 2 * d * (sa + sb);
+  if (p2 < 0) return w;
+  const double p = std::sqrt(p2);
+  const double th = std::atan2(-ca - cb, d + sa + sb) - std::atan2(-2.0, p);
+  w.len = {mod2pi(th - a), p, mod2pi(th - b)};
+  w.ok = true;
+  return w;
+}
+
+Word rsl(double d, double a, double b) {
+  Word w{{-1, 0, 1}};
+  const double sa = std::sin(a), sb = std::sin(b), ca = std::cos(a), cb = std::cos(b);
+  const double p2 = d * d - 2 + 2 * std::cos(a - b) - 2 * d * (sa + sb);
+  if (p2 < 0) return w;
+  const double p = std::sqrt(p2);
+  const double th = std::atan2(ca + cb, d - sa - sb) - std::atan2(2.0, p);
+  w.len = {mod2pi(a - th), p, mod2pi(b - th)};
+  w.ok = true;
+  return w;
+}
+
+Word rlr(double d, double a, double b) {
+  Word w{{-1, 1, -1}};
+  const double sa = std::sin(a), sb = std::sin(b), ca = std::cos(a), cb = std::cos(b);
+  const double c = (6 - d * d + 2 * std::cos(a - b) + 2 * d * (sa - sb)) / 8;
+  if (std::abs(c) > 1) return w;
+  const double p = mod2pi(2 * kPi - std::acos(c));
+  const double t = mod2pi(a - std::atan2(ca - cb, d - sa + sb) + p / 2);
+  w.len = {t, p, mod2pi(a - b - t + p)};
+  w.ok = true;
+  return w;
+}
+
+Word lrl(double d, double a, double b) {
+  Word w{{1, -1, 1}};
+  const double sa = std::sin(a), sb = std::sin(b), ca = std::cos(a), cb = std::cos(b);
+  const double c = (6 - d * d + 2 * std::cos(a - b) + 2 * d * (sb - sa)) / 8;
+  if (std::abs(c) > 1) return w;
+  const double p = mod2pi(2 * kPi - std::acos(c));
+  const double t = mod2pi(-a - std::atan2(ca - cb, d + sa - sb) + p / 2);
+  w.len = {t, p, mod2pi(b - a - t + p)};
+  w.ok = true;
+  return w;
+}
+
+/// The word as metres from `from`; kept only when it ends on `to`.
+std::optional<DubinsPath> realise(const Word& w, const Pose2& from, const Pose2& to, double r) {
+  if (!w.ok) return std::nullopt;
+  DubinsPath path{from, r, {}, 0.0};
+  for (std::size_t i = 0; i < 3; ++i) {
+    path.pieces[i] = {w.turns[i], w.len[i] * r};
+    path.length += path.pieces[i].length;
+  }
+  const Pose2 end = dubins_at(path, path.length);
+  // The closed forms are exact up to rounding: 1e-9 of the radius (and of the
+  // path) leaves room for it and none for a wrong word.
+  const double tol = 1e-9 * (r + path.length);
+  if (std::hypot(end.x - to.x, end.y - to.y) > tol || angle_between(end.theta, to.theta) > 1e-9)
+    return std::nullopt;
+  return path;
+}
+
+}  // namespace
+
+std::optional<DubinsPath> shortest_dubins(const Pose2& from, const Pose2& to, double r) {
+  const bool finite = std::isfinite(from.x) && std::isfinite(from.y) &&
+                      std::isfinite(from.theta) && std::isfinite(to.x) && std::isfinite(to.y) &&
+                      std::isfinite(to.theta) && std::isfinite(r) && r > 0;
+  if (!finite) return std::nullopt;
+  const double dx = to.x - from.x, dy = to.y - from.y;
+  const double d = std::hypot(dx, dy) / r;
+  const double phi = d > 0 ? std::atan2(dy, dx) : 0.0;
+  const double a = mod2pi(from.theta - phi), b = mod2pi(to.theta - phi);
+  std::optional<DubinsPath> best;
+  for (const Word& w : {lsl(d, a, b), rsr(d, a, b), lsr(d, a, b), rsl(d, a, b), rlr(d, a, b),
+                        lrl(d, a, b)}) {
+    const std::optional<DubinsPath> p = realise(w, from, to, r);
+    if (p && (!best || p->length < best->length)) best = p;
+  }
+  return best;
+}
+
+Pose2 dubins_at(const DubinsPath& path, double s) {
+  Pose2 a = path.from;
+  for (const DubinsPiece& p : path.pieces) {
+    const double take = std::min(std::max(s, 0.0), p.length);
+    a = drive(a, p, take, path.radius);
+    s -= p.length;
+    if (s <= 0) break;
+  }
+  return a;
+}
+
+std::vector<Pose2> sample_dubins(const DubinsPath& path, double step) {
+  std::vector<Pose2> out{path.from};
+  Pose2 a = path.from;
+  for (const DubinsPiece& p : path.pieces) {
+    if (p.length <= 0) continue;
+    const int n = std::max(1, static_cast<int>(std::ceil(p.length / step - 1e-9)));
+    for (int i = 1; i <= n; ++i)
+      out.push_back(drive(a, p, p.length * static_cast<double>(i) / n, path.radius));
+    a = out.back();
+  }
+  return out;
+}
+
+}  // namespace laneplan::detail
