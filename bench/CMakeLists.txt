@@ -65,3 +65,10 @@ add_executable(turned turned.cpp)
 target_link_libraries(turned PRIVATE laneplan::demo)
 laneplan_warnings(turned)
 target_compile_definitions(turned PRIVATE LANEPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The drivable line (PlannerOptions::min_turn_radius): the figures of
+# docs/performance.md "Drivable line" and docs/drivable_demo.svg.
+add_executable(drivable drivable.cpp)
+target_link_libraries(drivable PRIVATE laneplan::demo)
+laneplan_warnings(drivable)
+target_compile_definitions(drivable PRIVATE LANEPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

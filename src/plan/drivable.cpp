@@ -20,6 +20,10 @@ constexpr double kPenalty = 1e6;
 // Poses on each straight of the simplified path, at these multiples of the
 // radius from either end: room for a curve to begin and end.
 constexpr double kOffsets[] = {0.5, 1.0, 2.0, 4.0};
+// Metres of cost per square metre a curve sweeps off the skeleton: a curve
+// that hugs the planned path (its lanes) is preferred to a shorter one that
+// cuts across, so a turn stays where the network turns.
+constexpr double kStray = 1.0;
 // A via-point is passed with one of these headings, or its own in and out ones.
 constexpr int kViaHeadings = 16;
 
@@ -267,13 +271,25 @@ struct Chain {
     return std::sqrt(d2);
   }
 
-  /// The curve stays near the straights it replaces, in passable areas, free.
-  bool fits(const DubinsPath& d, int i, int j) const {
+  /// What the curve costs: its length plus kStray times its integral of the
+  /// distance from the skeleton; kInf when it leaves the straights it replaces
+  /// by more than `reach`.
+  double curve_cost(const std::vector<Pose2>& pts, double length, int i, int j) const {
     const int lo = n[i].before >= 0 ? n[i].before : n[i].after;
     const int hi = n[j].after >= 0 ? n[j].after : n[j].before;
-    const std::vector<Pose2> pts = sample_dubins(d, step);
-    for (const Pose2& p : pts)
-      if (!at_most(skeleton_distance({p.x, p.y}, lo, hi), reach)) return false;
+    double stray = 0, last = 0;
+    for (std::size_t m = 0; m < pts.size(); ++m) {
+      const double off = skeleton_distance({pts[m].x, pts[m].y}, lo, hi);
+      if (!at_most(off, reach)) return kInf;
+      if (m > 0)
+        stray += 0.5 * (off + last) * distance({pts[m - 1].x, pts[m - 1].y}, {pts[m].x, pts[m].y});
+      last = off;
+    }
+    return length + kStray * stray;
+  }
+
+  /// The curve lies in passable areas and on free segments.
+  bool clear(const std::vector<Pose2>& pts) const {
     for (const Pose2& p : pts)
       if (!q.passable({p.x, p.y})) return false;
     for (std::size_t m = 1; m < pts.size(); ++m)
@@ -281,11 +297,16 @@ struct Chain {
     return true;
   }
 
+  /// How far a curve's key is known: a lower bound by the straight distance,
+  /// by its length, or its whole cost.
+  enum Known { kDistance, kLength, kCost, kCleared };
+
   struct Cand {
     double key;
     int from;
     Kind kind;
-    bool exact;
+    Known known;
+    int word = -1;  ///< of the curve's words, once they are known
     bool operator>(const Cand& o) const { return key > o.key; }
   };
 
@@ -296,36 +317,39 @@ struct Chain {
     for (int i = j - 1; i >= 0; --i) {
       if (!allowed(i, j) || best[i] >= kInf) continue;
       if (straight(i, j)) {
-        heap.push({best[i] + n[j].at - n[i].at, i, Kind::kStraight, true});
+        heap.push({best[i] + n[j].at - n[i].at, i, Kind::kStraight, kCost});
         continue;
       }
       if (next_raw[i] == j)
         heap.push({best[i] + n[j].at - n[i].at + kPenalty * corners_between(i, j), i, Kind::kRaw,
-                   true});
+                   kCost});
       if (n[j].at - n[i].at <= window)
-        heap.push({best[i] + distance(n[i].p, n[j].p), i, Kind::kCurve, false});
+        heap.push({best[i] + distance(n[i].p, n[j].p), i, Kind::kCurve, kDistance});
     }
+    std::vector<std::vector<DubinsPath>> words(static_cast<std::size_t>(j));
     while (!heap.empty()) {
       const Cand c = heap.top();
       heap.pop();
-      if (c.kind != Kind::kCurve) {
+      if (c.kind != Kind::kCurve || c.known == kCleared) {
         best[j] = c.key + n[j].penalty;
-        how[j] = {c.from, c.kind, {}};
+        how[j] = {c.from, c.kind, c.kind == Kind::kCurve ? words[c.from][c.word] : DubinsPath{}};
         return;
       }
-      const Pose2 a{n[c.from].p.x, n[c.from].p.y, n[c.from].out};
-      const Pose2 b{n[j].p.x, n[j].p.y, n[j].in};
-      const std::optional<DubinsPath> d = shortest_dubins(a, b, q.radius);
-      if (!d) continue;
-      if (!c.exact) {
-        heap.push({best[c.from] + d->length, c.from, Kind::kCurve, true});
+      // Each stage costs more than the last, and runs only for the cheapest.
+      std::vector<DubinsPath>& w = words[c.from];
+      if (c.known == kDistance) {
+        w = dubins_words({n[c.from].p.x, n[c.from].p.y, n[c.from].out}, {n[j].p.x, n[j].p.y, n[j].in},
+                         q.radius);
+        for (std::size_t m = 0; m < w.size(); ++m)
+          heap.push({best[c.from] + w[m].length, c.from, Kind::kCurve, kLength, static_cast<int>(m)});
         continue;
       }
-      if (fits(*d, c.from, j)) {
-        best[j] = c.key + n[j].penalty;
-        how[j] = {c.from, Kind::kCurve, *d};
-        return;
-      }
+      const DubinsPath& d = w[c.word];
+      const std::vector<Pose2> pts = sample_dubins(d, step);
+      const double more = c.known == kLength ? curve_cost(pts, d.length, c.from, j)
+                                             : (clear(pts) ? c.key - best[c.from] : kInf);
+      if (more < kInf)
+        heap.push({best[c.from] + more, c.from, Kind::kCurve, Known(c.known + 1), c.word});
     }
   }
 
@@ -476,7 +500,7 @@ DrivableLine drivable_line(const Path& raw, const std::vector<std::size_t>& join
   const Skeleton k = skeleton_of(p, corners(p, eps, q.free));
   Builder b{k, q, {}};
   b.build();
-  Chain c{k,  q,  b.nodes, std::max(12 * q.radius, 3.0), std::max(q.max_offset, 2 * q.radius) + eps,
+  Chain c{k,  q,  b.nodes, std::max(12 * q.radius, 3.0), std::max(q.max_offset, 3 * q.radius) + eps,
           std::min(q.spacing, 0.2 * q.radius), {}, {}, {}};
   c.run();
   int goal = -1;

@@ -121,22 +121,30 @@ std::optional<DubinsPath> realise(const Word& w, const Pose2& from, const Pose2&
 
 }  // namespace
 
-std::optional<DubinsPath> shortest_dubins(const Pose2& from, const Pose2& to, double r) {
+std::vector<DubinsPath> dubins_words(const Pose2& from, const Pose2& to, double r) {
   const bool finite = std::isfinite(from.x) && std::isfinite(from.y) &&
                       std::isfinite(from.theta) && std::isfinite(to.x) && std::isfinite(to.y) &&
                       std::isfinite(to.theta) && std::isfinite(r) && r > 0;
-  if (!finite) return std::nullopt;
+  std::vector<DubinsPath> out;
+  if (!finite) return out;
   const double dx = to.x - from.x, dy = to.y - from.y;
   const double d = std::hypot(dx, dy) / r;
   const double phi = d > 0 ? std::atan2(dy, dx) : 0.0;
   const double a = mod2pi(from.theta - phi), b = mod2pi(to.theta - phi);
-  std::optional<DubinsPath> best;
   for (const Word& w : {lsl(d, a, b), rsr(d, a, b), lsr(d, a, b), rsl(d, a, b), rlr(d, a, b),
                         lrl(d, a, b)}) {
-    const std::optional<DubinsPath> p = realise(w, from, to, r);
-    if (p && (!best || p->length < best->length)) best = p;
+    std::optional<DubinsPath> p = realise(w, from, to, r);
+    if (p) out.push_back(*p);
   }
-  return best;
+  std::sort(out.begin(), out.end(),
+            [](const DubinsPath& x, const DubinsPath& y) { return x.length < y.length; });
+  return out;
+}
+
+std::optional<DubinsPath> shortest_dubins(const Pose2& from, const Pose2& to, double r) {
+  std::vector<DubinsPath> all = dubins_words(from, to, r);
+  if (all.empty()) return std::nullopt;
+  return all.front();
 }
 
 Pose2 dubins_at(const DubinsPath& path, double s) {

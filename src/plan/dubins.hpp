@@ -30,6 +30,10 @@ struct DubinsPath {
 /// none when the poses are not finite.
 std::optional<DubinsPath> shortest_dubins(const Pose2& from, const Pose2& to, double r);
 
+/// Every word that exists (at most six), shortest first: where the shortest
+/// collides, a longer one (the turn the other way round) may not.
+std::vector<DubinsPath> dubins_words(const Pose2& from, const Pose2& to, double r);
+
 /// The pose at distance s (0 .. length) along the path.
 Pose2 dubins_at(const DubinsPath& path, double s);
 

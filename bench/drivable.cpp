@@ -1,0 +1,211 @@
+// The drivable reference line (PlannerOptions::min_turn_radius), measured and
+// pictured (docs/planning.md, "Drivable reference line"; docs/performance.md).
+//
+//   build/release/bench/drivable [--queries N] [--radius R] [--seed S]
+//   build/release/bench/drivable --picture FILE [--radius R]
+//
+// Measure: N random demo-garage queries, each start and goal with a random
+// heading, planned with the headings met by turns in place (radius 0) and with
+// the radius. Prints a Markdown table: the share of plans with no warning and
+// the share whose discrete curvature (computed here) is within 1/R + 1 %; the
+// length over the plan without the radius (median, p99); the time per query
+// (median, p90) of both; the paper's d_e and theta_e (compute_metrics), median,
+// and those of the Tables' fixed queries (data/experiments/*.csv).
+// Picture: the fixed Experiment 1 query, drawn with its headings.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "laneplan/demo/sampling.hpp"
+#include "laneplan/io.hpp"
+#include "laneplan/map.hpp"
+#include "laneplan/metrics.hpp"
+#include "laneplan/picture.hpp"
+#include "laneplan/planner.hpp"
+
+namespace {
+
+using laneplan::Path;
+using laneplan::PlanRequest;
+using laneplan::PlanResult;
+constexpr double kPi = 3.14159265358979323846;
+
+struct Args {
+  std::size_t queries = 1000;
+  double radius = 0.5;
+  std::uint64_t seed = 20261221;
+  std::string picture;
+};
+
+bool parse(int argc, char** argv, Args& a) {
+  for (int i = 1; i + 1 < argc; i += 2) {
+    const std::string k = argv[i];
+    const char* v = argv[i + 1];
+    if (k == "--queries") {
+      a.queries = std::strtoull(v, nullptr, 10);
+    } else if (k == "--radius") {
+      a.radius = std::strtod(v, nullptr);
+    } else if (k == "--seed") {
+      a.seed = std::strtoull(v, nullptr, 10);
+    } else if (k == "--picture") {
+      a.picture = v;
+    } else {
+      return false;
+    }
+  }
+  return argc % 2 == 1 && a.radius > 0;
+}
+
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return std::nan("");
+  std::sort(v.begin(), v.end());
+  return v[static_cast<std::size_t>(q * static_cast<double>(v.size() - 1) + 0.5)];
+}
+
+/// Max discrete curvature: turning angle over the mean of the two segments.
+double max_curvature(const Path& p) {
+  double best = 0;
+  for (std::size_t i = 1; i + 1 < p.size(); ++i) {
+    const double ux = p[i].x - p[i - 1].x, uy = p[i].y - p[i - 1].y;
+    const double vx = p[i + 1].x - p[i].x, vy = p[i + 1].y - p[i].y;
+    const double lu = std::hypot(ux, uy), lv = std::hypot(vx, vy);
+    if (lu <= 1e-9 || lv <= 1e-9) continue;
+    const double turn = std::atan2(std::abs(ux * vy - uy * vx), ux * vx + uy * vy);
+    best = std::max(best, turn / (0.5 * (lu + lv)));
+  }
+  return best;
+}
+
+laneplan::PlannerOptions with_radius(double r) {
+  laneplan::PlannerOptions o;
+  o.min_turn_radius = r;
+  return o;
+}
+
+struct Row {
+  std::vector<double> over, us_raw, us_drv, de, te, de_raw, te_raw;
+  std::size_t planned = 0, clean = 0, bounded = 0;
+};
+
+void measure_one(const std::shared_ptr<const laneplan::Map>& map, const laneplan::Planner& raw,
+                 const laneplan::Planner& drv, const PlanRequest& q, double radius, Row& row) {
+  const PlanResult a = raw.plan(q);
+  const PlanResult b = drv.plan(q);
+  if (!a.ok() || !b.ok()) return;
+  ++row.planned;
+  row.clean += b.warnings.empty() ? 1 : 0;
+  for (const laneplan::PlanWarning& w : b.warnings)  // where and why, to look at
+    std::fprintf(stderr, "warning: start %.3f,%.3f,%.4f goal %.3f,%.3f,%.4f: %s\n", q.start.x,
+                 q.start.y, q.start.theta, q.goal.x, q.goal.y, q.goal.theta, w.message.c_str());
+  row.bounded += max_curvature(b.path) <= 1.01 / radius ? 1 : 0;
+  row.over.push_back(100.0 * (b.length / std::max(a.length, 1e-12) - 1.0));
+  row.us_raw.push_back(a.timing.total_us);
+  row.us_drv.push_back(b.timing.total_us);
+  const laneplan::PathMetrics ma = laneplan::compute_metrics(*map, a.path);
+  const laneplan::PathMetrics mb = laneplan::compute_metrics(*map, b.path);
+  row.de_raw.push_back(ma.d_e);
+  row.te_raw.push_back(ma.theta_e);
+  row.de.push_back(mb.d_e);
+  row.te.push_back(mb.theta_e);
+}
+
+PlanRequest request(laneplan::Point2 s, double ts, laneplan::Point2 g, double tg) {
+  PlanRequest q;
+  q.start = {s.x, s.y, ts};
+  q.goal = {g.x, g.y, tg};
+  q.start_heading = q.goal_heading = true;
+  return q;
+}
+
+/// The fixed queries of data/experiments/*.csv (name, start x y theta, goal x y theta).
+std::vector<std::pair<std::string, PlanRequest>> fixed_queries() {
+  std::vector<std::pair<std::string, PlanRequest>> out;
+  for (const char* f : {"experiment1.csv", "experiment2.csv"}) {
+    std::ifstream in(std::string(LANEPLAN_SOURCE_DIR) + "/data/experiments/" + f);
+    std::string line;
+    std::getline(in, line);
+    while (std::getline(in, line)) {
+      char name[128];
+      double v[6];
+      if (std::sscanf(line.c_str(), "%127[^,],%lf,%lf,%lf,%lf,%lf,%lf", name, &v[0], &v[1], &v[2],
+                      &v[3], &v[4], &v[5]) == 7)
+        out.emplace_back(name, request({v[0], v[1]}, v[2], {v[3], v[4]}, v[5]));
+    }
+  }
+  return out;
+}
+
+int measure(const std::shared_ptr<const laneplan::Map>& map, const Args& a) {
+  const laneplan::Planner raw(map), drv(map, with_radius(a.radius));
+  const auto pts = laneplan::sample_free_points(*map, 2 * a.queries, a.seed);
+  std::mt19937_64 rng(a.seed);
+  std::uniform_real_distribution<double> heading(-kPi, kPi);
+  Row row;
+  for (std::size_t i = 0; i + 1 < pts.size(); i += 2) {
+    const double ts = heading(rng), tg = heading(rng);
+    measure_one(map, raw, drv, request(pts[i], ts, pts[i + 1], tg), a.radius, row);
+  }
+  const double n = static_cast<double>(std::max<std::size_t>(row.planned, 1));
+  std::printf("%zu random demo queries, random headings, R = %.3g m (seed %llu): %zu planned\n\n",
+              a.queries, a.radius, static_cast<unsigned long long>(a.seed), row.planned);
+  std::printf("| figure | value |\n|---|---|\n");
+  std::printf("| no warning | %.1f %% |\n", 100.0 * static_cast<double>(row.clean) / n);
+  std::printf("| curvature within 1/R + 1 %% | %.1f %% |\n", 100.0 * row.bounded / n);
+  std::printf("| length over the plan without R, median / p99 | %.2f %% / %.2f %% |\n",
+              quantile(row.over, 0.5), quantile(row.over, 0.99));
+  std::printf("| time per query without R, median / p90 | %.0f / %.0f us |\n",
+              quantile(row.us_raw, 0.5), quantile(row.us_raw, 0.9));
+  std::printf("| time per query with R, median / p90 | %.0f / %.0f us |\n",
+              quantile(row.us_drv, 0.5), quantile(row.us_drv, 0.9));
+  std::printf("| d_e without / with R, median | %.3f / %.3f m |\n", quantile(row.de_raw, 0.5),
+              quantile(row.de, 0.5));
+  std::printf("| theta_e without / with R, median | %.3f / %.3f rad |\n\n",
+              quantile(row.te_raw, 0.5), quantile(row.te, 0.5));
+  std::printf("| fixed query | l | d_e | theta_e | l with R | d_e with R | theta_e with R |\n");
+  std::printf("|---|---|---|---|---|---|---|\n");
+  for (const auto& [name, q] : fixed_queries()) {
+    const PlanResult r0 = raw.plan(q), r1 = drv.plan(q);
+    const auto m0 = laneplan::compute_metrics(*map, r0.path);
+    const auto m1 = laneplan::compute_metrics(*map, r1.path);
+    std::printf("| %s | %.2f | %.3f | %.3f | %.2f | %.3f | %.3f |\n", name.c_str(), m0.length,
+                m0.d_e, m0.theta_e, m1.length, m1.d_e, m1.theta_e);
+  }
+  return 0;
+}
+
+int picture(const std::shared_ptr<const laneplan::Map>& map, const Args& a) {
+  const auto fixed = fixed_queries();
+  if (fixed.empty()) return 1;
+  const PlanRequest& q = fixed.front().second;
+  const PlanResult r = laneplan::Planner(map, with_radius(a.radius)).plan(q);
+  if (!r.ok()) {
+    std::fprintf(stderr, "no path: %s\n", r.message.c_str());
+    return 1;
+  }
+  laneplan::SvgOptions so;
+  so.scale = 8.0;
+  std::ofstream(a.picture, std::ios::binary) << laneplan::render_svg(*map, r, q, so);
+  std::printf("%s: length %.2f m, max curvature %.3f 1/m (1/R = %.3f), %zu warnings\n",
+              a.picture.c_str(), r.length, r.curvature.max, 1 / a.radius, r.warnings.size());
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Args a;
+  if (!parse(argc, argv, a)) {
+    std::fprintf(stderr, "usage: drivable [--queries N] [--radius R] [--seed S] [--picture FILE]\n");
+    return 2;
+  }
+  const auto map = laneplan::Map::build(
+      laneplan::io::load_map(std::string(LANEPLAN_SOURCE_DIR) + "/data/garage/garage.yaml"));
+  return a.picture.empty() ? measure(map, a) : picture(map, a);
+}
