@@ -142,6 +142,9 @@ std::vector<std::pair<std::string, PlanRequest>> fixed_queries() {
   return out;
 }
 
+void turn_weights(const std::shared_ptr<const laneplan::Map>& map,
+                  const std::vector<laneplan::Point2>& pts, std::uint64_t seed);
+
 int measure(const std::shared_ptr<const laneplan::Map>& map, const Args& a) {
   const laneplan::Planner raw(map), drv(map, with_radius(a.radius));
   const auto pts = laneplan::sample_free_points(*map, 2 * a.queries, a.seed);
@@ -177,7 +180,49 @@ int measure(const std::shared_ptr<const laneplan::Map>& map, const Args& a) {
     std::printf("| %s | %.2f | %.3f | %.3f | %.2f | %.3f | %.3f |\n", name.c_str(), m0.length,
                 m0.d_e, m0.theta_e, m1.length, m1.d_e, m1.theta_e);
   }
+  turn_weights(map, pts, a.seed);
   return 0;
+}
+
+/// Without the radius: what turn_weight does to the turns in place, the length
+/// and the cuts chosen, on the same random queries and the fixed ones.
+void turn_weights(const std::shared_ptr<const laneplan::Map>& map,
+                  const std::vector<laneplan::Point2>& pts, std::uint64_t seed) {
+  std::printf("\n| turn_weight (m/rad) | turns, median | length over w = 0, median / p99 | "
+              "other cut chosen | fixed queries: l, d_e, theta_e, turns |\n|---|---|---|---|---|\n");
+  const laneplan::Planner zero(map);
+  for (const double w : {0.0, 0.5, 1.0, 2.0}) {
+    laneplan::PlannerOptions o;
+    o.turn_weight = w;
+    const laneplan::Planner p(map, o);
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<double> heading(-kPi, kPi);
+    std::vector<double> turns, over;
+    std::size_t changed = 0;
+    for (std::size_t i = 0; i + 1 < pts.size(); i += 2) {
+      const double ts = heading(rng), tg = heading(rng);
+      const PlanRequest q = request(pts[i], ts, pts[i + 1], tg);
+      const PlanResult r = p.plan(q), r0 = zero.plan(q);
+      if (!r.ok() || !r0.ok()) continue;
+      turns.push_back(std::abs(r.turn_in_place.start) + std::abs(r.turn_in_place.goal));
+      over.push_back(100.0 * (r.length / std::max(r0.length, 1e-12) - 1.0));
+      changed += r.start_cut != r0.start_cut || r.goal_cut != r0.goal_cut ? 1 : 0;
+    }
+    std::string fixed;
+    for (const auto& [name, q] : fixed_queries()) {
+      const PlanResult r = p.plan(q);
+      const auto m = laneplan::compute_metrics(*map, r.path);
+      char cell[160];
+      std::snprintf(cell, sizeof cell, "%s%.2f, %.3f, %.3f, %.2f", fixed.empty() ? "" : "; ",
+                    m.length, m.d_e, m.theta_e,
+                    std::abs(r.turn_in_place.start) + std::abs(r.turn_in_place.goal));
+      fixed += cell;
+    }
+    std::printf("| %.1f | %.3f rad | %.2f %% / %.2f %% | %.1f %% | %s |\n", w,
+                quantile(turns, 0.5), quantile(over, 0.5), quantile(over, 0.99),
+                100.0 * static_cast<double>(changed) / static_cast<double>(std::max<std::size_t>(turns.size(), 1)),
+                fixed.c_str());
+  }
 }
 
 int picture(const std::shared_ptr<const laneplan::Map>& map, const Args& a) {

@@ -9,6 +9,7 @@ pkg_check_modules(LANEPLAN_CBC REQUIRED IMPORTED_TARGET cbc osi-clp)
 # environment's LANEPLAN_PROPTEST_SCALE at run time; RC_PARAMS="max_success=N" overrides.
 set(LANEPLAN_PROP_SUCCESS_planner 500)
 set(LANEPLAN_PROP_SUCCESS_intersection 150)  # whole-map flood fills: ~0.4 s a case
+set(LANEPLAN_PROP_SUCCESS_drivable 300)
 # Under the sanitizers the properties look for memory and UB errors, not for
 # breadth (the release run has that): a part of the cases, at 4-5x the time. An
 # eighth, and less for the heaviest, whose cases are whole-map flood fills

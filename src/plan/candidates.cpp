@@ -52,7 +52,7 @@ std::vector<PsiLane> psi_of(const Map& map, const std::vector<LaneDistance>& nea
 /// the cost, so a long cut is taken only when it shortens the whole path. The part
 /// of the lane travelled costs its share of Lane::cost.
 void add_candidates(const QueryLimits& q, const PlannerOptions& o, Point2 p, const PsiLane& k_in,
-                    End end, std::vector<Candidate>& out) {
+                    End end, std::optional<double> heading, std::vector<Candidate>& out) {
   const Map& map = q.map();
   const LaneIndex k = k_in.lane;
   const Lane& lane = map.lane(k);
@@ -72,6 +72,13 @@ void add_candidates(const QueryLimits& q, const PlannerOptions& o, Point2 p, con
     c.cut = distance(p, c.match);
     const bool clear = end == End::kStart ? q.segment_free(p, c.match) : q.segment_free(c.match, p);
     if (!clear) return;
+    if (heading && o.turn_weight > 0) {
+      // The cut's direction, or the lane's where the point is on it.
+      const Point2 d = end == End::kStart ? c.match - p : p - c.match;
+      const double dir = c.cut > 1e-9 ? std::atan2(d.y, d.x) : l.heading;
+      c.turn_cost = o.turn_weight * angle_between(*heading, dir);
+      c.cut += c.turn_cost;
+    }
     c.cost = end == End::kStart ? c.cut + (1 - ti) * l.cost : ti * l.cost + c.cut;
     out.push_back(c);
   };
@@ -107,30 +114,31 @@ void sort_unique(std::vector<Candidate>& out) {
 }  // namespace
 
 std::vector<Candidate> on_lane_candidates(const QueryLimits& q, const PlannerOptions& o, Point2 p,
-                                          End end) {
+                                          End end, std::optional<double> heading) {
   std::vector<Candidate> out;
   for (const LaneDistance& d : q.map().lanes_within(p, o.on_lane_tolerance))
-    add_candidates(q, o, p, PsiLane{d.lane, false}, end, out);
+    add_candidates(q, o, p, PsiLane{d.lane, false}, end, heading, out);
   sort_unique(out);
   return out;
 }
 
-std::vector<Candidate> map_point(const QueryLimits& q, const PlannerOptions& o, Point2 p, End end) {
+std::vector<Candidate> map_point(const QueryLimits& q, const PlannerOptions& o, Point2 p, End end,
+                                 std::optional<double> heading) {
   const Map& map = q.map();
   std::vector<Candidate> out;
   for (const PsiLane& k : psi_of(map, map.closest_lanes(p, o.tie_tolerance)))
-    add_candidates(q, o, p, k, end, out);
+    add_candidates(q, o, p, k, end, heading, out);
   if (out.empty()) {
     // Every cut from Psi crosses an obstacle: widen to the nearest lanes.
     for (const PsiLane& k :
          psi_of(map, map.nearest_lanes(p, static_cast<std::size_t>(o.widen_lanes))))
-      add_candidates(q, o, p, k, end, out);
+      add_candidates(q, o, p, k, end, heading, out);
   }
   // Beyond the paper: every lane within cut_radius, on top of what the rules gave,
   // so a radius never removes a candidate (nor the widening).
   if (o.cut_radius > 0) {
     for (const LaneDistance& d : map.lanes_within(p, o.cut_radius))
-      add_candidates(q, o, p, PsiLane{d.lane, false}, end, out);
+      add_candidates(q, o, p, PsiLane{d.lane, false}, end, heading, out);
   }
   sort_unique(out);
   return out;

@@ -4,6 +4,7 @@
 // crossings of its boundary (intersection_access.cpp).
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "laneplan/map.hpp"
@@ -28,6 +29,10 @@ struct Candidate {
   bool straight = false;  ///< the grid access is the straight segment (line of sight),
                           ///< blended into the lane within `budget`
   double budget = 0.0;    ///< when straight: the grid path's cost, the blend's limit
+  /// PlannerOptions::turn_weight times the turn in place from a given heading
+  /// onto the cut (start) or off it (goal), counted in `cut` and `cost` so that
+  /// the candidates compete with it; 0 without a heading.
+  double turn_cost = 0.0;
 };
 
 /// The access cost a candidate really has (the objective's share).
@@ -38,12 +43,15 @@ inline double access_cost(const Candidate& c) { return c.field >= 0 ? c.grid : c
 /// lanes), each cut obstacle-free; when none is, the same on the widen_lanes
 /// nearest lanes; with cut_radius, also on every lane within it. Sorted by
 /// (lane, t), one each.
-std::vector<Candidate> map_point(const QueryLimits& q, const PlannerOptions& o, Point2 p, End end);
+/// `heading`: the robot's given heading at p, whose turn onto each cut costs
+/// PlannerOptions::turn_weight a radian (Candidate::turn_cost).
+std::vector<Candidate> map_point(const QueryLimits& q, const PlannerOptions& o, Point2 p, End end,
+                                 std::optional<double> heading = std::nullopt);
 
 /// Beyond the paper, for a point inside an intersection: the same rules on every
 /// usable lane within PlannerOptions::on_lane_tolerance of p (straight cuts).
 /// Sorted by (lane, t), one each.
 std::vector<Candidate> on_lane_candidates(const QueryLimits& q, const PlannerOptions& o, Point2 p,
-                                          End end);
+                                          End end, std::optional<double> heading = std::nullopt);
 
 }  // namespace laneplan::detail

@@ -197,11 +197,11 @@ PlanCase classify(const Ends& e) {
 }
 
 std::vector<Candidate> candidates_of(const detail::QueryLimits& q, const PlannerOptions& o,
-                                     Point2 p, int x, End end) {
-  if (x < 0) return detail::map_point(q, o, p, end);
+                                     Point2 p, int x, End end, std::optional<double> heading) {
+  if (x < 0) return detail::map_point(q, o, p, end, heading);
   std::vector<Candidate> out = detail::intersection_candidates(q, o, p, x, end);
   if (o.on_lane_tolerance > 0) {
-    const std::vector<Candidate> on_lane = detail::on_lane_candidates(q, o, p, end);
+    const std::vector<Candidate> on_lane = detail::on_lane_candidates(q, o, p, end, heading);
     out.insert(out.end(), on_lane.begin(), on_lane.end());
   }
   return out;
@@ -260,7 +260,10 @@ void assemble_route(const detail::QueryLimits& q, const Ends& e, const std::vect
   const Map& map = q.map();
   const Candidate& cs = S[route.start];
   const Candidate& cg = G[route.goal];
-  r.cost = route.cost - cs.cut - cg.cut + detail::access_cost(cs) + detail::access_cost(cg);
+  // The turns in place the cuts counted are added again for the path as built
+  // (turn_in_place below), with any a grid access makes.
+  r.cost = route.cost - cs.cut - cg.cut + detail::access_cost(cs) + detail::access_cost(cg) -
+           (cs.field >= 0 ? 0.0 : cs.turn_cost) - (cg.field >= 0 ? 0.0 : cg.turn_cost);
   r.start_cut = cs.field >= 0 ? detail::access_polyline(q, e.ps, e.xs, cs, End::kStart)
                               : std::vector<Point2>{e.ps, cs.match};
   r.goal_cut = cg.field >= 0 ? detail::access_polyline(q, e.pg, e.xg, cg, End::kGoal)
@@ -272,8 +275,10 @@ void assemble_route(const detail::QueryLimits& q, const Ends& e, const std::vect
 
 /// One leg, from a checked point to a checked point: the stages of
 /// docs/planning.md on the query's limits.
+/// `hs`, `hg`: the start's and goal's given headings (the request's ends only).
 PlanResult plan_leg(const detail::QueryLimits& q, const PlannerOptions& o, const Pose2& start,
-                    const Pose2& goal, const Which& from, const Which& to) {
+                    const Pose2& goal, const Which& from, const Which& to,
+                    std::optional<double> hs, std::optional<double> hg) {
   const detail::LegJoints joints{from.kind == Which::kVia, to.kind == Which::kVia};
   const auto t0 = Clock::now();
   PlanResult r;
@@ -288,8 +293,8 @@ PlanResult plan_leg(const detail::QueryLimits& q, const PlannerOptions& o, const
     r.timing.total_us = us_since(t0);
     return r;
   }
-  const std::vector<Candidate> S = candidates_of(q, o, e.ps, e.xs, End::kStart);
-  const std::vector<Candidate> G = candidates_of(q, o, e.pg, e.xg, End::kGoal);
+  const std::vector<Candidate> S = candidates_of(q, o, e.ps, e.xs, End::kStart, hs);
+  const std::vector<Candidate> G = candidates_of(q, o, e.pg, e.xg, End::kGoal, hg);
   r.timing.mapping_us = us_since(t0);
 
   auto t1 = Clock::now();
@@ -419,8 +424,10 @@ void turn_in_place(const PlannerOptions& o, const PlanRequest& req, PlanResult& 
     r.path.push_back(p);
     if (!r.legs.empty()) ++r.legs.back().last_point;
   }
-  const double turns = std::abs(r.turn_in_place.start) + std::abs(r.turn_in_place.goal);
-  r.cost += o.turn_weight * turns;
+  if (r.legs.empty()) return;
+  r.legs.front().cost += o.turn_weight * std::abs(r.turn_in_place.start);
+  r.legs.back().cost += o.turn_weight * std::abs(r.turn_in_place.goal);
+  r.cost += o.turn_weight * (std::abs(r.turn_in_place.start) + std::abs(r.turn_in_place.goal));
 }
 
 /// min_turn_radius > 0: the path rebuilt as a drivable line; each leg's cost
@@ -491,7 +498,16 @@ PlanResult plan_in_frame(const Map& map, const PlannerOptions& options,
   }
   const bool single = points.size() == 2;
   for (std::size_t k = 0; k + 1 < points.size(); ++k) {
-    PlanResult leg = plan_leg(q, options, points[k], points[k + 1], which[k], which[k + 1]);
+    // Turns weigh in the cuts' choice without the radius (with it, the curves).
+    const bool weigh = options.turn_weight > 0 && !(options.min_turn_radius > 0);
+    const std::optional<double> hs =
+        weigh && k == 0 && request.start_heading ? std::optional<double>(request.start.theta)
+                                                 : std::nullopt;
+    const std::optional<double> hg = weigh && k + 2 == points.size() && request.goal_heading
+                                         ? std::optional<double>(request.goal.theta)
+                                         : std::nullopt;
+    PlanResult leg =
+        plan_leg(q, options, points[k], points[k + 1], which[k], which[k + 1], hs, hg);
     if (k == 0) r.plan_case = leg.plan_case;
     if (!leg.ok()) {
       if (!single) leg.message = "leg " + std::to_string(k) + ": " + leg.message;
