@@ -1,6 +1,6 @@
 """Type stubs of laneplan (the extension module laneplan._laneplan)."""
 
-from typing import Iterable, Mapping, Optional, Sequence, Tuple, TypedDict, Union
+from typing import Any, Iterable, Mapping, Optional, Sequence, Tuple, TypedDict, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -146,6 +146,11 @@ class PlanResult:
     """(N, 3): x, y, theta. A new array, owning its memory, on each access."""
     path_lanes: npt.NDArray[np.int32]
     """(N,): lane index of each point, -1 off lanes."""
+    turn_in_place: dict[str, float]
+    """{"start": rad, "goal": rad}: turns in place at a given (x, y, theta) start
+    and goal, counter-clockwise positive; 0 where the heading is free."""
+    warnings: list[dict[str, Any]]
+    """[{"at": (x, y), "message": str}]: where min_turn_radius was not met."""
     def __bool__(self) -> bool: ...
 
 class PlanRequest(TypedDict, total=False):
@@ -174,6 +179,8 @@ class Planner:
     smooth_max_offset: float
     smooth_max_heading: float
     smooth_pull: float
+    min_turn_radius: float
+    turn_weight: float
     metrics: bool
     def __init__(
         self,
@@ -193,6 +200,8 @@ class Planner:
         smooth_max_offset: float = 0.3,
         smooth_max_heading: float = 0.5235987755982988,
         smooth_pull: float = 0.001,
+        min_turn_radius: float = 0.0,
+        turn_weight: float = 0.0,
         metrics: bool = False,
     ) -> None:
         """mode: "hierarchy", "multi_source", "branch_and_bound" or "brute_force";

@@ -17,7 +17,7 @@ def test_the_specs_are_the_cpp_fields():
     assert names == ["mode", "spacing", "tie_tolerance", "widen_lanes", "reverse_mapping",
                      "cut_radius", "on_lane_tolerance", "intersection_mode", "line_of_sight",
                      "fallback", "smooth", "smooth_max_offset", "smooth_max_heading",
-                     "smooth_pull", "metrics"]
+                     "smooth_pull", "min_turn_radius", "turn_weight", "metrics"]
     by_name = {s["name"]: s for s in SPECS}
     assert by_name["reverse_mapping"]["words"] == ["paper_rules", "projection_only"]
     assert by_name["intersection_mode"]["words"] == ["exact", "piecewise"]

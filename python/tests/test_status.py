@@ -111,3 +111,20 @@ def test_metrics_nan_without_lanes(maps_dir):
     r = laneplan.Planner(m).plan((1, 2), (9, 2))
     assert r.case == "fallback" or not r.ok
     assert math.isnan(r.metrics.d_e) and math.isnan(r.metrics.theta_e)
+
+
+def test_headings_and_min_turn_radius(garage):
+    free = laneplan.Planner(garage).plan((8.3, 20), (40, 60))
+    r = laneplan.Planner(garage).plan((8.3, 20, 3.0), (40, 60, 1.0))
+    assert free.ok and r.ok
+    assert free.turn_in_place == {"start": 0.0, "goal": 0.0}
+    assert r.path.shape[0] == free.path.shape[0] + 2  # a point each turn in place
+    assert r.path[0, 2] == 3.0 and r.path[-1, 2] == 1.0
+    assert r.turn_in_place["start"] == pytest.approx(0.6907909282777 - 3.0, abs=1e-9)
+    assert r.warnings == []
+    d = laneplan.Planner(garage, min_turn_radius=0.5).plan((8.3, 20, 3.0), (40, 60, 1.0))
+    assert d.ok and d.warnings == []
+    assert d.path[0, 2] == pytest.approx(3.0) and d.path[-1, 2] == pytest.approx(1.0)
+    assert d.cost >= r.cost - 1e-9
+    with pytest.raises(laneplan.UsageError, match="min_turn_radius"):
+        laneplan.Planner(garage, min_turn_radius=-1.0)

@@ -72,6 +72,9 @@ TEST(RequestLine, StartAndGoalWithOrWithoutTheta) {
   EXPECT_EQ(r.request.goal.x, -30.0);
   EXPECT_EQ(r.request.goal.y, 4.0);
   EXPECT_EQ(r.request.goal.theta, 0.5);
+  // A theta given is a heading to meet; one left out leaves it free.
+  EXPECT_FALSE(r.request.start_heading);
+  EXPECT_TRUE(r.request.goal_heading);
   EXPECT_TRUE(r.request.via.empty());
   EXPECT_TRUE(r.request.closed_lanes.empty());
   EXPECT_TRUE(r.request.blocked.empty());
