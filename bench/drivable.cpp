@@ -2,7 +2,6 @@
 // pictured (docs/planning.md, "Drivable reference line"; docs/performance.md).
 //
 //   build/release/bench/drivable [--queries N] [--radius R] [--seed S]
-//   build/release/bench/drivable --picture FILE [--radius R]
 //
 // Measure: N random demo-garage queries, each start and goal with a random
 // heading, planned with the headings met by turns in place (radius 0) and with
@@ -11,7 +10,7 @@
 // length over the plan without the radius (median, p99); the time per query
 // (median, p90) of both; the paper's d_e and theta_e (compute_metrics), median,
 // and those of the Tables' fixed queries (data/experiments/*.csv).
-// Picture: the fixed Experiment 1 query, drawn with its headings.
+// The picture is smooth_picture's (--radius R: docs/drivable_demo.svg).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -27,7 +26,6 @@
 #include "laneplan/io.hpp"
 #include "laneplan/map.hpp"
 #include "laneplan/metrics.hpp"
-#include "laneplan/picture.hpp"
 #include "laneplan/planner.hpp"
 
 namespace {
@@ -41,7 +39,6 @@ struct Args {
   std::size_t queries = 1000;
   double radius = 0.5;
   std::uint64_t seed = 20261221;
-  std::string picture;
 };
 
 bool parse(int argc, char** argv, Args& a) {
@@ -54,8 +51,6 @@ bool parse(int argc, char** argv, Args& a) {
       a.radius = std::strtod(v, nullptr);
     } else if (k == "--seed") {
       a.seed = std::strtoull(v, nullptr, 10);
-    } else if (k == "--picture") {
-      a.picture = v;
     } else {
       return false;
     }
@@ -225,32 +220,15 @@ void turn_weights(const std::shared_ptr<const laneplan::Map>& map,
   }
 }
 
-int picture(const std::shared_ptr<const laneplan::Map>& map, const Args& a) {
-  const auto fixed = fixed_queries();
-  if (fixed.empty()) return 1;
-  const PlanRequest& q = fixed.front().second;
-  const PlanResult r = laneplan::Planner(map, with_radius(a.radius)).plan(q);
-  if (!r.ok()) {
-    std::fprintf(stderr, "no path: %s\n", r.message.c_str());
-    return 1;
-  }
-  laneplan::SvgOptions so;
-  so.scale = 8.0;
-  std::ofstream(a.picture, std::ios::binary) << laneplan::render_svg(*map, r, q, so);
-  std::printf("%s: length %.2f m, max curvature %.3f 1/m (1/R = %.3f), %zu warnings\n",
-              a.picture.c_str(), r.length, r.curvature.max, 1 / a.radius, r.warnings.size());
-  return 0;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
   Args a;
   if (!parse(argc, argv, a)) {
-    std::fprintf(stderr, "usage: drivable [--queries N] [--radius R] [--seed S] [--picture FILE]\n");
+    std::fprintf(stderr, "usage: drivable [--queries N] [--radius R] [--seed S]\n");
     return 2;
   }
   const auto map = laneplan::Map::build(
       laneplan::io::load_map(std::string(LANEPLAN_SOURCE_DIR) + "/data/garage/garage.yaml"));
-  return a.picture.empty() ? measure(map, a) : picture(map, a);
+  return measure(map, a);
 }

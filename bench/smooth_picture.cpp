@@ -1,11 +1,15 @@
 // The reference line (PlannerOptions::smooth), pictured and measured.
 //
 //   build/release/bench/smooth_picture [--out FILE] [--start X,Y --goal X,Y]
+//   build/release/bench/smooth_picture --radius R [--out FILE] [--start X,Y,THETA --goal X,Y,THETA]
 //   build/release/bench/smooth_picture --measure N [--pull W] [--seed S] [--spacing M]
 //
 // Picture: one query on the demo garage (data/garage/) planned without and with
 // smooth, the two drawings side by side, cropped to the path, each captioned with
 // its max / RMS curvature. Default --out: docs/smoothing_demo.svg.
+// --radius R: the same, with the headings given (turns in place on the left) and
+// the drivable line of min_turn_radius R on the right, the headings drawn as
+// arrows. Default --out docs/drivable_demo.svg, query (20, 56, pi) -> (38, 58, -pi/2).
 // --measure: N random queries (passages and parking areas, --seed, default 7), each raw leg
 // smoothed by detail::smooth_leg with the map's segment test; prints a Markdown
 // table for docs/planning.md ("Smoothing").
@@ -37,10 +41,12 @@ struct Args {
   double pull = laneplan::PlannerOptions{}.smooth_pull;
   std::uint64_t seed = 7;
   double spacing = laneplan::PlannerOptions{}.spacing;
+  double radius = 0;  ///< > 0: the drivable line's picture
+  bool out_given = false, start_given = false, goal_given = false;
 };
 
 bool parse_point(const char* s, laneplan::Pose2& p) {
-  return std::sscanf(s, "%lf,%lf", &p.x, &p.y) == 2;
+  return std::sscanf(s, "%lf,%lf,%lf", &p.x, &p.y, &p.theta) >= 2;
 }
 
 bool parse(int argc, char** argv, Args& a) {
@@ -49,8 +55,12 @@ bool parse(int argc, char** argv, Args& a) {
     const char* v = argv[i + 1];
     if (k == "--out") {
       a.out = v;
+      a.out_given = true;
     } else if (k == "--start" || k == "--goal") {
       if (!parse_point(v, k == "--start" ? a.start : a.goal)) return false;
+      (k == "--start" ? a.start_given : a.goal_given) = true;
+    } else if (k == "--radius") {
+      a.radius = std::strtod(v, nullptr);
     } else if (k == "--measure") {
       a.measure = std::strtoul(v, nullptr, 10);
     } else if (k == "--pull") {
@@ -106,14 +116,29 @@ std::string caption(const char* name, const PlanResult& r, double x, double y) {
   return text;
 }
 
+/// The query of the picture: with --radius, the headings given.
+laneplan::PlanRequest picture_request(const Args& a) {
+  laneplan::PlanRequest q;
+  q.start = a.start;
+  q.goal = a.goal;
+  if (a.radius > 0) {
+    if (!a.start_given) q.start = {20.0, 56.0, 3.141592653589793};
+    if (!a.goal_given) q.goal = {38.0, 58.0, -1.5707963267948966};
+    q.start_heading = q.goal_heading = true;
+  }
+  return q;
+}
+
 int picture(const std::shared_ptr<const laneplan::Map>& map, const Args& a) {
   laneplan::PlannerOptions plain;
   plain.spacing = a.spacing;
   laneplan::PlannerOptions smooth = plain;
-  smooth.smooth = true;
+  smooth.smooth = a.radius <= 0;
   smooth.smooth_pull = a.pull;
-  const PlanResult raw = laneplan::Planner(map, plain).plan(a.start, a.goal);
-  const PlanResult smoothed = laneplan::Planner(map, smooth).plan(a.start, a.goal);
+  smooth.min_turn_radius = std::max(a.radius, 0.0);
+  const laneplan::PlanRequest q = picture_request(a);
+  const PlanResult raw = laneplan::Planner(map, plain).plan(q);
+  const PlanResult smoothed = laneplan::Planner(map, smooth).plan(q);
   if (!raw.ok() || !smoothed.ok()) {
     std::fprintf(stderr, "no path: %s\n", raw.message.c_str());
     return 1;
@@ -129,17 +154,24 @@ int picture(const std::shared_ptr<const laneplan::Map>& map, const Args& a) {
                 "height=\"%.0f\">\n<rect width=\"100%%\" height=\"100%%\" fill=\"white\"/>\n",
                 2 * w + gap, h + top);
   svg += head;
-  svg += caption("raw", raw, 4, 20) + caption("smoothed", smoothed, w + gap + 4, 20);
-  svg += nested(laneplan::render_svg(*map, &raw, so), c, 0, top, so.scale);
+  char right[64];
+  std::snprintf(right, sizeof right, "drivable, R = %.2f m", a.radius);
+  svg += caption(a.radius > 0 ? "turns in place" : "raw", raw, 4, 20) +
+         caption(a.radius > 0 ? right : "smoothed", smoothed, w + gap + 4, 20);
+  svg += nested(laneplan::render_svg(*map, raw, q, so), c, 0, top, so.scale);
   // The cuts are raw geometry: drawn over the smoothed path they would hide it.
   PlanResult drawn = smoothed;
   drawn.start_cut.clear();
   drawn.goal_cut.clear();
-  svg += nested(laneplan::render_svg(*map, &drawn, so), c, w + gap, top, so.scale);
+  svg += nested(laneplan::render_svg(*map, drawn, q, so), c, w + gap, top, so.scale);
   svg += "</svg>\n";
-  std::ofstream(a.out, std::ios::binary) << svg;
-  std::printf("%s: raw max %.3f rms %.3f, smoothed max %.3f rms %.3f (1/m)\n", a.out.c_str(),
-              raw.curvature.max, raw.curvature.rms, smoothed.curvature.max, smoothed.curvature.rms);
+  const std::string out = a.radius > 0 && !a.out_given
+                              ? std::string(LANEPLAN_SOURCE_DIR) + "/docs/drivable_demo.svg"
+                              : a.out;
+  std::ofstream(out, std::ios::binary) << svg;
+  std::printf("%s: left max %.3f rms %.3f, right max %.3f rms %.3f (1/m), %zu warnings\n",
+              out.c_str(), raw.curvature.max, raw.curvature.rms, smoothed.curvature.max,
+              smoothed.curvature.rms, smoothed.warnings.size());
   return 0;
 }
 
@@ -230,8 +262,8 @@ int main(int argc, char** argv) {
   Args a;
   if (!parse(argc, argv, a)) {
     std::fprintf(stderr,
-                 "usage: smooth_picture [--out FILE] [--start X,Y --goal X,Y] [--measure N] "
-                 "[--pull W] [--seed S] [--spacing M]\n");
+                 "usage: smooth_picture [--out FILE] [--start X,Y[,THETA] --goal X,Y[,THETA]] "
+                 "[--radius R] [--measure N] [--pull W] [--seed S] [--spacing M]\n");
     return 2;
   }
   const auto map = laneplan::Map::build(

@@ -1,6 +1,7 @@
 // Properties of the drivable line (PlannerOptions::min_turn_radius) on random
 // garages, each turned, moved far from the origin or mirrored, with random
-// headings at both ends, a via-point in some queries and R in {0.3, 0.5, 1.0}:
+// headings at both ends, points in intersections in half the garages, a
+// via-point in some queries and R in {0.3, 0.5, 1.0}:
 // where the plan has no warning its discrete curvature is within 1/R + 1 %;
 // always the given headings within 1 degree, exact clearance of robot_radius,
 // every point in a passable area, via-points on the path and the cost never
@@ -76,7 +77,9 @@ RC_GTEST_PROP(DrivableProperty, DrivableLinesKeepEveryPromise, ()) {
   PlannerOptions o;
   o.min_turn_radius = c.radius;
   const Planner plain(map), drive(map, o);
-  const auto pts = sample_free_points(*map, 3 * kQueries, c.seed);
+  SampleOptions where;
+  where.intersections = c.seed % 2 == 0;  // Case 2 and the mixed cases in half
+  const auto pts = sample_free_points(*map, 3 * kQueries, c.seed, where);
   std::mt19937_64 rng(c.seed);
   std::uniform_real_distribution<double> th(-kPi, kPi);
   int warned = 0, planned = 0;

@@ -246,6 +246,26 @@ void draw_via(const Frame& f, const PlanRequest& request, std::string& out) {
   out += "</g>\n";
 }
 
+/// A given start or goal heading: an arrow of 2 m from the point.
+void draw_heading(const Frame& f, const Pose2& p, const char* id, const char* colour,
+                  std::string& out) {
+  const double c = std::cos(p.theta), s = std::sin(p.theta), len = 2.0, head = 0.6;
+  const double tx = p.x + len * c, ty = p.y + len * s;
+  const double bx = tx - head * c, by = ty - head * s;
+  out += std::string("<g id=\"") + id + "\" stroke=\"" + colour + "\" fill=\"" + colour +
+         "\"><line x1=\"" + svg_number(f.x(p.x)) + "\" y1=\"" + svg_number(f.y(p.y)) +
+         "\" x2=\"" + svg_number(f.x(bx)) + "\" y2=\"" + svg_number(f.y(by)) +
+         "\" stroke-width=\"0.18\"/><polygon points=\"" + f.pt(tx, ty) + ' ' +
+         f.pt(bx - 0.35 * s, by + 0.35 * c) + ' ' + f.pt(bx + 0.35 * s, by - 0.35 * c) +
+         "\" stroke=\"none\"/><title>" + id + ": " + svg_number(p.theta) + " rad</title></g>\n";
+}
+
+void draw_headings(const Frame& f, const PlanRequest& request, std::string& out) {
+  if (request.start_heading)
+    draw_heading(f, request.start, "start_heading", kStartColour, out);
+  if (request.goal_heading) draw_heading(f, request.goal, "goal_heading", kGoalColour, out);
+}
+
 void draw_polyline(const Frame& f, const std::vector<Point2>& points, const char* id,
                    const char* colour, double width, std::string& out) {
   if (points.size() < 2) return;
@@ -479,6 +499,7 @@ std::string render_svg(const Map& map, const PlanResult& result, const PlanReque
         draw_request(f, map, request, out);
         draw_result(f, result, out);
         draw_via(f, request, out);
+        draw_headings(f, request, out);
       },
       extras);
 }
