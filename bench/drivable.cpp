@@ -86,7 +86,7 @@ laneplan::PlannerOptions with_radius(double r) {
 
 struct Row {
   std::vector<double> over, us_raw, us_drv, de, te, de_raw, te_raw;
-  std::size_t planned = 0, clean = 0, bounded = 0;
+  std::size_t planned = 0, clean = 0, bounded = 0, other_cut = 0;
 };
 
 void measure_one(const std::shared_ptr<const laneplan::Map>& map, const laneplan::Planner& raw,
@@ -96,6 +96,7 @@ void measure_one(const std::shared_ptr<const laneplan::Map>& map, const laneplan
   if (!a.ok() || !b.ok()) return;
   ++row.planned;
   row.clean += b.warnings.empty() ? 1 : 0;
+  row.other_cut += a.start_cut != b.start_cut || a.goal_cut != b.goal_cut ? 1 : 0;
   for (const laneplan::PlanWarning& w : b.warnings)  // where and why, to look at
     std::fprintf(stderr, "warning: start %.3f,%.3f,%.4f goal %.3f,%.3f,%.4f: %s\n", q.start.x,
                  q.start.y, q.start.theta, q.goal.x, q.goal.y, q.goal.theta, w.message.c_str());
@@ -156,6 +157,7 @@ int measure(const std::shared_ptr<const laneplan::Map>& map, const Args& a) {
   std::printf("| figure | value |\n|---|---|\n");
   std::printf("| no warning | %.1f %% |\n", 100.0 * static_cast<double>(row.clean) / n);
   std::printf("| curvature within 1/R + 1 %% | %.1f %% |\n", 100.0 * row.bounded / n);
+  std::printf("| another cut chosen than without R | %.1f %% |\n", 100.0 * row.other_cut / n);
   std::printf("| length over the plan without R, median / p99 | %.2f %% / %.2f %% |\n",
               quantile(row.over, 0.5), quantile(row.over, 0.99));
   std::printf("| time per query without R, median / p90 | %.0f / %.0f us |\n",
@@ -183,8 +185,9 @@ int measure(const std::shared_ptr<const laneplan::Map>& map, const Args& a) {
 /// and the cuts chosen, on the same random queries and the fixed ones.
 void turn_weights(const std::shared_ptr<const laneplan::Map>& map,
                   const std::vector<laneplan::Point2>& pts, std::uint64_t seed) {
-  std::printf("\n| turn_weight (m/rad) | turns, median | length over w = 0, median / p99 | "
-              "other cut chosen | fixed queries: l, d_e, theta_e, turns |\n|---|---|---|---|---|\n");
+  std::printf(
+      "\n| turn_weight (m/rad) | turns, median | length over w = 0, median / p99 | "
+      "other cut chosen | fixed queries: l, d_e, theta_e, turns |\n|---|---|---|---|---|\n");
   const laneplan::Planner zero(map);
   for (const double w : {0.0, 0.5, 1.0, 2.0}) {
     laneplan::PlannerOptions o;
@@ -213,9 +216,10 @@ void turn_weights(const std::shared_ptr<const laneplan::Map>& map,
                     std::abs(r.turn_in_place.start) + std::abs(r.turn_in_place.goal));
       fixed += cell;
     }
-    std::printf("| %.1f | %.3f rad | %.2f %% / %.2f %% | %.1f %% | %s |\n", w,
-                quantile(turns, 0.5), quantile(over, 0.5), quantile(over, 0.99),
-                100.0 * static_cast<double>(changed) / static_cast<double>(std::max<std::size_t>(turns.size(), 1)),
+    std::printf("| %.1f | %.3f rad | %.2f %% / %.2f %% | %.1f %% | %s |\n", w, quantile(turns, 0.5),
+                quantile(over, 0.5), quantile(over, 0.99),
+                100.0 * static_cast<double>(changed) /
+                    static_cast<double>(std::max<std::size_t>(turns.size(), 1)),
                 fixed.c_str());
   }
 }

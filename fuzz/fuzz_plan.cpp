@@ -148,7 +148,8 @@ bool options_in_range(const PlannerOptions& o) {
   return in(o.spacing, 0.001, 100) && in(o.tie_tolerance, 0, 1) && in(o.cut_radius, 0, 100) &&
          in(o.on_lane_tolerance, 0, 1) && o.widen_lanes >= 1 && o.widen_lanes <= 1000 &&
          in(o.smooth_max_offset, 0, 10) && in(o.smooth_max_heading, 0, kPi / 2) &&
-         o.smooth_pull > 0 && o.smooth_pull <= 1e6;
+         o.smooth_pull > 0 && o.smooth_pull <= 1e6 && in(o.min_turn_radius, 0, 100) &&
+         in(o.turn_weight, 0, 100);
 }
 
 PlannerOptions consume_options(FuzzedDataProvider& in) {
@@ -181,6 +182,8 @@ PlannerOptions consume_options(FuzzedDataProvider& in) {
     default:
       o.widen_lanes = in.ConsumeIntegral<int>();
   }
+  o.min_turn_radius = option_number(in, 0, 0, 100);
+  o.turn_weight = option_number(in, 0, 0, 100);
   return o;
 }
 
@@ -513,12 +516,17 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   // garage: seconds under ASan, past -timeout with smoothing. The small garage
   // keeps [0.001, 0.01).
   if (!small && options.spacing >= 0.001 && options.spacing < 0.01) options.spacing = 0.01;
+  // A drivable line samples its curves at 0.2 R or the spacing, whichever is
+  // less: above a few metres of radius the curves span the garage, seconds an input.
+  if (options.min_turn_radius > 2 && options.min_turn_radius <= 100) options.min_turn_radius = 2;
   const std::unique_ptr<laneplan::Planner> planner = make_planner(f, options);
   describe(planner->options());
 
   PlanRequest rq;
   rq.start = consume_pose(in, f);
   rq.goal = consume_pose(in, f);
+  rq.start_heading = in.ConsumeBool();
+  rq.goal_heading = in.ConsumeBool();
   const int vias = in.ConsumeIntegralInRange<int>(0, 4);
   for (int k = 0; k < vias; ++k) rq.via.push_back(consume_pose(in, f));
   rq.closed_lanes = consume_closures(in, f);
@@ -532,6 +540,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   bool misuse = !blocked_valid(rq.blocked);
   for (const std::string& id : rq.closed_lanes) misuse = misuse || f.map->lanes_of(id).empty();
+  misuse = misuse || (rq.start_heading && !std::isfinite(rq.start.theta)) ||
+           (rq.goal_heading && !std::isfinite(rq.goal.theta));
 
   PlanResult r;
   try {
@@ -546,7 +556,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   } catch (...) {
     fail("plan threw something other than UsageError");
   }
-  if (misuse) fail("plan accepted an unknown lane id or an invalid polygon");
+  if (misuse) fail("plan accepted an unknown lane id, an invalid polygon or a heading not finite");
   describe(*f.map, rq, r, small, false);
 
   bool unsure = false;

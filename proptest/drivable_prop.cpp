@@ -42,9 +42,9 @@ struct Case {
 std::string describe(const Case& c) {
   std::ostringstream out;
   out.precision(17);
-  out << proptest::describe(c.spec) << " angle=" << c.motion.angle << " shift=("
-      << c.motion.shift.x << ", " << c.motion.shift.y << ") mirror=" << c.motion.mirror
-      << " R=" << c.radius << " seed=" << c.seed;
+  out << proptest::describe(c.spec) << " angle=" << c.motion.angle << " shift=(" << c.motion.shift.x
+      << ", " << c.motion.shift.y << ") mirror=" << c.motion.mirror << " R=" << c.radius
+      << " seed=" << c.seed;
   return out.str();
 }
 

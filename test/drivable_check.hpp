@@ -58,7 +58,8 @@ inline std::string broken(const Map& map, const PlanRequest& req, const PlanResu
       return "point " + std::to_string(i) + " outside the passable areas";
   for (std::size_t k = 0; k < req.via.size(); ++k) {
     double best = 1e300;
-    for (const PathPoint& q : p) best = std::min(best, std::hypot(q.x - req.via[k].x, q.y - req.via[k].y));
+    for (const PathPoint& q : p)
+      best = std::min(best, std::hypot(q.x - req.via[k].x, q.y - req.via[k].y));
     if (best > 1e-6) return "via " + std::to_string(k) + " not on the path";
   }
   if (r.cost < plain.cost - 1e-9) return "cost below the plan without radius";

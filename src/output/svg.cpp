@@ -253,16 +253,15 @@ void draw_heading(const Frame& f, const Pose2& p, const char* id, const char* co
   const double tx = p.x + len * c, ty = p.y + len * s;
   const double bx = tx - head * c, by = ty - head * s;
   out += std::string("<g id=\"") + id + "\" stroke=\"" + colour + "\" fill=\"" + colour +
-         "\"><line x1=\"" + svg_number(f.x(p.x)) + "\" y1=\"" + svg_number(f.y(p.y)) +
-         "\" x2=\"" + svg_number(f.x(bx)) + "\" y2=\"" + svg_number(f.y(by)) +
+         "\"><line x1=\"" + svg_number(f.x(p.x)) + "\" y1=\"" + svg_number(f.y(p.y)) + "\" x2=\"" +
+         svg_number(f.x(bx)) + "\" y2=\"" + svg_number(f.y(by)) +
          "\" stroke-width=\"0.18\"/><polygon points=\"" + f.pt(tx, ty) + ' ' +
          f.pt(bx - 0.35 * s, by + 0.35 * c) + ' ' + f.pt(bx + 0.35 * s, by - 0.35 * c) +
          "\" stroke=\"none\"/><title>" + id + ": " + svg_number(p.theta) + " rad</title></g>\n";
 }
 
 void draw_headings(const Frame& f, const PlanRequest& request, std::string& out) {
-  if (request.start_heading)
-    draw_heading(f, request.start, "start_heading", kStartColour, out);
+  if (request.start_heading) draw_heading(f, request.start, "start_heading", kStartColour, out);
   if (request.goal_heading) draw_heading(f, request.goal, "goal_heading", kGoalColour, out);
 }
 

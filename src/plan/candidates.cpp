@@ -6,6 +6,7 @@
 
 #include "core/geometry.hpp"
 #include "core/tolerance.hpp"
+#include "plan/dubins.hpp"
 
 namespace laneplan::detail {
 
@@ -45,6 +46,24 @@ std::vector<PsiLane> psi_of(const Map& map, const std::vector<LaneDistance>& nea
   return psi;
 }
 
+/// What a given heading at p adds to a cut for the choice (Candidate::turn_cost).
+/// With min_turn_radius: the shortest forward curve between p's pose and the
+/// lane's at the match, less the cut. Else turn_weight times the turn in place
+/// onto the cut (the lane's direction where p is on it).
+double turn_cost(const PlannerOptions& o, Point2 p, double heading, const Candidate& c,
+                 double lane_heading, End end) {
+  if (o.min_turn_radius > 0) {
+    const Pose2 at{p.x, p.y, heading}, on{c.match.x, c.match.y, lane_heading};
+    const std::optional<DubinsPath> d = end == End::kStart
+                                            ? shortest_dubins(at, on, o.min_turn_radius)
+                                            : shortest_dubins(on, at, o.min_turn_radius);
+    return d ? std::max(0.0, d->length - c.cut) : 0.0;
+  }
+  const Point2 d = end == End::kStart ? c.match - p : p - c.match;
+  const double dir = c.cut > 1e-9 ? std::atan2(d.y, d.x) : lane_heading;
+  return o.turn_weight * angle_between(heading, dir);
+}
+
 /// The mapping rules of Sec. III-B 1) and 2) for lane k of Psi, with the goal's
 /// "before the start" rule taken as the predecessors' end nodes (docs/design.md).
 /// Under ReverseMapping::kProjectionOnly a reverse lane gives a candidate only
@@ -72,11 +91,8 @@ void add_candidates(const QueryLimits& q, const PlannerOptions& o, Point2 p, con
     c.cut = distance(p, c.match);
     const bool clear = end == End::kStart ? q.segment_free(p, c.match) : q.segment_free(c.match, p);
     if (!clear) return;
-    if (heading && o.turn_weight > 0) {
-      // The cut's direction, or the lane's where the point is on it.
-      const Point2 d = end == End::kStart ? c.match - p : p - c.match;
-      const double dir = c.cut > 1e-9 ? std::atan2(d.y, d.x) : l.heading;
-      c.turn_cost = o.turn_weight * angle_between(*heading, dir);
+    if (heading) {
+      c.turn_cost = turn_cost(o, p, *heading, c, l.heading, end);
       c.cut += c.turn_cost;
     }
     c.cost = end == End::kStart ? c.cut + (1 - ti) * l.cost : ti * l.cost + c.cut;

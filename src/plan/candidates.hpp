@@ -29,9 +29,11 @@ struct Candidate {
   bool straight = false;  ///< the grid access is the straight segment (line of sight),
                           ///< blended into the lane within `budget`
   double budget = 0.0;    ///< when straight: the grid path's cost, the blend's limit
-  /// PlannerOptions::turn_weight times the turn in place from a given heading
-  /// onto the cut (start) or off it (goal), counted in `cut` and `cost` so that
-  /// the candidates compete with it; 0 without a heading.
+  /// What a given heading adds to the cut, counted in `cut` and `cost` so that
+  /// the candidates compete with it (and taken out of the plan's cost again):
+  /// PlannerOptions::turn_weight times the turn in place onto the cut (start) or
+  /// off it (goal); with min_turn_radius, the shortest forward curve between the
+  /// point's pose and the lane's at the match, less the cut. 0 without a heading.
   double turn_cost = 0.0;
 };
 

@@ -175,7 +175,8 @@ struct Builder {
     const double t = signed_turn(r.in, r.out);
     if ((fixed || via) && std::abs(t) > kAngleTolerance) {
       r.penalty = kPenalty;
-      r.warning = name + warning_text(": no free curve of radius %.3g m meets the heading here; the "
+      r.warning = name + warning_text(
+                             ": no free curve of radius %.3g m meets the heading here; the "
                              "robot turns in place by %.4f rad",
                              q.radius, t);
     }
@@ -224,7 +225,6 @@ struct Builder {
   }
 };
 
-
 enum class Kind { kStraight, kRaw, kCurve };
 
 /// How the chain reaches a node.
@@ -238,9 +238,9 @@ struct Chain {
   const Skeleton& k;
   const DrivableQuery& q;
   const std::vector<Node>& n;
-  double window = 0;   ///< longest curve considered, metres of skeleton
-  double reach = 0;    ///< how far a curve may leave the skeleton
-  double step = 0;     ///< sample distance along curves
+  double window = 0;  ///< longest curve considered, metres of skeleton
+  double reach = 0;   ///< how far a curve may leave the skeleton
+  double step = 0;    ///< sample distance along curves
   std::vector<int> next_raw;
   std::vector<double> best;
   std::vector<Step> how;
@@ -321,8 +321,8 @@ struct Chain {
         continue;
       }
       if (next_raw[i] == j)
-        heap.push({best[i] + n[j].at - n[i].at + kPenalty * corners_between(i, j), i, Kind::kRaw,
-                   kCost});
+        heap.push(
+            {best[i] + n[j].at - n[i].at + kPenalty * corners_between(i, j), i, Kind::kRaw, kCost});
       if (n[j].at - n[i].at <= window)
         heap.push({best[i] + distance(n[i].p, n[j].p), i, Kind::kCurve, kDistance});
     }
@@ -338,10 +338,11 @@ struct Chain {
       // Each stage costs more than the last, and runs only for the cheapest.
       std::vector<DubinsPath>& w = words[c.from];
       if (c.known == kDistance) {
-        w = dubins_words({n[c.from].p.x, n[c.from].p.y, n[c.from].out}, {n[j].p.x, n[j].p.y, n[j].in},
-                         q.radius);
+        w = dubins_words({n[c.from].p.x, n[c.from].p.y, n[c.from].out},
+                         {n[j].p.x, n[j].p.y, n[j].in}, q.radius);
         for (std::size_t m = 0; m < w.size(); ++m)
-          heap.push({best[c.from] + w[m].length, c.from, Kind::kCurve, kLength, static_cast<int>(m)});
+          heap.push(
+              {best[c.from] + w[m].length, c.from, Kind::kCurve, kLength, static_cast<int>(m)});
         continue;
       }
       const DubinsPath& d = w[c.word];
@@ -443,7 +444,11 @@ class Assembler {
     for (std::size_t m = 1; m < pts.size(); ++m) {
       along += distance({pts[m - 1].x, pts[m - 1].y}, {pts[m].x, pts[m].y});
       const double f = s.curve.length > 0 ? std::min(1.0, along / s.curve.length) : 1.0;
-      o_.push({pts[m].x, pts[m].y}, pts[m].theta, a + f * (b - a));
+      // The curve ends on the pose to rounding (dubins.cpp): the pose's own
+      // point, so that a via-point is an output point exactly.
+      const bool end = m + 1 == pts.size();
+      o_.push(end ? n_[j].p : Point2{pts[m].x, pts[m].y}, end ? n_[j].in : pts[m].theta,
+              a + f * (b - a));
     }
   }
 
@@ -453,7 +458,8 @@ class Assembler {
       emit_straight(o_, k_.v[m], k_.at[m], q_.spacing);
       if (angle_between(k_.dir[m - 1], k_.dir[m]) <= kAngleTolerance) continue;
       line_.warnings.push_back(
-          {k_.v[m], warning_text("corner at (%.3f, %.3f): no free curve of the radius turns here; the raw "
+          {k_.v[m],
+           warning_text("corner at (%.3f, %.3f): no free curve of the radius turns here; the raw "
                         "corner is kept (a turn in place)",
                         k_.v[m].x, k_.v[m].y)});
     }
@@ -500,13 +506,27 @@ DrivableLine drivable_line(const Path& raw, const std::vector<std::size_t>& join
   const Skeleton k = skeleton_of(p, corners(p, eps, q.free));
   Builder b{k, q, {}};
   b.build();
-  Chain c{k,  q,  b.nodes, std::max(12 * q.radius, 3.0), std::max(q.max_offset, 3 * q.radius) + eps,
-          std::min(q.spacing, 0.2 * q.radius), {}, {}, {}};
+  Chain c{k,
+          q,
+          b.nodes,
+          std::max(12 * q.radius, 3.0),
+          std::max(q.max_offset, 3 * q.radius) + eps,
+          std::min(q.spacing, 0.2 * q.radius),
+          {},
+          {},
+          {}};
   c.run();
   int goal = -1;
   const int last_band = b.nodes.back().band;
   for (int j = 0; j < static_cast<int>(b.nodes.size()); ++j)
     if (b.nodes[j].band == last_band && (goal < 0 || c.best[j] < c.best[goal])) goal = j;
+  if (goal < 0 || !(c.best[goal] < kInf)) {  // the raw chain always reaches it: a guard
+    DrivableLine same;
+    same.path = raw;
+    same.joints = joints;
+    same.warnings.push_back({p.x.back(), "no drivable line was built; the raw path is kept"});
+    return same;
+  }
   return Assembler(k, q, b.nodes, c).line(goal, p);
 }
 

@@ -122,17 +122,17 @@ std::optional<DubinsPath> realise(const Word& w, const Pose2& from, const Pose2&
 }  // namespace
 
 std::vector<DubinsPath> dubins_words(const Pose2& from, const Pose2& to, double r) {
-  const bool finite = std::isfinite(from.x) && std::isfinite(from.y) &&
-                      std::isfinite(from.theta) && std::isfinite(to.x) && std::isfinite(to.y) &&
-                      std::isfinite(to.theta) && std::isfinite(r) && r > 0;
+  const bool finite = std::isfinite(from.x) && std::isfinite(from.y) && std::isfinite(from.theta) &&
+                      std::isfinite(to.x) && std::isfinite(to.y) && std::isfinite(to.theta) &&
+                      std::isfinite(r) && r > 0;
   std::vector<DubinsPath> out;
   if (!finite) return out;
   const double dx = to.x - from.x, dy = to.y - from.y;
   const double d = std::hypot(dx, dy) / r;
   const double phi = d > 0 ? std::atan2(dy, dx) : 0.0;
   const double a = mod2pi(from.theta - phi), b = mod2pi(to.theta - phi);
-  for (const Word& w : {lsl(d, a, b), rsr(d, a, b), lsr(d, a, b), rsl(d, a, b), rlr(d, a, b),
-                        lrl(d, a, b)}) {
+  for (const Word& w :
+       {lsl(d, a, b), rsr(d, a, b), lsr(d, a, b), rsl(d, a, b), rlr(d, a, b), lrl(d, a, b)}) {
     std::optional<DubinsPath> p = realise(w, from, to, r);
     if (p) out.push_back(*p);
   }

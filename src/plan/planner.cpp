@@ -277,8 +277,8 @@ void assemble_route(const detail::QueryLimits& q, const Ends& e, const std::vect
 /// docs/planning.md on the query's limits.
 /// `hs`, `hg`: the start's and goal's given headings (the request's ends only).
 PlanResult plan_leg(const detail::QueryLimits& q, const PlannerOptions& o, const Pose2& start,
-                    const Pose2& goal, const Which& from, const Which& to,
-                    std::optional<double> hs, std::optional<double> hg) {
+                    const Pose2& goal, const Which& from, const Which& to, std::optional<double> hs,
+                    std::optional<double> hg) {
   const detail::LegJoints joints{from.kind == Which::kVia, to.kind == Which::kVia};
   const auto t0 = Clock::now();
   PlanResult r;
@@ -447,7 +447,21 @@ void drive(const detail::QueryLimits& q, const PlannerOptions& o, const PlanRequ
   dq.free = detail::query_free(q);
   const Map& map = q.map();
   dq.passable = [&map](Point2 p) { return map.locate(p).has_value(); };
+  std::vector<Point2> vias;
+  for (const std::size_t j : joints) vias.push_back({r.path[j].x, r.path[j].y});
   detail::DrivableLine line = detail::drivable_line(r.path, joints, dq);
+  // Each via-point is an output point: the legs end at its first one after the
+  // last leg's end (a via-point on the start or goal included).
+  line.joints.clear();
+  std::size_t from = 0;
+  for (const Point2 v : vias) {
+    std::size_t at = from;
+    while (at + 1 < line.path.size() &&
+           std::hypot(line.path[at].x - v.x, line.path[at].y - v.y) > 1e-9)
+      ++at;
+    line.joints.push_back(at);
+    from = at;
+  }
   r.path = std::move(line.path);
   r.warnings = std::move(line.warnings);
   r.turn_in_place = line.turn_in_place;
@@ -498,16 +512,16 @@ PlanResult plan_in_frame(const Map& map, const PlannerOptions& options,
   }
   const bool single = points.size() == 2;
   for (std::size_t k = 0; k + 1 < points.size(); ++k) {
-    // Turns weigh in the cuts' choice without the radius (with it, the curves).
-    const bool weigh = options.turn_weight > 0 && !(options.min_turn_radius > 0);
-    const std::optional<double> hs =
-        weigh && k == 0 && request.start_heading ? std::optional<double>(request.start.theta)
-                                                 : std::nullopt;
+    // A given heading weighs in the cuts' choice: the turns in place by
+    // turn_weight, or with a radius the curve onto the lane.
+    const bool weigh = options.turn_weight > 0 || options.min_turn_radius > 0;
+    const std::optional<double> hs = weigh && k == 0 && request.start_heading
+                                         ? std::optional<double>(request.start.theta)
+                                         : std::nullopt;
     const std::optional<double> hg = weigh && k + 2 == points.size() && request.goal_heading
                                          ? std::optional<double>(request.goal.theta)
                                          : std::nullopt;
-    PlanResult leg =
-        plan_leg(q, options, points[k], points[k + 1], which[k], which[k + 1], hs, hg);
+    PlanResult leg = plan_leg(q, options, points[k], points[k + 1], which[k], which[k + 1], hs, hg);
     if (k == 0) r.plan_case = leg.plan_case;
     if (!leg.ok()) {
       if (!single) leg.message = "leg " + std::to_string(k) + ": " + leg.message;

@@ -93,7 +93,7 @@ TEST(CliPlan, GoodQueryPrintsTheJsonContract) {
   ASSERT_EQ(r.code, 0) << describe(r);
   const json j = parse(r.out);
   ASSERT_TRUE(j.is_object());
-  EXPECT_EQ(j.size(), 11u);
+  EXPECT_EQ(j.size(), 13u);
   EXPECT_EQ(j["status"], "ok");
   // Every part driven, in order, with its length: the cuts (0.5 m each) and the two
   // pieces of lane A (7 m of the first from the start's foot, 6 m of the second).

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "clearance_check.hpp"
 #include "cover/area_sweep.hpp"
 #include "laneplan/coverage.hpp"
 #include "laneplan/demo/garage.hpp"
@@ -24,7 +25,6 @@
 #include "laneplan/demo/transform.hpp"
 #include "laneplan/map.hpp"
 #include "laneplan/planner.hpp"
-#include "clearance_check.hpp"
 #include "test_maps.hpp"
 
 namespace laneplan {

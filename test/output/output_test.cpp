@@ -89,15 +89,30 @@ std::set<std::string> keys(const json& j) {
 
 // --- JSON -------------------------------------------------------------------------------
 
+TEST(OutputJson, TurnsInPlaceAndWarningsAsTheContractSays) {
+  const auto map = Map::build(two_lane_passage());
+  PlanResult r = straight_result();
+  r.turn_in_place = {0.5, -3.0};
+  r.warnings.push_back({{1.25, 2.5}, "start: no free curve"});
+  for (const std::string& text : {plan_to_json(*map, r), plan_to_json_line(*map, r, "7")}) {
+    const json j = json::parse(text);
+    EXPECT_EQ(j["turn_in_place"], json::parse(R"({"start": 0.5, "goal": -3.0})"));
+    EXPECT_EQ(j["warnings"],
+              json::parse(R"([{"at": [1.25, 2.5], "message": "start: no free curve"}])"));
+  }
+}
+
 TEST(OutputJson, HasExactlyTheContractKeysAndTypes) {
   const auto map = Map::build(two_lane_passage());
   PlanResult r = straight_result();
   r.metrics = PathMetrics{14.0, 0.1, 0.25, 5};
   const json j = json::parse(plan_to_json(*map, r, run_times(12.5, 10.0, 20.0, 3)));
 
-  EXPECT_EQ(keys(j),
-            (std::set<std::string>{"status", "message", "case", "length", "cost", "metrics",
-                                   "time_us", "route", "legs", "curvature", "path"}));
+  EXPECT_EQ(keys(j), (std::set<std::string>{"status", "message", "case", "length", "cost",
+                                            "metrics", "time_us", "route", "legs", "curvature",
+                                            "turn_in_place", "warnings", "path"}));
+  EXPECT_EQ(j["turn_in_place"], json::parse(R"({"start": 0.0, "goal": 0.0})"));
+  EXPECT_TRUE(j["warnings"].is_array() && j["warnings"].empty());
   // Every part driven, in order: the cuts, and the lanes by feature id and piece.
   EXPECT_EQ(j["route"], json::parse(R"([{"off_lane": "start_access", "length": 0.5},
                                         {"lane": "A", "piece": 0, "length": 7.0},
@@ -210,7 +225,8 @@ TEST(OutputJson, BatchLineIsOneCompactLineWithTheIdFirst) {
   EXPECT_EQ(line.rfind(R"({"id":{"robot":3},)", 0), 0u);
   const json j = json::parse(line);
   EXPECT_EQ(keys(j), (std::set<std::string>{"id", "status", "message", "case", "length", "cost",
-                                            "time_us", "route", "legs", "curvature", "path"}));
+                                            "time_us", "route", "legs", "curvature",
+                                            "turn_in_place", "warnings", "path"}));
   EXPECT_EQ(j["time_us"].get<double>(), 7.5);
   // With the result's metrics (PlannerOptions::metrics), after cost as in plan_to_json.
   r.metrics = PathMetrics{14.0, 0.1, 0.25, 5};

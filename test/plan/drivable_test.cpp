@@ -101,7 +101,8 @@ TEST(Dubins, SamplesLieOnTheCurveAndEndOnTheGoal) {
     }
   }
   // Poses on one line, the same way: the straight between them.
-  const auto d = detail::shortest_dubins({1, 1, 0.3}, {1 + 4 * std::cos(0.3), 1 + 4 * std::sin(0.3), 0.3}, 0.5);
+  const auto d = detail::shortest_dubins({1, 1, 0.3},
+                                         {1 + 4 * std::cos(0.3), 1 + 4 * std::sin(0.3), 0.3}, 0.5);
   ASSERT_TRUE(d.has_value());
   EXPECT_NEAR(d->length, 4.0, 1e-9);
 }
@@ -165,7 +166,9 @@ TEST_P(DrivableCopies, RandomHeadingsMeetEveryPromise) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Copies, DrivableCopies, ::testing::ValuesIn(kCopies),
-                         [](const ::testing::TestParamInfo<Copy>& p) { return std::string(p.param.name); });
+                         [](const ::testing::TestParamInfo<Copy>& p) {
+                           return std::string(p.param.name);
+                         });
 
 TEST(Drivable, ViaPointIsPassedThroughNotVisitedBySpur) {
   const auto map = test::demo_garage();
@@ -235,7 +238,9 @@ TEST(Headings, WithoutRadiusTheEndsTurnInPlace) {
   weighed.turn_weight = 2.0;
   const PlanResult w = Planner(map, weighed).plan(q);
   const double turns = std::abs(w.turn_in_place.start) + std::abs(w.turn_in_place.goal);
-  EXPECT_LE(w.cost, r.cost + 2.0 * (std::abs(r.turn_in_place.start) + std::abs(r.turn_in_place.goal)) + 1e-9);
+  EXPECT_LE(
+      w.cost,
+      r.cost + 2.0 * (std::abs(r.turn_in_place.start) + std::abs(r.turn_in_place.goal)) + 1e-9);
   EXPECT_GE(w.cost, free.cost + 2.0 * turns - 1e-9);
 }
 
@@ -265,7 +270,8 @@ TEST(Headings, BadRadiusOrHeadingIsAUsageErrorNamingIt) {
 
 TEST(Headings, CliReportsTurnsAndRefusesANegativeRadius) {
   const std::string map = test::q(test::kDemoGarage);
-  const auto ok = test::laneplan("plan " + map + " --start 8.3,20,3.14159 --goal 40,60 --format json");
+  const auto ok =
+      test::laneplan("plan " + map + " --start 8.3,20,3.14159 --goal 40,60 --format json");
   ASSERT_EQ(ok.code, 0) << test::describe(ok);
   EXPECT_NE(ok.out.find("\"turn_in_place\": {\"start\":-2.45"), std::string::npos)
       << ok.out.substr(0, 3000);

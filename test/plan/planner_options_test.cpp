@@ -17,10 +17,23 @@ namespace {
 
 // The fields of PlannerOptions, in the order of the struct. A field added there
 // must be added here and to planner_option_specs().
-const std::vector<std::string> kFields = {
-    "mode",       "spacing",           "tie_tolerance",      "widen_lanes",   "reverse_mapping",
-    "cut_radius", "on_lane_tolerance", "intersection_mode",  "line_of_sight", "fallback",
-    "smooth",     "smooth_max_offset", "smooth_max_heading", "smooth_pull",   "metrics"};
+const std::vector<std::string> kFields = {"mode",
+                                          "spacing",
+                                          "tie_tolerance",
+                                          "widen_lanes",
+                                          "reverse_mapping",
+                                          "cut_radius",
+                                          "on_lane_tolerance",
+                                          "intersection_mode",
+                                          "line_of_sight",
+                                          "fallback",
+                                          "smooth",
+                                          "smooth_max_offset",
+                                          "smooth_max_heading",
+                                          "smooth_pull",
+                                          "min_turn_radius",
+                                          "turn_weight",
+                                          "metrics"};
 
 std::string error_of(const PlannerOptions& o) {
   try {
