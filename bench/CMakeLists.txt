@@ -72,3 +72,18 @@ add_executable(drivable drivable.cpp)
 target_link_libraries(drivable PRIVATE laneplan::demo)
 laneplan_warnings(drivable)
 target_compile_definitions(drivable PRIVATE LANEPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The continuous solvers against the drivable line's construction (docs/design.md
+# §3.11): built only where NLopt and Ipopt are installed; not part of ci/.
+find_package(PkgConfig QUIET)
+if(PkgConfig_FOUND)
+  pkg_check_modules(LANEPLAN_NLP QUIET IMPORTED_TARGET nlopt ipopt)
+endif()
+if(LANEPLAN_NLP_FOUND)
+  add_executable(solver_compare solver_compare.cpp)
+  target_link_libraries(solver_compare PRIVATE laneplan::demo PkgConfig::LANEPLAN_NLP)
+  find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+  target_link_libraries(solver_compare PRIVATE Eigen3::Eigen)
+  laneplan_warnings(solver_compare)
+  target_compile_definitions(solver_compare PRIVATE LANEPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()

@@ -17,7 +17,7 @@ double mod2pi(double a) {
 Pose2 drive(const Pose2& a, const DubinsPiece& p, double length, double r) {
   if (p.turn == 0)
     return {a.x + length * std::cos(a.theta), a.y + length * std::sin(a.theta), a.theta};
-  const double k = static_cast<double>(p.turn);
+  const auto k = static_cast<double>(p.turn);
   const double phi = k * length / r;  // signed turn
   const double th = a.theta + phi;
   return {a.x + k * r * (std::sin(th) - std::sin(a.theta)),

@@ -448,6 +448,7 @@ void drive(const detail::QueryLimits& q, const PlannerOptions& o, const PlanRequ
   const Map& map = q.map();
   dq.passable = [&map](Point2 p) { return map.locate(p).has_value(); };
   std::vector<Point2> vias;
+  vias.reserve(joints.size());
   for (const std::size_t j : joints) vias.push_back({r.path[j].x, r.path[j].y});
   detail::DrivableLine line = detail::drivable_line(r.path, joints, dq);
   // Each via-point is an output point: the legs end at its first one after the
