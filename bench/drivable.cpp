@@ -1,9 +1,10 @@
 // The drivable reference line (PlannerOptions::min_turn_radius), measured and
 // pictured (docs/planning.md, "Drivable reference line"; docs/performance.md).
 //
-//   build/release/bench/drivable [--queries N] [--radius R] [--seed S]
+//   build/release/bench/drivable [--queries N] [--radius R] [--seed S] [--intersections 1]
 //
-// Measure: N random demo-garage queries, each start and goal with a random
+// Measure: N random demo-garage queries (passages and parking areas; with
+// --intersections 1 inside intersections too), each start and goal with a random
 // heading, planned with the headings met by turns in place (radius 0) and with
 // the radius. Prints a Markdown table: the share of plans with no warning and
 // the share whose discrete curvature (computed here) is within 1/R + 1 %; the
@@ -39,6 +40,7 @@ struct Args {
   std::size_t queries = 1000;
   double radius = 0.5;
   std::uint64_t seed = 20261221;
+  bool intersections = false;  ///< draw the points inside intersections too
 };
 
 bool parse(int argc, char** argv, Args& a) {
@@ -51,6 +53,8 @@ bool parse(int argc, char** argv, Args& a) {
       a.radius = std::strtod(v, nullptr);
     } else if (k == "--seed") {
       a.seed = std::strtoull(v, nullptr, 10);
+    } else if (k == "--intersections") {
+      a.intersections = std::strcmp(v, "1") == 0;
     } else {
       return false;
     }
@@ -143,7 +147,9 @@ void turn_weights(const std::shared_ptr<const laneplan::Map>& map,
 
 int measure(const std::shared_ptr<const laneplan::Map>& map, const Args& a) {
   const laneplan::Planner raw(map), drv(map, with_radius(a.radius));
-  const auto pts = laneplan::sample_free_points(*map, 2 * a.queries, a.seed);
+  laneplan::SampleOptions where;
+  where.intersections = a.intersections;
+  const auto pts = laneplan::sample_free_points(*map, 2 * a.queries, a.seed, where);
   std::mt19937_64 rng(a.seed);
   std::uniform_real_distribution<double> heading(-kPi, kPi);
   Row row;
@@ -152,8 +158,9 @@ int measure(const std::shared_ptr<const laneplan::Map>& map, const Args& a) {
     measure_one(map, raw, drv, request(pts[i], ts, pts[i + 1], tg), a.radius, row);
   }
   const double n = static_cast<double>(std::max<std::size_t>(row.planned, 1));
-  std::printf("%zu random demo queries, random headings, R = %.3g m (seed %llu): %zu planned\n\n",
-              a.queries, a.radius, static_cast<unsigned long long>(a.seed), row.planned);
+  std::printf("%zu random demo queries%s, random headings, R = %.3g m (seed %llu): %zu planned\n\n",
+              a.queries, a.intersections ? " (intersections too)" : "", a.radius,
+              static_cast<unsigned long long>(a.seed), row.planned);
   std::printf("| figure | value |\n|---|---|\n");
   std::printf("| no warning | %.1f %% |\n", 100.0 * static_cast<double>(row.clean) / n);
   std::printf("| curvature within 1/R + 1 %% | %.1f %% |\n", 100.0 * row.bounded / n);
@@ -229,7 +236,8 @@ void turn_weights(const std::shared_ptr<const laneplan::Map>& map,
 int main(int argc, char** argv) {
   Args a;
   if (!parse(argc, argv, a)) {
-    std::fprintf(stderr, "usage: drivable [--queries N] [--radius R] [--seed S]\n");
+    std::fprintf(stderr,
+                 "usage: drivable [--queries N] [--radius R] [--seed S] [--intersections 1]\n");
     return 2;
   }
   const auto map = laneplan::Map::build(

@@ -66,23 +66,18 @@ rc::Gen<Case> gen_case() {
       rc::gen::arbitrary<bool>(), rc::gen::inRange(0, 3), rc::gen::arbitrary<std::uint64_t>());
 }
 
-RC_GTEST_PROP(DrivableProperty, DrivableLinesKeepEveryPromise, ()) {
-  const Case c = *gen_case();
-  std::shared_ptr<const Map> map;
-  try {
-    map = Map::build(transformed(generate_garage(c.spec), c.motion));
-  } catch (const UsageError&) {
-    RC_DISCARD("the garage does not build");
-  }
+/// "" when every query of the case keeps every promise, else the first broken;
+/// `warned` counts the plans with a warning.
+std::string broken_in(const Case& c, const Map& map, int& warned) {
   PlannerOptions o;
   o.min_turn_radius = c.radius;
-  const Planner plain(map), drive(map, o);
+  std::shared_ptr<const Map> shared(&map, [](const Map*) {});
+  const Planner plain(shared), drive(shared, o);
   SampleOptions where;
   where.intersections = c.seed % 2 == 0;  // Case 2 and the mixed cases in half
-  const auto pts = sample_free_points(*map, 3 * kQueries, c.seed, where);
+  const auto pts = sample_free_points(map, 3 * kQueries, c.seed, where);
   std::mt19937_64 rng(c.seed);
   std::uniform_real_distribution<double> th(-kPi, kPi);
-  int warned = 0, planned = 0;
   for (std::size_t i = 0; i + 2 < pts.size(); i += 3) {
     PlanRequest q;
     q.start = {pts[i].x, pts[i].y, th(rng)};
@@ -90,19 +85,58 @@ RC_GTEST_PROP(DrivableProperty, DrivableLinesKeepEveryPromise, ()) {
     q.start_heading = q.goal_heading = true;
     if (i % 2 == 1) q.via.push_back({pts[i + 2].x, pts[i + 2].y, 0});
     const PlanResult a = plain.plan(q), b = drive.plan(q);
-    const std::string why = drivable_check::broken(*map, q, b, a, c.radius);
-    if (!why.empty()) {
-      std::ostringstream at;
-      at.precision(17);
-      at << describe(c) << " query " << i / 3 << " (" << q.start.x << ", " << q.start.y << ", "
-         << q.start.theta << ") -> (" << q.goal.x << ", " << q.goal.y << ", " << q.goal.theta
-         << "): " << why;
-      RC_FAIL(at.str());
-    }
-    planned += b.ok() ? 1 : 0;
     warned += b.warnings.empty() ? 0 : 1;
+    const std::string why = drivable_check::broken(map, q, b, a, c.radius);
+    if (why.empty()) continue;
+    std::ostringstream at;
+    at.precision(17);
+    at << describe(c) << " query " << i / 3 << " (" << q.start.x << ", " << q.start.y << ", "
+       << q.start.theta << ") -> (" << q.goal.x << ", " << q.goal.y << ", " << q.goal.theta
+       << "): " << why;
+    return at.str();
   }
+  return "";
+}
+
+std::shared_ptr<const Map> map_of(const Case& c) {
+  try {
+    return Map::build(transformed(generate_garage(c.spec), c.motion));
+  } catch (const UsageError&) {
+    return nullptr;
+  }
+}
+
+RC_GTEST_PROP(DrivableProperty, DrivableLinesKeepEveryPromise, ()) {
+  const Case c = *gen_case();
+  const auto map = map_of(c);
+  RC_PRE(map != nullptr);
+  int warned = 0;
+  const std::string why = broken_in(c, *map, warned);
+  if (!why.empty()) RC_FAIL(why);
   RC_TAG(warned == 0 ? "no warning" : "some warned");
+}
+
+// Cases that failed once, kept. 1: a Dubins word with a last arc of 1.8e-9 m
+// sampled as a point of its own, on a garage moved to (2e5, 6e5): its segment's
+// direction was rounding, a discrete curvature of 3.26 1/m for R = 1 m.
+TEST(DrivableProperty, Regressions) {
+  Case c;
+  c.spec.width = 40;
+  c.spec.length = 68;
+  c.spec.long_passages = 2;
+  c.spec.cross_passages = 2;
+  c.spec.occupancy_resolution = 0;
+  c.spec.lane_piece_length = 10;
+  c.spec.seed = 0;
+  c.motion.angle = 3.6826447217080354;
+  c.motion.shift = {200000.37, 599999.89000000001};
+  c.motion.mirror = true;
+  c.radius = 1;
+  c.seed = 455859858512306;
+  const auto map = map_of(c);
+  ASSERT_NE(map, nullptr);
+  int warned = 0;
+  EXPECT_EQ(broken_in(c, *map, warned), "");
 }
 
 }  // namespace

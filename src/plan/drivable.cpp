@@ -14,6 +14,9 @@ namespace laneplan::detail {
 namespace {
 
 constexpr double kNoLength = 1e-9;  // shorter segments have no direction
+// Output points closer than this (and not on each other) are merged: the
+// direction of so short a segment would be rounding (Out::push).
+constexpr double kMerge = 1e-6;
 // What a kept raw corner or a turn in place costs in the chain, metres: any
 // curve that fits is cheaper, and the fewest such places are kept.
 constexpr double kPenalty = 1e6;
@@ -194,10 +197,10 @@ struct Builder {
     }
     std::sort(offs.begin(), offs.end());
     offs.erase(std::unique(offs.begin(), offs.end(),
-                           [](double a, double b) { return std::abs(a - b) <= 1e-9; }),
+                           [](double a, double b) { return std::abs(a - b) <= kMerge; }),
                offs.end());
     for (const double e : offs) {
-      if (e <= kNoLength || e >= len - kNoLength) continue;
+      if (e <= kMerge || e >= len - kMerge) continue;
       Node n;
       n.p = lerp(k.v[i], k.v[i + 1], e / len);
       n.in = n.out = k.dir[i];
@@ -242,6 +245,9 @@ struct Chain {
   double reach = 0;   ///< how far a curve may leave the skeleton
   double step = 0;    ///< sample distance along curves
   std::vector<int> next_raw;
+  std::vector<std::vector<int>> prev_raw;     ///< the nodes whose next_raw is this one
+  std::vector<std::vector<int>> on_straight;  ///< the nodes leaving along each straight
+  std::vector<int> seen;                      ///< predecessors(): the last j that took it
   std::vector<double> best;
   std::vector<Step> how;
 
@@ -303,66 +309,89 @@ struct Chain {
 
   struct Cand {
     double key;
-    int from;
+    int from;  ///< the slot in reach_node's predecessors
     Kind kind;
     Known known;
     int word = -1;  ///< of the curve's words, once they are known
     bool operator>(const Cand& o) const { return key > o.key; }
   };
 
+  /// The nodes that may lead into j: those within `window` behind it, those on
+  /// its straight (however far) and those whose next raw piece ends at j.
+  std::vector<int> predecessors(int j) {
+    std::vector<int> out;
+    const auto take = [&](int i) {
+      if (i >= j || seen[i] == j || !allowed(i, j) || best[i] >= kInf) return;
+      seen[i] = j;
+      out.push_back(i);
+    };
+    for (int i = j - 1; i >= 0 && n[j].at - n[i].at <= window; --i) take(i);
+    if (n[j].before >= 0)
+      for (const int i : on_straight[static_cast<std::size_t>(n[j].before)]) take(i);
+    for (const int i : prev_raw[static_cast<std::size_t>(j)]) take(i);
+    return out;
+  }
+
   /// The cheapest way into node j: candidates by a lower bound, curves computed
   /// and checked only when they come first.
   void reach_node(int j) {
+    const std::vector<int> from = predecessors(j);
     std::priority_queue<Cand, std::vector<Cand>, std::greater<>> heap;
-    for (int i = j - 1; i >= 0; --i) {
-      if (!allowed(i, j) || best[i] >= kInf) continue;
+    for (std::size_t slot = 0; slot < from.size(); ++slot) {
+      const int i = from[slot];
+      const auto k_slot = static_cast<int>(slot);
       if (straight(i, j)) {
-        heap.push({best[i] + n[j].at - n[i].at, i, Kind::kStraight, kCost});
+        heap.push({best[i] + n[j].at - n[i].at, k_slot, Kind::kStraight, kCost});
         continue;
       }
       if (next_raw[i] == j)
-        heap.push(
-            {best[i] + n[j].at - n[i].at + kPenalty * corners_between(i, j), i, Kind::kRaw, kCost});
+        heap.push({best[i] + n[j].at - n[i].at + kPenalty * corners_between(i, j), k_slot,
+                   Kind::kRaw, kCost});
       if (n[j].at - n[i].at <= window)
-        heap.push({best[i] + distance(n[i].p, n[j].p), i, Kind::kCurve, kDistance});
+        heap.push({best[i] + distance(n[i].p, n[j].p), k_slot, Kind::kCurve, kDistance});
     }
-    std::vector<std::vector<DubinsPath>> words(static_cast<std::size_t>(j));
+    std::vector<std::vector<DubinsPath>> words(from.size());
     while (!heap.empty()) {
       const Cand c = heap.top();
       heap.pop();
+      const int i = from[static_cast<std::size_t>(c.from)];
+      std::vector<DubinsPath>& w = words[static_cast<std::size_t>(c.from)];
       if (c.kind != Kind::kCurve || c.known == kCleared) {
         best[j] = c.key + n[j].penalty;
-        how[j] = {c.from, c.kind, c.kind == Kind::kCurve ? words[c.from][c.word] : DubinsPath{}};
+        how[j] = {i, c.kind, c.kind == Kind::kCurve ? w[c.word] : DubinsPath{}};
         return;
       }
       // Each stage costs more than the last, and runs only for the cheapest.
-      std::vector<DubinsPath>& w = words[c.from];
       if (c.known == kDistance) {
-        w = dubins_words({n[c.from].p.x, n[c.from].p.y, n[c.from].out},
-                         {n[j].p.x, n[j].p.y, n[j].in}, q.radius);
+        w = dubins_words({n[i].p.x, n[i].p.y, n[i].out}, {n[j].p.x, n[j].p.y, n[j].in}, q.radius);
         for (std::size_t m = 0; m < w.size(); ++m)
-          heap.push(
-              {best[c.from] + w[m].length, c.from, Kind::kCurve, kLength, static_cast<int>(m)});
+          heap.push({best[i] + w[m].length, c.from, Kind::kCurve, kLength, static_cast<int>(m)});
         continue;
       }
       const DubinsPath& d = w[c.word];
-      const std::vector<Pose2> pts = sample_dubins(d, step);
-      const double more = c.known == kLength ? curve_cost(pts, d.length, c.from, j)
-                                             : (clear(pts) ? c.key - best[c.from] : kInf);
+      const std::vector<Pose2> pts = sample_dubins(d, step, q.spacing);
+      const double more = c.known == kLength ? curve_cost(pts, d.length, i, j)
+                                             : (clear(pts) ? c.key - best[i] : kInf);
       if (more < kInf)
-        heap.push({best[c.from] + more, c.from, Kind::kCurve, Known(c.known + 1), c.word});
+        heap.push({best[i] + more, c.from, Kind::kCurve, Known(c.known + 1), c.word});
     }
   }
 
   void run() {
     const int count = static_cast<int>(n.size());
     next_raw.assign(n.size(), -1);
-    for (int i = 0; i < count; ++i)
+    prev_raw.assign(n.size(), {});
+    on_straight.assign(k.dir.size(), {});
+    seen.assign(n.size(), -1);
+    for (int i = 0; i < count; ++i) {
+      if (n[i].after >= 0) on_straight[static_cast<std::size_t>(n[i].after)].push_back(i);
       for (int j = i + 1; j < count && n[i].raw_ok; ++j)
         if (n[j].raw_ok && allowed(i, j)) {
           next_raw[i] = j;
+          prev_raw[static_cast<std::size_t>(j)].push_back(i);
           break;
         }
+    }
     best.assign(n.size(), kInf);
     how.assign(n.size(), Step{});
     for (int j = 0; j < count; ++j) {
@@ -379,10 +408,26 @@ struct Chain {
 struct Out {
   Path path;
   std::vector<double> at;
+  bool last_is_node = false;
 
-  void push(Point2 p, double theta, double s) {
+  /// A point within kMerge of the last one, but not on it, would leave a segment
+  /// whose direction is rounding: an intermediate point is then left out, and a
+  /// node's point (an edge's end) takes the place of an intermediate last one.
+  /// A turn in place repeats its point exactly.
+  void push(Point2 p, double theta, double s, bool node) {
+    if (!path.empty()) {
+      const double d = distance(p, last());
+      if (d > 0 && d < kMerge && !node) return;
+      if (d > 0 && d < kMerge && !last_is_node) {
+        path.back() = {p.x, p.y, theta, kNoLane};
+        at.back() = s;
+        last_is_node = true;
+        return;
+      }
+    }
     path.push_back({p.x, p.y, theta, kNoLane});
     at.push_back(s);
+    last_is_node = node;
   }
   Point2 last() const { return {path.back().x, path.back().y}; }
 };
@@ -396,7 +441,7 @@ void emit_straight(Out& o, Point2 b, double at_b, double spacing) {
   const int steps = std::max(1, static_cast<int>(std::ceil(len / spacing - 1e-9)));
   for (int m = 1; m <= steps; ++m) {
     const double f = static_cast<double>(m) / steps;
-    o.push(m == steps ? b : lerp(a, b, f), th, at_a + f * (at_b - at_a));
+    o.push(m == steps ? b : lerp(a, b, f), th, at_a + f * (at_b - at_a), m == steps);
   }
 }
 
@@ -410,7 +455,7 @@ class Assembler {
     for (int j = goal; j >= 0; j = c_.how[j].from) chain.push_back(j);
     std::reverse(chain.begin(), chain.end());
     const Node& first = n_[chain.front()];
-    o_.push(first.p, first.in, first.at);
+    o_.push(first.p, first.in, first.at, true);
     arrive(chain.front(), true);
     for (std::size_t m = 1; m < chain.size(); ++m) {
       edge(chain[m - 1], chain[m]);
@@ -430,7 +475,7 @@ class Assembler {
     if (std::abs(t) > 0) {
       if (v.before < 0) line_.turn_in_place.start = t;
       if (v.after < 0) line_.turn_in_place.goal = t;
-      o_.push(v.p, v.out, v.at);  // the turn in place: the same point, the new heading
+      o_.push(v.p, v.out, v.at, true);  // the turn in place: the same point, the new heading
     }
   }
 
@@ -438,7 +483,7 @@ class Assembler {
     const Step& s = c_.how[j];
     if (s.kind == Kind::kStraight) return emit_straight(o_, n_[j].p, n_[j].at, q_.spacing);
     if (s.kind == Kind::kRaw) return raw(i, j);
-    const std::vector<Pose2> pts = sample_dubins(s.curve, c_.step);
+    const std::vector<Pose2> pts = sample_dubins(s.curve, c_.step, q_.spacing);
     const double a = n_[i].at, b = n_[j].at;
     double along = 0;
     for (std::size_t m = 1; m < pts.size(); ++m) {
@@ -448,7 +493,7 @@ class Assembler {
       // point, so that a via-point is an output point exactly.
       const bool end = m + 1 == pts.size();
       o_.push(end ? n_[j].p : Point2{pts[m].x, pts[m].y}, end ? n_[j].in : pts[m].theta,
-              a + f * (b - a));
+              a + f * (b - a), end);
     }
   }
 
@@ -506,15 +551,10 @@ DrivableLine drivable_line(const Path& raw, const std::vector<std::size_t>& join
   const Skeleton k = skeleton_of(p, corners(p, eps, q.free));
   Builder b{k, q, {}};
   b.build();
-  Chain c{k,
-          q,
-          b.nodes,
-          std::max(12 * q.radius, 3.0),
-          std::max(q.max_offset, 3 * q.radius) + eps,
-          std::min(q.spacing, 0.2 * q.radius),
-          {},
-          {},
-          {}};
+  Chain c{k, q, b.nodes, 0, 0, 0, {}, {}, {}, {}, {}, {}};
+  c.window = std::max(12 * q.radius, 3.0);
+  c.reach = std::max(q.max_offset, 3 * q.radius) + eps;
+  c.step = std::min(q.spacing, 0.2 * q.radius);
   c.run();
   int goal = -1;
   const int last_band = b.nodes.back().band;

@@ -8,6 +8,10 @@
 namespace laneplan::detail {
 namespace {
 
+/// A piece shorter than this (metres) gets no sample of its own (sample_dubins):
+/// a segment so short would have a direction of rounding.
+constexpr double kTinyPiece = 1e-6;
+
 double mod2pi(double a) {
   const double m = std::fmod(a, 2 * kPi);
   return m < 0 ? m + 2 * kPi : m;
@@ -158,12 +162,20 @@ Pose2 dubins_at(const DubinsPath& path, double s) {
   return a;
 }
 
-std::vector<Pose2> sample_dubins(const DubinsPath& path, double step) {
+std::vector<Pose2> sample_dubins(const DubinsPath& path, double arc_step, double line_step) {
   std::vector<Pose2> out{path.from};
   Pose2 a = path.from;
   for (const DubinsPiece& p : path.pieces) {
-    if (p.length <= 0) continue;
-    const int n = std::max(1, static_cast<int>(std::ceil(p.length / step - 1e-9)));
+    if (!(p.length > 0)) continue;
+    if (p.length < kTinyPiece) {  // no point of its own: its end is rounding away
+      a = drive(a, p, p.length, path.radius);
+      continue;
+    }
+    // An arc of at most 2 pi r takes at most 2 pi r / arc_step points; the cap
+    // only keeps a count of absurd steps from overflowing.
+    const double step = p.turn == 0 ? line_step : arc_step;
+    const double count = std::min(std::ceil(p.length / step - 1e-9), 1e7);
+    const int n = std::max(1, static_cast<int>(count));
     for (int i = 1; i <= n; ++i)
       out.push_back(drive(a, p, p.length * static_cast<double>(i) / n, path.radius));
     a = out.back();

@@ -37,8 +37,9 @@ std::vector<DubinsPath> dubins_words(const Pose2& from, const Pose2& to, double 
 /// The pose at distance s (0 .. length) along the path.
 Pose2 dubins_at(const DubinsPath& path, double s);
 
-/// Points along the path at most `step` apart along it, the start and every
-/// piece's end included (so every point lies on the curve).
-std::vector<Pose2> sample_dubins(const DubinsPath& path, double step);
+/// Points along the path, at most `arc_step` apart along an arc and `line_step`
+/// along a straight, the start and every piece's end included (so every point
+/// lies on the curve).
+std::vector<Pose2> sample_dubins(const DubinsPath& path, double arc_step, double line_step);
 
 }  // namespace laneplan::detail

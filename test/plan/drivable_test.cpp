@@ -87,7 +87,7 @@ TEST(Dubins, SamplesLieOnTheCurveAndEndOnTheGoal) {
     const double r = 0.5;
     const Pose2 a{xy(rng), xy(rng), th(rng)}, b{xy(rng), xy(rng), th(rng)};
     for (const detail::DubinsPath& w : detail::dubins_words(a, b, r)) {
-      const std::vector<Pose2> pts = detail::sample_dubins(w, 0.1);
+      const std::vector<Pose2> pts = detail::sample_dubins(w, 0.1, 0.1);
       ASSERT_GE(pts.size(), 2u);
       EXPECT_NEAR(pts.back().x, b.x, 1e-9);
       EXPECT_NEAR(pts.back().y, b.y, 1e-9);
