@@ -470,11 +470,12 @@ void describe(const PlannerOptions& o) {
   std::fprintf(stderr,
                "fuzz_plan: options mode=%s intersection=%s reverse=%s fallback=%d smooth=%d "
                "spacing=%g tie=%g cut_radius=%g on_lane=%g widen=%d offset=%g heading=%g "
-               "pull=%g\n",
+               "pull=%g min_turn_radius=%g turn_weight=%g\n",
                laneplan::to_string(o.mode), laneplan::to_string(o.intersection_mode),
                laneplan::to_string(o.reverse_mapping), o.fallback, o.smooth, o.spacing,
                o.tie_tolerance, o.cut_radius, o.on_lane_tolerance, o.widen_lanes,
-               o.smooth_max_offset, o.smooth_max_heading, o.smooth_pull);
+               o.smooth_max_offset, o.smooth_max_heading, o.smooth_pull, o.min_turn_radius,
+               o.turn_weight);
 }
 
 void describe(const Map& map, const PlanRequest& rq, const PlanResult& r, bool small, bool misuse) {

@@ -567,7 +567,11 @@ DrivableLine drivable_line(const Path& raw, const std::vector<std::size_t>& join
     same.warnings.push_back({p.x.back(), "no drivable line was built; the raw path is kept"});
     return same;
   }
-  return Assembler(k, q, b.nodes, c).line(goal, p);
+  DrivableLine line = Assembler(k, q, b.nodes, c).line(goal, p);
+  // The goal exactly (a last cut under 1e-9 m merged it into the point before).
+  line.path.back().x = raw.back().x;
+  line.path.back().y = raw.back().y;
+  return line;
 }
 
 }  // namespace laneplan::detail

@@ -461,6 +461,8 @@ void drive(const detail::QueryLimits& q, const PlannerOptions& o, const PlanRequ
            std::hypot(line.path[at].x - v.x, line.path[at].y - v.y) > 1e-9)
       ++at;
     line.joints.push_back(at);
+    line.path[at].x = v.x;  // exactly (a via-point may have merged with a point 1e-9 m off)
+    line.path[at].y = v.y;
     from = at;
   }
   r.path = std::move(line.path);
