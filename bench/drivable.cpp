@@ -7,7 +7,8 @@
 // --intersections 1 inside intersections too), each start and goal with a random
 // heading, planned with the headings met by turns in place (radius 0) and with
 // the radius. Prints a Markdown table: the share of plans with no warning and
-// the share whose discrete curvature (computed here) is within 1/R + 1 %; the
+// the share whose discrete curvature (PlanResult::curvature; the tests check it
+// with their own geometry) is within 1/R + 1 %; the
 // length over the plan without the radius (median, p99); the time per query
 // (median, p90) of both; the paper's d_e and theta_e (compute_metrics), median,
 // and those of the Tables' fixed queries (data/experiments/*.csv).
@@ -31,7 +32,6 @@
 
 namespace {
 
-using laneplan::Path;
 using laneplan::PlanRequest;
 using laneplan::PlanResult;
 constexpr double kPi = 3.14159265358979323846;
@@ -68,20 +68,6 @@ double quantile(std::vector<double> v, double q) {
   return v[static_cast<std::size_t>(q * static_cast<double>(v.size() - 1) + 0.5)];
 }
 
-/// Max discrete curvature: turning angle over the mean of the two segments.
-double max_curvature(const Path& p) {
-  double best = 0;
-  for (std::size_t i = 1; i + 1 < p.size(); ++i) {
-    const double ux = p[i].x - p[i - 1].x, uy = p[i].y - p[i - 1].y;
-    const double vx = p[i + 1].x - p[i].x, vy = p[i + 1].y - p[i].y;
-    const double lu = std::hypot(ux, uy), lv = std::hypot(vx, vy);
-    if (lu <= 1e-9 || lv <= 1e-9) continue;
-    const double turn = std::atan2(std::abs(ux * vy - uy * vx), ux * vx + uy * vy);
-    best = std::max(best, turn / (0.5 * (lu + lv)));
-  }
-  return best;
-}
-
 laneplan::PlannerOptions with_radius(double r) {
   laneplan::PlannerOptions o;
   o.min_turn_radius = r;
@@ -104,7 +90,7 @@ void measure_one(const std::shared_ptr<const laneplan::Map>& map, const laneplan
   for (const laneplan::PlanWarning& w : b.warnings)  // where and why, to look at
     std::fprintf(stderr, "warning: start %.3f,%.3f,%.4f goal %.3f,%.3f,%.4f: %s\n", q.start.x,
                  q.start.y, q.start.theta, q.goal.x, q.goal.y, q.goal.theta, w.message.c_str());
-  row.bounded += max_curvature(b.path) <= 1.01 / radius ? 1 : 0;
+  row.bounded += b.curvature.max <= 1.01 / radius ? 1 : 0;
   row.over.push_back(100.0 * (b.length / std::max(a.length, 1e-12) - 1.0));
   row.us_raw.push_back(a.timing.total_us);
   row.us_drv.push_back(b.timing.total_us);

@@ -417,14 +417,17 @@ void turn_in_place(const PlannerOptions& o, const PlanRequest& req, PlanResult& 
     }
   }
   if (req.goal_heading && !r.path.empty()) {
-    const double in = first_direction(r.path, true, r.path.back().theta);
+    // A path of one point (start == goal): the turn from the start's heading,
+    // or none when that is free.
+    const double in =
+        first_direction(r.path, true, req.start_heading ? req.start.theta : req.goal.theta);
     r.turn_in_place.goal = heading_turn(in, req.goal.theta);
     PathPoint p = r.path.back();
     p.theta = req.goal.theta;
     r.path.push_back(p);
     if (!r.legs.empty()) ++r.legs.back().last_point;
   }
-  if (r.legs.empty()) return;
+  if (r.legs.empty() || !(o.turn_weight > 0)) return;
   r.legs.front().cost += o.turn_weight * std::abs(r.turn_in_place.start);
   r.legs.back().cost += o.turn_weight * std::abs(r.turn_in_place.goal);
   r.cost += o.turn_weight * (std::abs(r.turn_in_place.start) + std::abs(r.turn_in_place.goal));

@@ -19,6 +19,7 @@
 
 #include "clearance_check.hpp"
 #include "cover/area_sweep.hpp"
+#include "demo_garage.hpp"
 #include "laneplan/coverage.hpp"
 #include "laneplan/demo/garage.hpp"
 #include "laneplan/demo/sampling.hpp"
@@ -36,35 +37,13 @@ using test::points_clearance;
 
 constexpr double kSlack = 1e-5;  // the documented geometry tolerance
 
-struct Copy {
-  const char* name;
-  double degrees;
-  Point2 shift;
-  bool mirror;
-};
+const test::GarageCopy kCopies[] = {{"turned30", 30, {0, 0}, false},
+                                    {"mirrored29", 29, {0, 0}, true},
+                                    {"utm13", 13, {500000, 5400000}, false}};
 
-const Copy kCopies[] = {{"turned30", 30, {0, 0}, false},
-                        {"mirrored29", 29, {0, 0}, true},
-                        {"utm13", 13, {500000, 5400000}, false}};
-
-/// The demo garage without its occupancy image (an image cannot be turned),
-/// moved as the copy says; built once per copy.
-std::shared_ptr<const Map> copy_of(const Copy& c) {
-  static std::map<std::string, std::shared_ptr<const Map>> built;
-  auto it = built.find(c.name);
-  if (it != built.end()) return it->second;
-  GarageSpec spec;
-  spec.occupancy_resolution = 0.0;
-  RigidMotion m;
-  m.angle = c.degrees * kPi / 180;
-  m.shift = c.shift;
-  m.mirror = c.mirror;
-  return built[c.name] = Map::build(transformed(generate_garage(spec), m));
-}
-
-class Clearance : public ::testing::TestWithParam<Copy> {
+class Clearance : public ::testing::TestWithParam<test::GarageCopy> {
  protected:
-  std::shared_ptr<const Map> map = copy_of(GetParam());
+  std::shared_ptr<const Map> map = test::garage_copy(GetParam());
   double r = map->options().robot_radius;
 };
 
@@ -147,10 +126,14 @@ TEST_P(Clearance, MissionTransitsAndTheLaneTourKeepTheRadius) {
 // Under the sanitizers, which look for memory and UB errors, one copy: turned and
 // far from the origin (test/CMakeLists.txt); the release run has all three.
 INSTANTIATE_TEST_SUITE_P(Demo, Clearance, ::testing::Values(kCopies[2]),
-                         [](const ::testing::TestParamInfo<Copy>& i) { return i.param.name; });
+                         [](const ::testing::TestParamInfo<test::GarageCopy>& i) {
+                           return i.param.name;
+                         });
 #else
 INSTANTIATE_TEST_SUITE_P(Demo, Clearance, ::testing::ValuesIn(kCopies),
-                         [](const ::testing::TestParamInfo<Copy>& i) { return i.param.name; });
+                         [](const ::testing::TestParamInfo<test::GarageCopy>& i) {
+                           return i.param.name;
+                         });
 #endif
 
 }  // namespace

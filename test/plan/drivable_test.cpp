@@ -107,29 +107,9 @@ TEST(Dubins, SamplesLieOnTheCurveAndEndOnTheGoal) {
   EXPECT_NEAR(d->length, 4.0, 1e-9);
 }
 
-struct Copy {
-  const char* name;
-  double degrees;
-  Point2 shift;
-  bool mirror;
-};
-
-const Copy kCopies[] = {{"turned13", 13, {0, 0}, false},
-                        {"mirrored29", 29, {0, 0}, true},
-                        {"utm31", 31, {500000, 5400000}, false}};
-
-std::shared_ptr<const Map> copy_of(const Copy& c) {
-  static std::map<std::string, std::shared_ptr<const Map>> built;
-  auto it = built.find(c.name);
-  if (it != built.end()) return it->second;
-  GarageSpec spec;
-  spec.occupancy_resolution = 0.0;
-  RigidMotion m;
-  m.angle = c.degrees * kPi / 180;
-  m.shift = c.shift;
-  m.mirror = c.mirror;
-  return built[c.name] = Map::build(transformed(generate_garage(spec), m));
-}
+const test::GarageCopy kCopies[] = {{"turned13", 13, {0, 0}, false},
+                                    {"mirrored29", 29, {0, 0}, true},
+                                    {"utm31", 31, {500000, 5400000}, false}};
 
 PlannerOptions radius(double r) {
   PlannerOptions o;
@@ -137,10 +117,10 @@ PlannerOptions radius(double r) {
   return o;
 }
 
-class DrivableCopies : public ::testing::TestWithParam<Copy> {};
+class DrivableCopies : public ::testing::TestWithParam<test::GarageCopy> {};
 
 TEST_P(DrivableCopies, RandomHeadingsMeetEveryPromise) {
-  const auto map = copy_of(GetParam());
+  const auto map = test::garage_copy(GetParam());
   const auto pts = sample_free_points(*map, 3 * 24, 5);
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> th(-kPi, kPi);
@@ -166,7 +146,7 @@ TEST_P(DrivableCopies, RandomHeadingsMeetEveryPromise) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Copies, DrivableCopies, ::testing::ValuesIn(kCopies),
-                         [](const ::testing::TestParamInfo<Copy>& p) {
+                         [](const ::testing::TestParamInfo<test::GarageCopy>& p) {
                            return std::string(p.param.name);
                          });
 
@@ -242,6 +222,27 @@ TEST(Headings, WithoutRadiusTheEndsTurnInPlace) {
       w.cost,
       r.cost + 2.0 * (std::abs(r.turn_in_place.start) + std::abs(r.turn_in_place.goal)) + 1e-9);
   EXPECT_GE(w.cost, free.cost + 2.0 * turns - 1e-9);
+}
+
+TEST(Headings, StartOnTheGoalTurnsOnceOrNotAtAll) {
+  const auto map = test::demo_garage();
+  PlanRequest q;
+  q.start = {8.3, 20, 0.5};
+  q.goal = {8.3, 20, 2.0};
+  q.start_heading = q.goal_heading = true;
+  PlannerOptions weighed;
+  weighed.turn_weight = 1.0;
+  const PlanResult both = Planner(map, weighed).plan(q);
+  ASSERT_TRUE(both.ok());
+  EXPECT_EQ(both.turn_in_place.start, 0.0);
+  EXPECT_NEAR(both.turn_in_place.goal, 1.5, 1e-12);
+  EXPECT_NEAR(both.cost, 1.5, 1e-12);
+  q.start.theta = std::nan("");  // free, so not read
+  q.start_heading = false;
+  const PlanResult one = Planner(map, weighed).plan(q);
+  ASSERT_TRUE(one.ok());
+  EXPECT_EQ(one.turn_in_place.goal, 0.0);
+  EXPECT_EQ(one.cost, 0.0);
 }
 
 TEST(Headings, BadRadiusOrHeadingIsAUsageErrorNamingIt) {
