@@ -433,6 +433,25 @@ void turn_in_place(const PlannerOptions& o, const PlanRequest& req, PlanResult& 
   r.cost += o.turn_weight * (std::abs(r.turn_in_place.start) + std::abs(r.turn_in_place.goal));
 }
 
+/// Puts via-point v exactly on path[at], found within 1e-9 m of it (the line
+/// merges points that close). The start, the goal and the previous via-point
+/// (`held`, or none) stay where they are: next to them v becomes a point of its
+/// own (a segment under 1e-9 m, which has no direction and no curvature).
+void place_joint(Path& path, std::size_t& at, Point2 v, std::optional<std::size_t> held) {
+  if (path[at].x == v.x && path[at].y == v.y) return;
+  const std::size_t last = path.size() - 1;
+  if (at == 0 || at == last || (held && *held == at)) {
+    PathPoint p = path[at];
+    p.x = v.x;
+    p.y = v.y;
+    at = at == last ? last : at + 1;
+    path.insert(path.begin() + static_cast<std::ptrdiff_t>(at), p);
+    return;
+  }
+  path[at].x = v.x;
+  path[at].y = v.y;
+}
+
 /// min_turn_radius > 0: the path rebuilt as a drivable line; each leg's cost
 /// grows by what its length grew (never below the raw plan's).
 void drive(const detail::QueryLimits& q, const PlannerOptions& o, const PlanRequest& req,
@@ -463,9 +482,9 @@ void drive(const detail::QueryLimits& q, const PlannerOptions& o, const PlanRequ
     while (at + 1 < line.path.size() &&
            std::hypot(line.path[at].x - v.x, line.path[at].y - v.y) > 1e-9)
       ++at;
+    place_joint(line.path, at, v,
+                line.joints.empty() ? std::nullopt : std::optional<std::size_t>(from));
     line.joints.push_back(at);
-    line.path[at].x = v.x;  // exactly (a via-point may have merged with a point 1e-9 m off)
-    line.path[at].y = v.y;
     from = at;
   }
   r.path = std::move(line.path);
