@@ -46,24 +46,6 @@ std::vector<PsiLane> psi_of(const Map& map, const std::vector<LaneDistance>& nea
   return psi;
 }
 
-/// What a given heading at p adds to a cut for the choice (Candidate::turn_cost).
-/// With min_turn_radius: the shortest forward curve between p's pose and the
-/// lane's at the match, less the cut. Else turn_weight times the turn in place
-/// onto the cut (the lane's direction where p is on it).
-double turn_cost(const PlannerOptions& o, Point2 p, double heading, const Candidate& c,
-                 double lane_heading, End end) {
-  if (o.min_turn_radius > 0) {
-    const Pose2 at{p.x, p.y, heading}, on{c.match.x, c.match.y, lane_heading};
-    const std::optional<DubinsPath> d = end == End::kStart
-                                            ? shortest_dubins(at, on, o.min_turn_radius)
-                                            : shortest_dubins(on, at, o.min_turn_radius);
-    return d ? std::max(0.0, d->length - c.cut) : 0.0;
-  }
-  const Point2 d = end == End::kStart ? c.match - p : p - c.match;
-  const double dir = c.cut > 1e-9 ? std::atan2(d.y, d.x) : lane_heading;
-  return o.turn_weight * angle_between(heading, dir);
-}
-
 /// The mapping rules of Sec. III-B 1) and 2) for lane k of Psi, with the goal's
 /// "before the start" rule taken as the predecessors' end nodes (docs/design.md).
 /// Under ReverseMapping::kProjectionOnly a reverse lane gives a candidate only
@@ -92,7 +74,7 @@ void add_candidates(const QueryLimits& q, const PlannerOptions& o, Point2 p, con
     const bool clear = end == End::kStart ? q.segment_free(p, c.match) : q.segment_free(c.match, p);
     if (!clear) return;
     if (heading) {
-      c.turn_cost = turn_cost(o, p, *heading, c, l.heading, end);
+      c.turn_cost = heading_cost(o, p, *heading, c, l.heading, end);
       c.cut += c.turn_cost;
     }
     c.cost = end == End::kStart ? c.cut + (1 - ti) * l.cost : ti * l.cost + c.cut;
@@ -128,6 +110,21 @@ void sort_unique(std::vector<Candidate>& out) {
 }
 
 }  // namespace
+
+double heading_cost(const PlannerOptions& o, Point2 p, double heading, const Candidate& c,
+                    double lane_heading, End end) {
+  const double straight = distance(p, c.match);
+  if (o.min_turn_radius > 0) {
+    const Pose2 at{p.x, p.y, heading}, on{c.match.x, c.match.y, lane_heading};
+    const std::optional<DubinsPath> d = end == End::kStart
+                                            ? shortest_dubins(at, on, o.min_turn_radius)
+                                            : shortest_dubins(on, at, o.min_turn_radius);
+    return d ? std::max(0.0, d->length - straight) : 0.0;
+  }
+  const Point2 d = end == End::kStart ? c.match - p : p - c.match;
+  const double dir = straight > 1e-9 ? std::atan2(d.y, d.x) : lane_heading;
+  return o.turn_weight * angle_between(heading, dir);
+}
 
 std::vector<Candidate> on_lane_candidates(const QueryLimits& q, const PlannerOptions& o, Point2 p,
                                           End end, std::optional<double> heading) {

@@ -33,12 +33,21 @@ struct Candidate {
   /// the candidates compete with it (and taken out of the plan's cost again):
   /// PlannerOptions::turn_weight times the turn in place onto the cut (start) or
   /// off it (goal); with min_turn_radius, the shortest forward curve between the
-  /// point's pose and the lane's at the match, less the cut. 0 without a heading.
+  /// point's pose and the lane's at the match, less the straight distance (for
+  /// grid accesses too, in exact mode). 0 without a heading.
   double turn_cost = 0.0;
 };
 
 /// The access cost a candidate really has (the objective's share).
 inline double access_cost(const Candidate& c) { return c.field >= 0 ? c.grid : c.cut; }
+
+/// What a given heading at p adds to candidate c for the choice
+/// (Candidate::turn_cost). With min_turn_radius: the shortest forward curve from
+/// p's pose to the lane's at the match (or back), less the straight distance.
+/// Else turn_weight times the turn in place onto the straight from p to the
+/// match (the lane's direction where p is on it).
+double heading_cost(const PlannerOptions& o, Point2 p, double heading, const Candidate& c,
+                    double lane_heading, End end);
 
 /// The candidates of a point p in a passage or parking area (Case 1 mapping):
 /// the mapping rules on every lane of Psi (the closest lanes and their reverse

@@ -200,6 +200,15 @@ std::vector<Candidate> candidates_of(const detail::QueryLimits& q, const Planner
                                      Point2 p, int x, End end, std::optional<double> heading) {
   if (x < 0) return detail::map_point(q, o, p, end, heading);
   std::vector<Candidate> out = detail::intersection_candidates(q, o, p, x, end);
+  // With a radius, the grid accesses compete by the curve onto their lane too
+  // (exact mode: the piecewise one chooses by graph length alone).
+  if (heading && o.min_turn_radius > 0 && o.intersection_mode == IntersectionMode::kExact) {
+    for (Candidate& c : out) {
+      c.turn_cost = detail::heading_cost(o, p, *heading, c, q.map().lane(c.lane).heading, end);
+      c.cut += c.turn_cost;
+      c.cost += c.turn_cost;
+    }
+  }
   if (o.on_lane_tolerance > 0) {
     const std::vector<Candidate> on_lane = detail::on_lane_candidates(q, o, p, end, heading);
     out.insert(out.end(), on_lane.begin(), on_lane.end());
