@@ -24,6 +24,13 @@ inline double angle_between(double a, double b) {
   return d > kPi ? 2 * kPi - d : d;
 }
 
+/// The turn from heading a to heading b, counter-clockwise positive, in (-pi, pi].
+inline double signed_turn(double a, double b) {
+  double d = std::remainder(b - a, 2 * kPi);
+  if (d <= -kPi) d += 2 * kPi;
+  return d;
+}
+
 inline Point2 operator+(Point2 a, Point2 b) { return {a.x + b.x, a.y + b.y}; }
 inline Point2 operator-(Point2 a, Point2 b) { return {a.x - b.x, a.y - b.y}; }
 inline Point2 operator*(double k, Point2 a) { return {k * a.x, k * a.y}; }

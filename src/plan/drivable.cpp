@@ -128,13 +128,6 @@ std::string warning_text(const char* f, double a, double b) {
   return buf;
 }
 
-/// (-pi, pi]: the turn from heading a to heading b.
-double signed_turn(double a, double b) {
-  double d = std::remainder(b - a, 2 * kPi);
-  if (d <= -kPi) d += 2 * kPi;
-  return d;
-}
-
 struct Builder {
   const Skeleton& k;
   const DrivableQuery& q;

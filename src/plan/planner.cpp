@@ -403,19 +403,12 @@ double first_direction(const Path& path, bool from_end, double none) {
   return none;
 }
 
-/// (-pi, pi]: the turn from heading a to heading b.
-double heading_turn(double a, double b) {
-  double d = std::remainder(b - a, 2 * detail::kPi);
-  if (d <= -detail::kPi) d += 2 * detail::kPi;
-  return d;
-}
-
 /// min_turn_radius 0: the given headings met by turns in place, each a point of
 /// its own at the start (goal) with that heading.
 void turn_in_place(const PlannerOptions& o, const PlanRequest& req, PlanResult& r) {
   if (req.start_heading && !r.path.empty()) {
     const double out = first_direction(r.path, false, req.start.theta);
-    r.turn_in_place.start = heading_turn(req.start.theta, out);
+    r.turn_in_place.start = detail::signed_turn(req.start.theta, out);
     PathPoint p = r.path.front();
     p.theta = req.start.theta;
     r.path.insert(r.path.begin(), p);
@@ -430,7 +423,7 @@ void turn_in_place(const PlannerOptions& o, const PlanRequest& req, PlanResult& 
     // or none when that is free.
     const double in =
         first_direction(r.path, true, req.start_heading ? req.start.theta : req.goal.theta);
-    r.turn_in_place.goal = heading_turn(in, req.goal.theta);
+    r.turn_in_place.goal = detail::signed_turn(in, req.goal.theta);
     PathPoint p = r.path.back();
     p.theta = req.goal.theta;
     r.path.push_back(p);
